@@ -1,0 +1,202 @@
+"""Fixtures that run the REAL service: ``python -m uvicorn app.main:app`` in a subprocess.
+
+Each server gets its own CRANE_* environment, listens on a free loopback port, is waited for on
+``/healthz`` (bounded) and is always stopped at the end of the session: SIGTERM, then SIGKILL of
+its whole process group (the compute workers included) if it does not exit in time.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import socket
+import subprocess
+import sys
+import time
+from collections.abc import Iterator
+from contextlib import suppress
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import httpx
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+HTTP_TIMEOUT = httpx.Timeout(20.0, connect=5.0)
+STARTUP_TIMEOUT_S = 30.0
+STOP_TIMEOUT_S = 10.0
+
+API_KEY_1 = "test-key-0123456789abcdef"
+API_KEY_2 = "second-key-fedcba9876543210"
+CORS_ORIGIN = "http://tablet.example"
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    config.addinivalue_line("markers", "slow: takes seconds (still part of the default run)")
+
+
+@dataclass
+class Server:
+    base_url: str
+    log_path: Path
+    process: subprocess.Popen[bytes]
+
+    def client(self, **kwargs: Any) -> httpx.Client:
+        return httpx.Client(base_url=self.base_url, timeout=HTTP_TIMEOUT, **kwargs)
+
+    def async_client(self, **kwargs: Any) -> httpx.AsyncClient:
+        return httpx.AsyncClient(base_url=self.base_url, timeout=HTTP_TIMEOUT, **kwargs)
+
+    def log_records(self) -> list[dict[str, Any]]:
+        records = []
+        for line in self.log_path.read_text(encoding="utf-8", errors="replace").splitlines():
+            with suppress(ValueError):
+                record = json.loads(line)
+                if isinstance(record, dict):
+                    records.append(record)
+        return records
+
+
+def free_port() -> int:
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as sock:
+        sock.bind(("127.0.0.1", 0))
+        return int(sock.getsockname()[1])
+
+
+def server_env(overrides: dict[str, str]) -> dict[str, str]:
+    env = {k: v for k, v in os.environ.items() if not k.startswith("CRANE_")}
+    env.update({"PYTHONUNBUFFERED": "1", "PYTHONPATH": str(ROOT)})
+    env.update(overrides)
+    return env
+
+
+def launch(overrides: dict[str, str], log_path: Path, port: int) -> subprocess.Popen[bytes]:
+    command = [
+        sys.executable,
+        "-m",
+        "uvicorn",
+        "app.main:app",
+        "--host",
+        "127.0.0.1",
+        "--port",
+        str(port),
+        "--timeout-graceful-shutdown",
+        "5",
+    ]
+    with log_path.open("wb") as log:
+        return subprocess.Popen(
+            command,
+            cwd=ROOT,
+            env=server_env(overrides),
+            stdin=subprocess.DEVNULL,
+            stdout=log,
+            stderr=subprocess.STDOUT,
+            start_new_session=True,  # own process group: the workers can be reaped with it
+        )
+
+
+def stop(process: subprocess.Popen[bytes]) -> None:
+    if process.poll() is None:
+        process.send_signal(signal.SIGTERM)
+        try:
+            process.wait(timeout=STOP_TIMEOUT_S)
+        except subprocess.TimeoutExpired:
+            with suppress(ProcessLookupError):
+                os.killpg(process.pid, signal.SIGKILL)
+            process.wait(timeout=STOP_TIMEOUT_S)
+    with suppress(ProcessLookupError, PermissionError):
+        os.killpg(process.pid, signal.SIGKILL)  # any worker left behind in the group
+
+
+def wait_healthy(process: subprocess.Popen[bytes], base_url: str) -> bool:
+    deadline = time.monotonic() + STARTUP_TIMEOUT_S
+    with httpx.Client(base_url=base_url, timeout=httpx.Timeout(2.0)) as client:
+        while time.monotonic() < deadline and process.poll() is None:
+            with suppress(httpx.HTTPError):
+                if client.get("/healthz").status_code == 200:
+                    return True
+            time.sleep(0.1)
+    return False
+
+
+def start_server(overrides: dict[str, str], log_dir: Path, name: str) -> Server:
+    for attempt in range(3):  # a free port can be taken between probe and bind: retry
+        port = free_port()
+        log_path = log_dir / f"{name}-{attempt}.log"
+        process = launch(overrides, log_path, port)
+        base_url = f"http://127.0.0.1:{port}"
+        if wait_healthy(process, base_url):
+            return Server(base_url, log_path, process)
+        stop(process)
+        text = log_path.read_text(errors="replace")
+        if "address already in use" not in text.lower():
+            raise RuntimeError(f"server {name} did not start:\n{text[-4000:]}")
+    raise RuntimeError(f"server {name}: no free port after 3 attempts")
+
+
+@pytest.fixture(scope="session")
+def log_dir(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    return tmp_path_factory.mktemp("server-logs")
+
+
+def _serve(overrides: dict[str, str], log_dir: Path, name: str) -> Iterator[Server]:
+    server = start_server(overrides, log_dir, name)
+    try:
+        yield server
+    finally:
+        stop(server.process)
+
+
+@pytest.fixture(scope="session")
+def server(log_dir: Path) -> Iterator[Server]:
+    """Two workers, queue of two, test routes, no API key, CORS for one origin."""
+    yield from _serve(
+        {
+            "CRANE_WORKERS": "2",
+            "CRANE_MAX_QUEUE": "2",
+            "CRANE_ENABLE_TEST_ROUTES": "1",
+            "CRANE_REQUEST_TIMEOUT_S": "10",
+            "CRANE_CORS_ORIGINS": CORS_ORIGIN,
+            "CRANE_MAX_BODY_BYTES": "65536",
+        },
+        log_dir,
+        "main",
+    )
+
+
+@pytest.fixture(scope="session")
+def small_server(log_dir: Path) -> Iterator[Server]:
+    """One worker, queue of one, short request timeout: for overload and timeout tests."""
+    yield from _serve(
+        {
+            "CRANE_WORKERS": "1",
+            "CRANE_MAX_QUEUE": "1",
+            "CRANE_ENABLE_TEST_ROUTES": "1",
+            "CRANE_REQUEST_TIMEOUT_S": "2",
+        },
+        log_dir,
+        "small",
+    )
+
+
+@pytest.fixture(scope="session")
+def auth_server(log_dir: Path) -> Iterator[Server]:
+    """API keys on (two keys), test routes, CORS for one origin."""
+    yield from _serve(
+        {
+            "CRANE_WORKERS": "1",
+            "CRANE_ENABLE_TEST_ROUTES": "1",
+            "CRANE_API_KEYS": f"{API_KEY_1},{API_KEY_2}",
+            "CRANE_CORS_ORIGINS": CORS_ORIGIN,
+        },
+        log_dir,
+        "auth",
+    )
+
+
+@pytest.fixture
+def client(server: Server) -> Iterator[httpx.Client]:
+    with server.client() as c:
+        yield c

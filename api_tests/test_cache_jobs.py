@@ -1,0 +1,109 @@
+"""Result cache and job store (in-process; no server needed)."""
+
+from __future__ import annotations
+
+import asyncio
+
+import pytest
+
+from app.core.cache import ResultCache, cache_key, canonical_json
+from app.core.jobs import JobsBusy, JobStore
+
+
+def test_key_is_canonical_and_versioned() -> None:
+    a = cache_key("v1", {"radius_m": 9.0, "boom_m": 14.0})
+    b = cache_key("v1", {"boom_m": 14.0, "radius_m": 9.0})
+    assert a == b and len(a) == 64
+    assert cache_key("v2", {"radius_m": 9.0, "boom_m": 14.0}) != a
+    assert cache_key("v1", {"radius_m": 9.5, "boom_m": 14.0}) != a
+    with pytest.raises(ValueError):
+        canonical_json({"x": float("nan")})
+
+
+def test_lru_eviction_and_recency() -> None:
+    cache = ResultCache(2)
+    cache.put("a", 1)
+    cache.put("b", 2)
+    assert cache.get("a") == 1  # a is now most recent
+    cache.put("c", 3)
+    assert cache.get("b") is None
+    assert cache.get("a") == 1 and cache.get("c") == 3
+    assert len(cache) == 2
+
+
+def test_size_zero_disables_storage() -> None:
+    cache = ResultCache(0)
+    cache.put("a", 1)
+    assert cache.get("a") is None
+
+
+def test_single_flight_and_errors_not_cached() -> None:
+    calls = 0
+
+    async def compute() -> int:
+        nonlocal calls
+        calls += 1
+        await asyncio.sleep(0.05)
+        return 42
+
+    async def failing() -> int:
+        raise RuntimeError("boom")
+
+    async def run() -> None:
+        cache = ResultCache(8)
+        results = await asyncio.gather(*(cache.get_or_compute("k", compute) for _ in range(5)))
+        assert [value for value, _ in results] == [42] * 5
+        assert sum(1 for _, hit in results if not hit) == 1
+        assert calls == 1
+        for _ in range(2):
+            with pytest.raises(RuntimeError):
+                await cache.get_or_compute("bad", failing)
+        assert cache.get("bad") is None
+
+    asyncio.run(run())
+
+
+def test_job_lifecycle_and_eviction() -> None:
+    async def run() -> None:
+        store = JobStore(max_finished=2, max_active=2)
+        jobs = [store.create("chart", total=2) for _ in range(2)]
+        with pytest.raises(JobsBusy):
+            store.create("chart", total=1)
+
+        async def work(progress: object) -> str:
+            assert callable(progress)
+            progress(1)
+            progress(5)  # clamped to total
+            return "ok"
+
+        for job in jobs:
+            store.start(job, work)
+        await asyncio.sleep(0.05)
+        for job in jobs:
+            current = store.get(job.id)
+            assert current is not None and current.status == "done"
+        assert jobs[0].done == 2 and jobs[0].result == "ok"
+        store.create("chart", total=1)  # a slot is free again
+        for _ in range(3):
+            finished = store.create("chart", total=1)
+            store.finish(finished.id, None)
+        assert store.get(jobs[0].id) is None  # oldest finished evicted
+        assert len([j for j in (store.get(x.id) for x in jobs) if j]) == 0
+
+    asyncio.run(run())
+
+
+def test_failed_job_records_error() -> None:
+    async def run() -> None:
+        store = JobStore()
+        job = store.create("chart", total=3)
+
+        async def work(progress: object) -> None:
+            raise ValueError("bad cell")
+
+        store.start(job, work, on_error=lambda exc: {"error": "x", "detail": str(exc)})
+        await asyncio.sleep(0.05)
+        assert job.status == "failed"
+        assert job.error == {"error": "x", "detail": "bad cell"}
+
+    asyncio.run(run())

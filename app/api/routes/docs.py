@@ -1,0 +1,37 @@
+"""Offline API docs: Swagger UI served from ``app/static/swagger-ui`` (no CDN)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from fastapi import APIRouter, Request
+from fastapi.openapi.docs import get_swagger_ui_html
+from fastapi.responses import HTMLResponse, RedirectResponse
+
+STATIC_DIR = Path(__file__).resolve().parents[2] / "static"
+SWAGGER_DIR = "/static/swagger-ui"
+
+router = APIRouter(include_in_schema=False)
+
+
+@router.get("/docs")
+async def swagger_ui(request: Request) -> HTMLResponse:
+    root = request.scope.get("root_path", "").rstrip("/")
+    return get_swagger_ui_html(
+        openapi_url=root + (request.app.openapi_url or "/openapi.json"),
+        title=f"{request.app.title} - API docs",
+        swagger_js_url=f"{root}{SWAGGER_DIR}/swagger-ui-bundle.js",
+        swagger_css_url=f"{root}{SWAGGER_DIR}/swagger-ui.css",
+        swagger_favicon_url=f"{root}{SWAGGER_DIR}/favicon-32x32.png",
+        swagger_ui_parameters={
+            "validatorUrl": None,  # the default would fetch a badge from swagger.io
+            "displayRequestDuration": True,
+            "persistAuthorization": True,
+        },
+    )
+
+
+@router.get("/")
+async def index(request: Request) -> RedirectResponse:
+    """Placeholder until the site-tablet page exists."""
+    return RedirectResponse(url=request.scope.get("root_path", "").rstrip("/") + "/docs")

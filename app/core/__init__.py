@@ -1,0 +1,1 @@
+"""Generic service infrastructure: settings, compute pool, cache, jobs, errors, logging."""

@@ -1,0 +1,134 @@
+"""Bounded LRU cache of computation results, keyed by a hash of the normalised request.
+
+The key is the sha256 of a canonical JSON document ``{"request": ..., "version": ...}``; the
+caller supplies the version string (model version + parameter-set hash, ...) so that a new model
+or parameter set never serves stale answers. Concurrent identical requests share one computation
+(single flight). Meant for one event loop; the lock only guards the dictionary against threads.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import hashlib
+import json
+import threading
+from collections import OrderedDict
+from collections.abc import Awaitable, Callable, Mapping
+from typing import Any, TypeVar, cast
+
+from pydantic import BaseModel
+
+T = TypeVar("T")
+
+_MISSING = object()
+
+
+def canonical_json(payload: Any) -> str:
+    """Deterministic JSON: sorted keys, no whitespace, UTF-8, NaN/Infinity refused."""
+    if isinstance(payload, BaseModel):
+        payload = payload.model_dump(mode="json")
+    return json.dumps(
+        payload,
+        sort_keys=True,
+        separators=(",", ":"),
+        ensure_ascii=False,
+        allow_nan=False,
+    )
+
+
+def cache_key(version: str, request: BaseModel | Mapping[str, Any]) -> str:
+    """sha256 (hex) of the canonical JSON of the normalised request plus the version."""
+    body = request.model_dump(mode="json") if isinstance(request, BaseModel) else dict(request)
+    document = canonical_json({"request": body, "version": version})
+    return hashlib.sha256(document.encode("utf-8")).hexdigest()
+
+
+class ResultCache:
+    """LRU of at most ``max_size`` entries (0 disables storing; single flight still applies)."""
+
+    def __init__(self, max_size: int) -> None:
+        self.max_size = max_size
+        self._data: OrderedDict[str, object] = OrderedDict()
+        self._lock = threading.Lock()
+        self._inflight: dict[str, asyncio.Future[object]] = {}
+        self.hits = 0
+        self.misses = 0
+
+    def __len__(self) -> int:
+        return len(self._data)
+
+    def get(self, key: str) -> object | None:
+        """The cached value, or ``None`` (``None`` itself is never stored)."""
+        value = self._lookup(key)
+        return None if value is _MISSING else value
+
+    def put(self, key: str, value: object) -> None:
+        if self.max_size <= 0 or value is None:
+            return
+        with self._lock:
+            self._data[key] = value
+            self._data.move_to_end(key)
+            while len(self._data) > self.max_size:
+                self._data.popitem(last=False)
+
+    def clear(self) -> None:
+        with self._lock:
+            self._data.clear()
+
+    def stats(self) -> dict[str, int]:
+        return {
+            "size": len(self._data),
+            "max_size": self.max_size,
+            "hits": self.hits,
+            "misses": self.misses,
+        }
+
+    async def get_or_compute(self, key: str, compute: Callable[[], Awaitable[T]]) -> tuple[T, bool]:
+        """Return ``(value, from_cache)``; compute at most once per key at a time.
+
+        Exceptions are not cached; concurrent waiters for the same key receive the same one.
+        """
+        while True:
+            value = self._lookup(key)
+            if value is not _MISSING:
+                return cast(T, value), True
+            pending = self._inflight.get(key)
+            if pending is None:
+                break
+            try:
+                return cast(T, await asyncio.shield(pending)), True
+            except asyncio.CancelledError:
+                if pending.cancelled():  # the computing request went away: take over
+                    continue
+                raise
+        future: asyncio.Future[object] = asyncio.get_running_loop().create_future()
+        future.add_done_callback(_mark_retrieved)
+        self._inflight[key] = future
+        try:
+            result = await compute()
+        except asyncio.CancelledError:
+            future.cancel()
+            raise
+        except BaseException as exc:
+            future.set_exception(exc)
+            raise
+        finally:
+            self._inflight.pop(key, None)
+        self.put(key, result)
+        future.set_result(result)
+        return result, False
+
+    def _lookup(self, key: str) -> object:
+        with self._lock:
+            if key in self._data:
+                self._data.move_to_end(key)
+                self.hits += 1
+                return self._data[key]
+        self.misses += 1
+        return _MISSING
+
+
+def _mark_retrieved(future: asyncio.Future[object]) -> None:
+    """Avoid 'exception was never retrieved' warnings when nobody else was waiting."""
+    if not future.cancelled():
+        future.exception()

@@ -1,0 +1,243 @@
+"""A bounded pool of compute worker processes, driven from the asyncio event loop.
+
+* ``submit`` never blocks the loop: the blocking pipe I/O runs in a small thread pool and is
+  awaited with ``loop.run_in_executor``.
+* Admission control: at most ``workers`` jobs run and at most ``max_queue`` wait; one more gets
+  :class:`PoolBusy` (HTTP 503 + Retry-After).
+* ``timeout_s`` bounds queueing plus running. A job still running at the deadline has its worker
+  killed and replaced, so a runaway computation never keeps a worker (:class:`ComputeTimeout`).
+* A worker that dies mid-job (crash, ``os._exit``, OOM kill) is replaced and the caller gets
+  :class:`WorkerDied`; the next job runs on the fresh worker.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import math
+import multiprocessing
+from collections.abc import Callable, Sequence
+from concurrent.futures import ThreadPoolExecutor
+from contextlib import suppress
+from typing import Any, Literal, TypeVar, TypeVarTuple, Unpack, cast
+
+from app.core.pool_worker import RemoteTraceback, WorkerGone, WorkerHandle, ping
+
+R = TypeVar("R")
+Ts = TypeVarTuple("Ts")
+
+DEFAULT_TIMEOUT_SETTING = "CRANE_REQUEST_TIMEOUT_S"
+
+
+class PoolError(Exception):
+    """Base class of the pool's own failures (not of errors raised by the job itself)."""
+
+
+class PoolBusy(PoolError):
+    def __init__(self, retry_after_s: int, waiting: int, max_queue: int) -> None:
+        super().__init__(f"compute pool busy: {waiting} jobs waiting (limit {max_queue})")
+        self.retry_after_s = retry_after_s
+        self.waiting = waiting
+        self.max_queue = max_queue
+
+
+class ComputeTimeout(PoolError):
+    def __init__(self, limit_s: float, setting: str, phase: Literal["queued", "running"]) -> None:
+        super().__init__(f"computation exceeded {limit_s:g} s while {phase}")
+        self.limit_s = limit_s
+        self.setting = setting
+        self.phase = phase
+
+
+class WorkerDied(PoolError):
+    def __init__(self, exitcode: int | None) -> None:
+        super().__init__(f"compute worker died (exit code {exitcode})")
+        self.exitcode = exitcode
+
+
+class ComputePool:
+    """``workers`` processes started with the 'spawn' method (no inherited locks or threads)."""
+
+    def __init__(self, workers: int, max_queue: int, *, preload: Sequence[str] = ()) -> None:
+        if workers < 1 or max_queue < 0:
+            raise ValueError("workers must be >= 1 and max_queue >= 0")
+        self.size = workers
+        self.max_queue = max_queue
+        self._preload = tuple(preload)
+        self._ctx = multiprocessing.get_context("spawn")
+        self._threads = ThreadPoolExecutor(max_workers=workers + 4, thread_name_prefix="pool-io")
+        self._idle: asyncio.Queue[WorkerHandle] = asyncio.Queue()
+        self._workers: set[WorkerHandle] = set()
+        self._background: set[asyncio.Task[None]] = set()
+        self._waiting = 0
+        self._running = 0
+        self._mean_job_s = 1.0
+        self._closed = False
+
+    # -- lifecycle -------------------------------------------------------------------------
+
+    async def start(self) -> None:
+        """Start all worker processes (their imports finish in the background)."""
+        handles = await asyncio.gather(*(self._spawn() for _ in range(self.size)))
+        for handle in handles:
+            self._idle.put_nowait(handle)
+
+    async def shutdown(self) -> None:
+        """Stop idle workers gracefully, kill busy ones, release the I/O threads."""
+        self._closed = True
+        loop = asyncio.get_running_loop()
+        for task in list(self._background):
+            with suppress(BaseException):
+                await asyncio.wait_for(task, timeout=10)
+        idle: list[WorkerHandle] = []
+        while not self._idle.empty():
+            idle.append(self._idle.get_nowait())
+        busy = [w for w in self._workers if w not in idle]
+        await asyncio.gather(
+            *(loop.run_in_executor(self._threads, w.stop) for w in idle),
+            *(loop.run_in_executor(self._threads, w.kill) for w in busy),
+            return_exceptions=True,
+        )
+        self._workers.clear()
+        self._threads.shutdown(wait=False, cancel_futures=True)
+
+    # -- public API ------------------------------------------------------------------------
+
+    async def submit(
+        self,
+        fn: Callable[[Unpack[Ts]], R],
+        *args: *Ts,
+        timeout_s: float,
+        timeout_setting: str = DEFAULT_TIMEOUT_SETTING,
+        wait_for_capacity: bool = False,
+    ) -> R:
+        """Run ``fn(*args)`` in a worker process and return its result.
+
+        ``fn`` and ``args`` must be picklable (``fn`` a module-level function). Exceptions raised
+        by ``fn`` are re-raised here with the worker's traceback as ``__cause__``.
+        ``timeout_setting`` names the setting to quote in the timeout error message.
+        ``wait_for_capacity=True`` waits for a worker even beyond ``max_queue`` (for background
+        jobs, which are bounded by the job store instead); interactive requests leave it False.
+        """
+        if self._closed:
+            raise PoolBusy(self._retry_after(), self._waiting, self.max_queue)
+        loop = asyncio.get_running_loop()
+        deadline = loop.time() + timeout_s
+        worker = await self._acquire(deadline, timeout_s, timeout_setting, wait_for_capacity)
+        result = await self._run(worker, fn, args, deadline, timeout_s, timeout_setting)
+        return cast(R, result)
+
+    async def warm_up(self, timeout_s: float = 10.0) -> int:
+        """Ping every idle worker (busy ones count if their process is alive).
+
+        Returns the number of healthy workers; failed ones are replaced.
+        """
+        deadline = asyncio.get_running_loop().time() + timeout_s
+        idle: list[WorkerHandle] = []
+        while not self._idle.empty():
+            idle.append(self._idle.get_nowait())
+        busy_alive = sum(1 for w in self._workers if w not in idle and w.is_alive())
+        results = await asyncio.gather(
+            *(self._run(w, ping, (), deadline, timeout_s, "warm-up") for w in idle),
+            return_exceptions=True,
+        )
+        return busy_alive + sum(1 for r in results if isinstance(r, int))
+
+    def stats(self) -> dict[str, int]:
+        return {
+            "workers": self.size,
+            "idle": self._idle.qsize(),
+            "running": self._running,
+            "waiting": self._waiting,
+            "max_queue": self.max_queue,
+        }
+
+    # -- internals -------------------------------------------------------------------------
+
+    async def _spawn(self) -> WorkerHandle:
+        loop = asyncio.get_running_loop()
+        handle = await loop.run_in_executor(self._threads, WorkerHandle, self._ctx, self._preload)
+        self._workers.add(handle)
+        return handle
+
+    async def _acquire(
+        self, deadline: float, limit_s: float, setting: str, always_wait: bool
+    ) -> WorkerHandle:
+        if self._idle.empty() and self._waiting >= self.max_queue and not always_wait:
+            raise PoolBusy(self._retry_after(), self._waiting, self.max_queue)
+        self._waiting += 1
+        try:
+            remaining = deadline - asyncio.get_running_loop().time()
+            worker = await asyncio.wait_for(self._idle.get(), timeout=max(remaining, 0.0))
+        except TimeoutError:
+            raise ComputeTimeout(limit_s, setting, "queued") from None
+        finally:
+            self._waiting -= 1
+        if not worker.is_alive():  # died while idle: replace it quietly
+            await self._retire(worker, None)
+            worker = await self._spawn()
+        return worker
+
+    async def _run(
+        self,
+        worker: WorkerHandle,
+        fn: Callable[..., Any],
+        args: tuple[Any, ...],
+        deadline: float,
+        limit_s: float,
+        setting: str,
+    ) -> Any:
+        loop = asyncio.get_running_loop()
+        started = loop.time()
+        self._running += 1
+        call = loop.run_in_executor(self._threads, worker.call, fn, args)
+        try:
+            done, _ = await asyncio.wait({call}, timeout=max(deadline - started, 0.0))
+        except asyncio.CancelledError:  # caller went away: the reply would be stale
+            self._in_background(self._replace(worker, call))
+            raise
+        finally:
+            self._running -= 1
+        if not done:
+            await self._replace(worker, call)
+            raise ComputeTimeout(limit_s, setting, "running")
+        try:
+            status, payload, tb = call.result()
+        except WorkerGone as exc:
+            await self._replace(worker, call)
+            raise WorkerDied(exc.exitcode) from None
+        except BaseException:  # pickling failed on either side; the pipe is still in step
+            self._idle.put_nowait(worker)
+            raise
+        self._idle.put_nowait(worker)
+        if fn is not ping:  # the mean job time drives Retry-After
+            self._mean_job_s = 0.8 * self._mean_job_s + 0.2 * (loop.time() - started)
+        if status == "ok":
+            return payload
+        error = cast(BaseException, payload)
+        error.__cause__ = RemoteTraceback(tb or "")
+        raise error
+
+    async def _retire(self, worker: WorkerHandle, call: asyncio.Future[Any] | None) -> None:
+        if self._closed:  # shutdown() already killed it and is releasing the threads
+            worker.kill()
+        else:
+            await asyncio.get_running_loop().run_in_executor(self._threads, worker.kill)
+        if call is not None:
+            with suppress(BaseException):
+                await call  # the blocked thread sees EOF and ends
+        worker.close()
+        self._workers.discard(worker)
+
+    async def _replace(self, worker: WorkerHandle, call: asyncio.Future[Any]) -> None:
+        await self._retire(worker, call)
+        if not self._closed:
+            self._idle.put_nowait(await self._spawn())
+
+    def _in_background(self, coro: Any) -> None:
+        task: asyncio.Task[None] = asyncio.ensure_future(coro)
+        self._background.add(task)
+        task.add_done_callback(self._background.discard)
+
+    def _retry_after(self) -> int:
+        backlog = self._waiting + self._running + 1
+        return max(1, min(60, math.ceil(self._mean_job_s * backlog / self.size)))

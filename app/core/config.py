@@ -1,0 +1,108 @@
+"""Service settings, read from ``CRANE_*`` environment variables."""
+
+from __future__ import annotations
+
+import ipaddress
+import json
+import os
+from functools import lru_cache
+from typing import Annotated, Any, Literal
+
+from pydantic import BeforeValidator, Field, field_validator
+from pydantic_settings import BaseSettings, NoDecode, SettingsConfigDict
+
+MIN_API_KEY_LENGTH = 16
+
+LogLevel = Literal["DEBUG", "INFO", "WARNING", "ERROR", "CRITICAL"]
+
+
+def _split_list(value: Any) -> Any:
+    """Accept a JSON list (``'["a", "b"]'``) or a comma-separated string (``'a,b'``)."""
+    if isinstance(value, str):
+        text = value.strip()
+        if text.startswith("["):
+            return json.loads(text)
+        return [item.strip() for item in text.split(",") if item.strip()]
+    return value
+
+
+def _upper(value: Any) -> Any:
+    return value.upper() if isinstance(value, str) else value
+
+
+StrList = Annotated[list[str], NoDecode, BeforeValidator(_split_list)]
+
+
+def _default_workers() -> int:
+    return os.cpu_count() or 1
+
+
+def _default_max_queue(data: dict[str, Any]) -> int:
+    workers = data.get("workers")
+    return 2 * (workers if isinstance(workers, int) else _default_workers())
+
+
+class Settings(BaseSettings):
+    """All knobs of the service. Every field ``name`` is read from ``CRANE_NAME``."""
+
+    model_config = SettingsConfigDict(
+        env_prefix="CRANE_",
+        extra="ignore",
+        hide_input_in_errors=True,  # never echo an API key into a log or traceback
+        validate_default=True,
+    )
+
+    host: str = Field(default="127.0.0.1", description="Bind address (python -m app).")
+    port: int = Field(default=8000, ge=1, le=65535)
+    workers: int = Field(default_factory=_default_workers, ge=1, le=256)
+    max_queue: int = Field(
+        default_factory=_default_max_queue,
+        ge=0,
+        description="Compute jobs allowed to wait for a worker; beyond this requests get 503.",
+    )
+    request_timeout_s: float = Field(default=60.0, gt=0, le=3600)
+    chart_timeout_s: float = Field(default=900.0, gt=0, le=86400)
+    cors_origins: StrList = Field(default_factory=list)
+    api_keys: StrList = Field(default_factory=list, repr=False)
+    cache_size: int = Field(default=256, ge=0)
+    jobs_max_finished: int = Field(default=100, ge=1, description="Finished jobs kept.")
+    jobs_max_active: int = Field(default=16, ge=1, description="Unfinished jobs allowed.")
+    max_body_bytes: int = Field(default=1_048_576, ge=1024, description="Request body limit.")
+    log_level: Annotated[LogLevel, BeforeValidator(_upper)] = "INFO"
+    enable_test_routes: bool = Field(
+        default=False, description="Mount /v1/_test/* (test-only; never in production)."
+    )
+
+    @field_validator("api_keys")
+    @classmethod
+    def _keys_long_enough(cls, keys: list[str]) -> list[str]:
+        for index, key in enumerate(keys):
+            if len(key) < MIN_API_KEY_LENGTH:
+                raise ValueError(
+                    f"API key #{index + 1} has {len(key)} characters; "
+                    f"at least {MIN_API_KEY_LENGTH} are required"
+                )
+        return keys
+
+    @property
+    def auth_enabled(self) -> bool:
+        return bool(self.api_keys)
+
+    @property
+    def host_is_loopback(self) -> bool:
+        return is_loopback(self.host)
+
+
+def is_loopback(host: str) -> bool:
+    """True for ``localhost`` and loopback IP literals (127.0.0.0/8, ::1)."""
+    if host.lower() == "localhost":
+        return True
+    try:
+        return ipaddress.ip_address(host.strip("[]")).is_loopback
+    except ValueError:
+        return False
+
+
+@lru_cache
+def get_settings() -> Settings:
+    return Settings()

@@ -1,0 +1,126 @@
+"""One compute worker process and the parent's handle on it (stdlib only).
+
+The protocol is strictly one request, one reply over a duplex pipe: the parent sends
+``(fn, args)``, the child answers ``("ok", result, None)`` or ``("err", exception, traceback)``.
+A job that is abandoned (timeout, cancellation) therefore makes the worker unusable: the parent
+kills it and starts a fresh one instead of reading a stale reply later.
+"""
+
+from __future__ import annotations
+
+import importlib
+import os
+import signal
+import traceback
+from collections.abc import Callable, Sequence
+from contextlib import suppress
+from multiprocessing.connection import Connection
+from multiprocessing.context import SpawnContext, SpawnProcess
+from typing import Any
+
+Reply = tuple[str, Any, str | None]
+
+
+class RemoteTraceback(Exception):
+    """Carries the worker's formatted traceback as the ``__cause__`` of a re-raised error."""
+
+    def __init__(self, tb: str) -> None:
+        super().__init__(tb)
+        self.tb = tb
+
+    def __str__(self) -> str:
+        return f'\n"""\n{self.tb}"""'
+
+
+class WorkerGone(Exception):
+    """The worker process ended (crash, kill, os._exit) before it replied."""
+
+    def __init__(self, exitcode: int | None) -> None:
+        super().__init__(exitcode)
+        self.exitcode = exitcode
+
+
+def ping() -> int:
+    """Trivial job used by warm-up and readiness checks."""
+    return os.getpid()
+
+
+def _worker_main(conn: Connection, preload: Sequence[str]) -> None:
+    """Child-process loop. Runs until the parent sends ``None`` or closes the pipe."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle
+    for module in preload:
+        with suppress(Exception):  # an import error surfaces again on the first job
+            importlib.import_module(module)
+    while True:
+        try:
+            message = conn.recv()
+        except (EOFError, OSError):
+            return
+        except Exception as exc:  # noqa: BLE001 - e.g. the job's function is not importable
+            conn.send(("err", exc, traceback.format_exc()))
+            continue
+        if message is None:
+            return
+        fn, args = message
+        try:
+            reply: Reply = ("ok", fn(*args), None)
+        except BaseException as exc:  # noqa: BLE001 - every failure goes back to the caller
+            reply = ("err", exc, traceback.format_exc())
+        try:
+            conn.send(reply)
+        except Exception as exc:  # noqa: BLE001 - unpicklable result or exception
+            error = RuntimeError(f"worker could not send its reply: {exc!r}")
+            conn.send(("err", error, reply[2] or traceback.format_exc()))
+
+
+class WorkerHandle:
+    """Parent-side handle. All methods block; call them from a thread, not the event loop."""
+
+    def __init__(self, ctx: SpawnContext, preload: Sequence[str]) -> None:
+        parent_end, child_end = ctx.Pipe(duplex=True)
+        self.process: SpawnProcess = ctx.Process(
+            target=_worker_main,
+            args=(child_end, tuple(preload)),
+            daemon=True,
+            name="crane-compute",
+        )
+        self.process.start()
+        child_end.close()  # so that recv() sees EOF when the child dies
+        self._conn = parent_end
+
+    @property
+    def pid(self) -> int | None:
+        return self.process.pid
+
+    def is_alive(self) -> bool:
+        return self.process.is_alive()
+
+    def call(self, fn: Callable[..., Any], args: tuple[Any, ...]) -> Reply:
+        """Send one job and wait for its reply. Raises :class:`WorkerGone` if the child dies."""
+        try:
+            self._conn.send((fn, args))
+            reply: Reply = self._conn.recv()
+        except (EOFError, ConnectionError, OSError) as exc:
+            self.process.join(timeout=1.0)
+            raise WorkerGone(self.process.exitcode) from exc
+        return reply
+
+    def kill(self) -> None:
+        """Kill the process (SIGKILL) and reap it. A thread blocked in :meth:`call` then gets
+        EOF and raises :class:`WorkerGone`; call :meth:`close` only after that thread is done."""
+        if self.process.is_alive():
+            self.process.kill()
+        self.process.join(timeout=5.0)
+
+    def close(self) -> None:
+        self._conn.close()
+
+    def stop(self, grace_s: float = 2.0) -> None:
+        """Ask an idle worker to exit; kill it if it does not within ``grace_s``."""
+        try:
+            self._conn.send(None)
+        except (OSError, ValueError):
+            pass
+        self.process.join(timeout=grace_s)
+        self.kill()
+        self.close()

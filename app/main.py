@@ -1,0 +1,57 @@
+"""Builds the FastAPI application: ``setup_logging(get_settings().log_level)  # before uvicorn's start-up lines, so all are JSON
+app = create_app()`` (run: ``uvicorn app.main:app``)."""
+
+from __future__ import annotations
+
+from fastapi import FastAPI
+from fastapi.middleware.cors import CORSMiddleware
+from fastapi.staticfiles import StaticFiles
+
+from app.api.router import build_v1_router
+from app.api.routes import docs, health
+from app.core.body_limit import BodyLimitMiddleware
+from app.core.config import Settings, get_settings
+from app.core.errors import install_error_handlers
+from app.core.lifespan import lifespan
+from app.core.logging import RequestLogMiddleware, setup_logging
+from app.core.security import ApiKeyMiddleware
+
+API_VERSION = "0.1.0"
+
+
+def create_app(settings: Settings | None = None) -> FastAPI:
+    """Build the app (no global side effects: logging is configured by the module below)."""
+    settings = settings or get_settings()
+    app = FastAPI(
+        title="Truck-crane dynamic load service",
+        version=API_VERSION,
+        summary="Maximum load without outrigger lift-off, from a dynamic simulation.",
+        docs_url=None,
+        redoc_url=None,
+        swagger_ui_oauth2_redirect_url=None,
+        lifespan=lifespan,
+    )
+    app.state.settings = settings
+    app.dependency_overrides[get_settings] = lambda: settings
+    install_error_handlers(app)
+    app.include_router(health.router)
+    app.include_router(docs.router)
+    app.include_router(build_v1_router(settings))
+    app.mount("/static", StaticFiles(directory=docs.STATIC_DIR), name="static")
+    # Middleware: the last added is the outermost. Order: log -> CORS -> key -> size -> app.
+    app.add_middleware(BodyLimitMiddleware, max_bytes=settings.max_body_bytes)
+    app.add_middleware(ApiKeyMiddleware, api_keys=settings.api_keys)
+    if settings.cors_origins:
+        app.add_middleware(
+            CORSMiddleware,
+            allow_origins=settings.cors_origins,
+            allow_methods=["GET", "POST", "OPTIONS"],
+            allow_headers=["Content-Type", "X-API-Key", "X-Request-ID"],
+            expose_headers=["Location", "Retry-After", "X-Request-ID"],
+        )
+    app.add_middleware(RequestLogMiddleware)
+    return app
+
+
+setup_logging(get_settings().log_level)  # before uvicorn's start-up lines, so all are JSON
+app = create_app()

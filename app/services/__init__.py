@@ -1,0 +1,1 @@
+"""Bridges between the HTTP layer and the physics package."""

@@ -1,0 +1,163 @@
+"""A crane configuration (crane, supports, ground, slope, load) and its runtime parameter vector."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+from typing import Literal
+
+import numpy as np
+
+from model.crane import CraneParameters, get_crane
+from model.layout import PARAMETER_INDEX, PARAMETER_NAMES
+
+GRAVITY_M_PER_S2 = 9.80665
+SupportKind = Literal["outriggers", "tyres"]
+
+
+@dataclass(frozen=True)
+class Configuration:
+    """Everything but the operation. Compressibility c_p per support S0..S3 in MN/m^3."""
+
+    crane: CraneParameters = field(default_factory=get_crane)
+    support: SupportKind = "outriggers"
+    compressibility_mn_per_m3: tuple[float, float, float, float] = (50.0, 50.0, 50.0, 50.0)
+    slope_longitudinal_deg: float = 0.0  # paper alpha_1, about y
+    slope_transverse_deg: float = 0.0  # paper alpha_2, about x
+    load_kg: float = 0.0  # payload; the hook block is added
+    damping: bool = True  # False: every damper of (29) and of the drives off (tests)
+
+    def with_(self, **changes: object) -> Configuration:
+        return replace(self, **changes)  # type: ignore[arg-type]
+
+    @property
+    def suspended_mass_kg(self) -> float:
+        return self.load_kg + self.crane["hook_block_mass_kg"]
+
+    def rotation_02(self) -> np.ndarray:
+        """A02 = A01 A12 of eqs (6)-(7): frame-2 vectors to frame 0."""
+        a1 = math.radians(self.slope_longitudinal_deg)
+        a2 = math.radians(self.slope_transverse_deg)
+        a01 = np.array(
+            [[math.cos(a1), 0, math.sin(a1)], [0, 1, 0], [-math.sin(a1), 0, math.cos(a1)]]
+        )
+        a12 = np.array(
+            [[1, 0, 0], [0, math.cos(a2), math.sin(a2)], [0, -math.sin(a2), math.cos(a2)]]
+        )
+        return np.asarray(a01 @ a12)
+
+    def support_geometry(self) -> dict[str, float]:
+        c = self.crane
+        if self.support == "outriggers":
+            return {
+                "L1": c["outrigger_front_track_m"],
+                "L2": c["outrigger_rear_track_m"],
+                "L4": c["outrigger_front_distance_m"],
+                "L5": c["outrigger_rear_distance_m"],
+            }
+        return {
+            "L1": c["tyre_front_track_m"],
+            "L2": c["tyre_rear_track_m"],
+            "L4": c["tyre_front_distance_m"],
+            "L5": c["tyre_rear_distance_m"],
+        }
+
+    def pad_areas_m2(self) -> list[float]:
+        c = self.crane
+        if self.support == "outriggers":
+            return [math.pi * c["outrigger_pad_diameter_m"] ** 2 / 4] * 4
+        front, rear = c["tyre_front_contact_area_m2"], c["tyre_rear_contact_area_m2"]
+        return [front, rear, rear, front]
+
+    def ground_stiffness_n_per_m(self) -> list[float]:
+        """c_t,i = c_p,i x pad area (PRODUCT.md; Bowles' modulus of subgrade reaction)."""
+        return [
+            cp * 1e6 * area
+            for cp, area in zip(self.compressibility_mn_per_m3, self.pad_areas_m2(), strict=True)
+        ]
+
+    def support_stiffness_n_per_m(self) -> list[float]:
+        c = self.crane
+        if self.support == "outriggers":
+            return [c["outrigger_stiffness_n_per_m"]] * 4
+        front, rear = c["tyre_front_stiffness_n_per_m"], c["tyre_rear_stiffness_n_per_m"]
+        return [front, rear, rear, front]
+
+    def total_mass_kg(self, with_load: bool = True) -> float:
+        c = self.crane
+        m = (
+            c["carrier_mass_kg"]
+            + 4 * c["outrigger_mass_kg"]
+            + c["superstructure_mass_kg"]
+            + c["counterweight_mass_kg"]
+            + c["boom_mass_kg"]
+            + c["boom_head_mass_kg"]
+        )
+        return m + (self.suspended_mass_kg if with_load else 0.0)
+
+    def parameter_vector(self, suspended: bool = True) -> np.ndarray:
+        """The generated code's p. suspended=False: the load rests on the ground (no mass)."""
+        c = self.crane
+        g2 = self.rotation_02().T @ np.array([0.0, 0.0, -GRAVITY_M_PER_S2])
+        ct = self.ground_stiffness_n_per_m()
+        ch = self.support_stiffness_n_per_m()
+        zeta_g = c["ground_damping_ratio"] if self.damping else 0.0
+        share = self.total_mass_kg() / 4
+        values: dict[str, float] = {"g_x2": g2[0], "g_y2": g2[1], "g_z2": g2[2]}
+        for i in range(4):
+            k = 1 + ct[i] / ch[i]
+            c_eff = ct[i] * ch[i] / (ct[i] + ch[i])
+            values[f"c_t{i}"] = ct[i]
+            values[f"c_h{i}"] = ch[i]
+            # damper on xi_i: 2 zeta k^2 sqrt(c_eff m), m = a quarter of the crane.
+            values[f"b_t{i}"] = 2 * zeta_g * k * k * math.sqrt(c_eff * share)
+        values.update(self.support_geometry())
+        beta_ch = c["chassis_damping_s"] if self.damping else 0.0
+        values.update(
+            h=c["support_height_m"],
+            L7=c["slewing_ring_height_m"],
+            L8=c["boom_foot_behind_axis_m"],
+            L9=c["boom_foot_height_m"],
+            L12=c["counterweight_height_above_foot_m"],
+            L13=c["counterweight_behind_foot_m"],
+            m_c=c["carrier_mass_kg"],
+            x_c=c["carrier_cg_x_m"],
+            z_c=c["carrier_cg_z_m"],
+            I_cx=c["carrier_inertia_roll_kg_m2"],
+            I_cy=c["carrier_inertia_pitch_kg_m2"],
+            I_cz=c["carrier_inertia_yaw_kg_m2"],
+            m_o=c["outrigger_mass_kg"],
+            m_b4=c["front_beam_modal_mass_kg"],
+            m_b5=c["rear_beam_modal_mass_kg"],
+            m_b6=c["chassis_beam_modal_mass_kg"],
+            k_b4=c["front_beam_stiffness_n_per_m"],
+            k_b5=c["rear_beam_stiffness_n_per_m"],
+            k_b6=c["chassis_beam_stiffness_n_per_m"],
+            d_b4=beta_ch * c["front_beam_stiffness_n_per_m"],
+            d_b5=beta_ch * c["rear_beam_stiffness_n_per_m"],
+            d_b6=beta_ch * c["chassis_beam_stiffness_n_per_m"],
+            m_s=c["superstructure_mass_kg"],
+            x_s=c["superstructure_cg_x_m"],
+            z_s=c["superstructure_cg_z_m"],
+            I_sx=c["superstructure_inertia_x_kg_m2"],
+            I_sy=c["superstructure_inertia_y_kg_m2"],
+            I_sz=c["superstructure_inertia_z_kg_m2"],
+            m_cw=c["counterweight_mass_kg"],
+            c_b=c["bearing_tilt_stiffness_n_m_per_rad"],
+            d_b=(c["bearing_damping_s"] if self.damping else 0.0)
+            * c["bearing_tilt_stiffness_n_m_per_rad"],
+            m_boom=c["boom_mass_kg"],
+            gamma_boom=c["boom_mass_taper"],
+            m_head=c["boom_head_mass_kg"],
+            EI_v=c["boom_bending_stiffness_vertical_n_m2"],
+            EI_h=c["boom_bending_stiffness_horizontal_n_m2"],
+            beta_boom=c["boom_damping_s"] if self.damping else 0.0,
+            m_load=self.suspended_mass_kg if suspended else 0.0,
+        )
+        missing = set(PARAMETER_NAMES) - set(values)
+        if missing:  # a derivation parameter this mapping does not know: refuse, never default
+            raise KeyError(f"no value for generated parameters {sorted(missing)}")
+        p = np.empty(len(PARAMETER_NAMES))
+        for name, value in values.items():
+            p[PARAMETER_INDEX[name]] = value
+        return p

@@ -1,0 +1,60 @@
+"""Build step: compile the generated model and the simulator into a CPython extension (cffi).
+
+Run as ``python -m model.native.build``. Needs a C compiler; the result
+(``model/native/_crane*.so``) is all the runtime needs (no compiler, no sympy).
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+from cffi import FFI
+
+HERE = Path(__file__).resolve().parent
+SRC = HERE / "src"
+GENERATED = HERE / "generated"
+
+CDEF = (SRC / "simulator.h").read_text()
+
+
+def _cdef() -> str:
+    """The simulator header without preprocessor lines, with array sizes spelled out."""
+    lines = []
+    for line in CDEF.splitlines():
+        if line.startswith(("#ifndef", "#endif", "#define CRANE_")):
+            continue
+        lines.append(line)
+    text = "\n".join(lines)
+    return (
+        text.replace("CRANE_NY", "39").replace("CRANE_NQ", "18")
+        + "\nvoid crane_mass_forcing(const double *q, const double *u, const double *p, double *out);"
+        + "\nvoid crane_energy(const double *q, const double *u, const double *p, double *out);"
+        + "\nvoid crane_dissipation(const double *q, const double *u, const double *p, double *out);"
+        + "\nvoid crane_points(const double *q, const double *u, const double *p, double *out);\n"
+    )
+
+
+def builder() -> FFI:
+    ffi = FFI()
+    ffi.cdef(_cdef())
+    ffi.set_source(
+        "model.native._crane",
+        '#include "simulator.h"\n#include "crane_model.h"\n',
+        sources=[str(GENERATED / "crane_model.c"), str(SRC / "simulator.c"), str(SRC / "dopri5.c")],
+        include_dirs=[str(SRC), str(GENERATED)],
+        extra_compile_args=["-O2", "-std=c99", "-fno-math-errno"],
+        libraries=["m"],
+    )
+    return ffi
+
+
+def main() -> int:
+    ffi = builder()
+    out = ffi.compile(tmpdir=str(HERE.parent.parent / "build" / "cffi"), verbose=False)
+    print(f"built {out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,28 @@
+/* One Dormand-Prince 5(4) step with its error estimate and dense output (Hairer, Norsett and
+ * Wanner, Solving ODEs I, dopri5). Generic: the right-hand side is a function pointer. */
+#ifndef DOPRI5_H
+#define DOPRI5_H
+
+#define DOPRI_MAX_N 64
+
+typedef int (*rhs_fn)(void *ctx, double t, const double *y, double *dy);
+
+typedef struct {
+    int n;
+    double k[7][DOPRI_MAX_N];
+    double y_new[DOPRI_MAX_N];
+    double cont[5][DOPRI_MAX_N];
+} DopriWork;
+
+/* Attempt a step of size h from (t, y) with k[0] = f(t, y) already in w->k[0]. On return
+ * w->y_new and w->k[6] = f(t + h, y_new) are set and *err is the scaled RMS error.
+ * Returns the first non-zero status of the right-hand side, else 0. */
+int dopri5_attempt(rhs_fn f, void *ctx, DopriWork *w, double t, const double *y, double h,
+                   double rtol, const double *atol, double *err);
+
+/* Prepare dense output after an accepted step from (y_old, h). */
+void dopri5_prepare_dense(DopriWork *w, const double *y_old, double h);
+
+/* Dense output at theta in [0, 1] of the last accepted step. */
+void dopri5_dense(const DopriWork *w, double theta, double *y);
+#endif

@@ -1,0 +1,100 @@
+/* Compiled simulator of the truck-crane model: drives, load contact, DOPRI5 integration.
+ * Hand-written; the equations of motion come from generated/crane_model.c. SI units. */
+#ifndef CRANE_SIMULATOR_H
+#define CRANE_SIMULATOR_H
+
+#define CRANE_NQ 18
+#define CRANE_NY 39 /* q[18], u[18], dissipated energy, drive work, contact work */
+#define CRANE_SAMPLE_STRIDE 49
+
+/* Coordinate modes. */
+#define MODE_FREE 0       /* elastic coordinate, no drive */
+#define MODE_SERVO 1      /* compliant drive following a reference profile */
+#define MODE_PRESCRIBED 2 /* rigid drive: the coordinate follows the reference exactly */
+#define MODE_FROZEN 3     /* held at its initial value (reduced models) */
+
+typedef struct {
+    int mode;
+    int unilateral;   /* 1: the force can only pull the coordinate down (rope: slack at < 0) */
+    int rope;         /* 1: stiffness / (rope_falls * xi + rope_extra_m) (elastic rope) */
+    double hold;      /* constant generalized force holding the static state (N or N m) */
+    double stiffness; /* servo stiffness (N/m, N m/rad); rope: falls^2 E A (N) */
+    double damping;   /* servo damping (N s/m, N m s/rad) */
+    double rope_falls;
+    double rope_extra_m;
+    double start;   /* reference value at t = 0 */
+    double t0;      /* time the motion starts, s */
+    double travel;  /* signed travel of the reference, m or rad */
+    double v_max;   /* peak speed, > 0, m/s or rad/s */
+    double t_acc;   /* acceleration ramp, s */
+    double t_dec;   /* deceleration ramp, s */
+} Drive;
+
+typedef struct {
+    int active;
+    double z_ground;          /* load centre height (frame 2) at which contact begins, m */
+    double stiffness;         /* N/m */
+    double damping;           /* N s/m */
+    double friction_damping;  /* horizontal viscous drag while in contact, N s/m */
+} LoadContact;
+
+typedef struct {
+    double t_end;
+    double rtol;
+    double atol[CRANE_NY];
+    double h_init;
+    double h_max;
+    double h_min;
+    long max_steps;
+    double sample_dt;   /* <= 0: no samples */
+    int max_samples;
+    int stop_on_liftoff;
+    double force_threshold[4]; /* lift-off when c_t,i xi_i < threshold, N */
+    double q_min[CRANE_NQ];    /* validated range */
+    double q_max[CRANE_NQ];
+} SimConfig;
+
+#define STATUS_END 0
+#define STATUS_LIFTOFF 1
+#define STATUS_STEP_TOO_SMALL -1
+#define STATUS_MAX_STEPS -2
+#define STATUS_NOT_FINITE -3
+#define STATUS_OUT_OF_RANGE -4
+#define STATUS_NOT_POSITIVE_DEFINITE -5
+#define STATUS_BAD_INPUT -6
+
+typedef struct {
+    int status;
+    int detail;          /* coordinate index for OUT_OF_RANGE, support for LIFTOFF */
+    double t_final;
+    long n_rhs;
+    long n_steps;
+    long n_rejected;
+    double min_force[4];
+    double t_min_force[4];
+    double slew_at_min_force[4];
+    double max_force[4];
+    double t_max_force[4];
+    double max_rope_force;
+    double max_abs_boom_deflection_v; /* |xi_8 xi_15|, m */
+    double max_abs_boom_deflection_h; /* |xi_7 xi_15|, m */
+    double max_abs_bearing;           /* |xi_14|, rad */
+    int n_samples;
+    double y_final[CRANE_NY];
+} SimResult;
+
+/* Derivative of the augmented state; returns a status (0 ok). */
+int crane_rhs(double t, const double *y, const double *p, const Drive *drives,
+              const LoadContact *contact, double *dy, double *extra);
+
+int crane_simulate(const double *p, const double *y0, const Drive *drives,
+                   const LoadContact *contact, const SimConfig *cfg, SimResult *res,
+                   double *samples);
+
+/* Reference profile (trapezoidal speed with linear ramps) of one drive at time t. */
+void crane_profile(const Drive *d, double t, double *r, double *rd, double *rdd);
+
+/* DOPRI5 on a harmonic oscillator x'' = -w^2 x (a test of the integrator alone). */
+int dopri_oscillator(double omega, double t_end, double rtol, double atol, double *x_end,
+                     double *v_end, long *n_rhs);
+#endif

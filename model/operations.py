@@ -1,0 +1,193 @@
+"""Operations an operator knows (angles, distances, speeds, ramps) and their drive profiles.
+
+Every drive follows a trapezoidal speed profile: linear acceleration over ramp_s to speed, constant
+speed, linear deceleration over ramp_s, covering the travel. Speeds and ramps default to the
+crane's data (the paper's slewing speed 0.0675 1/s).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Literal, Union
+
+from model.crane import CraneParameters
+from model.errors import InputRangeError
+from model.layout import LENGTH, LUFF, ROPE, SLEW, TRAVEL
+
+
+@dataclass(frozen=True)
+class Profile:
+    """Reference motion of one drive coordinate: travel (m or rad) at speed with ramps."""
+
+    coordinate: int
+    travel: float
+    speed: float
+    ramp_s: float
+    start_s: float
+
+    @property
+    def duration_s(self) -> float:
+        if self.travel == 0.0:
+            return 0.0
+        dist, v, a = abs(self.travel), self.speed, self.speed / self.ramp_s
+        if v * v / a > dist:  # triangular: the speed is never reached
+            return 2 * math.sqrt(dist / a)
+        return dist / v + v / a
+
+
+@dataclass(frozen=True)
+class Static:
+    """No motion: the crane holds the load (the static case)."""
+
+    type: Literal["static"] = "static"
+
+
+@dataclass(frozen=True)
+class Slewing:
+    """Slew the platform by angle_deg (+: from over the rear towards the right)."""
+
+    angle_deg: float = 120.0
+    speed_rad_per_s: float | None = None
+    ramp_s: float | None = None
+    start_s: float = 0.0
+    type: Literal["slewing"] = "slewing"
+
+
+@dataclass(frozen=True)
+class Luffing:
+    """Change the boom elevation by angle_deg (+: raise the boom, the radius shrinks)."""
+
+    angle_deg: float = -10.0
+    speed_rad_per_s: float | None = None
+    ramp_s: float | None = None
+    start_s: float = 0.0
+    type: Literal["luffing"] = "luffing"
+
+
+@dataclass(frozen=True)
+class Hoisting:
+    """Hoist (+) or lower (-) the hook by distance_m.
+
+    load_on_ground: the load rests on the ground with a slack rope (slack_m of rope to take in)
+    and is lifted off; otherwise the load hangs on a tight rope from the start.
+    """
+
+    distance_m: float = 1.0
+    speed_m_per_s: float | None = None
+    ramp_s: float | None = None
+    start_s: float = 0.0
+    load_on_ground: bool = False
+    slack_m: float = 0.05
+    type: Literal["hoisting"] = "hoisting"
+
+
+@dataclass(frozen=True)
+class Telescoping:
+    """Extend (+) or retract (-) the boom by distance_m."""
+
+    distance_m: float = 1.0
+    speed_m_per_s: float | None = None
+    ramp_s: float | None = None
+    start_s: float = 0.0
+    type: Literal["telescoping"] = "telescoping"
+
+
+@dataclass(frozen=True)
+class Driving:
+    """Drive the carrier forwards (+) by distance_m on its tyres (pick and carry)."""
+
+    distance_m: float = 5.0
+    speed_m_per_s: float | None = None
+    ramp_s: float | None = None
+    start_s: float = 0.0
+    type: Literal["driving"] = "driving"
+
+
+Operation = Union[Static, Slewing, Luffing, Hoisting, Telescoping, Driving]
+
+
+def _speed(field: str, given: float | None, default: float, maximum: float) -> float:
+    v = default if given is None else given
+    if not 0 < v <= maximum:
+        raise InputRangeError(field, v, f"0 < speed <= {maximum}", "speed outside the drive's range")
+    return v
+
+
+def _ramp(field: str, given: float | None, default: float) -> float:
+    r = default if given is None else given
+    if not 0.1 <= r <= 30.0:
+        raise InputRangeError(field, r, "0.1 to 30 s", "ramp time outside the modelled range")
+    return r
+
+
+def profiles(operations: tuple[Operation, ...], crane: CraneParameters) -> list[Profile]:
+    """Drive profiles of operations performed together; one operation per drive."""
+    out: list[Profile] = []
+    seen: set[int] = set()
+    c = crane
+    for op in operations:
+        if isinstance(op, Static):
+            continue
+        if isinstance(op, Slewing):
+            prof = Profile(
+                SLEW,
+                math.radians(op.angle_deg),
+                _speed("speed_rad_per_s", op.speed_rad_per_s, c["slewing_speed_default_rad_per_s"],
+                       c["slewing_speed_max_rad_per_s"]),
+                _ramp("ramp_s", op.ramp_s, c["slewing_ramp_default_s"]),
+                op.start_s,
+            )
+        elif isinstance(op, Luffing):
+            prof = Profile(
+                LUFF,
+                math.radians(op.angle_deg),
+                _speed("speed_rad_per_s", op.speed_rad_per_s, c["luffing_speed_default_rad_per_s"],
+                       c["luffing_speed_max_rad_per_s"]),
+                _ramp("ramp_s", op.ramp_s, c["luffing_ramp_default_s"]),
+                op.start_s,
+            )
+        elif isinstance(op, Hoisting):
+            # The drum takes in falls x distance of rope; xi_13 (tip to load) shortens by distance.
+            prof = Profile(
+                ROPE,
+                -op.distance_m,
+                _speed("speed_m_per_s", op.speed_m_per_s, c["hoisting_speed_default_m_per_s"],
+                       c["hoisting_speed_max_m_per_s"]),
+                _ramp("ramp_s", op.ramp_s, c["hoisting_ramp_default_s"]),
+                op.start_s,
+            )
+        elif isinstance(op, Telescoping):
+            prof = Profile(
+                LENGTH,
+                op.distance_m,
+                _speed("speed_m_per_s", op.speed_m_per_s, c["telescoping_speed_default_m_per_s"],
+                       c["telescoping_speed_max_m_per_s"]),
+                _ramp("ramp_s", op.ramp_s, c["telescoping_ramp_default_s"]),
+                op.start_s,
+            )
+        else:
+            prof = Profile(
+                TRAVEL,
+                op.distance_m,
+                _speed("speed_m_per_s", op.speed_m_per_s, c["travel_speed_default_m_per_s"],
+                       c["travel_speed_max_m_per_s"]),
+                _ramp("ramp_s", op.ramp_s, c["travel_ramp_default_s"]),
+                op.start_s,
+            )
+        if prof.coordinate in seen:
+            raise InputRangeError(
+                "operation", op.type, "one operation per drive", "the same drive appears twice"
+            )
+        if not 0.0 <= op.start_s <= 120.0:
+            raise InputRangeError("start_s", op.start_s, "0 to 120 s", "start time out of range")
+        seen.add(prof.coordinate)
+        out.append(prof)
+    return out
+
+
+def load_on_ground(operations: tuple[Operation, ...]) -> Hoisting | None:
+    for op in operations:
+        if isinstance(op, Hoisting) and op.load_on_ground:
+            return op
+    return None

@@ -1,0 +1,295 @@
+"""One simulation = one call into compiled code: statics, drives, integration, monitoring."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from model.configuration import GRAVITY_M_PER_S2, Configuration
+from model.errors import InputRangeError, IntegrationError
+from model.evaluate import mass_forcing, points
+from model.layout import LATERAL, LENGTH, LUFF, N, NY, ROPE, SAMPLE_STRIDE, SLEW, TRAVEL
+from model.native import FFI, LIB
+from model.operations import Operation, Profile, Static, load_on_ground, profiles
+from model.statics import StaticState, solve_for_radius, solve_static
+from model.validated_range import check_configuration, coordinate_bounds
+from model.variants import MODE_PRESCRIBED, MODE_SERVO, get_variant
+
+_STATUS = {
+    -1: "the step size fell below its minimum (stiff or singular dynamics)",
+    -2: "too many integration steps",
+    -3: "the state became non-finite (diverged)",
+    -4: "a coordinate left the model's validated range",
+    -5: "the mass matrix is not positive definite (singular configuration)",
+    -6: "invalid integrator settings",
+}
+CONTACT_FREQUENCY_HZ = 15.0  # load-ground contact: stiffness m (2 pi f)^2, damping ratio 0.7
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """A configuration, a boom position and the operations performed together."""
+
+    config: Configuration = field(default_factory=Configuration)
+    boom_length_m: float = 14.0
+    radius_m: float | None = None  # loaded radius; or give elevation_deg
+    elevation_deg: float | None = 45.0
+    rope_length_m: float | None = None
+    slew_start_deg: float = 0.0
+    operations: tuple[Operation, ...] = (Static(),)
+    variant: str = "full"
+    initial_sway_deg: tuple[float, float] = (0.0, 0.0)  # (in the luffing plane, across)
+
+
+@dataclass(frozen=True)
+class SimulationResult:
+    """Labelled output. Arrays have one row per sample; coordinates keyed xi_0..xi_17."""
+
+    scenario: Scenario
+    static: StaticState
+    time_s: np.ndarray
+    q: np.ndarray  # (n, 18)
+    u: np.ndarray  # (n, 18)
+    support_forces_n: np.ndarray  # (n, 4): c_t,i xi_i
+    kinetic_j: np.ndarray
+    potential_gravity_j: np.ndarray  # relative to the static state
+    potential_elastic_j: np.ndarray  # relative to the static state
+    dissipated_j: np.ndarray
+    drive_work_j: np.ndarray
+    contact_work_j: np.ndarray
+    rope_force_n: np.ndarray
+    load_contact_force_n: np.ndarray
+    ended: str  # "end", "lift-off"
+    t_final_s: float
+    lifted_off: bool
+    liftoff_support: int | None
+    liftoff_time_s: float | None
+    min_support_force_n: np.ndarray  # (4) over every accepted step and step midpoint
+    min_support_force_time_s: np.ndarray
+    min_support_force_slew_rad: np.ndarray
+    max_support_force_n: np.ndarray
+    max_support_force_time_s: np.ndarray
+    max_abs_tip_deflection_vertical_m: float
+    max_abs_tip_deflection_horizontal_m: float
+    max_abs_bearing_tilt_rad: float
+    n_rhs: int
+    n_steps: int
+    n_rejected: int
+
+    @property
+    def energy_balance_j(self) -> np.ndarray:
+        """E_k + E_p + dissipated - drive work - contact work: constant when consistent."""
+        return (
+            self.kinetic_j
+            + self.potential_gravity_j
+            + self.potential_elastic_j
+            + self.dissipated_j
+            - self.drive_work_j
+            - self.contact_work_j
+        )
+
+
+def initial_static(scenario: Scenario) -> StaticState:
+    cfg = scenario.config
+    check_configuration(cfg)
+    ops = scenario.operations
+    on_ground = load_on_ground(ops) is not None
+    slew = math.radians(scenario.slew_start_deg)
+    if scenario.radius_m is not None:
+        return solve_for_radius(
+            cfg, scenario.radius_m, scenario.boom_length_m, slew, scenario.rope_length_m, on_ground
+        )
+    if scenario.elevation_deg is None:
+        raise InputRangeError("radius_m", None, "a radius or an elevation", "give one of them")
+    from model.statics import check_boom_length, default_rope_length_m
+
+    check_boom_length(cfg, scenario.boom_length_m)
+    e = math.radians(scenario.elevation_deg)
+    rope = scenario.rope_length_m or default_rope_length_m(cfg, scenario.boom_length_m, e)
+    return solve_static(cfg, scenario.boom_length_m, e, rope, slew, on_ground)
+
+
+def default_duration_s(scenario: Scenario, profs: list[Profile], rope_m: float) -> float:
+    """Motion plus a run-out of 1.5 load-sway periods (at least 5 s) after it stops."""
+    motion = max((p.start_s + p.duration_s for p in profs), default=0.0)
+    sway_period = 2 * math.pi * math.sqrt(rope_m / GRAVITY_M_PER_S2)
+    return motion + max(5.0, 1.5 * sway_period)
+
+
+def _drive_stiffness(cfg: Configuration, j: int, boom_length_m: float) -> float:
+    c = cfg.crane
+    if j == SLEW:
+        return c["slewing_drive_stiffness_n_m_per_rad"]
+    if j == LUFF:
+        return c["luffing_drive_stiffness_n_m_per_rad"]
+    if j == LENGTH:
+        return c["telescoping_drive_stiffness_n_per_m"]
+    if cfg.support == "outriggers":
+        return c["outrigger_horizontal_stiffness_n_per_m"]
+    return c["travel_drive_stiffness_n_per_m"] if j == TRAVEL else c["tyre_lateral_stiffness_n_per_m"]
+
+
+def build_drives(scenario: Scenario, st: StaticState, p: np.ndarray) -> tuple[object, object]:
+    """The C Drive[18] array and the LoadContact for this scenario."""
+    cfg, c = scenario.config, scenario.config.crane
+    variant = get_variant(scenario.variant)
+    modes = variant.modes()
+    profs = {pr.coordinate: pr for pr in profiles(scenario.operations, c)}
+    drives = FFI.new("Drive[18]")
+    mass, _ = mass_forcing(st.q, np.zeros(N), p)
+    zeta = c["drive_damping_ratio"] if cfg.damping else 0.0
+    hoist = load_on_ground(scenario.operations)
+    for j in range(N):
+        d = drives[j]
+        d.mode = modes[j]
+        d.start = st.q[j]
+        d.t_acc = d.t_dec = 1.0
+        if j in profs:
+            pr = profs[j]
+            d.travel, d.v_max, d.t_acc, d.t_dec, d.t0 = (
+                pr.travel, pr.speed, pr.ramp_s, pr.ramp_s, pr.start_s
+            )
+        if modes[j] != MODE_SERVO:
+            continue
+        if j == ROPE:
+            falls = c["rope_falls"]
+            d.rope, d.unilateral = 1, 1
+            d.rope_falls = falls
+            d.rope_extra_m = c["rope_extra_length_m"] + scenario.boom_length_m
+            d.stiffness = falls * falls * c["rope_axial_stiffness_n"]
+            k = d.stiffness / (falls * st.q[ROPE] + d.rope_extra_m)
+            d.start = st.q[ROPE] - st.rope_tension_n / k
+            if hoist is not None:
+                d.start = st.q[ROPE] + hoist.slack_m
+            d.damping = 2 * zeta * math.sqrt(k * max(cfg.suspended_mass_kg, 1.0))
+        else:
+            d.stiffness = _drive_stiffness(cfg, j, scenario.boom_length_m)
+            d.hold = st.hold[j]
+            d.damping = 2 * zeta * math.sqrt(d.stiffness * mass[j, j])
+    contact = FFI.new("LoadContact *")
+    if hoist is not None:
+        m = cfg.suspended_mass_kg
+        k_c = m * (2 * math.pi * CONTACT_FREQUENCY_HZ) ** 2
+        contact.active = 1
+        contact.stiffness = k_c
+        contact.damping = 2 * 0.7 * math.sqrt(k_c * m)
+        contact.friction_damping = 2 * math.sqrt(k_c * m)
+        contact.z_ground = points(st.q, p)["load"][2] + m * GRAVITY_M_PER_S2 / k_c
+    return drives, contact
+
+
+def _tolerances(rtol: float) -> np.ndarray:
+    atol = np.empty(NY)
+    atol[:N] = 1e-3 * rtol  # m or rad: deflections are ~1e-3..1e-2
+    atol[N : 2 * N] = 1e-2 * rtol
+    atol[2 * N :] = 1.0 * rtol * 1e3  # J
+    return atol
+
+
+def simulate(
+    scenario: Scenario,
+    duration_s: float | None = None,
+    sample_dt_s: float = 0.02,
+    stop_on_liftoff: bool = True,
+    force_threshold_n: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0),
+    rtol: float = 1e-6,
+    h_max_s: float = 0.02,
+    static: StaticState | None = None,
+) -> SimulationResult:
+    """Simulate the scenario from static equilibrium. Failure raises IntegrationError."""
+    st = static or initial_static(scenario)
+    cfg, c = scenario.config, scenario.config.crane
+    p = cfg.parameter_vector(suspended=True)
+    drives, contact = build_drives(scenario, st, p)
+    profs = profiles(scenario.operations, c)
+    t_end = duration_s if duration_s is not None else default_duration_s(scenario, profs, st.q[ROPE])
+    if not 0.1 <= t_end <= 600.0:
+        raise InputRangeError("duration_s", t_end, "0.1 to 600 s", "simulated time out of range")
+    y0 = np.zeros(NY)
+    y0[:N] = st.q
+    for j in range(N):
+        if drives[j].mode == MODE_PRESCRIBED:  # type: ignore[index]
+            y0[j] = st.q[j]
+    y0[9] += math.radians(scenario.initial_sway_deg[0])
+    y0[10] += math.radians(scenario.initial_sway_deg[1])
+    cfg_c = FFI.new("SimConfig *")
+    cfg_c.t_end = t_end
+    cfg_c.rtol = rtol
+    for i, a in enumerate(_tolerances(rtol)):
+        cfg_c.atol[i] = a
+    cfg_c.h_init = 1e-3
+    cfg_c.h_max = h_max_s
+    cfg_c.h_min = 1e-10
+    cfg_c.max_steps = 2_000_000
+    n_max = int(t_end / sample_dt_s) + 2 if sample_dt_s > 0 else 0
+    cfg_c.sample_dt = sample_dt_s
+    cfg_c.max_samples = n_max
+    cfg_c.stop_on_liftoff = int(stop_on_liftoff)
+    for i in range(4):
+        cfg_c.force_threshold[i] = force_threshold_n[i]
+    lo, hi = coordinate_bounds(cfg, scenario.boom_length_m)
+    for j in range(N):
+        cfg_c.q_min[j], cfg_c.q_max[j] = lo[j], hi[j]
+    samples = np.zeros(max(n_max, 1) * SAMPLE_STRIDE)
+    res = FFI.new("SimResult *")
+    y0c = np.ascontiguousarray(y0)
+    LIB.crane_simulate(
+        FFI.cast("double *", FFI.from_buffer(p)),
+        FFI.cast("double *", FFI.from_buffer(y0c)),
+        drives,
+        contact,
+        cfg_c,
+        res,
+        FFI.cast("double *", FFI.from_buffer(samples)),
+    )
+    if res.status < 0:
+        reason = _STATUS.get(res.status, f"status {res.status}")
+        if res.status == -4:
+            j = res.detail
+            reason += f": xi_{j} = {res.y_final[j]:.6g} outside [{lo[j]:.6g}, {hi[j]:.6g}]"
+        raise IntegrationError(int(res.status), reason, float(res.t_final))
+    rows = samples[: res.n_samples * SAMPLE_STRIDE].reshape(res.n_samples, SAMPLE_STRIDE)
+    first = rows[0] if len(rows) else np.zeros(SAMPLE_STRIDE)
+    lifted = res.status == 1 or bool(
+        np.any(np.array(list(res.min_force)) < np.array(force_threshold_n))
+    )
+    support: int | None = None
+    t_lift: float | None = None
+    if lifted:
+        mins = np.array(list(res.min_force)) - np.array(force_threshold_n)
+        support = int(res.detail) if res.status == 1 else int(np.argmin(mins))
+        t_lift = float(res.t_final) if res.status == 1 else float(res.t_min_force[support])
+    return SimulationResult(
+        scenario=scenario,
+        static=st,
+        time_s=rows[:, 0].copy(),
+        q=rows[:, 1 : 1 + N].copy(),
+        u=rows[:, 1 + N : 1 + 2 * N].copy(),
+        support_forces_n=rows[:, 37:41].copy(),
+        kinetic_j=rows[:, 41].copy(),
+        potential_gravity_j=rows[:, 42] - first[42],
+        potential_elastic_j=rows[:, 43] - first[43],
+        dissipated_j=rows[:, 44].copy(),
+        drive_work_j=rows[:, 45].copy(),
+        contact_work_j=rows[:, 46].copy(),
+        rope_force_n=rows[:, 47].copy(),
+        load_contact_force_n=rows[:, 48].copy(),
+        ended="lift-off" if res.status == 1 else "end",
+        t_final_s=float(res.t_final),
+        lifted_off=lifted,
+        liftoff_support=support,
+        liftoff_time_s=t_lift,
+        min_support_force_n=np.array(list(res.min_force)),
+        min_support_force_time_s=np.array(list(res.t_min_force)),
+        min_support_force_slew_rad=np.array(list(res.slew_at_min_force)),
+        max_support_force_n=np.array(list(res.max_force)),
+        max_support_force_time_s=np.array(list(res.t_max_force)),
+        max_abs_tip_deflection_vertical_m=float(res.max_abs_boom_deflection_v),
+        max_abs_tip_deflection_horizontal_m=float(res.max_abs_boom_deflection_h),
+        max_abs_bearing_tilt_rad=float(res.max_abs_bearing),
+        n_rhs=int(res.n_rhs),
+        n_steps=int(res.n_steps),
+        n_rejected=int(res.n_rejected),
+    )

@@ -1,0 +1,183 @@
+"""Static equilibrium (initial conditions (32)): xi_i,st, holding forces of the drives, radius."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from model.configuration import GRAVITY_M_PER_S2, Configuration
+from model.errors import InputRangeError, StaticEquilibriumError
+from model.evaluate import mass_forcing, points
+from model.layout import ELASTIC, LENGTH, LUFF, N, ROPE, SLEW
+
+_FD_STEP = 1e-7  # central-difference step on the elastic coordinates (rad or m)
+LOAD_CLEARANCE_M = 1.5  # default: load centre this far below... see default_rope_length_m
+
+
+@dataclass(frozen=True)
+class StaticState:
+    config: Configuration
+    q: np.ndarray  # xi_st, all 18 coordinates
+    p: np.ndarray  # parameter vector used for the solve
+    hold: np.ndarray  # generalized forces the drives supply at rest (N or N m), 0 elsewhere
+    rope_tension_n: float
+    load_on_ground: bool
+
+    @property
+    def support_forces_n(self) -> np.ndarray:
+        """c_t,i xi_i,st (N), S0..S3."""
+        return np.array(self.config.ground_stiffness_n_per_m()) * self.q[:4]
+
+    @property
+    def radius_m(self) -> float:
+        return radius_of(self.config, self.q, self.p)
+
+    @property
+    def elevation_rad(self) -> float:
+        return float(self.q[LUFF] - self.q[14])
+
+
+def radius_of(config: Configuration, q: np.ndarray, p: np.ndarray) -> float:
+    """Horizontal distance (frame 0) from the slewing axis at O3 to the hook/load centre, m."""
+    pts = points(q, p)
+    d = config.rotation_02() @ (pts["load"] - pts["o3"])
+    return float(math.hypot(d[0], d[1]))
+
+
+def default_rope_length_m(config: Configuration, boom_length_m: float, elevation_rad: float) -> float:
+    """Rope (tip to load centre) leaving the load centre 1.5 m above the ground, at least 1 m."""
+    c = config.crane
+    tip_height = (
+        c["support_height_m"]
+        + c["slewing_ring_height_m"]
+        + c["boom_foot_height_m"]
+        + boom_length_m * math.sin(elevation_rad)
+    )
+    return max(1.0, tip_height - LOAD_CLEARANCE_M)
+
+
+def solve_static(
+    config: Configuration,
+    boom_length_m: float,
+    elevation_rad: float,
+    rope_length_m: float,
+    slew_rad: float = 0.0,
+    load_on_ground: bool = False,
+) -> StaticState:
+    """Newton solve of f(xi_st, 0) = 0 for the elastic coordinates; drives hold the rest.
+
+    The luffing angle xi_12 is set so that the boom's elevation xi_12 - xi_14 equals
+    elevation_rad with the bearing deflected. A load resting on the ground has no influence on
+    the static deformation (paper, section 2.3): it is solved without the load, sway angles 0.
+    """
+    p = config.parameter_vector(suspended=not load_on_ground)
+    q = np.zeros(N)
+    q[SLEW], q[LUFF], q[ROPE], q[LENGTH] = slew_rad, elevation_rad, rope_length_m, boom_length_m
+    unknowns = [i for i in ELASTIC if not (load_on_ground and i in (9, 10))]
+    zero = np.zeros(N)
+
+    def residual(x: np.ndarray) -> np.ndarray:
+        qq = q.copy()
+        qq[unknowns] = x
+        qq[LUFF] = elevation_rad + qq[14]
+        return mass_forcing(qq, zero, p)[1][unknowns]
+
+    x = np.zeros(len(unknowns))
+    for _ in range(40):
+        r0 = residual(x)
+        jac = np.empty((len(x), len(x)))
+        for k in range(len(x)):
+            dx = np.zeros_like(x)
+            dx[k] = _FD_STEP
+            jac[:, k] = (residual(x + dx) - residual(x - dx)) / (2 * _FD_STEP)
+        try:
+            step = np.linalg.solve(jac, -r0)
+        except np.linalg.LinAlgError as exc:
+            raise StaticEquilibriumError(f"singular static stiffness: {exc}") from exc
+        x = x + step
+        if np.max(np.abs(step)) < 1e-15 + 1e-12 * np.max(np.abs(x)):
+            break
+    else:
+        raise StaticEquilibriumError("static equilibrium did not converge in 40 Newton steps")
+    q[unknowns] = x
+    q[LUFF] = elevation_rad + q[14]
+    forcing = mass_forcing(q, zero, p)[1]
+    hold = np.zeros(N)
+    for j in (SLEW, LUFF, LENGTH, 16, 17):
+        hold[j] = -forcing[j]
+    tension = float(forcing[ROPE]) if not load_on_ground else 0.0
+    return StaticState(config, q, p, hold, tension, load_on_ground)
+
+
+def reachable_radius_m(
+    config: Configuration, boom_length_m: float, rope_length_m: float | None = None
+) -> tuple[float, float]:
+    """Smallest and largest loaded radius at this boom length (elevation max and min)."""
+    c = config.crane
+    out = []
+    for elev_deg in (c["boom_elevation_max_deg"], c["boom_elevation_min_deg"]):
+        e = math.radians(elev_deg)
+        rope = rope_length_m or default_rope_length_m(config, boom_length_m, e)
+        out.append(solve_static(config, boom_length_m, e, rope).radius_m)
+    return out[0], out[1]
+
+
+def check_boom_length(config: Configuration, boom_length_m: float) -> None:
+    c = config.crane
+    lo, hi = c["boom_length_min_m"], c["boom_length_max_m"]
+    if not lo <= boom_length_m <= hi:
+        raise InputRangeError(
+            "boom_length_m", boom_length_m, f"{lo} to {hi} m", "boom length outside the crane's range"
+        )
+
+
+def solve_for_radius(
+    config: Configuration,
+    radius_m: float,
+    boom_length_m: float,
+    slew_rad: float = 0.0,
+    rope_length_m: float | None = None,
+    load_on_ground: bool = False,
+) -> StaticState:
+    """Static state whose loaded radius (boom deflection included) is radius_m (to 0.1 mm)."""
+    check_boom_length(config, boom_length_m)
+    c = config.crane
+    e_min, e_max = math.radians(c["boom_elevation_min_deg"]), math.radians(c["boom_elevation_max_deg"])
+    foot = c["boom_foot_behind_axis_m"]
+
+    def state(e: float) -> StaticState:
+        rope = rope_length_m or default_rope_length_m(config, boom_length_m, e)
+        return solve_static(config, boom_length_m, e, rope, slew_rad, load_on_ground)
+
+    cos_e = (radius_m + foot) / boom_length_m
+    e = math.acos(min(1.0, max(0.0, cos_e))) if cos_e <= 1 else e_min
+    e = min(e_max, max(e_min, e))
+    s = state(e)
+    e_prev, r_prev = e, s.radius_m
+    e = e + 0.01
+    for _ in range(30):
+        e = min(e_max, max(e_min, e))
+        s = state(e)
+        r = s.radius_m
+        if abs(r - radius_m) < 1e-4:
+            return s
+        if r == r_prev:
+            break
+        e_new = e - (r - radius_m) * (e - e_prev) / (r - r_prev)
+        e_prev, r_prev = e, r
+        if (e <= e_min and e_new < e_min) or (e >= e_max and e_new > e_max):
+            break
+        e = e_new
+    r_small, r_large = reachable_radius_m(config, boom_length_m, rope_length_m)
+    raise InputRangeError(
+        "radius_m",
+        radius_m,
+        f"{r_small:.2f} to {r_large:.2f} m at boom_length_m={boom_length_m}",
+        "radius not reachable with this boom length and load",
+    )
+
+
+def total_weight_n(config: Configuration, with_load: bool = True) -> float:
+    return config.total_mass_kg(with_load) * GRAVITY_M_PER_S2

@@ -1,0 +1,59 @@
+"""The range the model was built and checked for. Inputs outside it are refused, not answered."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from model.configuration import Configuration
+from model.errors import InputRangeError
+from model.layout import N
+
+COMPRESSIBILITY_MN_PER_M3 = (10.0, 250.0)  # paper: 30-100; Bowles' table: 5-128
+SLOPE_DEG = 2.0  # |alpha_1|, |alpha_2|: cranes are set up level within ~1 deg
+GROUND_DEFLECTION_MAX_M = 0.15  # linear subgrade reaction beyond this is not credible
+BEAM_DEFLECTION_MAX_M = 0.05
+BOOM_SLOPE_MAX_RAD = 0.06  # tip deflection up to 6 % of the boom length
+SWAY_MAX_RAD = math.radians(25.0)
+BEARING_TILT_MAX_RAD = 0.02
+
+
+def check_configuration(cfg: Configuration) -> None:
+    lo, hi = COMPRESSIBILITY_MN_PER_M3
+    for i, cp in enumerate(cfg.compressibility_mn_per_m3):
+        if not (math.isfinite(cp) and lo <= cp <= hi):
+            raise InputRangeError(
+                f"ground.compressibility_mn_per_m3[{i}]",
+                cp,
+                f"{lo} to {hi} MN/m3",
+                "ground compressibility outside the validated range",
+            )
+    for name, value in (
+        ("slope_longitudinal_deg", cfg.slope_longitudinal_deg),
+        ("slope_transverse_deg", cfg.slope_transverse_deg),
+    ):
+        if not (math.isfinite(value) and abs(value) <= SLOPE_DEG):
+            raise InputRangeError(name, value, f"-{SLOPE_DEG} to {SLOPE_DEG} deg", "slope too steep")
+    cap = cfg.crane["rated_capacity_kg"]
+    if not (math.isfinite(cfg.load_kg) and 0.0 <= cfg.load_kg <= cap):
+        raise InputRangeError("load_kg", cfg.load_kg, f"0 to {cap} kg", "load outside the capacity")
+
+
+def coordinate_bounds(cfg: Configuration, boom_length_m: float) -> tuple[np.ndarray, np.ndarray]:
+    """Lower and upper bound of every coordinate during a simulation (validated range)."""
+    c = cfg.crane
+    lo, hi = np.full(N, -np.inf), np.full(N, np.inf)
+    lo[0:4], hi[0:4] = -GROUND_DEFLECTION_MAX_M, GROUND_DEFLECTION_MAX_M
+    lo[4:7], hi[4:7] = -BEAM_DEFLECTION_MAX_M, BEAM_DEFLECTION_MAX_M
+    lo[7:9], hi[7:9] = -BOOM_SLOPE_MAX_RAD, BOOM_SLOPE_MAX_RAD
+    lo[9:11], hi[9:11] = -SWAY_MAX_RAD, SWAY_MAX_RAD
+    lo[11], hi[11] = -4 * math.pi, 4 * math.pi
+    lo[12] = math.radians(c["boom_elevation_min_deg"] - 5.0)
+    hi[12] = math.radians(c["boom_elevation_max_deg"] + 5.0)
+    lo[13], hi[13] = 0.3, 80.0
+    lo[14], hi[14] = -BEARING_TILT_MAX_RAD, BEARING_TILT_MAX_RAD
+    lo[15], hi[15] = c["boom_length_min_m"] - 0.05, c["boom_length_max_m"] + 0.05
+    lo[16], hi[16] = -200.0, 200.0
+    lo[17], hi[17] = -1.0, 1.0
+    return lo, hi
