@@ -1,5 +1,4 @@
-"""Builds the FastAPI application: ``setup_logging(get_settings().log_level)  # before uvicorn's start-up lines, so all are JSON
-app = create_app()`` (run: ``uvicorn app.main:app``)."""
+"""Builds the FastAPI application: ``app = create_app()`` (run: ``uvicorn app.main:app``)."""
 
 from __future__ import annotations
 

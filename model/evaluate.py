@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from model.layout import N
-from model.native import FFI, LIB
+from model.native.loader import FFI, LIB
 
 
 def _ptr(a: np.ndarray) -> object:

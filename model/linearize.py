@@ -9,7 +9,7 @@ import scipy.linalg
 
 from model.evaluate import mass_forcing
 from model.layout import N
-from model.native import FFI
+from model.native.loader import FFI
 from model.simulation import Scenario, build_drives, initial_static
 from model.statics import StaticState
 from model.variants import MODE_FREE, MODE_SERVO

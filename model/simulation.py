@@ -11,7 +11,7 @@ from model.configuration import GRAVITY_M_PER_S2, Configuration
 from model.errors import InputRangeError, IntegrationError
 from model.evaluate import mass_forcing, points
 from model.layout import LATERAL, LENGTH, LUFF, N, NY, ROPE, SAMPLE_STRIDE, SLEW, TRAVEL
-from model.native import FFI, LIB
+from model.native.loader import FFI, LIB
 from model.operations import Operation, Profile, Static, load_on_ground, profiles
 from model.statics import StaticState, solve_for_radius, solve_static
 from model.validated_range import check_configuration, coordinate_bounds
@@ -41,6 +41,8 @@ class Scenario:
     operations: tuple[Operation, ...] = (Static(),)
     variant: str = "full"
     initial_sway_deg: tuple[float, float] = (0.0, 0.0)  # (in the luffing plane, across)
+    # Extra initial displacements (coordinate index, m or rad) of elastic coordinates: checks.
+    initial_offset: tuple[tuple[int, float], ...] = ()
 
 
 @dataclass(frozen=True)
@@ -214,6 +216,8 @@ def simulate(
             y0[j] = st.q[j]
     y0[9] += math.radians(scenario.initial_sway_deg[0])
     y0[10] += math.radians(scenario.initial_sway_deg[1])
+    for j, offset in scenario.initial_offset:
+        y0[j] += offset
     cfg_c = FFI.new("SimConfig *")
     cfg_c.t_end = t_end
     cfg_c.rtol = rtol

@@ -15,12 +15,12 @@ from __future__ import annotations
 import asyncio
 import math
 import multiprocessing
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Coroutine, Sequence
 from concurrent.futures import ThreadPoolExecutor
 from contextlib import suppress
 from typing import Any, Literal, TypeVar, TypeVarTuple, Unpack, cast
 
-from app.core.pool_worker import RemoteTraceback, WorkerGone, WorkerHandle, ping
+from app.core.pool_worker import RemoteTraceback, WorkerExitedError, WorkerHandle, ping
 
 R = TypeVar("R")
 Ts = TypeVarTuple("Ts")
@@ -32,7 +32,7 @@ class PoolError(Exception):
     """Base class of the pool's own failures (not of errors raised by the job itself)."""
 
 
-class PoolBusy(PoolError):
+class PoolBusy(PoolError):  # noqa: N818 - public name of the interface
     def __init__(self, retry_after_s: int, waiting: int, max_queue: int) -> None:
         super().__init__(f"compute pool busy: {waiting} jobs waiting (limit {max_queue})")
         self.retry_after_s = retry_after_s
@@ -40,7 +40,7 @@ class PoolBusy(PoolError):
         self.max_queue = max_queue
 
 
-class ComputeTimeout(PoolError):
+class ComputeTimeout(PoolError):  # noqa: N818 - public name of the interface
     def __init__(self, limit_s: float, setting: str, phase: Literal["queued", "running"]) -> None:
         super().__init__(f"computation exceeded {limit_s:g} s while {phase}")
         self.limit_s = limit_s
@@ -48,7 +48,7 @@ class ComputeTimeout(PoolError):
         self.phase = phase
 
 
-class WorkerDied(PoolError):
+class WorkerDied(PoolError):  # noqa: N818 - public name of the interface
     def __init__(self, exitcode: int | None) -> None:
         super().__init__(f"compute worker died (exit code {exitcode})")
         self.exitcode = exitcode
@@ -166,16 +166,16 @@ class ComputePool:
             raise PoolBusy(self._retry_after(), self._waiting, self.max_queue)
         self._waiting += 1
         try:
-            remaining = deadline - asyncio.get_running_loop().time()
-            worker = await asyncio.wait_for(self._idle.get(), timeout=max(remaining, 0.0))
+            while True:
+                remaining = max(deadline - asyncio.get_running_loop().time(), 0.0)
+                worker = await asyncio.wait_for(self._idle.get(), timeout=remaining)
+                if worker.is_alive():
+                    return worker
+                await self._replace(worker, None)  # died while idle: replace it quietly
         except TimeoutError:
             raise ComputeTimeout(limit_s, setting, "queued") from None
         finally:
             self._waiting -= 1
-        if not worker.is_alive():  # died while idle: replace it quietly
-            await self._retire(worker, None)
-            worker = await self._spawn()
-        return worker
 
     async def _run(
         self,
@@ -193,7 +193,7 @@ class ComputePool:
         try:
             done, _ = await asyncio.wait({call}, timeout=max(deadline - started, 0.0))
         except asyncio.CancelledError:  # caller went away: the reply would be stale
-            self._in_background(self._replace(worker, call))
+            self._in_background(self._retire_and_respawn(worker, call))
             raise
         finally:
             self._running -= 1
@@ -202,7 +202,7 @@ class ComputePool:
             raise ComputeTimeout(limit_s, setting, "running")
         try:
             status, payload, tb = call.result()
-        except WorkerGone as exc:
+        except WorkerExitedError as exc:
             await self._replace(worker, call)
             raise WorkerDied(exc.exitcode) from None
         except BaseException:  # pickling failed on either side; the pipe is still in step
@@ -228,15 +228,23 @@ class ComputePool:
         worker.close()
         self._workers.discard(worker)
 
-    async def _replace(self, worker: WorkerHandle, call: asyncio.Future[Any]) -> None:
+    async def _replace(self, worker: WorkerHandle, call: asyncio.Future[Any] | None) -> None:
+        """Kill ``worker`` and put a fresh one in the idle queue; completes even if the caller
+        is cancelled meanwhile (so no worker slot is ever lost)."""
+        await asyncio.shield(self._in_background(self._retire_and_respawn(worker, call)))
+
+    async def _retire_and_respawn(
+        self, worker: WorkerHandle, call: asyncio.Future[Any] | None
+    ) -> None:
         await self._retire(worker, call)
         if not self._closed:
             self._idle.put_nowait(await self._spawn())
 
-    def _in_background(self, coro: Any) -> None:
-        task: asyncio.Task[None] = asyncio.ensure_future(coro)
+    def _in_background(self, coro: Coroutine[Any, Any, None]) -> asyncio.Task[None]:
+        task = asyncio.get_running_loop().create_task(coro)
         self._background.add(task)
         task.add_done_callback(self._background.discard)
+        return task
 
     def _retry_after(self) -> int:
         backlog = self._waiting + self._running + 1

@@ -43,7 +43,7 @@ class Job:
         return self.status in ("done", "failed")
 
 
-class JobsBusy(Exception):
+class JobsBusy(Exception):  # noqa: N818 - mirrors PoolBusy
     """Too many unfinished jobs (HTTP 503)."""
 
     def __init__(self, active: int, max_active: int) -> None:
@@ -121,7 +121,7 @@ class JobStore:
         except asyncio.CancelledError:
             self.fail(job_id, {"error": "cancelled", "detail": "the service shut down"})
             raise
-        except Exception as exc:  # noqa: BLE001 - recorded on the job, not lost
+        except Exception as exc:  # recorded on the job, not lost
             log.warning("job %s failed: %r", job_id, exc)
             self.fail(job_id, on_error(exc))
             return

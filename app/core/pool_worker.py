@@ -21,7 +21,7 @@ from typing import Any
 Reply = tuple[str, Any, str | None]
 
 
-class RemoteTraceback(Exception):
+class RemoteTraceback(Exception):  # noqa: N818 - named like concurrent.futures' own
     """Carries the worker's formatted traceback as the ``__cause__`` of a re-raised error."""
 
     def __init__(self, tb: str) -> None:
@@ -32,7 +32,7 @@ class RemoteTraceback(Exception):
         return f'\n"""\n{self.tb}"""'
 
 
-class WorkerGone(Exception):
+class WorkerExitedError(Exception):
     """The worker process ended (crash, kill, os._exit) before it replied."""
 
     def __init__(self, exitcode: int | None) -> None:
@@ -56,7 +56,7 @@ def _worker_main(conn: Connection, preload: Sequence[str]) -> None:
             message = conn.recv()
         except (EOFError, OSError):
             return
-        except Exception as exc:  # noqa: BLE001 - e.g. the job's function is not importable
+        except Exception as exc:  # e.g. the job's function is not importable
             conn.send(("err", exc, traceback.format_exc()))
             continue
         if message is None:
@@ -64,11 +64,11 @@ def _worker_main(conn: Connection, preload: Sequence[str]) -> None:
         fn, args = message
         try:
             reply: Reply = ("ok", fn(*args), None)
-        except BaseException as exc:  # noqa: BLE001 - every failure goes back to the caller
+        except BaseException as exc:  # every failure goes back to the caller
             reply = ("err", exc, traceback.format_exc())
         try:
             conn.send(reply)
-        except Exception as exc:  # noqa: BLE001 - unpicklable result or exception
+        except Exception as exc:  # unpicklable result or exception
             error = RuntimeError(f"worker could not send its reply: {exc!r}")
             conn.send(("err", error, reply[2] or traceback.format_exc()))
 
@@ -96,18 +96,21 @@ class WorkerHandle:
         return self.process.is_alive()
 
     def call(self, fn: Callable[..., Any], args: tuple[Any, ...]) -> Reply:
-        """Send one job and wait for its reply. Raises :class:`WorkerGone` if the child dies."""
+        """Send one job and wait for its reply; :class:`WorkerExitedError` if the child dies."""
         try:
             self._conn.send((fn, args))
             reply: Reply = self._conn.recv()
         except (EOFError, ConnectionError, OSError) as exc:
             self.process.join(timeout=1.0)
-            raise WorkerGone(self.process.exitcode) from exc
+            raise WorkerExitedError(self.process.exitcode) from exc
         return reply
 
     def kill(self) -> None:
-        """Kill the process (SIGKILL) and reap it. A thread blocked in :meth:`call` then gets
-        EOF and raises :class:`WorkerGone`; call :meth:`close` only after that thread is done."""
+        """Kill the process (SIGKILL) and reap it.
+
+        A thread blocked in :meth:`call` then gets EOF and raises :class:`WorkerExitedError`;
+        call :meth:`close` only after that thread is done.
+        """
         if self.process.is_alive():
             self.process.kill()
         self.process.join(timeout=5.0)
@@ -117,10 +120,8 @@ class WorkerHandle:
 
     def stop(self, grace_s: float = 2.0) -> None:
         """Ask an idle worker to exit; kill it if it does not within ``grace_s``."""
-        try:
+        with suppress(OSError, ValueError):
             self._conn.send(None)
-        except (OSError, ValueError):
-            pass
         self.process.join(timeout=grace_s)
         self.kill()
         self.close()

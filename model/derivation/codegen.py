@@ -49,10 +49,15 @@ class _Printer(C99CodePrinter):
 _PRINTER = _Printer()
 
 
-def _unpack() -> list[str]:
-    lines = [f"    const double xi{i} = q[{i}];" for i in range(N)]
-    lines += [f"    const double u{i} = u[{i}];" for i in range(N)]
-    lines += [f"    const double {name} = p[{i}];" for i, name in enumerate(PARAMETER_NAMES)]
+def _unpack(used: set[sp.Symbol]) -> list[str]:
+    """Local names for the inputs a function uses (no unused variables in the C)."""
+    lines = [f"    const double xi{i} = q[{i}];" for i in range(N) if q[i] in used]
+    lines += [f"    const double u{i} = u[{i}];" for i in range(N) if u[i] in used]
+    lines += [
+        f"    const double {name} = p[{i}];"
+        for i, name in enumerate(PARAMETER_NAMES)
+        if P[name] in used
+    ]
     return lines
 
 
@@ -70,7 +75,7 @@ def _function(name: str, doc: str, outputs: list[tuple[str, sp.Expr]]) -> str:
     body.append("        double *out)")
     body.append("{")
     body += ["    (void)q; (void)u; (void)p;"]
-    body += _unpack()
+    body += _unpack(free)
     for sym, expr in replacements:
         body.append(f"    const double {sym} = {_PRINTER.doprint(expr)};")
     for (target, _), expr in zip(outputs, reduced, strict=True):

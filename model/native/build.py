@@ -6,6 +6,8 @@ Run as ``python -m model.native.build``. Needs a C compiler; the result
 
 from __future__ import annotations
 
+import os
+import shutil
 import sys
 from pathlib import Path
 
@@ -43,7 +45,7 @@ def builder() -> FFI:
         '#include "simulator.h"\n#include "crane_model.h"\n',
         sources=[str(GENERATED / "crane_model.c"), str(SRC / "simulator.c"), str(SRC / "dopri5.c")],
         include_dirs=[str(SRC), str(GENERATED)],
-        extra_compile_args=["-O2", "-std=c99", "-fno-math-errno"],
+        extra_compile_args=["-O3", "-std=c99", "-fno-math-errno"],
         libraries=["m"],
     )
     return ffi
@@ -51,8 +53,12 @@ def builder() -> FFI:
 
 def main() -> int:
     ffi = builder()
-    out = ffi.compile(tmpdir=str(HERE.parent.parent / "build" / "cffi"), verbose=False)
-    print(f"built {out}")
+    built = Path(ffi.compile(tmpdir=str(HERE.parent.parent / "build" / "cffi"), verbose=False))
+    target = HERE / built.name
+    staging = target.with_suffix(".tmp")
+    shutil.copy2(built, staging)
+    os.replace(staging, target)  # a new inode: a process that has the old one mapped keeps it
+    print(f"built {target}")
     return 0
 
 

@@ -31,7 +31,7 @@ async def readyz(pool: PoolDep) -> JSONResponse:
         )  # lazy: never fail the app's import
 
         model: dict[str, Any] = model_info()
-    except Exception as exc:  # noqa: BLE001 - reported, not raised
+    except Exception as exc:  # reported, not raised
         return _not_ready(f"model unavailable: {type(exc).__name__}: {exc}")
     healthy = await pool.warm_up(timeout_s=READY_TIMEOUT_S)
     if healthy < pool.size:

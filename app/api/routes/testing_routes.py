@@ -15,7 +15,7 @@ from pydantic import BaseModel, Field, Strict
 from app.api.deps import CacheDep, JobsDep, PoolDep, SettingsDep
 from app.api.schemas.base import StrictInput
 from app.api.schemas.jobs import JobView, job_location
-from app.core.errors import describe_exception
+from app.core.errors import job_error_body
 from app.core.jobs import Progress
 from app.services import model_bridge
 from app.services.compute import cached_compute
@@ -120,6 +120,6 @@ async def start_job(
             progress(step + 1)
         return {"values": values}
 
-    jobs.start(job, work, on_error=lambda exc: describe_exception(exc)[1])
+    jobs.start(job, work, on_error=job_error_body)
     view = JobView.of(job).model_dump(mode="json")
     return JSONResponse(status_code=202, content=view, headers={"Location": job_location(job)})

@@ -22,7 +22,7 @@ int dopri5_attempt(rhs_fn f, void *ctx, DopriWork *w, double t, const double *y,
                    double rtol, const double *atol, double *err)
 {
     const int n = w->n;
-    double ys[DOPRI_MAX_N];
+    double ys[DOPRI_MAX_N] = {0};
     double (*k)[DOPRI_MAX_N] = w->k;
     int st;
     for (int i = 0; i < n; i++) ys[i] = y[i] + h * A21 * k[0][i];
