@@ -1,13 +1,16 @@
-"""Errors the physics raises for inputs it cannot answer (stdlib only: safe to import anywhere).
+"""The error for inputs the model cannot answer (stdlib only: importable in any process).
 
-The physics package may import :class:`DomainInputError` from here (this module imports nothing
-from FastAPI), or raise its own errors that ``app/services/model_bridge.py`` translates.
-Instances cross the worker-process boundary by pickling, so all constructor arguments are kept
-in ``args``.
+The physics package must not import ``app`` (import contract in pyproject.toml): it raises its
+own errors (``model.errors.InputRangeError`` has the same four fields) and
+``app/services/model_bridge.py`` translates them with :func:`translate_domain_errors`, inside
+the worker, before they cross the process boundary. Instances are pickled back to the web
+process, so every constructor argument is kept in ``args``.
 """
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+from contextlib import contextmanager
 from typing import Any
 
 
@@ -28,3 +31,29 @@ class DomainInputError(ValueError):
     def __str__(self) -> str:
         suffix = f" (allowed: {self.allowed})" if self.allowed else ""
         return f"{self.field}: {self.message}{suffix}"
+
+
+_FIELDS = ("field", "value", "allowed", "message")
+
+
+@contextmanager
+def translate_domain_errors(field_prefix: str = "body.") -> Iterator[None]:
+    """Re-raise any exception carrying ``field, value, allowed, message`` as DomainInputError.
+
+    ``field_prefix`` turns the model's field name into the request path of the 422 body
+    (``"load_kg"`` -> ``"body.load_kg"``); pass the prefix matching the request model's layout.
+    """
+    try:
+        yield
+    except DomainInputError:
+        raise
+    except Exception as exc:
+        if not all(hasattr(exc, name) for name in _FIELDS):
+            raise
+        fields = {name: getattr(exc, name) for name in _FIELDS}
+        raise DomainInputError(
+            field_prefix + str(fields["field"]),
+            fields["value"],
+            None if fields["allowed"] is None else str(fields["allowed"]),
+            str(fields["message"]),
+        ) from exc

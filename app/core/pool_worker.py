@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import importlib
 import os
+import pickle
 import signal
 import traceback
 from collections.abc import Callable, Sequence
@@ -45,6 +46,19 @@ def ping() -> int:
     return os.getpid()
 
 
+def portable(exc: BaseException) -> BaseException:
+    """``exc`` if it survives pickling, else a RuntimeError carrying its type and message.
+
+    An exception whose ``__init__`` takes other arguments than it passes to ``super().__init__``
+    pickles fine but fails to unpickle in the parent; this catches that on the worker's side.
+    """
+    try:
+        pickle.loads(pickle.dumps(exc))
+    except Exception:
+        return RuntimeError(f"{type(exc).__module__}.{type(exc).__qualname__}: {exc}")
+    return exc
+
+
 def _worker_main(conn: Connection, preload: Sequence[str]) -> None:
     """Child-process loop. Runs until the parent sends ``None`` or closes the pipe."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle
@@ -65,7 +79,7 @@ def _worker_main(conn: Connection, preload: Sequence[str]) -> None:
         try:
             reply: Reply = ("ok", fn(*args), None)
         except BaseException as exc:  # every failure goes back to the caller
-            reply = ("err", exc, traceback.format_exc())
+            reply = ("err", portable(exc), traceback.format_exc())
         try:
             conn.send(reply)
         except Exception as exc:  # unpicklable result or exception

@@ -15,19 +15,23 @@ import os
 import time
 from typing import Any
 
-from app.core.domain import DomainInputError
+from app.core.domain import translate_domain_errors
 
 # ---------------------------------------------------------------------------------------------
-# TODO-physics: replace this section when model/ lands.
+# TODO-physics: replace this section when the model's public API is settled.
 #
 #   from model import ...              # the ONLY import of the physics package in app/
 #
 #   def model_info() -> dict[str, Any]:
-#       return {"name": ..., "version": model.__version__, "parameter_set": ..., ...}
+#       return {"name": ..., "version": ..., "parameter_set": ..., "parameter_set_sha256": ...}
 #
 #   def compute_max_load(request: dict[str, Any]) -> dict[str, Any]:   # runs in a worker
-#       ... translate model-specific "out of range" errors into DomainInputError ...
+#       with translate_domain_errors("body."):     # model.errors.InputRangeError -> 422
+#           ...
 #
+# Functions run in a worker must return plain picklable data, and must not let an exception
+# escape whose __init__ signature differs from its args (model.errors.InputRangeError and
+# IntegrationError do): translate them here, or the pool turns them into a RuntimeError (500).
 # Until then model_info() reports a placeholder so that /readyz works.
 # ---------------------------------------------------------------------------------------------
 
@@ -46,14 +50,23 @@ def model_info() -> dict[str, Any]:
 _ITERATIONS_PER_UNIT = 10_000_000
 
 
+class _ExampleRangeError(Exception):
+    """Shaped like model.errors.InputRangeError (including its unpicklable constructor)."""
+
+    def __init__(self, field: str, value: object, allowed: str, message: str) -> None:
+        super().__init__(f"{field}={value!r}: {message}")
+        self.field, self.value, self.allowed, self.message = field, value, allowed, message
+
+
 def example_compute(x: float) -> float:
     """CPU-bound stand-in for a simulation: about 0.3 s per unit of ``|x|``.
 
-    Returns ``x**2`` (summed the slow way). Raises :class:`DomainInputError` for ``x < 0`` so
-    the tests can check that a domain error raised in a worker reaches the client as a 422.
+    Returns ``x**2`` (summed the slow way). For ``x < 0`` it raises a model-style range error,
+    translated to :class:`DomainInputError`, so the tests check that path end to end (422).
     """
-    if x < 0:
-        raise DomainInputError("body.x", x, "0 <= value", "the test model is defined for x >= 0")
+    with translate_domain_errors("body."):
+        if x < 0:
+            raise _ExampleRangeError("x", x, "0 <= value", "the test model is defined for x >= 0")
     n = int(_ITERATIONS_PER_UNIT * x) + 1
     step = x / n
     acc = 0.0
