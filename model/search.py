@@ -1,0 +1,365 @@
+"""Maximum permitted load without outrigger lift-off: a bracketed, safe-side search.
+
+The bracket [lower, upper] always holds a lower end that was simulated and kept every support
+force at or above its reserve for the whole operation and run-out, and an upper end that was
+simulated and lifted a support off (or failed to integrate: never counted safe). The answer is
+the lower end, never an interpolated value. Steps use regula falsi with the Illinois
+modification on the continuous margin min_i min_t (F_i(t) - reserve_i), falling back to
+bisection when it stalls; the search stops when upper - lower <= max(10 kg, 0.5 %).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from model.configuration import Configuration
+from model.errors import IntegrationError, InputRangeError
+from model.layout import INPUTS_SHA256, SUPPORT_NAMES
+from model.operations import Operation, Static
+from model.simulation import Scenario, SimulationResult, simulate
+from model.static_limits import (
+    ASME_FRACTION,
+    StaticLimits,
+    capacity_kg,
+    hoisting_factor_en13001,
+    slew_angles_deg,
+    static_liftoff,
+    static_tipping,
+)
+from model.statics import solve_for_radius
+
+CODE_VERSION = "0.1.0"
+TOLERANCE_KG = 10.0
+TOLERANCE_FRACTION = 0.005
+MAX_SIMULATIONS = 40
+
+
+@dataclass(frozen=True)
+class Reserve:
+    """Minimum support force kept: max(force_n, fraction x static force of that support)."""
+
+    force_n: float = 0.0
+    fraction_of_static: float = 0.0
+
+
+@dataclass(frozen=True)
+class LiftQuery:
+    config: Configuration = field(default_factory=Configuration)
+    radius_m: float = 9.0
+    boom_length_m: float = 14.0
+    operations: tuple[Operation, ...] = (Static(),)
+    variant: str = "full"
+    reserve: Reserve = field(default_factory=Reserve)
+    slew_start_deg: float = 0.0
+    rope_length_m: float | None = None
+    tolerance_kg: float | None = None
+    ground_allowable_kpa: float | None = None
+
+
+@dataclass(frozen=True)
+class Probe:
+    load_kg: float
+    permitted: bool
+    margin_n: float | None  # min over supports and time of (F - reserve); None: failed
+    reason: str
+    result: SimulationResult | None
+
+
+@dataclass(frozen=True)
+class MaxLoadAnswer:
+    max_load_kg: float
+    limit: str  # "lift-off", "capacity", "unstable"
+    message: str
+    bracket_kg: tuple[float, float | None]
+    iterations: int
+    simulations: int
+    governing_support: int | None
+    governing_support_name: str | None
+    min_support_force_n: list[float]  # at the answer, per support
+    min_support_force_time_s: list[float]
+    min_support_force_slew_deg: list[float]
+    peak_support_force_n: list[float]
+    static_support_force_n: list[float]
+    reserve_n: list[float]
+    dynamic_factor_support: float | None
+    dynamic_factor_boom: float | None
+    hoisting_factor_simulated: float | None
+    hoisting_factor_en13001_hc2: float | None
+    static_limits: StaticLimits
+    pad_pressure_kpa: list[float]
+    ground_allowable_kpa: float | None
+    warnings: list[str]
+    upper_end_reason: str | None
+    elapsed_s: float
+    versions: dict[str, str]
+    probes: list[tuple[float, bool, str]]
+
+
+def _scenario(q: LiftQuery, load_kg: float) -> Scenario:
+    return Scenario(
+        config=q.config.with_(load_kg=load_kg),
+        boom_length_m=q.boom_length_m,
+        radius_m=q.radius_m,
+        elevation_deg=None,
+        rope_length_m=q.rope_length_m,
+        slew_start_deg=q.slew_start_deg,
+        operations=q.operations,
+        variant=q.variant,
+    )
+
+
+def _thresholds(q: LiftQuery, static_forces: np.ndarray) -> tuple[float, float, float, float]:
+    r = q.reserve
+    th = np.maximum(r.force_n, r.fraction_of_static * static_forces)
+    return (float(th[0]), float(th[1]), float(th[2]), float(th[3]))
+
+
+def probe(q: LiftQuery, load_kg: float) -> Probe:
+    """Simulate one load; never raises for a failed integration (it is simply not permitted)."""
+    sc = _scenario(q, load_kg)
+    try:
+        from model.simulation import initial_static
+
+        st = initial_static(sc)
+        res = simulate(
+            sc, sample_dt_s=0.0, stop_on_liftoff=False, static=st,
+            force_threshold_n=_thresholds(q, st.support_forces_n),
+        )
+    except IntegrationError as exc:
+        return Probe(load_kg, False, None, f"integration failed: {exc.reason}", None)
+    reserve = np.array(_thresholds(q, res.static.support_forces_n))
+    margin = float(np.min(res.min_support_force_n - reserve))
+    if margin >= 0:
+        return Probe(load_kg, True, margin, "all supports kept down", res)
+    i = int(np.argmin(res.min_support_force_n - reserve))
+    return Probe(load_kg, False, margin, f"support S{i} ({SUPPORT_NAMES[i]}) lifts off", res)
+
+
+def _tolerance(q: LiftQuery, load: float) -> float:
+    if q.tolerance_kg is not None:
+        return q.tolerance_kg
+    return max(TOLERANCE_KG, TOLERANCE_FRACTION * load)
+
+
+def compute_static_limits(q: LiftQuery) -> StaticLimits:
+    cfg = q.config
+    angles = slew_angles_deg(q.operations, q.slew_start_deg)
+    lift, lift_angle, support = static_liftoff(
+        cfg, q.radius_m, q.boom_length_m, angles, q.reserve.force_n, q.rope_length_m
+    )
+    tip, tip_angle = static_tipping(cfg, q.radius_m, q.boom_length_m, angles, q.rope_length_m)
+    fraction = ASME_FRACTION[cfg.support]
+    cap = capacity_kg(cfg)
+    return StaticLimits(
+        lift_off_kg=lift,
+        lift_off_slew_deg=lift_angle,
+        lift_off_support=support,
+        tipping_kg=tip,
+        tipping_slew_deg=tip_angle,
+        rated_asme_kg=min(cap, fraction * tip),
+        asme_fraction=fraction,
+        capacity_kg=cap,
+    )
+
+
+def max_load(q: LiftQuery) -> MaxLoadAnswer:
+    """The maximum permitted load (kg) with its evidence."""
+    started = time.perf_counter()
+    solve_for_radius(q.config, q.radius_m, q.boom_length_m)  # geometry errors first, clearly
+    limits = compute_static_limits(q)
+    cap = limits.capacity_kg
+    probes: list[Probe] = []
+
+    def run(load: float) -> Probe:
+        if len(probes) >= MAX_SIMULATIONS:
+            raise IntegrationError(-2, "the search did not converge within its simulation budget", 0)
+        pr = probe(q, min(cap, max(0.0, load)))
+        probes.append(pr)
+        return pr
+
+    guess = min(cap, limits.lift_off_kg) if math.isfinite(limits.lift_off_kg) else cap
+    lower: Probe | None = None
+    upper: Probe | None = None
+    first = run(0.9 * guess)
+    if first.permitted:
+        lower = first
+        hi_try = min(cap, max(guess * 1.02, first.load_kg + 2 * _tolerance(q, guess)))
+        while upper is None:
+            pr = run(hi_try)
+            if pr.permitted:
+                lower = pr
+                if pr.load_kg >= cap:
+                    return _answer(q, limits, lower, None, probes, "capacity", started)
+                hi_try = min(cap, hi_try * 1.25 + 50.0)
+            else:
+                upper = pr
+    else:
+        upper = first
+        lo_try = 0.7 * first.load_kg
+        while lower is None:
+            pr = run(lo_try)
+            if pr.permitted:
+                lower = pr
+            else:
+                upper = pr
+                if pr.load_kg <= 0.0:
+                    return _answer(q, limits, None, upper, probes, "unstable", started)
+                lo_try = 0.0 if pr.load_kg < 50.0 else 0.6 * pr.load_kg
+    iterations = 0
+    side = 0  # Illinois: which end was kept twice in a row
+    m_lo = lower.margin_n or 0.0
+    m_hi = upper.margin_n
+    while upper.load_kg - lower.load_kg > _tolerance(q, lower.load_kg):
+        iterations += 1
+        width = upper.load_kg - lower.load_kg
+        tol = _tolerance(q, lower.load_kg)
+        if m_hi is not None and m_lo > m_hi and width > 3 * tol:
+            x = lower.load_kg + width * m_lo / (m_lo - m_hi)
+            # finish in two probes when the estimate is good: aim just inside the safe side
+            x = min(max(x - 0.4 * tol, lower.load_kg + 0.05 * width), upper.load_kg - 0.05 * width)
+        else:
+            x = 0.5 * (lower.load_kg + upper.load_kg)
+        pr = run(x)
+        if pr.permitted:
+            lower, m_lo = pr, pr.margin_n or 0.0
+            if side == -1 and m_hi is not None:
+                m_hi *= 0.5
+            side = -1
+            if upper.load_kg - lower.load_kg > _tolerance(q, lower.load_kg):
+                nxt = run(min(upper.load_kg - 1e-6, lower.load_kg + 0.8 * _tolerance(q, lower.load_kg)))
+                if nxt.permitted:
+                    lower, m_lo = nxt, nxt.margin_n or 0.0
+                else:
+                    upper, m_hi = nxt, nxt.margin_n
+        else:
+            upper, m_hi = pr, pr.margin_n
+            if side == 1:
+                m_lo *= 0.5
+            side = 1
+    return _answer(q, limits, lower, upper, probes, "lift-off", started, iterations)
+
+
+def _answer(
+    q: LiftQuery,
+    limits: StaticLimits,
+    lower: Probe | None,
+    upper: Probe | None,
+    probes: list[Probe],
+    limit: str,
+    started: float,
+    iterations: int = 0,
+) -> MaxLoadAnswer:
+    cfg = q.config
+    versions = {
+        "crane_id": cfg.crane.crane_id,
+        "parameter_set_version": cfg.crane.version,
+        "model_variant": q.variant,
+        "model_inputs_sha256": INPUTS_SHA256,
+        "code_version": CODE_VERSION,
+    }
+    trail = [(p.load_kg, p.permitted, p.reason) for p in probes]
+    warnings: list[str] = []
+    if lower is None or lower.result is None:
+        assert upper is not None
+        return MaxLoadAnswer(
+            max_load_kg=0.0,
+            limit="unstable",
+            message="a support lifts off even with no load: the crane is unstable at this "
+            "configuration and operation; do not lift",
+            bracket_kg=(0.0, 0.0),
+            iterations=iterations,
+            simulations=len(probes),
+            governing_support=None,
+            governing_support_name=None,
+            min_support_force_n=[],
+            min_support_force_time_s=[],
+            min_support_force_slew_deg=[],
+            peak_support_force_n=[],
+            static_support_force_n=[],
+            reserve_n=[],
+            dynamic_factor_support=None,
+            dynamic_factor_boom=None,
+            hoisting_factor_simulated=None,
+            hoisting_factor_en13001_hc2=hoisting_factor_en13001(cfg, q.operations),
+            static_limits=limits,
+            pad_pressure_kpa=[],
+            ground_allowable_kpa=q.ground_allowable_kpa,
+            warnings=[upper.reason],
+            upper_end_reason=upper.reason,
+            elapsed_s=time.perf_counter() - started,
+            versions=versions,
+            probes=trail,
+        )
+    res = lower.result
+    static_f = res.static.support_forces_n
+    reserve = np.array(_thresholds(q, static_f))
+    gov = int(np.argmin(res.min_support_force_n - reserve))
+    peak = res.max_support_force_n
+    pads = cfg.pad_areas_m2()
+    pressure = [float(f / a / 1e3) for f, a in zip(peak, pads, strict=True)]
+    if q.ground_allowable_kpa is not None:
+        for i, pk in enumerate(pressure):
+            if pk > q.ground_allowable_kpa:
+                warnings.append(
+                    f"pad pressure under S{i} ({SUPPORT_NAMES[i]}) {pk:.0f} kPa exceeds the "
+                    f"allowable {q.ground_allowable_kpa:.0f} kPa: use larger mats"
+                )
+    static_tip = abs(res.static.q[8] * res.static.q[15])
+    df_boom = res.max_abs_tip_deflection_vertical_m / static_tip if static_tip > 0 else None
+    rope_static = res.static.rope_tension_n
+    hoist_sim = None
+    from model.operations import Hoisting
+
+    if any(isinstance(op, Hoisting) for op in q.operations) and rope_static > 0:
+        rope_peak = _peak_rope_force(q, lower.load_kg)
+        hoist_sim = rope_peak / rope_static if rope_peak else None
+    if limit == "capacity":
+        message = (
+            f"no lift-off up to the crane's capacity: {limits.capacity_kg:.0f} kg "
+            "(rated capacity / winch line pull x falls) governs"
+        )
+    else:
+        message = (
+            f"support S{gov} ({SUPPORT_NAMES[gov]}) governs: it lifts off at "
+            f"{upper.load_kg if upper else float('nan'):.0f} kg"
+        )
+    return MaxLoadAnswer(
+        max_load_kg=lower.load_kg,
+        limit=limit,
+        message=message,
+        bracket_kg=(lower.load_kg, upper.load_kg if upper else None),
+        iterations=iterations,
+        simulations=len(probes),
+        governing_support=gov,
+        governing_support_name=SUPPORT_NAMES[gov],
+        min_support_force_n=res.min_support_force_n.tolist(),
+        min_support_force_time_s=res.min_support_force_time_s.tolist(),
+        min_support_force_slew_deg=np.degrees(res.min_support_force_slew_rad).tolist(),
+        peak_support_force_n=peak.tolist(),
+        static_support_force_n=static_f.tolist(),
+        reserve_n=reserve.tolist(),
+        dynamic_factor_support=float(np.max(peak / static_f)),
+        dynamic_factor_boom=df_boom,
+        hoisting_factor_simulated=hoist_sim,
+        hoisting_factor_en13001_hc2=hoisting_factor_en13001(cfg, q.operations),
+        static_limits=limits,
+        pad_pressure_kpa=pressure,
+        ground_allowable_kpa=q.ground_allowable_kpa,
+        warnings=warnings,
+        upper_end_reason=upper.reason if upper else None,
+        elapsed_s=time.perf_counter() - started,
+        versions=versions,
+        probes=trail,
+    )
+
+
+def _peak_rope_force(q: LiftQuery, load: float) -> float:
+    res = simulate(_scenario(q, load), sample_dt_s=0.01, stop_on_liftoff=False)
+    return float(np.max(res.rope_force_n))
+
+
+__all__ = ["InputRangeError", "LiftQuery", "MaxLoadAnswer", "Reserve", "max_load", "probe"]
