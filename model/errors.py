@@ -21,6 +21,9 @@ class InputRangeError(CraneModelError):
         self.allowed = allowed
         self.message = message
 
+    def __reduce__(self) -> tuple[type, tuple[str, object, str, str]]:  # crosses processes
+        return (type(self), (self.field, self.value, self.allowed, self.message))
+
 
 class NativeBuildMissing(CraneModelError):
     """The compiled model is not built."""
@@ -34,6 +37,9 @@ class IntegrationError(CraneModelError):
         self.status = status
         self.reason = reason
         self.t_s = t_s
+
+    def __reduce__(self) -> tuple[type, tuple[int, str, float]]:
+        return (type(self), (self.status, self.reason, self.t_s))
 
 
 class StaticEquilibriumError(CraneModelError):

@@ -25,6 +25,13 @@ def mass_forcing(q: np.ndarray, u: np.ndarray, p: np.ndarray) -> tuple[np.ndarra
     return mass, out[N * N :].copy()
 
 
+def forcing(q: np.ndarray, u: np.ndarray, p: np.ndarray) -> np.ndarray:
+    """f alone (statics, linearisation): skips assembling the symmetric M in numpy."""
+    out = np.zeros(N * N + N)
+    LIB.crane_mass_forcing(_ptr(_c(q)), _ptr(_c(u)), _ptr(_c(p)), _ptr(out))
+    return out[N * N :]
+
+
 def energies(q: np.ndarray, u: np.ndarray, p: np.ndarray) -> dict[str, float]:
     """Kinetic, gravitational and elastic energy (J) and dissipation power (W)."""
     out = np.zeros(2)

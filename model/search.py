@@ -16,19 +16,21 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from model.configuration import Configuration
+from model.configuration import GRAVITY_M_PER_S2, Configuration
 from model.errors import IntegrationError, InputRangeError
 from model.layout import INPUTS_SHA256, SUPPORT_NAMES
-from model.operations import Operation, Static
+from model.operations import Hoisting, Operation, Static
 from model.simulation import Scenario, SimulationResult, simulate
 from model.static_limits import (
     ASME_FRACTION,
     StaticLimits,
     capacity_kg,
     hoisting_factor_en13001,
+    StaticSweep,
     slew_angles_deg,
     static_liftoff,
     static_tipping,
+    sweep,
 )
 from model.statics import solve_for_radius
 
@@ -145,13 +147,14 @@ def _tolerance(q: LiftQuery, load: float) -> float:
     return max(TOLERANCE_KG, TOLERANCE_FRACTION * load)
 
 
-def compute_static_limits(q: LiftQuery) -> StaticLimits:
+def compute_static_limits(q: LiftQuery) -> tuple[StaticLimits, StaticSweep]:
     cfg = q.config
     angles = slew_angles_deg(q.operations, q.slew_start_deg)
+    sw = sweep(cfg, q.radius_m, q.boom_length_m, angles, q.rope_length_m)
     lift, lift_angle, support = static_liftoff(
-        cfg, q.radius_m, q.boom_length_m, angles, q.reserve.force_n, q.rope_length_m
+        cfg, q.radius_m, q.boom_length_m, sw, q.reserve.force_n, q.rope_length_m
     )
-    tip, tip_angle = static_tipping(cfg, q.radius_m, q.boom_length_m, angles, q.rope_length_m)
+    tip, tip_angle = static_tipping(cfg, q.radius_m, sw)
     fraction = ASME_FRACTION[cfg.support]
     cap = capacity_kg(cfg)
     return StaticLimits(
@@ -163,14 +166,14 @@ def compute_static_limits(q: LiftQuery) -> StaticLimits:
         rated_asme_kg=min(cap, fraction * tip),
         asme_fraction=fraction,
         capacity_kg=cap,
-    )
+    ), sw
 
 
 def max_load(q: LiftQuery) -> MaxLoadAnswer:
     """The maximum permitted load (kg) with its evidence."""
     started = time.perf_counter()
     solve_for_radius(q.config, q.radius_m, q.boom_length_m)  # geometry errors first, clearly
-    limits = compute_static_limits(q)
+    limits, sw = compute_static_limits(q)
     cap = limits.capacity_kg
     probes: list[Probe] = []
 
@@ -193,7 +196,7 @@ def max_load(q: LiftQuery) -> MaxLoadAnswer:
             if pr.permitted:
                 lower = pr
                 if pr.load_kg >= cap:
-                    return _answer(q, limits, lower, None, probes, "capacity", started)
+                    return _answer(q, limits, sw, lower, None, probes, "capacity", started)
                 hi_try = min(cap, hi_try * 1.25 + 50.0)
             else:
                 upper = pr
@@ -207,7 +210,7 @@ def max_load(q: LiftQuery) -> MaxLoadAnswer:
             else:
                 upper = pr
                 if pr.load_kg <= 0.0:
-                    return _answer(q, limits, None, upper, probes, "unstable", started)
+                    return _answer(q, limits, sw, None, upper, probes, "unstable", started)
                 lo_try = 0.0 if pr.load_kg < 50.0 else 0.6 * pr.load_kg
     iterations = 0
     side = 0  # Illinois: which end was kept twice in a row
@@ -240,12 +243,13 @@ def max_load(q: LiftQuery) -> MaxLoadAnswer:
             if side == 1:
                 m_lo *= 0.5
             side = 1
-    return _answer(q, limits, lower, upper, probes, "lift-off", started, iterations)
+    return _answer(q, limits, sw, lower, upper, probes, "lift-off", started, iterations)
 
 
 def _answer(
     q: LiftQuery,
     limits: StaticLimits,
+    sw: StaticSweep,
     lower: Probe | None,
     upper: Probe | None,
     probes: list[Probe],
@@ -308,15 +312,20 @@ def _answer(
                     f"pad pressure under S{i} ({SUPPORT_NAMES[i]}) {pk:.0f} kPa exceeds the "
                     f"allowable {q.ground_allowable_kpa:.0f} kPa: use larger mats"
                 )
-    static_tip = abs(res.static.q[8] * res.static.q[15])
+    # Boom: peak vertical tip deflection over the static one with the load hanging.
+    loaded = solve_for_radius(
+        cfg.with_(load_kg=lower.load_kg), q.radius_m, q.boom_length_m,
+        math.radians(q.slew_start_deg), q.rope_length_m,
+    )
+    static_tip = abs(loaded.q[8] * loaded.q[15])
     df_boom = res.max_abs_tip_deflection_vertical_m / static_tip if static_tip > 0 else None
-    rope_static = res.static.rope_tension_n
+    rope_static = cfg.with_(load_kg=lower.load_kg).suspended_mass_kg * GRAVITY_M_PER_S2
     hoist_sim = None
-    from model.operations import Hoisting
-
-    if any(isinstance(op, Hoisting) for op in q.operations) and rope_static > 0:
-        rope_peak = _peak_rope_force(q, lower.load_kg)
-        hoist_sim = rope_peak / rope_static if rope_peak else None
+    if any(isinstance(op, Hoisting) for op in q.operations):
+        hoist_sim = res.max_rope_force_n / rope_static
+    # Dynamic factor: the largest dynamic support force over the largest static support force
+    # along the operation's path (quasi-static envelope, load hanging).
+    df_support = float(np.max(peak) / np.max(sw.forces_n(lower.load_kg)))
     if limit == "capacity":
         message = (
             f"no lift-off up to the crane's capacity: {limits.capacity_kg:.0f} kg "
@@ -342,7 +351,7 @@ def _answer(
         peak_support_force_n=peak.tolist(),
         static_support_force_n=static_f.tolist(),
         reserve_n=reserve.tolist(),
-        dynamic_factor_support=float(np.max(peak / static_f)),
+        dynamic_factor_support=df_support,
         dynamic_factor_boom=df_boom,
         hoisting_factor_simulated=hoist_sim,
         hoisting_factor_en13001_hc2=hoisting_factor_en13001(cfg, q.operations),
@@ -355,11 +364,6 @@ def _answer(
         versions=versions,
         probes=trail,
     )
-
-
-def _peak_rope_force(q: LiftQuery, load: float) -> float:
-    res = simulate(_scenario(q, load), sample_dt_s=0.01, stop_on_liftoff=False)
-    return float(np.max(res.rope_force_n))
 
 
 __all__ = ["InputRangeError", "LiftQuery", "MaxLoadAnswer", "Reserve", "max_load", "probe"]

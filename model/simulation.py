@@ -76,6 +76,7 @@ class SimulationResult:
     max_abs_tip_deflection_vertical_m: float
     max_abs_tip_deflection_horizontal_m: float
     max_abs_bearing_tilt_rad: float
+    max_rope_force_n: float  # over every accepted step and midpoint
     n_rhs: int
     n_steps: int
     n_rejected: int
@@ -293,6 +294,7 @@ def simulate(
         max_abs_tip_deflection_vertical_m=float(res.max_abs_boom_deflection_v),
         max_abs_tip_deflection_horizontal_m=float(res.max_abs_boom_deflection_h),
         max_abs_bearing_tilt_rad=float(res.max_abs_bearing),
+        max_rope_force_n=float(res.max_rope_force),
         n_rhs=int(res.n_rhs),
         n_steps=int(res.n_steps),
         n_rejected=int(res.n_rejected),

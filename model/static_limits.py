@@ -17,7 +17,8 @@ import numpy as np
 
 from model.configuration import GRAVITY_M_PER_S2, Configuration
 from model.operations import Hoisting, Operation, Slewing
-from model.statics import StaticState, solve_for_radius
+from model.layout import ROPE
+from model.statics import StaticState, solve_for_radius, solve_static
 
 ASME_FRACTION = {"outriggers": 0.85, "tyres": 0.75}
 EN13001_HC = {"HC1": (1.05, 0.17), "HC2": (1.10, 0.34), "HC3": (1.15, 0.51), "HC4": (1.20, 0.68)}
@@ -54,35 +55,68 @@ def _state(cfg: Configuration, load: float, radius: float, boom: float, slew_deg
     return solve_for_radius(cfg.with_(load_kg=load), radius, boom, math.radians(slew_deg), rope)
 
 
-def static_liftoff(
+@dataclass(frozen=True)
+class StaticSweep:
+    """Static support forces over the slew angles of an operation, affine in the load.
+
+    Support forces are affine in the load to within the small change of boom deflection; the
+    elevation that gives the radius is solved at the first angle for two loads and kept for the
+    other angles (the radius changes with the slew angle only through the chassis tilt).
+    """
+
+    angles_deg: np.ndarray
+    forces_unloaded_n: np.ndarray  # (angles, 4)
+    slope_n_per_kg: np.ndarray  # (angles, 4)
+
+    def forces_n(self, load_kg: float) -> np.ndarray:
+        return np.asarray(self.forces_unloaded_n + load_kg * self.slope_n_per_kg)
+
+
+def sweep(
     cfg: Configuration,
     radius_m: float,
     boom_length_m: float,
     slew_deg: np.ndarray,
+    rope_length_m: float | None = None,
+) -> StaticSweep:
+    m_b = min(1000.0, 0.5 * capacity_kg(cfg))  # a modest second load keeps the boom in range
+    rows = []
+    for load in (0.0, m_b):
+        ref = _state(cfg, load, radius_m, boom_length_m, float(slew_deg[0]), rope_length_m)
+        rows.append(
+            [
+                solve_static(
+                    cfg.with_(load_kg=load), boom_length_m, ref.elevation_rad, float(ref.q[ROPE]),
+                    math.radians(a),
+                ).support_forces_n
+                for a in slew_deg
+            ]
+        )
+    f0, fb = np.array(rows[0]), np.array(rows[1])
+    return StaticSweep(np.asarray(slew_deg), f0, (fb - f0) / m_b)
+
+
+def static_liftoff(
+    cfg: Configuration,
+    radius_m: float,
+    boom_length_m: float,
+    sw: StaticSweep,
     reserve_n: float,
     rope_length_m: float | None = None,
 ) -> tuple[float, float, int]:
     """(load kg, slew deg, support) at which the smallest static support force hits reserve_n.
 
-    Support forces are affine in the load to within the small change of boom deflection; two
-    loads per angle give the estimate, which is refined by a secant step at the worst angle.
+    From the affine sweep, refined by secant steps with exact radius solves at the worst angle.
     """
-    cap = capacity_kg(cfg)
-    m_a, m_b = 0.0, 0.5 * cap
-    best = (math.inf, float(slew_deg[0]), 0)
-    for angle in slew_deg:
-        fa = _state(cfg, m_a, radius_m, boom_length_m, angle, rope_length_m).support_forces_n
-        fb = _state(cfg, m_b, radius_m, boom_length_m, angle, rope_length_m).support_forces_n
-        slope = (fb - fa) / (m_b - m_a)
-        with np.errstate(divide="ignore"):
-            roots = np.where(slope < 0, (reserve_n - fa) / slope, np.inf)
-        i = int(np.argmin(roots))
-        if roots[i] < best[0]:
-            best = (float(roots[i]), float(angle), i)
-    m, angle, i = best
+    with np.errstate(divide="ignore", invalid="ignore"):
+        roots = np.where(
+            sw.slope_n_per_kg < 0, (reserve_n - sw.forces_unloaded_n) / sw.slope_n_per_kg, np.inf
+        )
+    k, i = np.unravel_index(int(np.argmin(roots)), roots.shape)
+    m, angle = float(roots[k, i]), float(sw.angles_deg[k])
     if not math.isfinite(m):
-        return math.inf, angle, i
-    for _ in range(3):  # secant refinement at the worst angle (deflection makes it non-affine)
+        return math.inf, angle, int(i)
+    for _ in range(3):
         m = max(0.0, m)
         f1 = _state(cfg, m, radius_m, boom_length_m, angle, rope_length_m).support_forces_n[i]
         m2 = m * 1.01 + 1.0
@@ -93,7 +127,7 @@ def static_liftoff(
         m += step
         if abs(step) < 0.01:
             break
-    return max(0.0, m), angle, i
+    return max(0.0, m), angle, int(i)
 
 
 def support_polygon(cfg: Configuration) -> np.ndarray:
@@ -104,28 +138,25 @@ def support_polygon(cfg: Configuration) -> np.ndarray:
     )
 
 
-def static_tipping(
-    cfg: Configuration,
-    radius_m: float,
-    boom_length_m: float,
-    slew_deg: np.ndarray,
-    rope_length_m: float | None = None,
-) -> tuple[float, float]:
-    """(tipping load kg, slew deg): the smallest over the sampled slew angles and the 4 edges."""
+def static_tipping(cfg: Configuration, radius_m: float, sw: StaticSweep) -> tuple[float, float]:
+    """(tipping load kg, slew deg): rigid-body statics about each edge of the support rectangle.
+
+    The crane's weight and centre of gravity (hook block included) come from the static support
+    forces without load; the load hangs at the radius in the slewing direction.
+    """
     corners = support_polygon(cfg)
-    best = (math.inf, float(slew_deg[0]))
-    for angle in slew_deg:
-        st = _state(cfg, 0.0, radius_m, boom_length_m, angle, rope_length_m)
-        forces = st.support_forces_n
-        weight = float(forces.sum())  # crane with its hook block
+    centre = corners.mean(axis=0)
+    best = (math.inf, float(sw.angles_deg[0]))
+    for angle, forces in zip(sw.angles_deg, sw.forces_unloaded_n, strict=True):
+        weight = float(forces.sum())
         cg = (forces[:, None] * corners).sum(axis=0) / weight
-        a = math.radians(angle)
+        a = math.radians(float(angle))
         hook = np.array([radius_m * math.cos(a), radius_m * math.sin(a)])
         for k in range(4):
             p0, p1 = corners[k], corners[(k + 1) % 4]
             edge = p1 - p0
             outward = np.array([edge[1], -edge[0]]) / np.linalg.norm(edge)
-            if outward @ (corners.mean(axis=0) - p0) > 0:
+            if outward @ (centre - p0) > 0:
                 outward = -outward
             arm_load = outward @ (hook - p0)
             arm_crane = -(outward @ (cg - p0))

@@ -6,14 +6,16 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+import scipy.optimize
 
 from model.configuration import GRAVITY_M_PER_S2, Configuration
 from model.errors import InputRangeError, StaticEquilibriumError
-from model.evaluate import mass_forcing, points
+from model.evaluate import forcing, points
 from model.layout import ELASTIC, LENGTH, LUFF, N, ROPE, SLEW
 
 _FD_STEP = 1e-7  # central-difference step on the elastic coordinates (rad or m)
-LOAD_CLEARANCE_M = 1.5  # default: load centre this far below... see default_rope_length_m
+LOAD_CLEARANCE_M = 1.5  # default rope: load centre this far above the ground
+RADIUS_TOLERANCE_M = 1e-4
 
 
 @dataclass(frozen=True)
@@ -82,32 +84,41 @@ def solve_static(
         qq = q.copy()
         qq[unknowns] = x
         qq[LUFF] = elevation_rad + qq[14]
-        return mass_forcing(qq, zero, p)[1][unknowns]
+        return forcing(qq, zero, p)[unknowns]
 
-    x = np.zeros(len(unknowns))
-    for _ in range(40):
-        r0 = residual(x)
+    def jacobian(x: np.ndarray) -> np.ndarray:
         jac = np.empty((len(x), len(x)))
         for k in range(len(x)):
             dx = np.zeros_like(x)
             dx[k] = _FD_STEP
             jac[:, k] = (residual(x + dx) - residual(x - dx)) / (2 * _FD_STEP)
+        return jac
+
+    # Chord Newton: the static problem is nearly linear, one Jacobian serves (refreshed if slow).
+    x = np.zeros(len(unknowns))
+    jac = jacobian(x)
+    previous = np.inf
+    for _ in range(60):
         try:
-            step = np.linalg.solve(jac, -r0)
+            step = np.linalg.solve(jac, -residual(x))
         except np.linalg.LinAlgError as exc:
             raise StaticEquilibriumError(f"singular static stiffness: {exc}") from exc
         x = x + step
-        if np.max(np.abs(step)) < 1e-15 + 1e-12 * np.max(np.abs(x)):
+        size = float(np.max(np.abs(step)))
+        if size < 1e-15 + 1e-12 * np.max(np.abs(x)):
             break
+        if size > 0.3 * previous:
+            jac = jacobian(x)
+        previous = size
     else:
-        raise StaticEquilibriumError("static equilibrium did not converge in 40 Newton steps")
+        raise StaticEquilibriumError("static equilibrium did not converge in 60 Newton steps")
     q[unknowns] = x
     q[LUFF] = elevation_rad + q[14]
-    forcing = mass_forcing(q, zero, p)[1]
+    f_static = forcing(q, zero, p)
     hold = np.zeros(N)
     for j in (SLEW, LUFF, LENGTH, 16, 17):
-        hold[j] = -forcing[j]
-    tension = float(forcing[ROPE]) if not load_on_ground else 0.0
+        hold[j] = -f_static[j]
+    tension = float(f_static[ROPE]) if not load_on_ground else 0.0
     return StaticState(config, q, p, hold, tension, load_on_ground)
 
 
@@ -152,31 +163,37 @@ def solve_for_radius(
         return solve_static(config, boom_length_m, e, rope, slew_rad, load_on_ground)
 
     cos_e = (radius_m + foot) / boom_length_m
-    e = math.acos(min(1.0, max(0.0, cos_e))) if cos_e <= 1 else e_min
+    e = math.acos(min(1.0, max(0.0, cos_e)))
     e = min(e_max, max(e_min, e))
     s = state(e)
     e_prev, r_prev = e, s.radius_m
-    e = e + 0.01
-    for _ in range(30):
-        e = min(e_max, max(e_min, e))
+    if abs(r_prev - radius_m) < RADIUS_TOLERANCE_M:
+        return s
+    e = min(e_max, max(e_min, e + 0.01))
+    for _ in range(8):  # secant on the elevation: radius falls as the boom rises
         s = state(e)
         r = s.radius_m
-        if abs(r - radius_m) < 1e-4:
+        if abs(r - radius_m) < RADIUS_TOLERANCE_M:
             return s
         if r == r_prev:
             break
         e_new = e - (r - radius_m) * (e - e_prev) / (r - r_prev)
-        e_prev, r_prev = e, r
-        if (e <= e_min and e_new < e_min) or (e >= e_max and e_new > e_max):
+        if not e_min <= e_new <= e_max:
             break
-        e = e_new
-    r_small, r_large = reachable_radius_m(config, boom_length_m, rope_length_m)
-    raise InputRangeError(
-        "radius_m",
-        radius_m,
-        f"{r_small:.2f} to {r_large:.2f} m at boom_length_m={boom_length_m}",
-        "radius not reachable with this boom length and load",
+        e_prev, r_prev, e = e, r, e_new
+    # Fallback: bracket the radius between the elevation limits (at this load) and use Brent.
+    r_small, r_large = state(e_max).radius_m, state(e_min).radius_m
+    if not r_small <= radius_m <= r_large:
+        raise InputRangeError(
+            "radius_m",
+            radius_m,
+            f"{r_small:.2f} to {r_large:.2f} m at boom_length_m={boom_length_m} with this load",
+            "radius not reachable with this boom length",
+        )
+    e_root = scipy.optimize.brentq(
+        lambda x: state(x).radius_m - radius_m, e_min, e_max, xtol=1e-9, rtol=1e-12
     )
+    return state(e_root)
 
 
 def total_weight_n(config: Configuration, with_load: bool = True) -> float:

@@ -89,3 +89,33 @@ def build(cfg: Configuration, q_static: np.ndarray, boom_points: int = 4000) -> 
 def natural_frequencies_hz(crane: RigidCrane) -> np.ndarray:
     eig = np.linalg.eigvals(np.linalg.solve(crane.mass, crane.stiffness)).real
     return np.sort(np.sqrt(eig)) / (2 * math.pi)
+
+
+def support_forces_n(cfg: Configuration, q_static: np.ndarray, slew_rad: float) -> np.ndarray:
+    """Static support forces c_t,i xi_i of the rigid crane from its generalized gravity forces.
+
+    Equilibrium of xi_i: c_t,i k_i xi_i = Q_i with Q_i = -sum m g dz/dxi_i, where the height of a
+    point at rho (frame 3) is z = R2z + [sin t0, cos t0 sin t1, cos t0 cos t1] . rho for the
+    chassis rotation Ry(-t0) Rx(t1) of (13)-(15) (exact form); outriggers: z = h - k_i xi_i.
+    """
+    crane = build(cfg, q_static)
+    a, b, cc = crane.maps
+    geo = cfg.support_geometry()
+    L4, L6 = geo["L4"], geo["L4"] + geo["L5"]
+    t0 = float(b @ q_static[:4]) + (q_static[4] - q_static[5]) / L6 + (
+        8 * L4 / L6**2 - 4 / L6
+    ) * q_static[6]
+    t1 = float(cc @ q_static[:4])
+    turn = np.array(
+        [[math.cos(slew_rad), -math.sin(slew_rad), 0], [math.sin(slew_rad), math.cos(slew_rad), 0],
+         [0, 0, 1]]
+    )
+    q_gen = np.zeros(4)
+    for index, (m, pos) in enumerate(crane.points):
+        x, y, z = pos if index == 0 else turn @ pos  # the carrier does not slew
+        dz_dt0 = math.cos(t0) * x - math.sin(t0) * math.sin(t1) * y - math.sin(t0) * math.cos(t1) * z
+        dz_dt1 = math.cos(t0) * math.cos(t1) * y - math.cos(t0) * math.sin(t1) * z
+        q_gen += -m * GRAVITY_M_PER_S2 * (a + dz_dt0 * b + dz_dt1 * cc)
+    k = 1 + np.array(cfg.ground_stiffness_n_per_m()) / np.array(cfg.support_stiffness_n_per_m())
+    q_gen += cfg.crane["outrigger_mass_kg"] * GRAVITY_M_PER_S2 * k
+    return np.asarray(q_gen / k)

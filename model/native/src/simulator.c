@@ -214,9 +214,20 @@ static void write_sample(double *row, double t, const double *y, const double *p
     e[7] = extra[2];
 }
 
+/* Tension of the elastic rope (xi_13 servo), N; 0 when slack or when the rope is rigid. */
+static double rope_tension(const Drive *d, double t, const double *y)
+{
+    if (d->mode != MODE_SERVO || !d->rope) return 0.0;
+    double r, rd, rdd;
+    crane_profile(d, t, &r, &rd, &rdd);
+    double k = d->stiffness / (d->rope_falls * y[13] + d->rope_extra_m);
+    double tension = k * (y[13] - r) + d->damping * (y[NQ + 13] - rd);
+    return tension > 0.0 ? tension : 0.0;
+}
+
 /* Monitors one state (an accepted step end or a dense midpoint); returns a status. */
-static int monitor(const SimConfig *cfg, SimResult *res, const double *ct, double t,
-                   const double *y)
+static int monitor(const SimConfig *cfg, SimResult *res, const double *ct, const Drive *drives,
+                   double t, const double *y)
 {
     for (int j = 0; j < NY; j++)
         if (!isfinite(y[j])) return STATUS_NOT_FINITE;
@@ -244,6 +255,8 @@ static int monitor(const SimConfig *cfg, SimResult *res, const double *ct, doubl
     if (dv > res->max_abs_boom_deflection_v) res->max_abs_boom_deflection_v = dv;
     if (dh > res->max_abs_boom_deflection_h) res->max_abs_boom_deflection_h = dh;
     if (fabs(y[14]) > res->max_abs_bearing) res->max_abs_bearing = fabs(y[14]);
+    double tension = rope_tension(&drives[13], t, y);
+    if (tension > res->max_rope_force) res->max_rope_force = tension;
     if (lifted >= 0 && cfg->stop_on_liftoff) {
         res->detail = lifted;
         return STATUS_LIFTOFF;
@@ -272,7 +285,7 @@ int crane_simulate(const double *p, const double *y0, const Drive *drives,
     }
     w.n = NY;
     memcpy(y, y0, sizeof(y));
-    if ((st = monitor(cfg, res, ct, t, y)) || (st = crane_rhs_cb(&ctx, t, y, w.k[0]))) {
+    if ((st = monitor(cfg, res, ct, drives, t, y)) || (st = crane_rhs_cb(&ctx, t, y, w.k[0]))) {
         res->status = st;
         res->n_rhs = ctx.n_rhs;
         return st;
@@ -315,7 +328,7 @@ int crane_simulate(const double *p, const double *y0, const Drive *drives,
             err_old = fmax(err, 1e-4);
             dopri5_prepare_dense(&w, y, h);
             dopri5_dense(&w, 0.5, ymid);
-            if ((st = monitor(cfg, res, ct, t + 0.5 * h, ymid))) {
+            if ((st = monitor(cfg, res, ct, drives, t + 0.5 * h, ymid))) {
                 status = st;
                 t += 0.5 * h;
                 memcpy(y, ymid, sizeof(y));
@@ -334,7 +347,7 @@ int crane_simulate(const double *p, const double *y0, const Drive *drives,
             memcpy(y, w.y_new, sizeof(y));
             memcpy(w.k[0], w.k[6], sizeof(w.k[0]));
             res->n_steps++;
-            if ((st = monitor(cfg, res, ct, t, y))) {
+            if ((st = monitor(cfg, res, ct, drives, t, y))) {
                 status = st;
                 break;
             }

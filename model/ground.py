@@ -1,0 +1,44 @@
+"""Named ground classes: a compressibility (modulus of subgrade reaction) and an allowable
+bearing pressure.
+
+Allowable pressures: Queensland mobile crane code table (../shared/crane-data.md). The
+compressibility is Bowles' estimate k_s ~ 40 x SF x q_a with SF = 3, i.e. 120 q_a (k_s in
+kN/m^3 for q_a in kPa; Foundation Analysis and Design, section 9-6), which falls inside Bowles'
+Table 9-1 ranges for the matching soils (clay 200-800 kPa: 24-48 MN/m^3). Classes whose estimate
+lies outside the model's validated range are listed but refused for the dynamic answer.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class GroundClass:
+    name: str
+    allowable_kpa: float
+    compressibility_mn_per_m3: float
+    source: str
+
+
+def _klass(name: str, q_a: float) -> GroundClass:
+    return GroundClass(
+        name,
+        q_a,
+        round(120.0 * q_a / 1000.0, 1),
+        "allowable pressure: Queensland mobile crane code; k_s = 120 q_a (Bowles)",
+    )
+
+
+GROUND_CLASSES: dict[str, GroundClass] = {
+    g.name: g
+    for g in [
+        _klass("hard rock", 1962.0),
+        _klass("shale or sandstone", 785.0),
+        _klass("compacted gravel", 392.0),
+        _klass("stiff clay", 196.0),
+        _klass("asphalt", 196.0),
+        _klass("loose sand", 98.0),
+        _klass("soft clay", 98.0),
+    ]
+}

@@ -1,0 +1,114 @@
+"""The maximum-load search: bracket honesty, statics, monotonicity, symmetry, edge cases."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from model.configuration import Configuration
+from model.operations import Slewing, Static
+from model.search import LiftQuery, Reserve, max_load, probe
+from model.simulation import Scenario, initial_static
+from model.static_limits import slew_angles_deg, static_liftoff, sweep
+from model.tests import rigid_body_reference
+
+SLEW = (Slewing(angle_deg=120.0, speed_rad_per_s=0.0675),)
+
+
+@pytest.fixture(scope="module")
+def paper_answer():  # type: ignore[no-untyped-def]
+    q = LiftQuery(config=Configuration(), radius_m=9.0, boom_length_m=14.0, operations=SLEW)
+    return q, max_load(q)
+
+
+def test_bracket_is_honest(paper_answer) -> None:  # type: ignore[no-untyped-def]
+    q, a = paper_answer
+    assert a.limit == "lift-off"
+    low, high = a.bracket_kg
+    assert low == a.max_load_kg
+    assert high is not None and high - low <= max(10.0, 0.005 * low)
+    at_answer = probe(q, a.max_load_kg)
+    assert at_answer.permitted and at_answer.result is not None
+    assert np.all(at_answer.result.min_support_force_n >= 0.0)
+    above = probe(q, high)
+    assert not above.permitted
+    assert above.result is not None and np.min(above.result.min_support_force_n) < 0.0
+    assert a.governing_support_name == "rear-left"
+    assert a.simulations <= 12
+
+
+def test_reserve_lowers_the_answer(paper_answer) -> None:  # type: ignore[no-untyped-def]
+    q, a = paper_answer
+    with_reserve = max_load(replace(q, reserve=Reserve(force_n=5000.0)))
+    assert with_reserve.max_load_kg < a.max_load_kg
+    assert min(with_reserve.min_support_force_n) >= 5000.0
+
+
+def test_slow_operation_approaches_the_static_limit() -> None:
+    slow = (Slewing(angle_deg=30.0, speed_rad_per_s=0.01, ramp_s=25.0),)
+    q = LiftQuery(config=Configuration(damping=True), radius_m=9.0, boom_length_m=14.0,
+                  operations=slow, slew_start_deg=75.0)
+    a = max_load(q)
+    assert a.max_load_kg == pytest.approx(a.static_limits.lift_off_kg, rel=0.01)
+    assert a.max_load_kg <= a.static_limits.lift_off_kg * 1.001
+
+
+def test_static_liftoff_of_model_II_matches_rigid_body_statics() -> None:
+    """Support forces from generalized gravity forces written by hand (no derivation)."""
+    cfg = Configuration(compressibility_mn_per_m3=(40.0, 60.0, 80.0, 100.0))
+    radius, boom, slew = 9.0, 14.0, 135.0
+    forces = []
+    loads = (0.0, 2000.0)
+    for load in loads:
+        c = cfg.with_(load_kg=load)
+        st = initial_static(Scenario(config=c, boom_length_m=boom, radius_m=radius,
+                                     slew_start_deg=slew, variant="II"))
+        forces.append(rigid_body_reference.support_forces_n(c, st.q, math.radians(slew)))
+        np.testing.assert_allclose(forces[-1], st.support_forces_n, rtol=1e-3)
+    slope = (forces[1] - forces[0]) / (loads[1] - loads[0])
+    reference_lift = float(np.min(np.where(slope < 0, -forces[0] / slope, np.inf)))
+    angles = slew_angles_deg((Static(),), slew)
+    ours, _, _ = static_liftoff(cfg, radius, boom, sweep(cfg, radius, boom, angles), 0.0)
+    assert ours == pytest.approx(reference_lift, rel=0.01)
+
+
+def test_max_load_does_not_rise_with_radius() -> None:
+    base = LiftQuery(config=Configuration(), boom_length_m=14.0,
+                     operations=(Slewing(angle_deg=45.0, speed_rad_per_s=0.1),), slew_start_deg=45)
+    loads = [max_load(replace(base, radius_m=r)).max_load_kg for r in (6.0, 8.0, 10.0, 12.0)]
+    assert all(a >= b for a, b in zip(loads, loads[1:], strict=False)), loads
+
+
+def test_mirrored_slewing_gives_the_same_answer() -> None:
+    base = LiftQuery(config=Configuration(), radius_m=10.0, boom_length_m=14.0)
+    right = max_load(replace(base, operations=(Slewing(angle_deg=90.0),)))
+    left = max_load(replace(base, operations=(Slewing(angle_deg=-90.0),)))
+    assert right.max_load_kg == pytest.approx(left.max_load_kg, abs=max(10.0, 0.005 * right.max_load_kg))
+    assert {right.governing_support_name, left.governing_support_name} == {"rear-left", "rear-right"}
+
+
+def test_unstable_configuration_is_reported() -> None:
+    q = LiftQuery(config=Configuration(support="tyres"), radius_m=18.0, boom_length_m=21.0,
+                  slew_start_deg=90.0)
+    a = max_load(q)
+    assert a.limit == "unstable" and a.max_load_kg == 0.0
+    assert "unstable" in a.message
+
+
+def test_capacity_governs_at_short_radius() -> None:
+    q = LiftQuery(config=Configuration(compressibility_mn_per_m3=(100.0,) * 4), radius_m=3.0,
+                  boom_length_m=8.5)
+    a = max_load(q)
+    assert a.limit == "capacity"
+    assert a.max_load_kg == pytest.approx(16000.0)
+
+
+def test_pad_pressure_and_allowable_warning(paper_answer) -> None:  # type: ignore[no-untyped-def]
+    q, a = paper_answer
+    area = math.pi * 0.40**2 / 4
+    np.testing.assert_allclose(a.pad_pressure_kpa, np.array(a.peak_support_force_n) / area / 1e3)
+    soft = max_load(replace(q, ground_allowable_kpa=98.0))
+    assert any("exceeds the allowable 98 kPa" in w for w in soft.warnings)
