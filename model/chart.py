@@ -29,7 +29,9 @@ def cell(query: LiftQuery, radius_m: float, boom_length_m: float) -> ChartCell:
         a = max_load(q)
     except CraneModelError as exc:
         return ChartCell(radius_m, boom_length_m, None, None, None, str(exc))
-    return ChartCell(radius_m, boom_length_m, a.max_load_kg, a.limit, a.governing_support_name, None)
+    return ChartCell(
+        radius_m, boom_length_m, a.max_load_kg, a.limit, a.governing_support_name, None
+    )
 
 
 def load_chart(
@@ -61,7 +63,9 @@ def load_chart(
 def chart_csv(cells: Sequence[ChartCell]) -> str:
     out = io.StringIO()
     writer = csv.writer(out)
-    writer.writerow(["boom_length_m", "radius_m", "max_load_kg", "limit", "governing_support", "error"])
+    writer.writerow(
+        ["boom_length_m", "radius_m", "max_load_kg", "limit", "governing_support", "error"]
+    )
     for c in cells:
         writer.writerow(
             [

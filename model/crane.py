@@ -167,7 +167,9 @@ def _number(name: str, entry: Any) -> tuple[float, str, str]:
     if entry.get("unit") != unit:
         raise ParameterError(f"{name}: unit must be {unit!r}, got {entry.get('unit')!r}")
     if not low <= value <= high:
-        raise ParameterError(f"{name}={value} is outside the plausible range [{low}, {high}] {unit}")
+        raise ParameterError(
+            f"{name}={value} is outside the plausible range [{low}, {high}] {unit}"
+        )
     source = entry.get("source")
     if not isinstance(source, str) or len(source.strip()) < 3:
         raise ParameterError(f"{name}: every value needs a source or reasoning")

@@ -27,11 +27,11 @@ class Linearisation:
     def natural_frequencies_hz(self) -> np.ndarray:
         """Undamped natural frequencies, ascending (Hz)."""
         eig = scipy.linalg.eigh(self.stiffness, self.mass, eigvals_only=True)
-        return np.sqrt(np.clip(eig, 0.0, None)) / (2 * np.pi)
+        return np.asarray(np.sqrt(np.clip(eig, 0.0, None)) / (2 * np.pi))
 
     def modes(self) -> tuple[np.ndarray, np.ndarray]:
         eig, vec = scipy.linalg.eigh(self.stiffness, self.mass)
-        return np.sqrt(np.clip(eig, 0.0, None)) / (2 * np.pi), vec
+        return np.asarray(np.sqrt(np.clip(eig, 0.0, None)) / (2 * np.pi)), vec
 
 
 def linearise(scenario: Scenario, static: StaticState | None = None) -> Linearisation:
@@ -63,4 +63,4 @@ def linearise(scenario: Scenario, static: StaticState | None = None) -> Linearis
     return Linearisation(mass[idx], stiffness, c_full[idx], moving)
 
 
-__all__ = ["Linearisation", "linearise", "FFI"]
+__all__ = ["FFI", "Linearisation", "linearise"]

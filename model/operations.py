@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Literal, Union
+from typing import Literal
 
 from model.crane import CraneParameters
 from model.errors import InputRangeError
@@ -104,13 +104,15 @@ class Driving:
     type: Literal["driving"] = "driving"
 
 
-Operation = Union[Static, Slewing, Luffing, Hoisting, Telescoping, Driving]
+Operation = Static | Slewing | Luffing | Hoisting | Telescoping | Driving
 
 
 def _speed(field: str, given: float | None, default: float, maximum: float) -> float:
     v = default if given is None else given
     if not 0 < v <= maximum:
-        raise InputRangeError(field, v, f"0 < speed <= {maximum}", "speed outside the drive's range")
+        raise InputRangeError(
+            field, v, f"0 < speed <= {maximum}", "speed outside the drive's range"
+        )
     return v
 
 
@@ -133,8 +135,12 @@ def profiles(operations: tuple[Operation, ...], crane: CraneParameters) -> list[
             prof = Profile(
                 SLEW,
                 math.radians(op.angle_deg),
-                _speed("speed_rad_per_s", op.speed_rad_per_s, c["slewing_speed_default_rad_per_s"],
-                       c["slewing_speed_max_rad_per_s"]),
+                _speed(
+                    "speed_rad_per_s",
+                    op.speed_rad_per_s,
+                    c["slewing_speed_default_rad_per_s"],
+                    c["slewing_speed_max_rad_per_s"],
+                ),
                 _ramp("ramp_s", op.ramp_s, c["slewing_ramp_default_s"]),
                 op.start_s,
             )
@@ -142,8 +148,12 @@ def profiles(operations: tuple[Operation, ...], crane: CraneParameters) -> list[
             prof = Profile(
                 LUFF,
                 math.radians(op.angle_deg),
-                _speed("speed_rad_per_s", op.speed_rad_per_s, c["luffing_speed_default_rad_per_s"],
-                       c["luffing_speed_max_rad_per_s"]),
+                _speed(
+                    "speed_rad_per_s",
+                    op.speed_rad_per_s,
+                    c["luffing_speed_default_rad_per_s"],
+                    c["luffing_speed_max_rad_per_s"],
+                ),
                 _ramp("ramp_s", op.ramp_s, c["luffing_ramp_default_s"]),
                 op.start_s,
             )
@@ -152,8 +162,12 @@ def profiles(operations: tuple[Operation, ...], crane: CraneParameters) -> list[
             prof = Profile(
                 ROPE,
                 -op.distance_m,
-                _speed("speed_m_per_s", op.speed_m_per_s, c["hoisting_speed_default_m_per_s"],
-                       c["hoisting_speed_max_m_per_s"]),
+                _speed(
+                    "speed_m_per_s",
+                    op.speed_m_per_s,
+                    c["hoisting_speed_default_m_per_s"],
+                    c["hoisting_speed_max_m_per_s"],
+                ),
                 _ramp("ramp_s", op.ramp_s, c["hoisting_ramp_default_s"]),
                 op.start_s,
             )
@@ -161,8 +175,12 @@ def profiles(operations: tuple[Operation, ...], crane: CraneParameters) -> list[
             prof = Profile(
                 LENGTH,
                 op.distance_m,
-                _speed("speed_m_per_s", op.speed_m_per_s, c["telescoping_speed_default_m_per_s"],
-                       c["telescoping_speed_max_m_per_s"]),
+                _speed(
+                    "speed_m_per_s",
+                    op.speed_m_per_s,
+                    c["telescoping_speed_default_m_per_s"],
+                    c["telescoping_speed_max_m_per_s"],
+                ),
                 _ramp("ramp_s", op.ramp_s, c["telescoping_ramp_default_s"]),
                 op.start_s,
             )
@@ -170,8 +188,12 @@ def profiles(operations: tuple[Operation, ...], crane: CraneParameters) -> list[
             prof = Profile(
                 TRAVEL,
                 op.distance_m,
-                _speed("speed_m_per_s", op.speed_m_per_s, c["travel_speed_default_m_per_s"],
-                       c["travel_speed_max_m_per_s"]),
+                _speed(
+                    "speed_m_per_s",
+                    op.speed_m_per_s,
+                    c["travel_speed_default_m_per_s"],
+                    c["travel_speed_max_m_per_s"],
+                ),
                 _ramp("ramp_s", op.ramp_s, c["travel_ramp_default_s"]),
                 op.start_s,
             )

@@ -17,16 +17,16 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from model.configuration import GRAVITY_M_PER_S2, Configuration
-from model.errors import IntegrationError, InputRangeError
+from model.errors import InputRangeError, IntegrationError
 from model.layout import INPUTS_SHA256, SUPPORT_NAMES
 from model.operations import Hoisting, Operation, Static
 from model.simulation import Scenario, SimulationResult, simulate
 from model.static_limits import (
     ASME_FRACTION,
     StaticLimits,
+    StaticSweep,
     capacity_kg,
     hoisting_factor_en13001,
-    StaticSweep,
     slew_angles_deg,
     static_liftoff,
     static_tipping,
@@ -128,7 +128,10 @@ def probe(q: LiftQuery, load_kg: float) -> Probe:
 
         st = initial_static(sc)
         res = simulate(
-            sc, sample_dt_s=0.0, stop_on_liftoff=False, static=st,
+            sc,
+            sample_dt_s=0.0,
+            stop_on_liftoff=False,
+            static=st,
             force_threshold_n=_thresholds(q, st.support_forces_n),
         )
     except IntegrationError as exc:
@@ -179,7 +182,9 @@ def max_load(q: LiftQuery) -> MaxLoadAnswer:
 
     def run(load: float) -> Probe:
         if len(probes) >= MAX_SIMULATIONS:
-            raise IntegrationError(-2, "the search did not converge within its simulation budget", 0)
+            raise IntegrationError(
+                -2, "the search did not converge within its simulation budget", 0
+            )
         pr = probe(q, min(cap, max(0.0, load)))
         probes.append(pr)
         return pr
@@ -233,7 +238,9 @@ def max_load(q: LiftQuery) -> MaxLoadAnswer:
                 m_hi *= 0.5
             side = -1
             if upper.load_kg - lower.load_kg > _tolerance(q, lower.load_kg):
-                nxt = run(min(upper.load_kg - 1e-6, lower.load_kg + 0.8 * _tolerance(q, lower.load_kg)))
+                nxt = run(
+                    min(upper.load_kg - 1e-6, lower.load_kg + 0.8 * _tolerance(q, lower.load_kg))
+                )
                 if nxt.permitted:
                     lower, m_lo = nxt, nxt.margin_n or 0.0
                 else:
@@ -314,8 +321,11 @@ def _answer(
                 )
     # Boom: peak vertical tip deflection over the static one with the load hanging.
     loaded = solve_for_radius(
-        cfg.with_(load_kg=lower.load_kg), q.radius_m, q.boom_length_m,
-        math.radians(q.slew_start_deg), q.rope_length_m,
+        cfg.with_(load_kg=lower.load_kg),
+        q.radius_m,
+        q.boom_length_m,
+        math.radians(q.slew_start_deg),
+        q.rope_length_m,
     )
     static_tip = abs(loaded.q[8] * loaded.q[15])
     df_boom = res.max_abs_tip_deflection_vertical_m / static_tip if static_tip > 0 else None

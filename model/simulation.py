@@ -10,7 +10,7 @@ import numpy as np
 from model.configuration import GRAVITY_M_PER_S2, Configuration
 from model.errors import InputRangeError, IntegrationError
 from model.evaluate import mass_forcing, points
-from model.layout import LATERAL, LENGTH, LUFF, N, NY, ROPE, SAMPLE_STRIDE, SLEW, TRAVEL
+from model.layout import LENGTH, LUFF, NY, ROPE, SAMPLE_STRIDE, SLEW, TRAVEL, N
 from model.native.loader import FFI, LIB
 from model.operations import Operation, Profile, Static, load_on_ground, profiles
 from model.statics import StaticState, solve_for_radius, solve_static
@@ -84,7 +84,7 @@ class SimulationResult:
     @property
     def energy_balance_j(self) -> np.ndarray:
         """E_k + E_p + dissipated - drive work - contact work: constant when consistent."""
-        return (
+        return np.asarray(
             self.kinetic_j
             + self.potential_gravity_j
             + self.potential_elastic_j
@@ -131,7 +131,9 @@ def _drive_stiffness(cfg: Configuration, j: int, boom_length_m: float) -> float:
         return c["telescoping_drive_stiffness_n_per_m"]
     if cfg.support == "outriggers":
         return c["outrigger_horizontal_stiffness_n_per_m"]
-    return c["travel_drive_stiffness_n_per_m"] if j == TRAVEL else c["tyre_lateral_stiffness_n_per_m"]
+    return (
+        c["travel_drive_stiffness_n_per_m"] if j == TRAVEL else c["tyre_lateral_stiffness_n_per_m"]
+    )
 
 
 def build_drives(scenario: Scenario, st: StaticState, p: np.ndarray) -> tuple[object, object]:
@@ -152,7 +154,11 @@ def build_drives(scenario: Scenario, st: StaticState, p: np.ndarray) -> tuple[ob
         if j in profs:
             pr = profs[j]
             d.travel, d.v_max, d.t_acc, d.t_dec, d.t0 = (
-                pr.travel, pr.speed, pr.ramp_s, pr.ramp_s, pr.start_s
+                pr.travel,
+                pr.speed,
+                pr.ramp_s,
+                pr.ramp_s,
+                pr.start_s,
             )
         if modes[j] != MODE_SERVO:
             continue
@@ -207,7 +213,9 @@ def simulate(
     p = cfg.parameter_vector(suspended=True)
     drives, contact = build_drives(scenario, st, p)
     profs = profiles(scenario.operations, c)
-    t_end = duration_s if duration_s is not None else default_duration_s(scenario, profs, st.q[ROPE])
+    t_end = (
+        duration_s if duration_s is not None else default_duration_s(scenario, profs, st.q[ROPE])
+    )
     if not 0.1 <= t_end <= 600.0:
         raise InputRangeError("duration_s", t_end, "0.1 to 600 s", "simulated time out of range")
     y0 = np.zeros(NY)

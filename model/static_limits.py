@@ -16,8 +16,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from model.configuration import GRAVITY_M_PER_S2, Configuration
-from model.operations import Hoisting, Operation, Slewing
 from model.layout import ROPE
+from model.operations import Hoisting, Operation, Slewing
 from model.statics import StaticState, solve_for_radius, solve_static
 
 ASME_FRACTION = {"outriggers": 0.85, "tyres": 0.75}
@@ -50,8 +50,9 @@ def slew_angles_deg(operations: tuple[Operation, ...], start_deg: float) -> np.n
     return np.asarray(start_deg + np.linspace(0.0, travel, n + 1))
 
 
-def _state(cfg: Configuration, load: float, radius: float, boom: float, slew_deg: float,
-           rope: float | None) -> StaticState:
+def _state(
+    cfg: Configuration, load: float, radius: float, boom: float, slew_deg: float, rope: float | None
+) -> StaticState:
     return solve_for_radius(cfg.with_(load_kg=load), radius, boom, math.radians(slew_deg), rope)
 
 
@@ -86,7 +87,10 @@ def sweep(
         rows.append(
             [
                 solve_static(
-                    cfg.with_(load_kg=load), boom_length_m, ref.elevation_rad, float(ref.q[ROPE]),
+                    cfg.with_(load_kg=load),
+                    boom_length_m,
+                    ref.elevation_rad,
+                    float(ref.q[ROPE]),
                     math.radians(a),
                 ).support_forces_n
                 for a in slew_deg
@@ -134,7 +138,12 @@ def support_polygon(cfg: Configuration) -> np.ndarray:
     """Support points (x, y) in frame 2 at rest, S0..S3, m."""
     g = cfg.support_geometry()
     return np.array(
-        [[-g["L4"], -g["L1"] / 2], [g["L5"], -g["L2"] / 2], [g["L5"], g["L2"] / 2], [-g["L4"], g["L1"] / 2]]
+        [
+            [-g["L4"], -g["L1"] / 2],
+            [g["L5"], -g["L2"] / 2],
+            [g["L5"], g["L2"] / 2],
+            [-g["L4"], g["L1"] / 2],
+        ]
     )
 
 

@@ -11,7 +11,7 @@ import scipy.optimize
 from model.configuration import GRAVITY_M_PER_S2, Configuration
 from model.errors import InputRangeError, StaticEquilibriumError
 from model.evaluate import forcing, points
-from model.layout import ELASTIC, LENGTH, LUFF, N, ROPE, SLEW
+from model.layout import ELASTIC, LENGTH, LUFF, ROPE, SLEW, N
 
 _FD_STEP = 1e-7  # central-difference step on the elastic coordinates (rad or m)
 LOAD_CLEARANCE_M = 1.5  # default rope: load centre this far above the ground
@@ -30,7 +30,7 @@ class StaticState:
     @property
     def support_forces_n(self) -> np.ndarray:
         """c_t,i xi_i,st (N), S0..S3."""
-        return np.array(self.config.ground_stiffness_n_per_m()) * self.q[:4]
+        return np.asarray(np.array(self.config.ground_stiffness_n_per_m()) * self.q[:4])
 
     @property
     def radius_m(self) -> float:
@@ -48,7 +48,9 @@ def radius_of(config: Configuration, q: np.ndarray, p: np.ndarray) -> float:
     return float(math.hypot(d[0], d[1]))
 
 
-def default_rope_length_m(config: Configuration, boom_length_m: float, elevation_rad: float) -> float:
+def default_rope_length_m(
+    config: Configuration, boom_length_m: float, elevation_rad: float
+) -> float:
     """Rope (tip to load centre) leaving the load centre 1.5 m above the ground, at least 1 m."""
     c = config.crane
     tip_height = (
@@ -140,7 +142,10 @@ def check_boom_length(config: Configuration, boom_length_m: float) -> None:
     lo, hi = c["boom_length_min_m"], c["boom_length_max_m"]
     if not lo <= boom_length_m <= hi:
         raise InputRangeError(
-            "boom_length_m", boom_length_m, f"{lo} to {hi} m", "boom length outside the crane's range"
+            "boom_length_m",
+            boom_length_m,
+            f"{lo} to {hi} m",
+            "boom length outside the crane's range",
         )
 
 
@@ -155,7 +160,10 @@ def solve_for_radius(
     """Static state whose loaded radius (boom deflection included) is radius_m (to 0.1 mm)."""
     check_boom_length(config, boom_length_m)
     c = config.crane
-    e_min, e_max = math.radians(c["boom_elevation_min_deg"]), math.radians(c["boom_elevation_max_deg"])
+    e_min, e_max = (
+        math.radians(c["boom_elevation_min_deg"]),
+        math.radians(c["boom_elevation_max_deg"]),
+    )
     foot = c["boom_foot_behind_axis_m"]
 
     def state(e: float) -> StaticState:

@@ -34,7 +34,9 @@ def check_configuration(cfg: Configuration) -> None:
         ("slope_transverse_deg", cfg.slope_transverse_deg),
     ):
         if not (math.isfinite(value) and abs(value) <= SLOPE_DEG):
-            raise InputRangeError(name, value, f"-{SLOPE_DEG} to {SLOPE_DEG} deg", "slope too steep")
+            raise InputRangeError(
+                name, value, f"-{SLOPE_DEG} to {SLOPE_DEG} deg", "slope too steep"
+            )
     cap = cfg.crane["rated_capacity_kg"]
     if not (math.isfinite(cfg.load_kg) and 0.0 <= cfg.load_kg <= cap):
         raise InputRangeError("load_kg", cfg.load_kg, f"0 to {cap} kg", "load outside the capacity")

@@ -47,7 +47,8 @@ VARIANTS: dict[str, Variant] = {
         ),
         Variant(
             "I",
-            "Fig. 11 curve I: xi_0..xi_8 (ground, outriggers, chassis, boom); no sway, rigid bearing",
+            "Fig. 11 curve I: xi_0..xi_8 (ground, outriggers, chassis, boom); no sway; "
+            "rigid bearing",
             frozenset(range(9)),
             False,
         ),

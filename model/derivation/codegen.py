@@ -35,7 +35,7 @@ def inputs_hash() -> str:
     return digest.hexdigest()
 
 
-class _Printer(C99CodePrinter):
+class _Printer(C99CodePrinter):  # type: ignore[misc]
     def _print_Pow(self, expr: sp.Pow) -> str:
         base, exp = expr.as_base_exp()
         if exp.is_Integer and 1 < int(exp) <= 4:

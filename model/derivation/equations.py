@@ -73,7 +73,7 @@ def derive() -> Equations:
     add_rotation(kin.carrier, sp.diag(P["I_cx"], P["I_cy"], P["I_cz"]))
     for support in kin.supports:
         add_point(P["m_o"], support)
-    # Superstructure (E_k3: slewing platform, operator's cab, crane power unit), counterweight (E_k4).
+    # Superstructure (E_k3: platform, operator's cab, crane power unit); counterweight (E_k4).
     add_point(P["m_s"], kin.superstructure_cg)
     add_rotation(kin.superstructure, sp.diag(P["I_sx"], P["I_sy"], P["I_sz"]))
     add_point(P["m_cw"], kin.counterweight)

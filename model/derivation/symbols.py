@@ -20,7 +20,10 @@ PARAMETERS: list[tuple[str, str, str]] = [
     ("g_x2", "m/s^2", "gravity vector, x component in the sloped-ground frame 2"),
     ("g_y2", "m/s^2", "gravity vector, y component in frame 2"),
     ("g_z2", "m/s^2", "gravity vector, z component in frame 2 (negative)"),
-    *[(f"c_t{i}", "N/m", f"ground stiffness under support S{i} (c_p x pad area)") for i in range(4)],
+    *[
+        (f"c_t{i}", "N/m", f"ground stiffness under support S{i} (c_p x pad area)")
+        for i in range(4)
+    ],
     *[(f"c_h{i}", "N/m", f"outrigger (or tyre) stiffness of support S{i}") for i in range(4)],
     *[(f"b_t{i}", "N s/m", f"ground damping under support S{i}") for i in range(4)],
     ("L1", "m", "transverse distance of supports S0, S3 (front pair)"),
@@ -49,7 +52,11 @@ PARAMETERS: list[tuple[str, str, str]] = [
     ("d_b4", "N s/m", "damping of xi_4"),
     ("d_b5", "N s/m", "damping of xi_5"),
     ("d_b6", "N s/m", "damping of xi_6"),
-    ("m_s", "kg", "superstructure mass (slewing platform, operator's cab, crane power unit, winch)"),
+    (
+        "m_s",
+        "kg",
+        "superstructure mass (slewing platform, operator's cab, crane power unit, winch)",
+    ),
     ("x_s", "m", "superstructure centre of mass, x in frame 4b relative to O4"),
     ("z_s", "m", "superstructure centre of mass, z in frame 4b relative to O4"),
     ("I_sx", "kg m^2", "superstructure moment of inertia about its centre, x4b"),

@@ -28,13 +28,11 @@ def _cdef() -> str:
             continue
         lines.append(line)
     text = "\n".join(lines)
-    return (
-        text.replace("CRANE_NY", "39").replace("CRANE_NQ", "18")
-        + "\nvoid crane_mass_forcing(const double *q, const double *u, const double *p, double *out);"
-        + "\nvoid crane_energy(const double *q, const double *u, const double *p, double *out);"
-        + "\nvoid crane_dissipation(const double *q, const double *u, const double *p, double *out);"
-        + "\nvoid crane_points(const double *q, const double *u, const double *p, double *out);\n"
+    signatures = "".join(
+        f"void crane_{name}(const double *q, const double *u, const double *p, double *out);\n"
+        for name in ("mass_forcing", "energy", "dissipation", "points")
     )
+    return text.replace("CRANE_NY", "39").replace("CRANE_NQ", "18") + "\n" + signatures
 
 
 def builder() -> FFI:

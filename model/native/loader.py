@@ -7,7 +7,7 @@ from typing import Any
 from model.errors import NativeBuildMissing
 
 try:
-    from model.native._crane import ffi, lib  # type: ignore[import-not-found]
+    from model.native._crane import ffi, lib
 except ImportError as exc:  # pragma: no cover - exercised only on an unbuilt checkout
     raise NativeBuildMissing(
         "the compiled crane model is missing: run `python -m model.native.build` "

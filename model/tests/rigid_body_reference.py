@@ -34,7 +34,12 @@ def build(cfg: Configuration, q_static: np.ndarray, boom_points: int = 4000) -> 
     a = np.array([k[0] / 2 * (r - 1), -k[1] / 2 * r, -k[2] / 2 * r, k[3] / 2 * (r - 1)])
     b = np.array([k[0], -k[1], -k[2], k[3]]) / (2 * L6)
     cc = np.array(
-        [k[0] * L5 / (L1 * L6), k[1] * L4 / (L2 * L6), -k[2] * L4 / (L2 * L6), -k[3] * L5 / (L1 * L6)]
+        [
+            k[0] * L5 / (L1 * L6),
+            k[1] * L4 / (L2 * L6),
+            -k[2] * L4 / (L2 * L6),
+            -k[3] * L5 / (L1 * L6),
+        ]
     )
     elev = q_static[12] - q_static[14]
     length, xi7, xi8, rope = q_static[15], q_static[7], q_static[8], q_static[13]
@@ -51,25 +56,33 @@ def build(cfg: Configuration, q_static: np.ndarray, boom_points: int = 4000) -> 
         (
             c["counterweight_mass_kg"],
             foot
-            + np.array([-c["counterweight_behind_foot_m"], 0.0, c["counterweight_height_above_foot_m"]]),
+            + np.array(
+                [-c["counterweight_behind_foot_m"], 0.0, c["counterweight_height_above_foot_m"]]
+            ),
         ),
     ]
     s = (np.arange(boom_points) + 0.5) / boom_points
     density = 1 - c["boom_mass_taper"] * s
     dm = c["boom_mass_kg"] * density / density.sum()
     for si, mi in zip(s, dm, strict=True):
-        pts.append((float(mi), foot + si * length * axis + si**2 * length * (xi7 * side - xi8 * normal)))
+        pts.append(
+            (float(mi), foot + si * length * axis + si**2 * length * (xi7 * side - xi8 * normal))
+        )
     tip = foot + length * axis + length * (xi7 * side - xi8 * normal)
     pts.append((c["boom_head_mass_kg"], tip))
     load_mass = cfg.suspended_mass_kg
 
     mass = np.zeros((4, 4))
-    for m, (x, y, z) in pts + [(load_mass, tip)]:
+    for m, (x, y, z) in [*pts, (load_mass, tip)]:
         g_rows = np.vstack([-z * b, -z * cc, a + y * cc + x * b])
         mass += m * g_rows.T @ g_rows
     rot = np.vstack([cc, -b, np.zeros(4)])
     inertia_c = np.diag(
-        [c["carrier_inertia_roll_kg_m2"], c["carrier_inertia_pitch_kg_m2"], c["carrier_inertia_yaw_kg_m2"]]
+        [
+            c["carrier_inertia_roll_kg_m2"],
+            c["carrier_inertia_pitch_kg_m2"],
+            c["carrier_inertia_yaw_kg_m2"],
+        ]
     )
     inertia_s = np.diag(
         [
@@ -83,7 +96,7 @@ def build(cfg: Configuration, q_static: np.ndarray, boom_points: int = 4000) -> 
     moment_z = sum(m * p[2] for m, p in pts) + load_mass * tip[2]
     stiffness = np.diag(ct * k) - GRAVITY_M_PER_S2 * moment_z * (np.outer(b, b) + np.outer(cc, cc))
     del rope
-    return RigidCrane(mass, stiffness, (a, b, cc), pts + [(load_mass, tip)])
+    return RigidCrane(mass, stiffness, (a, b, cc), [*pts, (load_mass, tip)])
 
 
 def natural_frequencies_hz(crane: RigidCrane) -> np.ndarray:
@@ -102,18 +115,25 @@ def support_forces_n(cfg: Configuration, q_static: np.ndarray, slew_rad: float) 
     a, b, cc = crane.maps
     geo = cfg.support_geometry()
     L4, L6 = geo["L4"], geo["L4"] + geo["L5"]
-    t0 = float(b @ q_static[:4]) + (q_static[4] - q_static[5]) / L6 + (
-        8 * L4 / L6**2 - 4 / L6
-    ) * q_static[6]
+    t0 = (
+        float(b @ q_static[:4])
+        + (q_static[4] - q_static[5]) / L6
+        + (8 * L4 / L6**2 - 4 / L6) * q_static[6]
+    )
     t1 = float(cc @ q_static[:4])
     turn = np.array(
-        [[math.cos(slew_rad), -math.sin(slew_rad), 0], [math.sin(slew_rad), math.cos(slew_rad), 0],
-         [0, 0, 1]]
+        [
+            [math.cos(slew_rad), -math.sin(slew_rad), 0],
+            [math.sin(slew_rad), math.cos(slew_rad), 0],
+            [0, 0, 1],
+        ]
     )
     q_gen = np.zeros(4)
     for index, (m, pos) in enumerate(crane.points):
         x, y, z = pos if index == 0 else turn @ pos  # the carrier does not slew
-        dz_dt0 = math.cos(t0) * x - math.sin(t0) * math.sin(t1) * y - math.sin(t0) * math.cos(t1) * z
+        dz_dt0 = (
+            math.cos(t0) * x - math.sin(t0) * math.sin(t1) * y - math.sin(t0) * math.cos(t1) * z
+        )
         dz_dt1 = math.cos(t0) * math.cos(t1) * y - math.cos(t0) * math.sin(t1) * z
         q_gen += -m * GRAVITY_M_PER_S2 * (a + dz_dt0 * b + dz_dt1 * cc)
     k = 1 + np.array(cfg.ground_stiffness_n_per_m()) / np.array(cfg.support_stiffness_n_per_m())

@@ -24,7 +24,9 @@ def _zero_crossing_period(t: np.ndarray, x: np.ndarray) -> float:
 
 def test_static_support_forces_add_up_to_the_weight() -> None:
     cfg = Configuration(load_kg=3000.0, compressibility_mn_per_m3=(30.0, 50.0, 80.0, 100.0))
-    st = initial_static(Scenario(config=cfg, boom_length_m=16.0, elevation_deg=50.0, slew_start_deg=35))
+    st = initial_static(
+        Scenario(config=cfg, boom_length_m=16.0, elevation_deg=50.0, slew_start_deg=35)
+    )
     total = st.support_forces_n.sum()
     assert abs(total - total_weight_n(cfg)) <= 1e-9 * total_weight_n(cfg)
 
@@ -54,8 +56,10 @@ def test_energy_is_conserved_without_damping_and_drives() -> None:
     e_start = energies(res.q[0], res.u[0], p)
     disturbance = (
         e_start["kinetic_j"]
-        + e_start["gravity_j"] - e_static["gravity_j"]
-        + e_start["elastic_j"] - e_static["elastic_j"]
+        + e_start["gravity_j"]
+        - e_static["gravity_j"]
+        + e_start["elastic_j"]
+        - e_static["elastic_j"]
     )
     assert disturbance > 10.0  # a real disturbance, J
     total = res.kinetic_j + res.potential_gravity_j + res.potential_elastic_j
@@ -64,7 +68,9 @@ def test_energy_is_conserved_without_damping_and_drives() -> None:
 
 
 def test_energy_balance_with_drives_and_damping(paper_slewing: Scenario) -> None:
-    res = simulate(paper_slewing, duration_s=40.0, sample_dt_s=0.05, stop_on_liftoff=False, rtol=1e-9)
+    res = simulate(
+        paper_slewing, duration_s=40.0, sample_dt_s=0.05, stop_on_liftoff=False, rtol=1e-9
+    )
     balance = res.energy_balance_j
     scale = max(np.max(np.abs(res.drive_work_j)), np.max(res.kinetic_j), np.max(res.dissipated_j))
     assert scale > 100.0

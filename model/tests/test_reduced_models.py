@@ -42,5 +42,7 @@ def test_reduced_models_agree_with_full_model_statically() -> None:
     base = Scenario(config=cfg, boom_length_m=12.0, elevation_deg=55.0)
     full = simulate(base, duration_s=2.0, sample_dt_s=0.1)
     for name in ("I", "II", "III", "IV"):
-        res = simulate(Scenario(**{**base.__dict__, "variant": name}), duration_s=2.0, sample_dt_s=0.1)
+        res = simulate(
+            Scenario(**{**base.__dict__, "variant": name}), duration_s=2.0, sample_dt_s=0.1
+        )
         np.testing.assert_allclose(res.support_forces_n[-1], full.support_forces_n[-1], rtol=1e-6)

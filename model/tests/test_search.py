@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import math
 from dataclasses import replace
 
@@ -49,8 +50,13 @@ def test_reserve_lowers_the_answer(paper_answer) -> None:  # type: ignore[no-unt
 
 def test_slow_operation_approaches_the_static_limit() -> None:
     slow = (Slewing(angle_deg=30.0, speed_rad_per_s=0.01, ramp_s=25.0),)
-    q = LiftQuery(config=Configuration(damping=True), radius_m=9.0, boom_length_m=14.0,
-                  operations=slow, slew_start_deg=75.0)
+    q = LiftQuery(
+        config=Configuration(damping=True),
+        radius_m=9.0,
+        boom_length_m=14.0,
+        operations=slow,
+        slew_start_deg=75.0,
+    )
     a = max_load(q)
     assert a.max_load_kg == pytest.approx(a.static_limits.lift_off_kg, rel=0.01)
     assert a.max_load_kg <= a.static_limits.lift_off_kg * 1.001
@@ -64,8 +70,11 @@ def test_static_liftoff_of_model_II_matches_rigid_body_statics() -> None:
     loads = (0.0, 2000.0)
     for load in loads:
         c = cfg.with_(load_kg=load)
-        st = initial_static(Scenario(config=c, boom_length_m=boom, radius_m=radius,
-                                     slew_start_deg=slew, variant="II"))
+        st = initial_static(
+            Scenario(
+                config=c, boom_length_m=boom, radius_m=radius, slew_start_deg=slew, variant="II"
+            )
+        )
         forces.append(rigid_body_reference.support_forces_n(c, st.q, math.radians(slew)))
         np.testing.assert_allclose(forces[-1], st.support_forces_n, rtol=1e-3)
     slope = (forces[1] - forces[0]) / (loads[1] - loads[0])
@@ -76,31 +85,47 @@ def test_static_liftoff_of_model_II_matches_rigid_body_statics() -> None:
 
 
 def test_max_load_does_not_rise_with_radius() -> None:
-    base = LiftQuery(config=Configuration(), boom_length_m=14.0,
-                     operations=(Slewing(angle_deg=45.0, speed_rad_per_s=0.1),), slew_start_deg=45)
+    base = LiftQuery(
+        config=Configuration(),
+        boom_length_m=14.0,
+        operations=(Slewing(angle_deg=45.0, speed_rad_per_s=0.1),),
+        slew_start_deg=45,
+    )
     loads = [max_load(replace(base, radius_m=r)).max_load_kg for r in (6.0, 8.0, 10.0, 12.0)]
-    assert all(a >= b for a, b in zip(loads, loads[1:], strict=False)), loads
+    assert all(a >= b for a, b in itertools.pairwise(loads)), loads
 
 
 def test_mirrored_slewing_gives_the_same_answer() -> None:
     base = LiftQuery(config=Configuration(), radius_m=10.0, boom_length_m=14.0)
     right = max_load(replace(base, operations=(Slewing(angle_deg=90.0),)))
     left = max_load(replace(base, operations=(Slewing(angle_deg=-90.0),)))
-    assert right.max_load_kg == pytest.approx(left.max_load_kg, abs=max(10.0, 0.005 * right.max_load_kg))
-    assert {right.governing_support_name, left.governing_support_name} == {"rear-left", "rear-right"}
+    assert right.max_load_kg == pytest.approx(
+        left.max_load_kg, abs=max(10.0, 0.005 * right.max_load_kg)
+    )
+    assert {right.governing_support_name, left.governing_support_name} == {
+        "rear-left",
+        "rear-right",
+    }
 
 
 def test_unstable_configuration_is_reported() -> None:
-    q = LiftQuery(config=Configuration(support="tyres"), radius_m=18.0, boom_length_m=21.0,
-                  slew_start_deg=90.0)
+    q = LiftQuery(
+        config=Configuration(support="tyres"),
+        radius_m=18.0,
+        boom_length_m=21.0,
+        slew_start_deg=90.0,
+    )
     a = max_load(q)
     assert a.limit == "unstable" and a.max_load_kg == 0.0
     assert "unstable" in a.message
 
 
 def test_capacity_governs_at_short_radius() -> None:
-    q = LiftQuery(config=Configuration(compressibility_mn_per_m3=(100.0,) * 4), radius_m=3.0,
-                  boom_length_m=8.5)
+    q = LiftQuery(
+        config=Configuration(compressibility_mn_per_m3=(100.0,) * 4),
+        radius_m=3.0,
+        boom_length_m=8.5,
+    )
     a = max_load(q)
     assert a.limit == "capacity"
     assert a.max_load_kg == pytest.approx(16000.0)
