@@ -71,6 +71,18 @@ VARIANTS: dict[str, Variant] = {
             False,
         ),
         Variant(
+            "no-sway",
+            "all coordinates but the load sway (xi_9, xi_10 frozen); compliant drives",
+            _ELASTIC_ALL - {9, 10},
+            True,
+        ),
+        Variant(
+            "no-horizontal-boom",
+            "all coordinates but the boom's horizontal bending (xi_7 frozen); compliant drives",
+            _ELASTIC_ALL - {7},
+            True,
+        ),
+        Variant(
             "pendulum",
             "rigid crane, rigid rope: only the load sways (xi_9, xi_10); for checks",
             frozenset({9, 10}),

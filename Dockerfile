@@ -1,0 +1,30 @@
+# Multi-stage: the build stage compiles the generated model (cffi, gcc); the runtime image has
+# neither sympy nor a compiler. Build: docker build --network host -t crane-loadchart .
+FROM python:3.12-slim AS build
+RUN apt-get update \
+ && apt-get install -y --no-install-recommends gcc libc6-dev \
+ && rm -rf /var/lib/apt/lists/*
+WORKDIR /src
+COPY pyproject.toml constraints.txt README.md ./
+COPY model ./model
+COPY app ./app
+RUN python -m venv /opt/venv \
+ && /opt/venv/bin/pip install --no-cache-dir --disable-pip-version-check -c constraints.txt cffi setuptools \
+ && /opt/venv/bin/python -m model.native.build \
+ && /opt/venv/bin/pip install --no-cache-dir --disable-pip-version-check -c constraints.txt . \
+ && rm -rf /opt/venv/lib/python3.12/site-packages/model/tests \
+ && /opt/venv/bin/python -c "import model.native.loader, app.main"
+
+FROM python:3.12-slim
+COPY --from=build /opt/venv /opt/venv
+RUN useradd --system --uid 10001 --no-create-home crane
+USER crane
+WORKDIR /tmp
+ENV PATH=/opt/venv/bin:$PATH \
+    PYTHONDONTWRITEBYTECODE=1 \
+    CRANE_HOST=0.0.0.0 \
+    CRANE_PORT=8000
+EXPOSE 8000
+HEALTHCHECK --interval=30s --timeout=5s --start-period=20s --retries=3 \
+  CMD ["python", "-c", "import os, sys, urllib.request; url = 'http://127.0.0.1:%s/healthz' % os.environ.get('CRANE_PORT', '8000'); sys.exit(0 if urllib.request.urlopen(url, timeout=4).status == 200 else 1)"]
+CMD ["python", "-m", "app"]

@@ -1,0 +1,34 @@
+"""Markdown table of a parameter set (docs/parameters.md is this module's output).
+
+Run: python -m model.parameter_table > docs/parameters.md
+"""
+
+from __future__ import annotations
+
+from model.crane import CraneParameters, get_crane
+
+
+def _number(value: float) -> str:
+    return f"{value:.6g}"
+
+
+def table(crane: CraneParameters) -> str:
+    lines = [
+        f"# Parameter set `{crane.crane_id}` (version {crane.version})",
+        "",
+        "Generated from `model/data/" + crane.crane_id + ".json` by "
+        "`python -m model.parameter_table`; do not edit (a test checks it is current).",
+        "",
+        crane.description,
+        "",
+        "| parameter | value | unit | source or reasoning |",
+        "| --- | --- | --- | --- |",
+    ]
+    for name, value in crane.values.items():
+        source = crane.sources[name].replace("|", "/")
+        lines.append(f"| `{name}` | {_number(value)} | {crane.units[name]} | {source} |")
+    return "\n".join(lines) + "\n"
+
+
+if __name__ == "__main__":
+    print(table(get_crane()), end="")

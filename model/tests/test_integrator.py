@@ -1,0 +1,90 @@
+"""The compiled integrator alone (DOPRI5 on a closed form), drive profiles, failures."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from model.configuration import Configuration
+from model.errors import IntegrationError
+from model.native.loader import FFI, LIB
+from model.operations import Hoisting, Profile, Slewing, profiles
+from model.simulation import Scenario, simulate
+
+
+@pytest.mark.parametrize("rtol", [1e-6, 1e-9])
+def test_dopri5_on_a_harmonic_oscillator(rtol: float) -> None:
+    x, v, n = FFI.new("double *"), FFI.new("double *"), FFI.new("long *")
+    omega, t_end = 2 * math.pi * 1.3, 10.0
+    LIB.dopri_oscillator(omega, t_end, rtol, rtol * 1e-2, x, v, n)
+    assert x[0] == pytest.approx(math.cos(omega * t_end), abs=100 * rtol)
+    assert v[0] == pytest.approx(-omega * math.sin(omega * t_end), abs=100 * rtol * omega)
+
+
+@pytest.mark.parametrize(
+    ("travel", "speed", "ramp"), [(2.0, 0.1, 2.0), (-0.3, 0.2, 3.0), (0.05, 0.5, 1.0)]
+)
+def test_profile_covers_the_travel_within_its_duration(
+    travel: float, speed: float, ramp: float
+) -> None:
+    prof = Profile(11, travel, speed, ramp, 0.5)
+    d = FFI.new("Drive *")
+    d.start, d.travel, d.v_max, d.t_acc, d.t_dec, d.t0 = 1.0, travel, speed, ramp, ramp, 0.5
+    r, rd, rdd = FFI.new("double *"), FFI.new("double *"), FFI.new("double *")
+    times = np.linspace(0.0, 0.5 + prof.duration_s + 1.0, 4001)
+    pos, vel, acc = [], [], []
+    for t in times:
+        LIB.crane_profile(d, t, r, rd, rdd)
+        pos.append(r[0])
+        vel.append(rd[0])
+        acc.append(rdd[0])
+    assert pos[-1] == pytest.approx(1.0 + travel, abs=1e-12)
+    assert max(abs(x) for x in vel) <= speed + 1e-12
+    assert max(abs(a) for a in acc) <= speed / ramp + 1e-12
+    # the speed integrates to the position (trapezoidal rule)
+    assert np.trapezoid(vel, times) == pytest.approx(travel, rel=1e-4, abs=1e-6)
+    end = 0.5 + prof.duration_s
+    LIB.crane_profile(d, end + 1e-9, r, rd, rdd)
+    assert abs(rd[0]) < 1e-6
+
+
+def test_repeated_drive_is_refused() -> None:
+    from model.crane import get_crane
+    from model.errors import InputRangeError
+
+    with pytest.raises(InputRangeError):
+        profiles((Slewing(), Slewing()), get_crane())
+
+
+def test_leaving_the_validated_range_is_an_error_not_a_result() -> None:
+    sc = Scenario(
+        config=Configuration(load_kg=1000.0),
+        boom_length_m=14.0,
+        elevation_deg=45.0,
+        initial_sway_deg=(26.0, 0.0),  # the validated range ends at 25 deg
+        operations=(Slewing(angle_deg=90.0),),
+    )
+    with pytest.raises(IntegrationError) as err:
+        simulate(sc, stop_on_liftoff=False)
+    assert "validated range" in err.value.reason and "xi_9" in err.value.reason
+
+
+def test_slack_rope_lifts_the_load_off_the_ground() -> None:
+    sc = Scenario(
+        config=Configuration(load_kg=2000.0),
+        boom_length_m=12.0,
+        elevation_deg=50.0,
+        operations=(Hoisting(distance_m=0.6, load_on_ground=True, slack_m=0.05),),
+    )
+    res = simulate(sc, sample_dt_s=0.005, stop_on_liftoff=False)
+    weight = sc.config.suspended_mass_kg * 9.80665
+    assert res.rope_force_n[0] == 0.0
+    assert res.load_contact_force_n[0] == pytest.approx(weight, rel=1e-6)
+    assert res.load_contact_force_n[-1] == 0.0  # lifted
+    assert np.max(res.rope_force_n) > weight  # dynamic factor above 1
+    assert res.max_rope_force_n >= np.max(res.rope_force_n) * (1 - 1e-9)
+    # energy bookkeeping holds with contact and drives
+    bal = res.energy_balance_j
+    assert np.max(np.abs(bal - bal[0])) < 1e-3 * np.max(np.abs(res.drive_work_j))
