@@ -35,6 +35,12 @@ def _cdef() -> str:
     return text.replace("CRANE_NY", "39").replace("CRANE_NQ", "18") + "\n" + signatures
 
 
+def extra_flags() -> list[str]:
+    """CRANE_NATIVE_CFLAGS, e.g. "-march=native": faster, but the build then runs only on CPUs
+    like the build machine's. Off by default so that images and wheels stay portable."""
+    return os.environ.get("CRANE_NATIVE_CFLAGS", "").split()
+
+
 def builder() -> FFI:
     ffi = FFI()
     ffi.cdef(_cdef())
@@ -43,7 +49,7 @@ def builder() -> FFI:
         '#include "simulator.h"\n#include "crane_model.h"\n',
         sources=[str(GENERATED / "crane_model.c"), str(SRC / "simulator.c"), str(SRC / "dopri5.c")],
         include_dirs=[str(SRC), str(GENERATED)],
-        extra_compile_args=["-O3", "-std=c99", "-fno-math-errno"],
+        extra_compile_args=["-O3", "-std=c99", "-fno-math-errno", *extra_flags()],
         libraries=["m"],
     )
     return ffi
