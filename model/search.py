@@ -137,10 +137,11 @@ def probe(q: LiftQuery, load_kg: float) -> Probe:
     except IntegrationError as exc:
         return Probe(load_kg, False, None, f"integration failed: {exc.reason}", None)
     reserve = np.array(_thresholds(q, res.static.support_forces_n))
-    margin = float(np.min(res.min_support_force_n - reserve))
+    # Safe side: a force may dip between monitored states by up to the monitoring allowance.
+    margin = float(np.min(res.min_support_force_n - res.monitoring_allowance_n - reserve))
     if margin >= 0:
         return Probe(load_kg, True, margin, "all supports kept down", res)
-    i = int(np.argmin(res.min_support_force_n - reserve))
+    i = int(np.argmin(res.min_support_force_n - res.monitoring_allowance_n - reserve))
     return Probe(load_kg, False, margin, f"support S{i} ({SUPPORT_NAMES[i]}) lifts off", res)
 
 

@@ -77,6 +77,9 @@ class SimulationResult:
     max_abs_tip_deflection_horizontal_m: float
     max_abs_bearing_tilt_rad: float
     max_rope_force_n: float  # over every accepted step and midpoint
+    # Bound on how far a support force can dip below its monitored values between two
+    # monitored states: max|F''| gap^2 / 8 (quadratic interpolation), N, per support.
+    monitoring_allowance_n: np.ndarray
     n_rhs: int
     n_steps: int
     n_rejected: int
@@ -303,6 +306,9 @@ def simulate(
         max_abs_tip_deflection_horizontal_m=float(res.max_abs_boom_deflection_h),
         max_abs_bearing_tilt_rad=float(res.max_abs_bearing),
         max_rope_force_n=float(res.max_rope_force),
+        monitoring_allowance_n=np.array(list(res.max_abs_force_rate2))
+        * float(res.max_monitor_gap_s) ** 2
+        / 8.0,
         n_rhs=int(res.n_rhs),
         n_steps=int(res.n_steps),
         n_rejected=int(res.n_rejected),

@@ -138,12 +138,19 @@ int crane_rhs(double t, const double *y, const double *p, const Drive *drives,
         }
     }
     double a[NQ * NQ], b[NQ];
-    for (int i = 0; i < nf; i++) {
-        int fi = free_idx[i];
-        double v = f[fi];
-        for (int c = 0; c < nc; c++) v -= mat(m, fi, constrained[c]) * acc[constrained[c]];
-        b[i] = v;
-        for (int k = 0; k <= i; k++) a[i * nf + k] = mat(m, fi, free_idx[k]);
+    if (nc == 0) { /* every coordinate moves: the lower triangle is the stored upper one */
+        for (int i = 0; i < NQ; i++) {
+            b[i] = f[i];
+            for (int k = 0; k <= i; k++) a[i * NQ + k] = m[k * NQ + i];
+        }
+    } else {
+        for (int i = 0; i < nf; i++) {
+            int fi = free_idx[i];
+            double v = f[fi];
+            for (int c = 0; c < nc; c++) v -= mat(m, fi, constrained[c]) * acc[constrained[c]];
+            b[i] = v;
+            for (int k = 0; k <= i; k++) a[i * nf + k] = mat(m, fi, free_idx[k]);
+        }
     }
     if (nf > 0) {
         if (cholesky(a, nf)) return STATUS_NOT_POSITIVE_DEFINITE;
@@ -343,6 +350,11 @@ int crane_simulate(const double *p, const double *y0, const Drive *drives,
                 n_samples++;
                 next_sample = n_samples * cfg->sample_dt;
             }
+            for (int i = 0; i < 4; i++) {
+                double f2 = fabs(ct[i] * w.k[6][NQ + i]);
+                if (f2 > res->max_abs_force_rate2[i]) res->max_abs_force_rate2[i] = f2;
+            }
+            if (0.5 * h > res->max_monitor_gap_s) res->max_monitor_gap_s = 0.5 * h;
             t = t_new;
             memcpy(y, w.y_new, sizeof(y));
             memcpy(w.k[0], w.k[6], sizeof(w.k[0]));

@@ -80,6 +80,8 @@ typedef struct {
     double max_abs_boom_deflection_h; /* |xi_7 xi_15|, m */
     double max_abs_bearing;           /* |xi_14|, rad */
     int n_samples;
+    double max_abs_force_rate2[4]; /* max |d2F_i/dt2| at accepted steps, N/s^2 */
+    double max_monitor_gap_s;      /* largest time between two monitored states, s */
     double y_final[CRANE_NY];
 } SimResult;
 
