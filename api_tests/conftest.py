@@ -31,6 +31,32 @@ STOP_TIMEOUT_S = 10.0
 API_KEY_1 = "test-key-0123456789abcdef"
 API_KEY_2 = "second-key-fedcba9876543210"
 CORS_ORIGIN = "http://tablet.example"
+JOB_DEADLINE_S = 90.0
+
+PAPER_SLEWING: dict[str, Any] = {
+    "radius_m": 9.0,
+    "boom_length_m": 14.0,
+    "ground": {"compressibility_mn_per_m3": 50.0},
+    "operation": {"type": "slewing", "angle_deg": 120.0, "speed_rad_per_s": 0.0675},
+}
+"""The paper's slewing case (section 3): radius 9 m, boom 14 m, c_p = 50 MN/m3, 120 deg."""
+
+
+def without(body: dict[str, Any], *keys: str) -> dict[str, Any]:
+    return {k: v for k, v in body.items() if k not in keys}
+
+
+def poll_job(client: httpx.Client, location: str, deadline_s: float = JOB_DEADLINE_S) -> Any:
+    """GET ``location`` until the job is done or failed (bounded); the last job view."""
+    deadline = time.monotonic() + deadline_s
+    while True:
+        response = client.get(location)
+        assert response.status_code == 200, response.text
+        view = response.json()
+        if view["status"] in ("done", "failed"):
+            return view
+        assert time.monotonic() < deadline, f"job not finished after {deadline_s} s: {view}"
+        time.sleep(0.25)
 
 
 def pytest_configure(config: pytest.Config) -> None:

@@ -63,7 +63,9 @@ def test_open_paths_need_no_key(auth_client: httpx.Client, path: str) -> None:
 
 
 def test_root_open(auth_client: httpx.Client) -> None:
-    assert auth_client.get("/", follow_redirects=False).status_code in (302, 307)
+    response = auth_client.get("/", follow_redirects=False)  # the tablet page
+    assert response.status_code == 200
+    assert response.headers["content-type"].startswith("text/html")
 
 
 def test_openapi_documents_api_key(auth_client: httpx.Client) -> None:

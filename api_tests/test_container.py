@@ -57,10 +57,21 @@ def image() -> str:
 
 def test_runtime_image_has_no_sympy_or_compiler(image: str) -> None:
     out = subprocess.run(
-        ["docker", "run", "--rm", "--network", "host", image, "python", "-c",
-         "import importlib.util as u, os, shutil; "
-         "print(u.find_spec('sympy') is None, shutil.which('gcc') is None, os.getuid() != 0)"],
-        capture_output=True, text=True, timeout=120,
+        [
+            "docker",
+            "run",
+            "--rm",
+            "--network",
+            "host",
+            image,
+            "python",
+            "-c",
+            "import importlib.util as u, os, shutil; "
+            "print(u.find_spec('sympy') is None, shutil.which('gcc') is None, os.getuid() != 0)",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
     )
     assert out.stdout.split() == ["True", "True", "True"], out.stderr
 
@@ -69,10 +80,26 @@ def test_container_answers_a_max_load_query(image: str) -> None:
     port = _free_port()
     name = f"crane-test-{uuid.uuid4().hex[:8]}"
     subprocess.run(
-        ["docker", "run", "-d", "--rm", "--name", name, "--network", "host",
-         "-e", "CRANE_HOST=127.0.0.1", "-e", f"CRANE_PORT={port}", "-e", "CRANE_WORKERS=1",
-         image],
-        check=True, capture_output=True, timeout=120,
+        [
+            "docker",
+            "run",
+            "-d",
+            "--rm",
+            "--name",
+            name,
+            "--network",
+            "host",
+            "-e",
+            "CRANE_HOST=127.0.0.1",
+            "-e",
+            f"CRANE_PORT={port}",
+            "-e",
+            "CRANE_WORKERS=1",
+            image,
+        ],
+        check=True,
+        capture_output=True,
+        timeout=120,
     )
     try:
         base = f"http://127.0.0.1:{port}"
@@ -101,7 +128,9 @@ def test_container_answers_a_max_load_query(image: str) -> None:
         assert answer["versions"]["crane_id"] == "ad16-class"
         inspect = subprocess.run(
             ["docker", "inspect", "--format", "{{json .Config.Healthcheck}}", image],
-            capture_output=True, text=True, timeout=30,
+            capture_output=True,
+            text=True,
+            timeout=30,
         )
         assert "healthz" in inspect.stdout
     finally:

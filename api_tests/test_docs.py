@@ -54,9 +54,3 @@ def test_openapi_json_served_and_referenced(client: httpx.Client) -> None:
     spec = client.get("/openapi.json")
     assert spec.status_code == 200
     assert spec.json()["openapi"].startswith("3.")
-
-
-def test_root_redirects_to_docs(client: httpx.Client) -> None:
-    response = client.get("/", follow_redirects=False)
-    assert response.status_code in (302, 307)
-    assert response.headers["location"].endswith("/docs")

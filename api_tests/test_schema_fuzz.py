@@ -21,6 +21,15 @@ OPERATIONS = [
     ("POST", "/v1/_test/compute"),
     ("POST", "/v1/_test/job"),
     ("GET", "/v1/jobs/{job_id}"),
+    ("GET", "/v1/jobs/{job_id}/result.csv"),
+    ("POST", "/v1/max-load"),
+    ("POST", "/v1/simulate"),
+    ("POST", "/v1/simulate/plot"),
+    ("POST", "/v1/load-chart"),
+    ("GET", "/v1/cranes"),
+    ("GET", "/v1/cranes/{crane_id}"),
+    ("GET", "/v1/ground-classes"),
+    ("GET", "/v1/models"),
 ]
 
 
@@ -30,7 +39,8 @@ def test_invalid_inputs_get_documented_4xx(server: Server, method: str, path: st
     schema = schemathesis.openapi.from_url(f"{server.base_url}/openapi.json", timeout=10)
     schema.config.update(base_url=server.base_url, request_timeout=HTTP_TIMEOUT.read)
     operation = schema[path][method]
-    # Invalid inputs only: valid ones would run the (deliberately slow) test computations.
+    # POST: invalid inputs only (valid ones would run simulations: seconds each, and the
+    # endpoints' own tests cover them). GET: valid inputs (cheap; unknown ids give 404).
     mode = GenerationMode.NEGATIVE if method == "POST" else GenerationMode.POSITIVE
 
     @settings(

@@ -32,7 +32,7 @@ class PoolError(Exception):
     """Base class of the pool's own failures (not of errors raised by the job itself)."""
 
 
-class PoolBusy(PoolError):  # noqa: N818 - public name of the interface
+class PoolBusy(PoolError):
     def __init__(self, retry_after_s: int, waiting: int, max_queue: int) -> None:
         super().__init__(f"compute pool busy: {waiting} jobs waiting (limit {max_queue})")
         self.retry_after_s = retry_after_s
@@ -40,7 +40,7 @@ class PoolBusy(PoolError):  # noqa: N818 - public name of the interface
         self.max_queue = max_queue
 
 
-class ComputeTimeout(PoolError):  # noqa: N818 - public name of the interface
+class ComputeTimeout(PoolError):
     def __init__(self, limit_s: float, setting: str, phase: Literal["queued", "running"]) -> None:
         super().__init__(f"computation exceeded {limit_s:g} s while {phase}")
         self.limit_s = limit_s
@@ -48,7 +48,7 @@ class ComputeTimeout(PoolError):  # noqa: N818 - public name of the interface
         self.phase = phase
 
 
-class WorkerDied(PoolError):  # noqa: N818 - public name of the interface
+class WorkerDied(PoolError):
     def __init__(self, exitcode: int | None) -> None:
         super().__init__(f"compute worker died (exit code {exitcode})")
         self.exitcode = exitcode

@@ -43,7 +43,7 @@ class Job:
         return self.status in ("done", "failed")
 
 
-class JobsBusy(Exception):  # noqa: N818 - mirrors PoolBusy
+class JobsBusy(Exception):
     """Too many unfinished jobs (HTTP 503)."""
 
     def __init__(self, active: int, max_active: int) -> None:

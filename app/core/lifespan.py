@@ -16,6 +16,7 @@ from app.core.jobs import JobStore
 log = logging.getLogger("app.lifespan")
 
 MODEL_BRIDGE = "app.services.model_bridge"  # imported by each worker at start
+MODEL_RUNS = "app.services.model_runs"  # the compiled model: preloaded in workers only
 STARTUP_WARM_UP_S = 60.0
 
 
@@ -32,7 +33,7 @@ def warn_if_exposed(settings: Settings) -> None:
 async def lifespan(app: FastAPI) -> AsyncIterator[None]:
     settings: Settings = app.state.settings
     warn_if_exposed(settings)
-    pool = ComputePool(settings.workers, settings.max_queue, preload=(MODEL_BRIDGE,))
+    pool = ComputePool(settings.workers, settings.max_queue, preload=(MODEL_BRIDGE, MODEL_RUNS))
     await pool.start()
     healthy = await pool.warm_up(timeout_s=STARTUP_WARM_UP_S)
     log.info(

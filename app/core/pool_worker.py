@@ -22,7 +22,7 @@ from typing import Any
 Reply = tuple[str, Any, str | None]
 
 
-class RemoteTraceback(Exception):  # noqa: N818 - named like concurrent.futures' own
+class RemoteTraceback(Exception):
     """Carries the worker's formatted traceback as the ``__cause__`` of a re-raised error."""
 
     def __init__(self, tb: str) -> None:

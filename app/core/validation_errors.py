@@ -87,12 +87,43 @@ def _field_error(
         message = f"Invalid JSON{where}: {ctx.get('error', message)}"
         return {"field": "body", "value": None, "message": message, "allowed": "a JSON object"}
     allowed = _schema_hint(index, request, err) if index is not None else None
+    parts = _client_loc(index, request, loc) if index is not None else list(loc)
+    value = None if kind == "missing" else json_safe(err.get("input"))
+    if kind in ("union_tag_invalid", "union_tag_not_found") and "discriminator" in ctx:
+        tag_name = str(ctx["discriminator"]).strip("'")  # point at the tag field itself
+        parts.append(tag_name)
+        value = value.get(tag_name) if isinstance(value, dict) else None
+        tags = _tags(index, request, loc) or ctx.get("expected_tags")
+        allowed = f"{tag_name} one of: {tags}" if tags else allowed
     return {
-        "field": ".".join(str(p) for p in loc) or "body",
-        "value": None if kind == "missing" else json_safe(err.get("input")),
+        "field": ".".join(str(p) for p in parts) or "body",
+        "value": value,
         "message": message,
         "allowed": allowed or _ctx_hint(ctx),
     }
+
+
+def _tags(index: SchemaIndex | None, request: Request, loc: tuple[Any, ...]) -> str | None:
+    if index is None or len(loc) < 2:
+        return None
+    path = request.url.path.removeprefix(request.scope.get("root_path", "").rstrip("/"))
+    root = index.root(path, request.method, str(loc[0]), str(loc[1]))
+    node = index.walk(root, loc[1:] if loc[0] == "body" else loc[2:]) if root else None
+    tags = index.discriminator_tags(node) if node is not None else []
+    return ", ".join(tags) or None
+
+
+def _client_loc(index: SchemaIndex, request: Request, loc: tuple[Any, ...]) -> list[Any]:
+    """The location as the client wrote it: union labels and tags removed."""
+    if len(loc) < 2:
+        return list(loc)
+    path = request.url.path.removeprefix(request.scope.get("root_path", "").rstrip("/"))
+    root = index.root(path, request.method, str(loc[0]), str(loc[1]))
+    if root is None:
+        return list(loc)
+    if loc[0] == "body":
+        return ["body", *index.field_parts(root, loc[1:])]
+    return [loc[0], loc[1], *index.field_parts(root, loc[2:])]
 
 
 def field_errors(request: Request, exc: RequestValidationError) -> list[dict[str, Any]]:

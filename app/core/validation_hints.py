@@ -72,6 +72,40 @@ class SchemaIndex:
             node = child
         return self.resolve(node)
 
+    def field_parts(self, node: Schema, parts: Sequence[str | int]) -> list[str | int]:
+        """``parts`` without union-member labels and discriminator tags.
+
+        Pydantic puts the member label (``'float'``, a ``Tag``) or the tag value (``'slewing'``)
+        of a union into an error's location; the client's field path has neither. A part is
+        kept when it is a list index, a property (of the node or one of its union members) or
+        a mapping key, and a last part outside a union is kept too (an unknown field's name).
+        """
+        kept: list[str | int] = []
+        current: Schema | None = node
+        for position, part in enumerate(parts):
+            if current is None:
+                kept.append(part)
+                continue
+            current = self.resolve(current)
+            last = position == len(parts) - 1
+            if (
+                isinstance(part, int)
+                or self._has_property(current, part)
+                or (last and not _branches(current))
+            ):
+                kept.append(part)
+            child = self._child(current, part)
+            current = child if child is not None else (current if _branches(current) else None)
+        return kept
+
+    def _has_property(self, node: Schema, name: str, depth: int = 0) -> bool:
+        node = self.resolve(node)
+        if name in node.get("properties", {}) or isinstance(
+            node.get("additionalProperties"), Mapping
+        ):
+            return True
+        return depth < 4 and any(self._has_property(b, name, depth + 1) for b in _branches(node))
+
     def _child(self, node: Schema, part: str | int) -> Schema | None:
         props = node.get("properties", {})
         if isinstance(part, str) and part in props:
@@ -96,6 +130,9 @@ class SchemaIndex:
     def describe(self, node: Schema, depth: int = 0) -> str | None:
         """A short human description of the accepted values, or None if unconstrained."""
         node = self.resolve(node)
+        tag = node.get("discriminator", {})
+        if isinstance(tag.get("mapping"), Mapping) and tag.get("propertyName"):
+            return f"an object with {tag['propertyName']} one of: " + ", ".join(tag["mapping"])
         branches = _branches(node)
         if branches and depth < 3:
             texts = [self.describe(b, depth + 1) or _type_name(self.resolve(b)) for b in branches]
@@ -114,6 +151,18 @@ class SchemaIndex:
         if kind == "object" and node.get("additionalProperties") is False:
             return "an object with fields: " + ", ".join(node.get("properties", {}))
         return _type_name(node)
+
+    def discriminator_tags(self, node: Schema, depth: int = 0) -> list[str]:
+        """The tag values of the first discriminated union at or below ``node``."""
+        node = self.resolve(node)
+        mapping = node.get("discriminator", {}).get("mapping")
+        if isinstance(mapping, Mapping):
+            return [str(tag) for tag in mapping]
+        for branch in _branches(node) if depth < 3 else []:
+            tags = self.discriminator_tags(branch, depth + 1)
+            if tags:
+                return tags
+        return []
 
     def known_fields(self, node: Schema) -> list[str]:
         return list(self.resolve(node).get("properties", {}))

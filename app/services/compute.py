@@ -24,6 +24,7 @@ async def cached_compute(
     args: tuple[*Ts],
     timeout_s: float,
     timeout_setting: str = DEFAULT_TIMEOUT_SETTING,
+    wait_for_capacity: bool = False,
 ) -> tuple[R, bool]:
     """``(result, from_cache)`` for ``fn(*args)`` run in a worker, cached under
     sha256(canonical JSON of ``request`` + ``version``).
@@ -31,9 +32,16 @@ async def cached_compute(
     ``request`` must be the *normalised* request (defaults filled, units converted, scalars
     expanded), so that equivalent requests share one entry; ``version`` must change whenever the
     answer could (model version, parameter-set hash, ...). Identical concurrent requests run once.
+    ``wait_for_capacity``: see :meth:`ComputePool.submit` (background jobs only).
     """
 
     async def run() -> R:
-        return await pool.submit(fn, *args, timeout_s=timeout_s, timeout_setting=timeout_setting)
+        return await pool.submit(
+            fn,
+            *args,
+            timeout_s=timeout_s,
+            timeout_setting=timeout_setting,
+            wait_for_capacity=wait_for_capacity,
+        )
 
     return await cache.get_or_compute(cache_key(version, request), run)

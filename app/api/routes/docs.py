@@ -1,4 +1,4 @@
-"""Offline API docs: Swagger UI served from ``app/static/swagger-ui`` (no CDN)."""
+"""Offline API docs (Swagger UI from ``app/static/swagger-ui``, no CDN) and the tablet page."""
 
 from __future__ import annotations
 
@@ -6,9 +6,10 @@ from pathlib import Path
 
 from fastapi import APIRouter, Request
 from fastapi.openapi.docs import get_swagger_ui_html
-from fastapi.responses import HTMLResponse, RedirectResponse
+from fastapi.responses import FileResponse, HTMLResponse
 
 STATIC_DIR = Path(__file__).resolve().parents[2] / "static"
+TABLET_PAGE = STATIC_DIR / "tablet.html"
 SWAGGER_DIR = "/static/swagger-ui"
 
 router = APIRouter(include_in_schema=False)
@@ -32,6 +33,6 @@ async def swagger_ui(request: Request) -> HTMLResponse:
 
 
 @router.get("/")
-async def index(request: Request) -> RedirectResponse:
-    """Placeholder until the site-tablet page exists."""
-    return RedirectResponse(url=request.scope.get("root_path", "").rstrip("/") + "/docs")
+async def index() -> FileResponse:
+    """The page for site tablets (one self-contained HTML file, no external assets)."""
+    return FileResponse(TABLET_PAGE, media_type="text/html; charset=utf-8")

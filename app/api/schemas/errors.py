@@ -10,7 +10,7 @@ from pydantic import BaseModel, ConfigDict, Field
 class FieldError(BaseModel):
     field: str = Field(description="Dotted path of the offending input, e.g. 'body.radius_m'.")
     value: Any = Field(default=None, description="The value received (truncated if large).")
-    message: str
+    message: str = Field(description="What is wrong, in plain words.")
     allowed: str | None = Field(default=None, description="What would have been accepted.")
 
 
@@ -20,12 +20,14 @@ class ErrorBody(BaseModel):
     model_config = ConfigDict(extra="allow")
 
     error: str = Field(description="Stable code: invalid_input, unauthorized, busy, ...")
-    detail: str | list[FieldError]
-    request_id: str | None = None
+    detail: str | list[FieldError] = Field(description="What went wrong (per field for 422).")
+    request_id: str | None = Field(
+        default=None, description="Request id (also the X-Request-ID header): quote it."
+    )
 
 
 class InvalidInputBody(ErrorBody):
-    detail: list[FieldError]
+    detail: list[FieldError] = Field(description="One item per refused input.")
 
 
 def _doc(model: type[BaseModel], description: str) -> dict[str, Any]:

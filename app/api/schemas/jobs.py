@@ -15,18 +15,18 @@ def _ts(value: float | None) -> datetime | None:
 
 
 class JobProgress(BaseModel):
-    done: int = Field(ge=0)
-    total: int = Field(ge=0)
+    done: int = Field(ge=0, description="Units of work finished (chart cells).")
+    total: int = Field(ge=0, description="Units of work in the job.")
 
 
 class JobView(BaseModel):
-    id: str
-    kind: str
-    status: JobStatus
-    progress: JobProgress
-    created_at: datetime
-    started_at: datetime | None = None
-    finished_at: datetime | None = None
+    id: str = Field(description="Job id (the last part of the Location URL).")
+    kind: str = Field(description="What the job computes, e.g. 'load-chart'.")
+    status: JobStatus = Field(description="queued, running, done or failed.")
+    progress: JobProgress = Field(description="Progress of the job.")
+    created_at: datetime = Field(description="When the job was created (UTC).")
+    started_at: datetime | None = Field(default=None, description="When it started (UTC).")
+    finished_at: datetime | None = Field(default=None, description="When it ended (UTC).")
     result: Any = Field(default=None, description="Present when status is 'done'.")
     error: dict[str, Any] | None = Field(default=None, description="When status is 'failed'.")
 

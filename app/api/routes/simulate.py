@@ -1,0 +1,99 @@
+"""``POST /v1/simulate`` (JSON or CSV time histories) and ``POST /v1/simulate/plot``."""
+
+from __future__ import annotations
+
+from typing import Annotated, Any, Literal
+
+from fastapi import APIRouter, Body, Query, Request
+from fastapi.responses import Response
+
+from app.api.deps import PoolDep, SettingsDep
+from app.api.schemas.examples import SIMULATE_EXAMPLES
+from app.api.schemas.inputs import SimulateIn
+from app.api.schemas.results import SimulationOut
+from app.services import model_bridge, normalise
+from app.services.plotting import MEDIA_TYPES
+
+router = APIRouter(tags=["simulation"])
+
+_SERIES = r"(xi_(1[0-7]|[0-9])|S[0-3])"
+SERIES_PATTERN = rf"^{_SERIES}(,{_SERIES})*$"
+BODY = Body(openapi_examples=SIMULATE_EXAMPLES)
+NOTE = (
+    " The simulation starts from the static equilibrium and stops at the first lift-off of a "
+    "support (after it the support model is no longer valid); `outcome` says whether and when."
+)
+
+
+@router.post(
+    "/simulate",
+    summary="Time histories of one operation with a given load",
+    description="The 18 generalized coordinates xi_0..xi_17 (with units and meaning), support "
+    "forces, energy terms and rope force, sampled every `sample_interval_s`; `?format=csv` "
+    "returns one CSV row per sample instead." + NOTE,
+    response_model=SimulationOut,
+    responses={
+        200: {
+            "description": "JSON (default) or CSV (`?format=csv`, one row per sample).",
+            "content": {"text/csv": {"schema": {"type": "string"}}},
+        }
+    },
+)
+async def simulate(
+    body: Annotated[SimulateIn, BODY],
+    pool: PoolDep,
+    settings: SettingsDep,
+    request: Request,
+    format: Annotated[Literal["json", "csv"], Query(description="json (default) or csv.")] = "json",
+) -> Any:
+    norm = normalise.simulation(body)
+    result = await pool.submit(
+        model_bridge.compute_simulation, norm, format, timeout_s=settings.request_timeout_s
+    )
+    if format == "csv":
+        request.state.log_summary = {"format": "csv", "bytes": len(result)}
+        return Response(content=result, media_type="text/csv; charset=utf-8")
+    request.state.log_summary = {
+        "n_samples": result["n_samples"],
+        "lifted_off": result["outcome"]["lifted_off"],
+    }
+    return result
+
+
+@router.post(
+    "/simulate/plot",
+    summary="A plot (PNG or SVG) of chosen time histories",
+    description="Plots the given coordinates (`xi_0`..`xi_17`) and/or support forces "
+    "(`S0`..`S3`, in kN), one panel per unit; default: the four support forces." + NOTE,
+    response_class=Response,
+    responses={
+        200: {
+            "description": "The image.",
+            "content": {
+                "image/png": {"schema": {"type": "string", "format": "binary"}},
+                "image/svg+xml": {"schema": {"type": "string"}},
+            },
+        }
+    },
+)
+async def simulate_plot(
+    body: Annotated[SimulateIn, BODY],
+    pool: PoolDep,
+    settings: SettingsDep,
+    format: Annotated[Literal["png", "svg"], Query(description="png (default) or svg.")] = "png",
+    coordinates: Annotated[
+        str,
+        Query(
+            max_length=200,
+            pattern=SERIES_PATTERN,
+            description="Comma-separated series: xi_0..xi_17 (generalized coordinates) and "
+            "S0..S3 (support forces).",
+        ),
+    ] = "S0,S1,S2,S3",
+) -> Response:
+    norm = normalise.simulation(body)
+    series = list(dict.fromkeys(coordinates.split(",")))
+    image = await pool.submit(
+        model_bridge.compute_plot, norm, format, series, timeout_s=settings.request_timeout_s
+    )
+    return Response(content=image, media_type=MEDIA_TYPES[format])
