@@ -22,6 +22,7 @@ USER crane
 WORKDIR /tmp
 ENV PATH=/opt/venv/bin:$PATH \
     PYTHONDONTWRITEBYTECODE=1 \
+    MPLCONFIGDIR=/tmp/matplotlib \
     CRANE_HOST=0.0.0.0 \
     CRANE_PORT=8000
 EXPOSE 8000

@@ -33,8 +33,8 @@ from model.static_limits import (
     sweep,
 )
 from model.statics import solve_for_radius
+from model.version import CODE_VERSION
 
-CODE_VERSION = "0.1.0"
 TOLERANCE_KG = 10.0
 TOLERANCE_FRACTION = 0.005
 MAX_SIMULATIONS = 40
@@ -215,6 +215,9 @@ def max_load(q: LiftQuery) -> MaxLoadAnswer:
                 lower = pr
             else:
                 upper = pr
+                if pr.load_kg <= 0.0 and pr.margin_n is None:
+                    # an integration failure is never evidence of instability: an error
+                    raise IntegrationError(-4, f"at zero load, {pr.reason}", 0.0)
                 if pr.load_kg <= 0.0:
                     return _answer(q, limits, sw, None, upper, probes, "unstable", started)
                 lo_try = 0.0 if pr.load_kg < 50.0 else 0.6 * pr.load_kg

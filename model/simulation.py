@@ -10,11 +10,11 @@ import numpy as np
 from model.configuration import GRAVITY_M_PER_S2, Configuration
 from model.errors import InputRangeError, IntegrationError
 from model.evaluate import mass_forcing, points
-from model.layout import LENGTH, LUFF, NY, ROPE, SAMPLE_STRIDE, SLEW, TRAVEL, N
+from model.layout import COORDINATES, LENGTH, LUFF, NY, ROPE, SAMPLE_STRIDE, SLEW, TRAVEL, N
 from model.native.loader import FFI, LIB
 from model.operations import Operation, Profile, Static, load_on_ground, profiles
 from model.statics import StaticState, solve_for_radius, solve_static
-from model.validated_range import check_configuration, coordinate_bounds
+from model.validated_range import check_configuration, check_operation_range, coordinate_bounds
 from model.variants import MODE_PRESCRIBED, MODE_SERVO, get_variant
 
 _STATUS = {
@@ -212,6 +212,7 @@ def simulate(
 ) -> SimulationResult:
     """Simulate the scenario from static equilibrium. Failure raises IntegrationError."""
     st = static or initial_static(scenario)
+    check_operation_range(scenario, st)
     cfg, c = scenario.config, scenario.config.crane
     p = cfg.parameter_vector(suspended=True)
     drives, contact = build_drives(scenario, st, p)
@@ -264,7 +265,10 @@ def simulate(
         reason = _STATUS.get(res.status, f"status {res.status}")
         if res.status == -4:
             j = res.detail
-            reason += f": xi_{j} = {res.y_final[j]:.6g} outside [{lo[j]:.6g}, {hi[j]:.6g}]"
+            reason += (
+                f": xi_{j} ({COORDINATES[j][2]}) = {res.y_final[j]:.6g} {COORDINATES[j][1]}"
+                f" outside [{lo[j]:.6g}, {hi[j]:.6g}]"
+            )
         raise IntegrationError(int(res.status), reason, float(res.t_final))
     rows = samples[: res.n_samples * SAMPLE_STRIDE].reshape(res.n_samples, SAMPLE_STRIDE)
     first = rows[0] if len(rows) else np.zeros(SAMPLE_STRIDE)

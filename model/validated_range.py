@@ -3,12 +3,17 @@
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from model.configuration import Configuration
 from model.errors import InputRangeError
 from model.layout import N
+
+if TYPE_CHECKING:
+    from model.simulation import Scenario
+    from model.statics import StaticState
 
 COMPRESSIBILITY_MN_PER_M3 = (10.0, 250.0)  # paper: 30-100; Bowles' table: 5-128
 SLOPE_DEG = 2.0  # |alpha_1|, |alpha_2|: cranes are set up level within ~1 deg
@@ -59,3 +64,63 @@ def coordinate_bounds(cfg: Configuration, boom_length_m: float) -> tuple[np.ndar
     lo[16], hi[16] = -200.0, 200.0
     lo[17], hi[17] = -1.0, 1.0
     return lo, hi
+
+
+def check_operation_range(scenario: Scenario, static: StaticState) -> None:
+    """Refuse operations whose end lies outside the crane's range (before simulating)."""
+    from model.operations import Driving, Hoisting, Luffing, Telescoping
+
+    c = scenario.config.crane
+    e0 = math.degrees(static.elevation_rad)
+    e_lo, e_hi = c["boom_elevation_min_deg"], c["boom_elevation_max_deg"]
+    length = float(static.q[15])
+    rope = float(static.q[13])
+    for k, op in enumerate(scenario.operations):
+        where = f"operation[{k}]" if len(scenario.operations) > 1 else "operation"
+        if isinstance(op, Luffing) and not e_lo <= e0 + op.angle_deg <= e_hi:
+            raise InputRangeError(
+                f"{where}.angle_deg",
+                op.angle_deg,
+                f"{e_lo - e0:.1f} to {e_hi - e0:.1f} deg from the starting elevation {e0:.1f} deg",
+                "luffing would take the boom outside its elevation range",
+            )
+        if isinstance(op, Telescoping):
+            lo, hi = c["boom_length_min_m"], c["boom_length_max_m"]
+            if not lo <= length + op.distance_m <= hi:
+                raise InputRangeError(
+                    f"{where}.distance_m",
+                    op.distance_m,
+                    f"{lo - length:.2f} to {hi - length:.2f} m from the boom length {length:.2f} m",
+                    "telescoping would take the boom outside its length range",
+                )
+        if isinstance(op, Hoisting):
+            rope_end = rope - op.distance_m
+            if rope_end < MIN_ROPE_M:
+                raise InputRangeError(
+                    f"{where}.distance_m",
+                    op.distance_m,
+                    f"at most {rope - MIN_ROPE_M:.2f} m up (rope tip-to-load {rope:.2f} m)",
+                    f"hoisting would bring the load within {MIN_ROPE_M} m of the boom tip",
+                )
+            height = _load_height_m(scenario, static)
+            if op.distance_m < 0 and height + op.distance_m < LOAD_LOWEST_M:
+                raise InputRangeError(
+                    f"{where}.distance_m",
+                    op.distance_m,
+                    f"at least {LOAD_LOWEST_M - height:.2f} m (load centre {height:.2f} m up)",
+                    "lowering would put the load on the ground",
+                )
+        if isinstance(op, Driving) and scenario.config.support != "tyres":
+            raise InputRangeError(
+                f"{where}.type", "driving", "support 'tyres'", "driving needs the crane on tyres"
+            )
+
+
+MIN_ROPE_M = 1.0  # two-blocking margin: load centre at least this far below the tip
+LOAD_LOWEST_M = 0.5  # a suspended load's centre stays at least this high above the ground
+
+
+def _load_height_m(scenario: Scenario, static: StaticState) -> float:
+    from model.evaluate import points
+
+    return float(points(static.q, static.p)["load"][2])

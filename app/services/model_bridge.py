@@ -92,7 +92,8 @@ def model_info() -> dict[str, Any]:
     """Identity of the model behind the service (``/readyz``; raises if it cannot load)."""
     if importlib.util.find_spec("model.native._crane") is None:
         raise RuntimeError("the compiled model is missing: run `python -m model.native.build`")
-    from model.search import CODE_VERSION  # loads the compiled model: proves it works
+    import model.native.loader  # noqa: F401  (loads the compiled model: proves it works)
+    from model.version import CODE_VERSION
 
     return {
         "name": "truck-crane dynamic model, 18 generalized coordinates (Mijailovic)",
@@ -111,7 +112,7 @@ def model_info() -> dict[str, Any]:
 
 def versions(norm: Norm) -> dict[str, str]:
     """The ``versions`` block of an answer (crane, parameter set, variant, model, code)."""
-    from model.search import CODE_VERSION
+    from model.version import CODE_VERSION
 
     crane = get_crane(norm["crane"])
     return {

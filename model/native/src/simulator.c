@@ -292,6 +292,7 @@ int crane_simulate(const double *p, const double *y0, const Drive *drives,
     }
     w.n = NY;
     memcpy(y, y0, sizeof(y));
+    memcpy(res->y_final, y0, sizeof(y));
     if ((st = monitor(cfg, res, ct, drives, t, y)) || (st = crane_rhs_cb(&ctx, t, y, w.k[0]))) {
         res->status = st;
         res->n_rhs = ctx.n_rhs;
