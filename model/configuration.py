@@ -136,6 +136,8 @@ class Configuration:
             d_b4=beta_ch * c["front_beam_stiffness_n_per_m"],
             d_b5=beta_ch * c["rear_beam_stiffness_n_per_m"],
             d_b6=beta_ch * c["chassis_beam_stiffness_n_per_m"],
+            k_tor=c["chassis_torsion_stiffness_n_m_per_rad"],
+            d_tor=beta_ch * c["chassis_torsion_stiffness_n_m_per_rad"],
             m_s=c["superstructure_mass_kg"],
             x_s=c["superstructure_cg_x_m"],
             z_s=c["superstructure_cg_z_m"],

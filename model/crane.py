@@ -56,6 +56,7 @@ SPEC: dict[str, tuple[str, float, float]] = {
     "rear_beam_stiffness_n_per_m": ("N/m", 1e4, 1e11),
     "chassis_beam_stiffness_n_per_m": ("N/m", 1e4, 1e11),
     "chassis_damping_s": ("s", 0.0, 1.0),
+    "chassis_torsion_stiffness_n_m_per_rad": ("N m/rad", 0.0, 1e10),
     "superstructure_mass_kg": ("kg", 10.0, 1e5),
     "superstructure_cg_x_m": ("m", -10.0, 10.0),
     "superstructure_cg_z_m": ("m", -5.0, 5.0),

@@ -22,7 +22,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from model.derivation.kinematics import Frame, Kinematics, Point, build
+from model.derivation.kinematics import Frame, Kinematics, Point, build, time_derivative
 from model.derivation.symbols import N_COORDINATES, P, q, u
 
 N = N_COORDINATES
@@ -97,6 +97,9 @@ def derive() -> Equations:
     # E_p4 bearing; E_p7 boom bending with the cantilever tip stiffness 3 EI / L^3.
     v_el = sum((P[f"c_t{i}"] * kin.k[i] * q[i] ** 2 / 2 for i in range(4)), sp.Integer(0))
     v_el += sum((P[f"k_b{j}"] * q[j] ** 2 / 2 for j in (4, 5, 6)), sp.Integer(0))
+    # Frame torsion (an addition to the paper's E_p2): twist = front-pair roll - rear-pair roll.
+    twist = kin.twist
+    v_el += P["k_tor"] * twist**2 / 2
     v_el += P["c_b"] * q[14] ** 2 / 2
     v_el += sp.Rational(3, 2) * (P["EI_v"] * q[8] ** 2 + P["EI_h"] * q[7] ** 2) / q[15]
 
@@ -104,6 +107,7 @@ def derive() -> Equations:
     # damping belongs to the luffing drive (C).
     phi = sum((P[f"b_t{i}"] * u[i] ** 2 / 2 for i in range(4)), sp.Integer(0))
     phi += sum((P[f"d_b{j}"] * u[j] ** 2 / 2 for j in (4, 5, 6)), sp.Integer(0))
+    phi += P["d_tor"] * time_derivative(twist) ** 2 / 2
     phi += P["d_b"] * u[14] ** 2 / 2
     phi += (
         sp.Rational(3, 2) * P["beta_boom"] * (P["EI_v"] * u[8] ** 2 + P["EI_h"] * u[7] ** 2) / q[15]

@@ -44,6 +44,11 @@ def rotation(axis: str, a: sp.Expr) -> sp.Matrix:
     return sp.Matrix([[c, -s, 0], [s, c, 0], [0, 0, 1]])
 
 
+def time_derivative(expr: sp.Expr) -> sp.Expr:
+    """d/dt of an expression in q (chain rule with u = dq/dt)."""
+    return sum((sp.diff(expr, q[i]) * u[i] for i in range(len(q))), sp.Integer(0))
+
+
 def skew(v: sp.Matrix) -> sp.Matrix:
     return sp.Matrix([[0, -v[2], v[1]], [v[2], 0, -v[0]], [-v[1], v[0], 0]])
 
@@ -109,6 +114,7 @@ class Kinematics:
     k: list[sp.Expr]  # k_i = 1 + c_t,i / c_h,i
     theta0: sp.Expr
     theta1: sp.Expr
+    twist: sp.Expr  # roll of the front pair minus roll of the rear pair (frame torsion), rad
     supports: list[Point]  # S0..S3, eqs (8)-(11)
     o3: Point  # eq (12)
     carrier: Frame  # frame 3
@@ -187,10 +193,13 @@ def build() -> Kinematics:
         [sp.sin(xi[9]) * sp.cos(xi[10]), sp.sin(xi[10]), -sp.cos(xi[9]) * sp.cos(xi[10])]
     )
     load = attach(tip, sway, xi[13] * direction)
+    # Frame torsion: the front pair's roll minus the rear pair's (support heights h - k_i xi_i).
+    twist = (k[0] * xi[0] - k[3] * xi[3]) / L1 - (k[1] * xi[1] - k[2] * xi[2]) / L2
     return Kinematics(
         k=k,
         theta0=theta0,
         theta1=theta1,
+        twist=twist,
         supports=supports,
         o3=o3,
         carrier=carrier,

@@ -52,6 +52,8 @@ PARAMETERS: list[tuple[str, str, str]] = [
     ("d_b4", "N s/m", "damping of xi_4"),
     ("d_b5", "N s/m", "damping of xi_5"),
     ("d_b6", "N s/m", "damping of xi_6"),
+    ("k_tor", "N m/rad", "torsional stiffness of the carrier frame between the support pairs"),
+    ("d_tor", "N m s/rad", "torsional damping of the carrier frame"),
     (
         "m_s",
         "kg",

@@ -41,6 +41,8 @@ def build(cfg: Configuration, q_static: np.ndarray, boom_points: int = 4000) -> 
             -k[3] * L5 / (L1 * L6),
         ]
     )
+    # frame torsion: front-pair roll minus rear-pair roll, per unit xi_i
+    twist = np.array([k[0] / L1, -k[1] / L2, k[2] / L2, -k[3] / L1])
     elev = q_static[12] - q_static[14]
     length, xi7, xi8, rope = q_static[15], q_static[7], q_static[8], q_static[13]
     foot = np.array([-c["boom_foot_behind_axis_m"], 0.0, c["boom_foot_height_m"]])
@@ -94,7 +96,11 @@ def build(cfg: Configuration, q_static: np.ndarray, boom_points: int = 4000) -> 
     mass += rot.T @ (inertia_c + inertia_s) @ rot
     mass += np.diag(c["outrigger_mass_kg"] * k**2)
     moment_z = sum(m * p[2] for m, p in pts) + load_mass * tip[2]
-    stiffness = np.diag(ct * k) - GRAVITY_M_PER_S2 * moment_z * (np.outer(b, b) + np.outer(cc, cc))
+    stiffness = (
+        np.diag(ct * k)
+        + c["chassis_torsion_stiffness_n_m_per_rad"] * np.outer(twist, twist)
+        - GRAVITY_M_PER_S2 * moment_z * (np.outer(b, b) + np.outer(cc, cc))
+    )
     del rope
     return RigidCrane(mass, stiffness, (a, b, cc), [*pts, (load_mass, tip)])
 
@@ -107,7 +113,8 @@ def natural_frequencies_hz(crane: RigidCrane) -> np.ndarray:
 def support_forces_n(cfg: Configuration, q_static: np.ndarray, slew_rad: float) -> np.ndarray:
     """Static support forces c_t,i xi_i of the rigid crane from its generalized gravity forces.
 
-    Equilibrium of xi_i: c_t,i k_i xi_i = Q_i with Q_i = -sum m g dz/dxi_i, where the height of a
+    Equilibrium: (diag(c_t,i k_i) + k_tor t t^T) xi = Q, the frame's torsion t . xi being the
+    front-pair roll minus the rear-pair roll, Q_i = -sum m g dz/dxi_i, where the height of a
     point at rho (frame 3) is z = R2z + [sin t0, cos t0 sin t1, cos t0 cos t1] . rho for the
     chassis rotation Ry(-t0) Rx(t1) of (13)-(15) (exact form); outriggers: z = h - k_i xi_i.
     """
@@ -138,4 +145,9 @@ def support_forces_n(cfg: Configuration, q_static: np.ndarray, slew_rad: float) 
         q_gen += -m * GRAVITY_M_PER_S2 * (a + dz_dt0 * b + dz_dt1 * cc)
     k = 1 + np.array(cfg.ground_stiffness_n_per_m()) / np.array(cfg.support_stiffness_n_per_m())
     q_gen += cfg.crane["outrigger_mass_kg"] * GRAVITY_M_PER_S2 * k
-    return np.asarray(q_gen / k)
+    ct = np.array(cfg.ground_stiffness_n_per_m())
+    twist = np.array([k[0] / geo["L1"], -k[1] / geo["L2"], k[2] / geo["L2"], -k[3] / geo["L1"]])
+    elastic = np.diag(ct * k) + cfg.crane["chassis_torsion_stiffness_n_m_per_rad"] * np.outer(
+        twist, twist
+    )
+    return np.asarray(ct * np.linalg.solve(elastic, q_gen))

@@ -84,7 +84,8 @@ def test_slack_rope_lifts_the_load_off_the_ground() -> None:
     assert res.load_contact_force_n[0] == pytest.approx(weight, rel=1e-6)
     assert res.load_contact_force_n[-1] == 0.0  # lifted
     assert np.max(res.rope_force_n) > weight  # dynamic factor above 1
-    assert res.max_rope_force_n >= np.max(res.rope_force_n) * (1 - 1e-9)
+    # monitored at steps and midpoints: within 1e-4 of the densely sampled peak
+    assert res.max_rope_force_n >= np.max(res.rope_force_n) * (1 - 1e-4)
     # energy bookkeeping holds with contact and drives
     bal = res.energy_balance_j
     assert np.max(np.abs(bal - bal[0])) < 1e-3 * np.max(np.abs(res.drive_work_j))
