@@ -43,8 +43,9 @@ def compiled_rhs_under_solve_ivp() -> tuple[float, int]:
     def rhs(t: float, y: np.ndarray) -> np.ndarray:
         count[0] += 1
         yc = np.ascontiguousarray(y)
-        LIB.crane_rhs(t, FFI.cast("double *", FFI.from_buffer(yc)), p_ptr, drives, contact,
-                      dy_ptr, FFI.NULL)
+        LIB.crane_rhs(
+            t, FFI.cast("double *", FFI.from_buffer(yc)), p_ptr, drives, contact, dy_ptr, FFI.NULL
+        )
         return dy.copy()
 
     y0 = np.zeros(NY)
@@ -72,10 +73,14 @@ def main() -> None:
     print(f"paper slewing case, full model, {T_END_S:.0f} s simulated, rtol 1e-6")
     print(f"highest natural frequency of the linearised model: {f_max:.1f} Hz")
     print(f"{'method':48s} {'time/sim':>10s} {'RHS evals':>10s} {'us/RHS':>8s}")
-    print(f"{'ours: compiled RHS + compiled DOPRI5 (median)':48s} {ours_s * 1e3:8.1f}ms "
-          f"{n_rhs:10d} {ours_s / n_rhs * 1e6:8.2f}")
-    print(f"{'compiled RHS under solve_ivp RK45':48s} {mid_s * 1e3:8.1f}ms {mid_rhs:10d} "
-          f"{mid_s / mid_rhs * 1e6:8.2f}")
+    print(
+        f"{'ours: compiled RHS + compiled DOPRI5 (median)':48s} {ours_s * 1e3:8.1f}ms "
+        f"{n_rhs:10d} {ours_s / n_rhs * 1e6:8.2f}"
+    )
+    print(
+        f"{'compiled RHS under solve_ivp RK45':48s} {mid_s * 1e3:8.1f}ms {mid_rhs:10d} "
+        f"{mid_s / mid_rhs * 1e6:8.2f}"
+    )
     if not args.skip_naive:
         t0 = time.perf_counter()
         fns = lambdified()
@@ -83,10 +88,14 @@ def main() -> None:
         t0 = time.perf_counter()
         _, naive_rhs = simulate_naive(CASE, T_END_S, fns)
         naive_s = time.perf_counter() - t0
-        print(f"{'naive: sympy lambdify + solve_ivp RK45':48s} {naive_s * 1e3:8.0f}ms "
-              f"{naive_rhs:10d} {naive_s / naive_rhs * 1e6:8.1f}   (lambdify {t_lambdify:.0f} s)")
-        print(f"speed-up ours vs naive: {naive_s / ours_s:.0f}x; "
-              f"vs compiled RHS under solve_ivp: {mid_s / ours_s:.1f}x")
+        print(
+            f"{'naive: sympy lambdify + solve_ivp RK45':48s} {naive_s * 1e3:8.0f}ms "
+            f"{naive_rhs:10d} {naive_s / naive_rhs * 1e6:8.1f}   (lambdify {t_lambdify:.0f} s)"
+        )
+        print(
+            f"speed-up ours vs naive: {naive_s / ours_s:.0f}x; "
+            f"vs compiled RHS under solve_ivp: {mid_s / ours_s:.1f}x"
+        )
     spread = (min(ours) * 1e3, max(ours) * 1e3)
     print(f"ours over {args.repeat} runs: min {spread[0]:.1f} ms, max {spread[1]:.1f} ms")
 

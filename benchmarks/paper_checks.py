@@ -48,12 +48,12 @@ def main() -> None:
             print(f"dynamic factor (peak support / static envelope), c_p 50: {df:.3f}")
             dfb = res.max_abs_tip_deflection_vertical_m / abs(res.static.q[8] * res.static.q[15])
             print(f"boom dynamic factor (peak / static vertical tip deflection): {dfb:.3f}")
-            base = res
     print(f"xi_0 amplitude 30/50: {amp[30.0] / amp[50.0]:.2f} (paper 1.6)")
     print(f"xi_0 amplitude 30/100: {amp[30.0] / amp[100.0]:.2f} (paper 3.5)")
     for ramp in (None, 0.2):
-        with_sway, without = run(slewing_case(50.0, ramp_s=ramp)), run(
-            slewing_case(50.0, "no-sway", ramp_s=ramp)
+        with_sway, without = (
+            run(slewing_case(50.0, ramp_s=ramp)),
+            run(slewing_case(50.0, "no-sway", ramp_s=ramp)),
         )
         # oscillation about the quasi-static response: deviation from the sway-free history
         ratio = amplitude(with_sway.q[:, 0]) / amplitude(without.q[:, 0])
@@ -64,8 +64,10 @@ def main() -> None:
         total = np.hypot(full.q[:, 7], full.q[:, 8]) * full.q[:, 15]
         vertical_only = np.abs(rigid_h.q[:, 8]) * rigid_h.q[:, 15]
         err = 1 - vertical_only.max() / total.max()
-        print(f"ignoring horizontal boom bending, initial sway across {sway:.0f} deg: tip "
-              f"deflection error {100 * err:.1f} % (paper 8 % / 19 %)")
+        print(
+            f"ignoring horizontal boom bending, initial sway across {sway:.0f} deg: tip "
+            f"deflection error {100 * err:.1f} % (paper 8 % / 19 %)"
+        )
     for ramp in (None, 0.2):
         hoist = {}
         for ground in (False, True):
@@ -78,14 +80,21 @@ def main() -> None:
             hoist[ground] = simulate(sc, sample_dt_s=0.005, stop_on_liftoff=False)
         for j, name, paper in ((14, "bearing tilt", 1.96), (8, "vertical tip slope", 2.62)):
             peak = {k: float(np.max(np.abs(v.q[:, j]))) for k, v in hoist.items()}
-            print(f"ramp {ramp or 1.0} s: slack / tight rope, max {name} ratio: "
-                  f"{peak[True] / peak[False]:.2f} (paper amplitude ratio {paper})")
+            print(
+                f"ramp {ramp or 1.0} s: slack / tight rope, max {name} ratio: "
+                f"{peak[True] / peak[False]:.2f} (paper amplitude ratio {paper})"
+            )
         defl = {k: np.max(np.abs(v.q[:, 8] * v.q[:, 15])) for k, v in hoist.items()}
-        print(f"ramp {ramp or 1.0} s: slack / tight, max vertical boom deflection ratio: "
-              f"{defl[True] / defl[False]:.2f} (paper 1.46)")
+        print(
+            f"ramp {ramp or 1.0} s: slack / tight, max vertical boom deflection ratio: "
+            f"{defl[True] / defl[False]:.2f} (paper 1.46)"
+        )
         rope = {k: float(np.max(v.rope_force_n)) / (3000.0 * 9.80665) for k, v in hoist.items()}
-        print(f"ramp {ramp or 1.0} s: hoisting factor (peak rope / weight): tight "
-              f"{rope[False]:.3f}, slack {rope[True]:.3f}")
+        print(
+            f"ramp {ramp or 1.0} s: hoisting factor (peak rope / weight): tight "
+            f"{rope[False]:.3f}, slack {rope[True]:.3f}"
+        )
+
 
 if __name__ == "__main__":
     main()

@@ -145,6 +145,12 @@ def probe(q: LiftQuery, load_kg: float) -> Probe:
     return Probe(load_kg, False, margin, f"support S{i} ({SUPPORT_NAMES[i]}) lifts off", res)
 
 
+def _static_slope(sw: StaticSweep, limits: StaticLimits) -> float:
+    """d(static force)/d(load) of the governing support at its worst slew angle, N/kg."""
+    k = int(np.argmin(np.abs(sw.angles_deg - limits.lift_off_slew_deg)))
+    return float(sw.slope_n_per_kg[k, limits.lift_off_support])
+
+
 def _tolerance(q: LiftQuery, load: float) -> float:
     if q.tolerance_kg is not None:
         return q.tolerance_kg
@@ -193,17 +199,24 @@ def max_load(q: LiftQuery) -> MaxLoadAnswer:
     guess = min(cap, limits.lift_off_kg) if math.isfinite(limits.lift_off_kg) else cap
     lower: Probe | None = None
     upper: Probe | None = None
+    # The margin falls with the load about as fast as the governing static support force does:
+    # that slope turns the first safe margin into an estimate of the limit (fewer probes).
+    slope = _static_slope(sw, limits)
     first = run(0.9 * guess)
     if first.permitted:
         lower = first
-        hi_try = min(cap, max(guess * 1.02, first.load_kg + 2 * _tolerance(q, guess)))
         while upper is None:
-            pr = run(hi_try)
+            if lower.load_kg >= cap:
+                return _answer(q, limits, sw, lower, None, probes, "capacity", started)
+            tol = _tolerance(q, lower.load_kg)
+            if slope < 0 and lower.margin_n is not None:
+                estimate = lower.load_kg + lower.margin_n / -slope
+                x = max(estimate - 0.4 * tol, lower.load_kg + 0.6 * tol)
+            else:
+                x = lower.load_kg * 1.25 + 50.0
+            pr = run(min(cap, x))
             if pr.permitted:
                 lower = pr
-                if pr.load_kg >= cap:
-                    return _answer(q, limits, sw, lower, None, probes, "capacity", started)
-                hi_try = min(cap, hi_try * 1.25 + 50.0)
             else:
                 upper = pr
     else:
