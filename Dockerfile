@@ -5,6 +5,8 @@ RUN apt-get update \
  && apt-get install -y --no-install-recommends gcc libc6-dev \
  && rm -rf /var/lib/apt/lists/*
 WORKDIR /src
+# portable build: the image may run on another CPU than the one that built it
+ENV CRANE_NATIVE_CFLAGS=-funroll-loops
 COPY pyproject.toml constraints.txt README.md ./
 COPY model ./model
 COPY app ./app

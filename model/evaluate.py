@@ -18,18 +18,18 @@ def _c(a: np.ndarray) -> np.ndarray:
 
 def mass_forcing(q: np.ndarray, u: np.ndarray, p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """M (18 x 18, symmetric) and f (18) without drive and contact forces."""
-    out = np.zeros(N * N + N)
+    out = np.zeros(N * N + N + 1)
     LIB.crane_mass_forcing(_ptr(_c(q)), _ptr(_c(u)), _ptr(_c(p)), _ptr(out))
     upper = out[: N * N].reshape(N, N)
     mass = np.triu(upper) + np.triu(upper, 1).T
-    return mass, out[N * N :].copy()
+    return mass, out[N * N : N * N + N].copy()
 
 
 def forcing(q: np.ndarray, u: np.ndarray, p: np.ndarray) -> np.ndarray:
     """f alone (statics, linearisation): skips assembling the symmetric M in numpy."""
-    out = np.zeros(N * N + N)
+    out = np.zeros(N * N + N + 1)
     LIB.crane_mass_forcing(_ptr(_c(q)), _ptr(_c(u)), _ptr(_c(p)), _ptr(out))
-    return out[N * N :]
+    return out[N * N : N * N + N]
 
 
 def energies(q: np.ndarray, u: np.ndarray, p: np.ndarray) -> dict[str, float]:

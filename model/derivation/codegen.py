@@ -94,6 +94,8 @@ def generate(eqs: Equations | None = None) -> tuple[str, str]:
             mf.append((f"out[{i * N + j}]", mass[i, j]))
     for i in range(N):
         mf.append((f"out[{N * N + i}]", forcing[i]))
+    # the dissipation power too: it shares subexpressions and saves the simulator a call
+    mf.append((f"out[{N * N + N}]", eqs.dissipation_power))
     energy = [("out[0]", eqs.potential_gravity), ("out[1]", eqs.potential_elastic)]
     dissipation = [("out[0]", eqs.dissipation_power)]
     kin = eqs.kin
@@ -111,7 +113,8 @@ def generate(eqs: Equations | None = None) -> tuple[str, str]:
         [
             _function(
                 "crane_mass_forcing",
-                "out[0:324]: M row-major, upper triangle only (i <= j); out[324:342]: f",
+                "out[0:324]: M row-major, upper triangle only (i <= j); out[324:342]: f; "
+                "out[342]: dissipation power 2 Phi (W)",
                 mf,
             ),
             _function(
@@ -147,7 +150,12 @@ def generate(eqs: Equations | None = None) -> tuple[str, str]:
         "generator_version": GENERATOR_VERSION,
         "n_coordinates": N,
         "parameters": [{"name": n, "unit": unit, "meaning": m} for n, unit, m in PARAMETERS],
-        "outputs": {"mass_forcing": N * N + N, "energy": 2, "dissipation": 1, "points": 9 + 3 * N},
+        "outputs": {
+            "mass_forcing": N * N + N + 1,
+            "energy": 2,
+            "dissipation": 1,
+            "points": 9 + 3 * N,
+        },
     }
     return header + "\n" + source + "\n", json.dumps(layout, indent=1) + "\n"
 

@@ -43,36 +43,37 @@ static inline double mat(const double *m, int i, int j)
     return i <= j ? m[i * NQ + j] : m[j * NQ + i];
 }
 
-/* In-place Cholesky of the n x n matrix a (row-major, lower part used); returns 0 if SPD. */
-static int cholesky(double *a, int n)
+/* Solves a x = b in place for the symmetric positive definite n x n matrix a (row-major, lower
+ * part used; overwritten by its Cholesky factor). Returns 0, or -1 if a is not SPD. The inverse
+ * diagonal avoids divisions in the inner loops. */
+static int cholesky_solve(double *a, int n, double *b)
 {
+    double inv[NQ];
     for (int j = 0; j < n; j++) {
-        double s = a[j * n + j];
-        for (int k = 0; k < j; k++) s -= a[j * n + k] * a[j * n + k];
+        const double *rj = a + j * n;
+        double s = rj[j];
+        for (int k = 0; k < j; k++) s -= rj[k] * rj[k];
         if (!(s > 0.0)) return -1;
-        double d = sqrt(s);
-        a[j * n + j] = d;
+        inv[j] = 1.0 / sqrt(s);
         for (int i = j + 1; i < n; i++) {
-            double v = a[i * n + j];
-            for (int k = 0; k < j; k++) v -= a[i * n + k] * a[j * n + k];
-            a[i * n + j] = v / d;
+            double *ri = a + i * n;
+            double v = ri[j];
+            for (int k = 0; k < j; k++) v -= ri[k] * rj[k];
+            ri[j] = v * inv[j];
         }
     }
-    return 0;
-}
-
-static void cholesky_solve(const double *l, int n, double *b)
-{
     for (int i = 0; i < n; i++) {
+        const double *ri = a + i * n;
         double v = b[i];
-        for (int k = 0; k < i; k++) v -= l[i * n + k] * b[k];
-        b[i] = v / l[i * n + i];
+        for (int k = 0; k < i; k++) v -= ri[k] * b[k];
+        b[i] = v * inv[i];
     }
     for (int i = n - 1; i >= 0; i--) {
         double v = b[i];
-        for (int k = i + 1; k < n; k++) v -= l[k * n + i] * b[k];
-        b[i] = v / l[i * n + i];
+        for (int k = i + 1; k < n; k++) v -= a[k * n + i] * b[k];
+        b[i] = v * inv[i];
     }
+    return 0;
 }
 
 /* extra (optional, 4 values): kinetic energy J, rope force N, load contact force N, unused */
@@ -80,7 +81,7 @@ int crane_rhs(double t, const double *y, const double *p, const Drive *drives,
               const LoadContact *contact, double *dy, double *extra)
 {
     const double *q = y, *u = y + NQ;
-    double mf[NQ * NQ + NQ];
+    double mf[NQ * NQ + NQ + 1];
     crane_mass_forcing(q, u, p, mf);
     double *m = mf, *f = mf + NQ * NQ;
     double acc[NQ];
@@ -152,10 +153,7 @@ int crane_rhs(double t, const double *y, const double *p, const Drive *drives,
             for (int k = 0; k <= i; k++) a[i * nf + k] = mat(m, fi, free_idx[k]);
         }
     }
-    if (nf > 0) {
-        if (cholesky(a, nf)) return STATUS_NOT_POSITIVE_DEFINITE;
-        cholesky_solve(a, nf, b);
-    }
+    if (nf > 0 && cholesky_solve(a, nf, b)) return STATUS_NOT_POSITIVE_DEFINITE;
     for (int i = 0; i < nf; i++) acc[free_idx[i]] = b[i];
     for (int c = 0; c < nc; c++) {
         int j = constrained[c];
@@ -164,8 +162,7 @@ int crane_rhs(double t, const double *y, const double *p, const Drive *drives,
         for (int k = 0; k < NQ; k++) lam += mat(m, j, k) * acc[k];
         p_drive += lam * u[j];
     }
-    double diss;
-    crane_dissipation(q, u, p, &diss);
+    double diss = mf[NQ * NQ + NQ]; /* 2 Phi, generated with M and f */
     for (int j = 0; j < NQ; j++) {
         dy[j] = u[j];
         dy[NQ + j] = acc[j];
