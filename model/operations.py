@@ -123,80 +123,48 @@ def _ramp(field: str, given: float | None, default: float) -> float:
     return r
 
 
+# operation type: (drive coordinate, crane parameter prefix of its speeds and ramp, speed unit)
+_DRIVES: dict[str, tuple[int, str, str]] = {
+    "slewing": (SLEW, "slewing", "rad_per_s"),
+    "luffing": (LUFF, "luffing", "rad_per_s"),
+    "hoisting": (ROPE, "hoisting", "m_per_s"),
+    "telescoping": (LENGTH, "telescoping", "m_per_s"),
+    "driving": (TRAVEL, "travel", "m_per_s"),
+}
+
+
+def _travel(op: Operation) -> float:
+    """Signed travel of the drive coordinate, rad or m."""
+    if isinstance(op, Slewing | Luffing):
+        return math.radians(op.angle_deg)
+    if isinstance(op, Hoisting):
+        # the drum takes in rope: xi_13 (tip to load) shortens by the hoisted distance
+        return -op.distance_m
+    assert isinstance(op, Telescoping | Driving)
+    return op.distance_m
+
+
 def profiles(operations: tuple[Operation, ...], crane: CraneParameters) -> list[Profile]:
     """Drive profiles of operations performed together; one operation per drive."""
     out: list[Profile] = []
     seen: set[int] = set()
-    c = crane
     for op in operations:
         if isinstance(op, Static):
             continue
-        if isinstance(op, Slewing):
-            prof = Profile(
-                SLEW,
-                math.radians(op.angle_deg),
-                _speed(
-                    "speed_rad_per_s",
-                    op.speed_rad_per_s,
-                    c["slewing_speed_default_rad_per_s"],
-                    c["slewing_speed_max_rad_per_s"],
-                ),
-                _ramp("ramp_s", op.ramp_s, c["slewing_ramp_default_s"]),
-                op.start_s,
-            )
-        elif isinstance(op, Luffing):
-            prof = Profile(
-                LUFF,
-                math.radians(op.angle_deg),
-                _speed(
-                    "speed_rad_per_s",
-                    op.speed_rad_per_s,
-                    c["luffing_speed_default_rad_per_s"],
-                    c["luffing_speed_max_rad_per_s"],
-                ),
-                _ramp("ramp_s", op.ramp_s, c["luffing_ramp_default_s"]),
-                op.start_s,
-            )
-        elif isinstance(op, Hoisting):
-            # The drum takes in falls x distance of rope; xi_13 (tip to load) shortens by distance.
-            prof = Profile(
-                ROPE,
-                -op.distance_m,
-                _speed(
-                    "speed_m_per_s",
-                    op.speed_m_per_s,
-                    c["hoisting_speed_default_m_per_s"],
-                    c["hoisting_speed_max_m_per_s"],
-                ),
-                _ramp("ramp_s", op.ramp_s, c["hoisting_ramp_default_s"]),
-                op.start_s,
-            )
-        elif isinstance(op, Telescoping):
-            prof = Profile(
-                LENGTH,
-                op.distance_m,
-                _speed(
-                    "speed_m_per_s",
-                    op.speed_m_per_s,
-                    c["telescoping_speed_default_m_per_s"],
-                    c["telescoping_speed_max_m_per_s"],
-                ),
-                _ramp("ramp_s", op.ramp_s, c["telescoping_ramp_default_s"]),
-                op.start_s,
-            )
-        else:
-            prof = Profile(
-                TRAVEL,
-                op.distance_m,
-                _speed(
-                    "speed_m_per_s",
-                    op.speed_m_per_s,
-                    c["travel_speed_default_m_per_s"],
-                    c["travel_speed_max_m_per_s"],
-                ),
-                _ramp("ramp_s", op.ramp_s, c["travel_ramp_default_s"]),
-                op.start_s,
-            )
+        coordinate, drive, unit = _DRIVES[op.type]
+        speed_field = f"speed_{unit}"
+        prof = Profile(
+            coordinate,
+            _travel(op),
+            _speed(
+                speed_field,
+                getattr(op, speed_field),
+                crane[f"{drive}_speed_default_{unit}"],
+                crane[f"{drive}_speed_max_{unit}"],
+            ),
+            _ramp("ramp_s", op.ramp_s, crane[f"{drive}_ramp_default_s"]),
+            op.start_s,
+        )
         if prof.coordinate in seen:
             raise InputRangeError(
                 "operation", op.type, "one operation per drive", "the same drive appears twice"

@@ -20,7 +20,7 @@ from model.configuration import GRAVITY_M_PER_S2, Configuration
 from model.errors import InputRangeError, IntegrationError
 from model.layout import INPUTS_SHA256, SUPPORT_NAMES
 from model.operations import Hoisting, Operation, Static
-from model.simulation import Scenario, SimulationResult, simulate
+from model.simulation import Scenario, SimulationResult, initial_static, simulate
 from model.static_limits import (
     ASME_FRACTION,
     StaticLimits,
@@ -124,8 +124,6 @@ def probe(q: LiftQuery, load_kg: float) -> Probe:
     """Simulate one load; never raises for a failed integration (it is simply not permitted)."""
     sc = _scenario(q, load_kg)
     try:
-        from model.simulation import initial_static
-
         st = initial_static(sc)
         res = simulate(
             sc,

@@ -13,7 +13,13 @@ from model.evaluate import mass_forcing, points
 from model.layout import COORDINATES, LENGTH, LUFF, NY, ROPE, SAMPLE_STRIDE, SLEW, TRAVEL, N
 from model.native.loader import FFI, LIB
 from model.operations import Operation, Profile, Static, load_on_ground, profiles
-from model.statics import StaticState, solve_for_radius, solve_static
+from model.statics import (
+    StaticState,
+    check_boom_length,
+    default_rope_length_m,
+    solve_for_radius,
+    solve_static,
+)
 from model.validated_range import check_configuration, check_operation_range, coordinate_bounds
 from model.variants import MODE_PRESCRIBED, MODE_SERVO, get_variant
 
@@ -109,8 +115,6 @@ def initial_static(scenario: Scenario) -> StaticState:
         )
     if scenario.elevation_deg is None:
         raise InputRangeError("radius_m", None, "a radius or an elevation", "give one of them")
-    from model.statics import check_boom_length, default_rope_length_m
-
     check_boom_length(cfg, scenario.boom_length_m)
     e = math.radians(scenario.elevation_deg)
     rope = scenario.rope_length_m or default_rope_length_m(cfg, scenario.boom_length_m, e)
