@@ -9,7 +9,6 @@ import scipy.linalg
 
 from model.evaluate import mass_forcing
 from model.layout import N
-from model.native.loader import FFI
 from model.simulation import Scenario, build_drives, initial_static
 from model.statics import StaticState
 from model.variants import MODE_FREE, MODE_SERVO
@@ -61,6 +60,3 @@ def linearise(scenario: Scenario, static: StaticState | None = None) -> Linearis
     idx = np.ix_(moving, moving)
     stiffness = 0.5 * (k_full[idx] + k_full[idx].T)  # symmetric part: conservative stiffness
     return Linearisation(mass[idx], stiffness, c_full[idx], moving)
-
-
-__all__ = ["FFI", "Linearisation", "linearise"]
