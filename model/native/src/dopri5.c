@@ -68,6 +68,18 @@ void dopri5_prepare_dense(DopriWork *w, const double *y_old, double h)
     }
 }
 
+double dopri5_dense_component(const DopriWork *w, const double *y_old, double h, int i,
+                              double theta)
+{
+    double ydiff = w->y_new[i] - y_old[i];
+    double bspl = h * w->k[0][i] - ydiff;
+    double c3 = ydiff - h * w->k[6][i] - bspl;
+    double c4 = h * (D1 * w->k[0][i] + D3 * w->k[2][i] + D4 * w->k[3][i] + D5 * w->k[4][i] +
+                     D6 * w->k[5][i] + D7 * w->k[6][i]);
+    double th1 = 1.0 - theta;
+    return y_old[i] + theta * (ydiff + th1 * (bspl + theta * (c3 + th1 * c4)));
+}
+
 void dopri5_dense(const DopriWork *w, double theta, double *y)
 {
     double th1 = 1.0 - theta;

@@ -23,6 +23,10 @@ int dopri5_attempt(rhs_fn f, void *ctx, DopriWork *w, double t, const double *y,
 /* Prepare dense output after an accepted step from (y_old, h). */
 void dopri5_prepare_dense(DopriWork *w, const double *y_old, double h);
 
+/* Dense output of component i alone at theta, straight from the stages (no preparation). */
+double dopri5_dense_component(const DopriWork *w, const double *y_old, double h, int i,
+                              double theta);
+
 /* Dense output at theta in [0, 1] of the last accepted step. */
 void dopri5_dense(const DopriWork *w, double theta, double *y);
 #endif

@@ -9,8 +9,14 @@
 #define NQ CRANE_NQ
 #define NY CRANE_NY
 
-void crane_profile(const Drive *d, double t, double *r, double *rd, double *rdd)
+static inline void profile_eval(const Drive *d, double t, double *r, double *rd, double *rdd)
 {
+    if (d->travel == 0.0) { /* a drive that holds its position: the common case */
+        *r = d->start;
+        *rd = 0.0;
+        *rdd = 0.0;
+        return;
+    }
     double tau = t - d->t0, dist = fabs(d->travel), sgn = d->travel < 0 ? -1.0 : 1.0;
     double pos = 0.0, vel = 0.0, acc = 0.0;
     if (dist > 0.0 && d->v_max > 0.0 && tau > 0.0) {
@@ -36,6 +42,11 @@ void crane_profile(const Drive *d, double t, double *r, double *rd, double *rdd)
     *r = d->start + sgn * pos;
     *rd = sgn * vel;
     *rdd = sgn * acc;
+}
+
+void crane_profile(const Drive *d, double t, double *r, double *rd, double *rdd)
+{
+    profile_eval(d, t, r, rd, rdd);
 }
 
 static inline double mat(const double *m, int i, int j)
@@ -95,7 +106,7 @@ int crane_rhs(double t, const double *y, const double *p, const Drive *drives,
             free_idx[nf++] = j;
             break;
         case MODE_SERVO: {
-            crane_profile(d, t, &r, &rd, &rdd);
+            profile_eval(d, t, &r, &rd, &rdd);
             double k = d->stiffness;
             if (d->rope) k = d->stiffness / (d->rope_falls * q[j] + d->rope_extra_m);
             double force = d->hold + k * (r - q[j]) + d->damping * (rd - u[j]);
@@ -107,7 +118,7 @@ int crane_rhs(double t, const double *y, const double *p, const Drive *drives,
             break;
         }
         case MODE_PRESCRIBED:
-            crane_profile(d, t, &r, &rd, &rdd);
+            profile_eval(d, t, &r, &rd, &rdd);
             acc[j] = rdd;
             constrained[nc++] = j;
             break;
@@ -223,13 +234,46 @@ static double rope_tension(const Drive *d, double t, const double *y)
 {
     if (d->mode != MODE_SERVO || !d->rope) return 0.0;
     double r, rd, rdd;
-    crane_profile(d, t, &r, &rd, &rdd);
+    profile_eval(d, t, &r, &rd, &rdd);
     double k = d->stiffness / (d->rope_falls * y[13] + d->rope_extra_m);
     double tension = k * (y[13] - r) + d->damping * (y[NQ + 13] - rd);
     return tension > 0.0 ? tension : 0.0;
 }
 
-/* Monitors one state (an accepted step end or a dense midpoint); returns a status. */
+/* Support forces (and the rope) between step ends: the dense-output midpoint of a step. */
+static int monitor_midpoint(const SimConfig *cfg, SimResult *res, const double *ct,
+                            const Drive *drives, const DopriWork *w, const double *y_old,
+                            double t, double h)
+{
+    static const int used[] = {0, 1, 2, 3, 11, 13, NQ + 13};
+    double ym[NY] = {0};
+    for (unsigned k = 0; k < sizeof(used) / sizeof(used[0]); k++)
+        ym[used[k]] = dopri5_dense_component(w, y_old, h, used[k], 0.5);
+    int lifted = -1;
+    for (int i = 0; i < 4; i++) {
+        double force = ct[i] * ym[i];
+        if (!isfinite(force)) return STATUS_NOT_FINITE;
+        if (force < res->min_force[i]) {
+            res->min_force[i] = force;
+            res->t_min_force[i] = t + 0.5 * h;
+            res->slew_at_min_force[i] = ym[11];
+        }
+        if (force > res->max_force[i]) {
+            res->max_force[i] = force;
+            res->t_max_force[i] = t + 0.5 * h;
+        }
+        if (force < cfg->force_threshold[i] && lifted < 0) lifted = i;
+    }
+    double tension = rope_tension(&drives[13], t + 0.5 * h, ym);
+    if (tension > res->max_rope_force) res->max_rope_force = tension;
+    if (lifted >= 0 && cfg->stop_on_liftoff) {
+        res->detail = lifted;
+        return STATUS_LIFTOFF;
+    }
+    return 0;
+}
+
+/* Monitors one state (an accepted step end); returns a status. */
 static int monitor(const SimConfig *cfg, SimResult *res, const double *ct, const Drive *drives,
                    double t, const double *y)
 {
@@ -331,14 +375,15 @@ int crane_simulate(const double *p, const double *y0, const Drive *drives,
             if (err == 0.0) fac = 5.0;
             fac = fmin(5.0, fmax(0.2, fac));
             err_old = fmax(err, 1e-4);
-            dopri5_prepare_dense(&w, y, h);
-            dopri5_dense(&w, 0.5, ymid);
-            if ((st = monitor(cfg, res, ct, drives, t + 0.5 * h, ymid))) {
+            if ((st = monitor_midpoint(cfg, res, ct, drives, &w, y, t, h))) {
                 status = st;
+                dopri5_prepare_dense(&w, y, h);
+                dopri5_dense(&w, 0.5, ymid);
                 t += 0.5 * h;
                 memcpy(y, ymid, sizeof(y));
                 break;
             }
+            if (n_samples > 0) dopri5_prepare_dense(&w, y, h);
             double t_new = t + h;
             while (n_samples > 0 && n_samples < cfg->max_samples && next_sample <= t_new + 1e-12) {
                 double ys[NY];
