@@ -20,8 +20,8 @@ def mass_forcing(q: np.ndarray, u: np.ndarray, p: np.ndarray) -> tuple[np.ndarra
     """M (18 x 18, symmetric) and f (18) without drive and contact forces."""
     out = np.zeros(N * N + N + 1)
     LIB.crane_mass_forcing(_ptr(_c(q)), _ptr(_c(u)), _ptr(_c(p)), _ptr(out))
-    upper = out[: N * N].reshape(N, N)
-    mass = np.triu(upper) + np.triu(upper, 1).T
+    lower = out[: N * N].reshape(N, N)
+    mass = np.tril(lower) + np.tril(lower, -1).T
     return mass, out[N * N : N * N + N].copy()
 
 

@@ -89,8 +89,8 @@ def generate(eqs: Equations | None = None) -> tuple[str, str]:
     eqs = eqs or derive()
     mass, forcing = eqs.mass_matrix, eqs.forcing
     mf: list[tuple[str, sp.Expr]] = []
-    for i in range(N):
-        for j in range(i, N):
+    for i in range(N):  # lower triangle, row-major: the layout the Cholesky factor overwrites
+        for j in range(i + 1):
             mf.append((f"out[{i * N + j}]", mass[i, j]))
     for i in range(N):
         mf.append((f"out[{N * N + i}]", forcing[i]))
@@ -113,7 +113,7 @@ def generate(eqs: Equations | None = None) -> tuple[str, str]:
         [
             _function(
                 "crane_mass_forcing",
-                "out[0:324]: M row-major, upper triangle only (i <= j); out[324:342]: f; "
+                "out[0:324]: M row-major, lower triangle only (j <= i); out[324:342]: f; "
                 "out[342]: dissipation power 2 Phi (W)",
                 mf,
             ),

@@ -51,7 +51,7 @@ void crane_profile(const Drive *d, double t, double *r, double *rd, double *rdd)
 
 static inline double mat(const double *m, int i, int j)
 {
-    return i <= j ? m[i * NQ + j] : m[j * NQ + i];
+    return i >= j ? m[i * NQ + j] : m[j * NQ + i]; /* generated: lower triangle */
 }
 
 /* Solves a x = b in place for the symmetric positive definite n x n matrix a (row-major, lower
@@ -149,12 +149,16 @@ int crane_rhs(double t, const double *y, const double *p, const Drive *drives,
             }
         }
     }
-    double a[NQ * NQ], b[NQ];
-    if (nc == 0) { /* every coordinate moves: the lower triangle is the stored upper one */
-        for (int i = 0; i < NQ; i++) {
-            b[i] = f[i];
-            for (int k = 0; k <= i; k++) a[i * NQ + k] = m[k * NQ + i];
-        }
+    double ek = 0.0;
+    if (extra) { /* before the factorisation overwrites M */
+        for (int i = 0; i < NQ; i++)
+            for (int k = 0; k < NQ; k++) ek += 0.5 * u[i] * mat(m, i, k) * u[k];
+    }
+    double a_buf[NQ * NQ], b_buf[NQ];
+    double *a = a_buf, *b = b_buf;
+    if (nc == 0) { /* every coordinate moves: factor the generated lower triangle in place */
+        a = m;
+        b = f;
     } else {
         for (int i = 0; i < nf; i++) {
             int fi = free_idx[i];
@@ -182,9 +186,6 @@ int crane_rhs(double t, const double *y, const double *p, const Drive *drives,
     dy[2 * NQ + 1] = p_drive;
     dy[2 * NQ + 2] = p_contact;
     if (extra) {
-        double ek = 0.0;
-        for (int i = 0; i < NQ; i++)
-            for (int k = 0; k < NQ; k++) ek += 0.5 * u[i] * mat(m, i, k) * u[k];
         extra[0] = ek;
         extra[1] = rope_force;
         extra[2] = contact_force;
