@@ -215,11 +215,7 @@ class Parameter(BaseModel):
     source: str = Field(description="Where the value comes from, or the reasoning.")
 
 
-class CraneDetail(BaseModel):
-    id: str = Field(description="Crane id.")
-    name: str = Field(description="Plain-words name.")
-    version: str = Field(description="Parameter set version.")
-    description: str = Field(description="What the parameter set is and where it comes from.")
+class CraneDetail(CraneSummary):
     parameters: dict[str, Parameter] = Field(description="Every parameter, SI units.")
 
 
