@@ -17,7 +17,8 @@ import numpy as np
 from model.chart import load_chart
 from model.configuration import Configuration
 from model.operations import Slewing
-from model.search import LiftQuery, max_load
+from model.search import max_load
+from model.types import LiftQuery
 
 QUERY = LiftQuery(
     config=Configuration(compressibility_mn_per_m3=(50.0,) * 4),

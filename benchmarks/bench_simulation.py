@@ -20,7 +20,8 @@ from model.layout import NY
 from model.linearize import linearise
 from model.native.loader import FFI, LIB
 from model.operations import Slewing
-from model.simulation import Scenario, build_drives, initial_static, simulate
+from model.simulation import build_drives, initial_static, simulate
+from model.types import Scenario
 
 T_END_S = 40.0
 CASE = Scenario(

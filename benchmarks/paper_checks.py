@@ -9,8 +9,9 @@ import numpy as np
 
 from model.configuration import Configuration
 from model.operations import Hoisting, Slewing
-from model.simulation import Scenario, SimulationResult, simulate
+from model.simulation import SimulationResult, simulate
 from model.static_limits import slew_angles_deg, sweep
+from model.types import Scenario
 
 
 def amplitude(x: np.ndarray) -> float:

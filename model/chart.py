@@ -10,7 +10,8 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass, replace
 
 from model.errors import CraneModelError
-from model.search import LiftQuery, max_load
+from model.search import max_load
+from model.types import LiftQuery
 
 
 @dataclass(frozen=True)

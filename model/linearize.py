@@ -9,8 +9,9 @@ import scipy.linalg
 
 from model.evaluate import mass_forcing
 from model.layout import N
-from model.simulation import Scenario, build_drives, initial_static
+from model.simulation import build_drives, initial_static
 from model.statics import StaticState
+from model.types import Scenario
 from model.variants import MODE_FREE, MODE_SERVO
 
 _STEP = 1e-7

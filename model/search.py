@@ -12,18 +12,17 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
-from model.configuration import GRAVITY_M_PER_S2, Configuration
+from model.configuration import GRAVITY_M_PER_S2
 from model.errors import InputRangeError, IntegrationError
 from model.layout import INPUTS_SHA256, SUPPORT_NAMES
-from model.operations import Hoisting, Operation, Static
-from model.simulation import Scenario, SimulationResult, initial_static, simulate
+from model.operations import Hoisting
+from model.simulation import SimulationResult, initial_static, simulate
 from model.static_limits import (
     ASME_FRACTION,
-    StaticLimits,
     StaticSweep,
     capacity_kg,
     hoisting_factor_en13001,
@@ -33,33 +32,12 @@ from model.static_limits import (
     sweep,
 )
 from model.statics import solve_for_radius
+from model.types import LiftQuery, MaxLoadAnswer, Reserve, Scenario, StaticLimits
 from model.version import CODE_VERSION
 
 TOLERANCE_KG = 10.0
 TOLERANCE_FRACTION = 0.005
 MAX_SIMULATIONS = 40
-
-
-@dataclass(frozen=True)
-class Reserve:
-    """Minimum support force kept: max(force_n, fraction x static force of that support)."""
-
-    force_n: float = 0.0
-    fraction_of_static: float = 0.0
-
-
-@dataclass(frozen=True)
-class LiftQuery:
-    config: Configuration = field(default_factory=Configuration)
-    radius_m: float = 9.0
-    boom_length_m: float = 14.0
-    operations: tuple[Operation, ...] = (Static(),)
-    variant: str = "full"
-    reserve: Reserve = field(default_factory=Reserve)
-    slew_start_deg: float = 0.0
-    rope_length_m: float | None = None
-    tolerance_kg: float | None = None
-    ground_allowable_kpa: float | None = None
 
 
 @dataclass(frozen=True)
@@ -69,36 +47,6 @@ class Probe:
     margin_n: float | None  # min over supports and time of (F - reserve); None: failed
     reason: str
     result: SimulationResult | None
-
-
-@dataclass(frozen=True)
-class MaxLoadAnswer:
-    max_load_kg: float
-    limit: str  # "lift-off", "capacity", "unstable"
-    message: str
-    bracket_kg: tuple[float, float | None]
-    iterations: int
-    simulations: int
-    governing_support: int | None
-    governing_support_name: str | None
-    min_support_force_n: list[float]  # at the answer, per support
-    min_support_force_time_s: list[float]
-    min_support_force_slew_deg: list[float]
-    peak_support_force_n: list[float]
-    static_support_force_n: list[float]
-    reserve_n: list[float]
-    dynamic_factor_support: float | None
-    dynamic_factor_boom: float | None
-    hoisting_factor_simulated: float | None
-    hoisting_factor_en13001_hc2: float | None
-    static_limits: StaticLimits
-    pad_pressure_kpa: list[float]
-    ground_allowable_kpa: float | None
-    warnings: list[str]
-    upper_end_reason: str | None
-    elapsed_s: float
-    versions: dict[str, str]
-    probes: list[tuple[float, bool, str]]
 
 
 def _scenario(q: LiftQuery, load_kg: float) -> Scenario:
@@ -304,6 +252,7 @@ def _answer(
             min_support_force_n=[],
             min_support_force_time_s=[],
             min_support_force_slew_deg=[],
+            hold_min_support_force_n=[],
             peak_support_force_n=[],
             static_support_force_n=[],
             reserve_n=[],
@@ -373,6 +322,7 @@ def _answer(
         min_support_force_n=res.min_support_force_n.tolist(),
         min_support_force_time_s=res.min_support_force_time_s.tolist(),
         min_support_force_slew_deg=np.degrees(res.min_support_force_slew_rad).tolist(),
+        hold_min_support_force_n=res.min_support_force_n.tolist(),  # replaced by the hold bound
         peak_support_force_n=peak.tolist(),
         static_support_force_n=static_f.tolist(),
         reserve_n=reserve.tolist(),

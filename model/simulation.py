@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -12,7 +12,7 @@ from model.errors import InputRangeError, IntegrationError
 from model.evaluate import mass_forcing, points
 from model.layout import COORDINATES, LENGTH, LUFF, NY, ROPE, SAMPLE_STRIDE, SLEW, TRAVEL, N
 from model.native.loader import FFI, LIB
-from model.operations import Operation, Profile, Static, load_on_ground, profiles
+from model.operations import Profile, load_on_ground, profiles
 from model.statics import (
     StaticState,
     check_boom_length,
@@ -20,6 +20,7 @@ from model.statics import (
     solve_for_radius,
     solve_static,
 )
+from model.types import Scenario
 from model.validated_range import check_configuration, check_operation_range, coordinate_bounds
 from model.variants import MODE_PRESCRIBED, MODE_SERVO, get_variant
 
@@ -32,23 +33,6 @@ _STATUS = {
     -6: "invalid integrator settings",
 }
 CONTACT_FREQUENCY_HZ = 15.0  # load-ground contact: stiffness m (2 pi f)^2, damping ratio 0.7
-
-
-@dataclass(frozen=True)
-class Scenario:
-    """A configuration, a boom position and the operations performed together."""
-
-    config: Configuration = field(default_factory=Configuration)
-    boom_length_m: float = 14.0
-    radius_m: float | None = None  # loaded radius; or give elevation_deg
-    elevation_deg: float | None = 45.0
-    rope_length_m: float | None = None
-    slew_start_deg: float = 0.0
-    operations: tuple[Operation, ...] = (Static(),)
-    variant: str = "full"
-    initial_sway_deg: tuple[float, float] = (0.0, 0.0)  # (in the luffing plane, across)
-    # Extra initial displacements (coordinate index, m or rad) of elastic coordinates: checks.
-    initial_offset: tuple[tuple[int, float], ...] = ()
 
 
 @dataclass(frozen=True)

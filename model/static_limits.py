@@ -25,18 +25,6 @@ EN13001_HC = {"HC1": (1.05, 0.17), "HC2": (1.10, 0.34), "HC3": (1.15, 0.51), "HC
 SLEW_SAMPLE_DEG = 10.0
 
 
-@dataclass(frozen=True)
-class StaticLimits:
-    lift_off_kg: float
-    lift_off_slew_deg: float
-    lift_off_support: int
-    tipping_kg: float
-    tipping_slew_deg: float
-    rated_asme_kg: float
-    asme_fraction: float
-    capacity_kg: float  # structural: rated capacity, winch line pull x falls
-
-
 def capacity_kg(cfg: Configuration) -> float:
     c = cfg.crane
     winch = c["winch_line_pull_n"] * c["rope_falls"] / GRAVITY_M_PER_S2 - c["hook_block_mass_kg"]

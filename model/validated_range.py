@@ -10,9 +10,9 @@ import numpy as np
 from model.configuration import Configuration
 from model.errors import InputRangeError
 from model.layout import N
+from model.types import Scenario
 
 if TYPE_CHECKING:
-    from model.simulation import Scenario
     from model.statics import StaticState
 
 COMPRESSIBILITY_MN_PER_M3 = (10.0, 250.0)  # paper: 30-100; Bowles' table: 5-128

@@ -33,14 +33,9 @@ from model.chart import cell
 from model.errors import InputRangeError
 from model.layout import ROPE
 from model.operations import profiles
-from model.search import LiftQuery, Reserve, max_load
-from model.simulation import (
-    Scenario,
-    SimulationResult,
-    default_duration_s,
-    initial_static,
-    simulate,
-)
+from model.search import max_load
+from model.simulation import SimulationResult, default_duration_s, initial_static, simulate
+from model.types import LiftQuery, Reserve, Scenario
 
 LIFTOFF_NOTE = (
     "The simulation stops at the first lift-off of a support: after it the support model "

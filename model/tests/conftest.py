@@ -6,7 +6,7 @@ import pytest
 
 from model.configuration import Configuration
 from model.operations import Slewing
-from model.simulation import Scenario
+from model.types import Scenario
 
 
 @pytest.fixture(scope="session")

@@ -11,7 +11,8 @@ from model.configuration import Configuration
 from model.errors import IntegrationError
 from model.native.loader import FFI, LIB
 from model.operations import Hoisting, Profile, Slewing, profiles
-from model.simulation import Scenario, simulate
+from model.simulation import simulate
+from model.types import Scenario
 
 
 @pytest.mark.parametrize("rtol", [1e-6, 1e-9])

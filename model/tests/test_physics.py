@@ -11,8 +11,9 @@ from model.configuration import GRAVITY_M_PER_S2, Configuration
 from model.evaluate import energies
 from model.linearize import linearise
 from model.operations import Slewing, Static
-from model.simulation import Scenario, initial_static, simulate
+from model.simulation import initial_static, simulate
 from model.statics import total_weight_n
+from model.types import Scenario
 
 
 def _zero_crossing_period(t: np.ndarray, x: np.ndarray) -> float:

@@ -8,8 +8,9 @@ import pytest
 from model.configuration import Configuration
 from model.errors import InputRangeError
 from model.linearize import linearise
-from model.simulation import Scenario, initial_static, simulate
+from model.simulation import initial_static, simulate
 from model.tests import rigid_body_reference
+from model.types import Scenario
 from model.variants import VARIANTS, get_variant
 
 

@@ -11,10 +11,11 @@ import pytest
 
 from model.configuration import Configuration
 from model.operations import Slewing, Static
-from model.search import LiftQuery, Reserve, max_load, probe
-from model.simulation import Scenario, initial_static
+from model.search import max_load, probe
+from model.simulation import initial_static
 from model.static_limits import slew_angles_deg, static_liftoff, sweep
 from model.tests import rigid_body_reference
+from model.types import LiftQuery, Reserve, Scenario
 
 SLEW = (Slewing(angle_deg=120.0, speed_rad_per_s=0.0675),)
 

@@ -1,0 +1,137 @@
+"""The model's value types: what a query asks and what an answer says.
+
+Importable without the compiled model (no ``model.native``), so the web process can build and
+check requests and shape answers without loading the simulator. Units are in the names.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from model.configuration import Configuration
+from model.operations import Operation, Static
+
+Quad = tuple[float, float, float, float]
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """A configuration, a boom position and the operations performed together."""
+
+    config: Configuration = field(default_factory=Configuration)
+    boom_length_m: float = 14.0
+    radius_m: float | None = None  # loaded radius; or give elevation_deg
+    elevation_deg: float | None = 45.0
+    rope_length_m: float | None = None
+    slew_start_deg: float = 0.0
+    operations: tuple[Operation, ...] = (Static(),)
+    variant: str = "full"
+    initial_sway_deg: tuple[float, float] = (0.0, 0.0)  # (in the luffing plane, across)
+    # Extra initial displacements (coordinate index, m or rad) of elastic coordinates: checks.
+    initial_offset: tuple[tuple[int, float], ...] = ()
+
+
+@dataclass(frozen=True)
+class Reserve:
+    """Minimum support force kept: max(force_n, fraction x static force of that support)."""
+
+    force_n: float = 0.0
+    fraction_of_static: float = 0.0
+
+
+@dataclass(frozen=True)
+class GroundRange:
+    """Compressibility c_p of one support as a closed range, MN/m^3 (min == max: a point)."""
+
+    min_mn_per_m3: float
+    max_mn_per_m3: float
+
+
+@dataclass(frozen=True)
+class LiftQuery:
+    """One max-load question. ``ground_ranges`` (per support S0..S3), when given, replaces the
+    configuration's point compressibility: the answer is then the minimum over that box."""
+
+    config: Configuration = field(default_factory=Configuration)
+    radius_m: float = 9.0
+    boom_length_m: float = 14.0
+    operations: tuple[Operation, ...] = (Static(),)
+    variant: str = "full"
+    reserve: Reserve = field(default_factory=Reserve)
+    slew_start_deg: float = 0.0
+    rope_length_m: float | None = None
+    tolerance_kg: float | None = None
+    ground_allowable_kpa: float | None = None
+    ground_ranges: tuple[GroundRange, GroundRange, GroundRange, GroundRange] | None = None
+    envelope: bool = True  # minimum over the documented parameter bands (docs/model.md, 5)
+
+
+@dataclass(frozen=True)
+class StaticLimits:
+    lift_off_kg: float
+    lift_off_slew_deg: float
+    lift_off_support: int
+    tipping_kg: float
+    tipping_slew_deg: float
+    rated_asme_kg: float
+    asme_fraction: float
+    capacity_kg: float  # structural: rated capacity, winch line pull x falls
+
+
+@dataclass(frozen=True)
+class EnvelopeCase:
+    """One point of the uncertainty box: ground per support and parameter overrides.
+
+    ``parameters`` maps crane parameter names (as in the parameter set) to the values used;
+    an empty mapping is the nominal parameter set. Re-run it with /v1/simulate.
+    """
+
+    label: str
+    compressibility_mn_per_m3: Quad
+    parameters: dict[str, float] = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class CaseAnswer:
+    """The answer of the search at one envelope case."""
+
+    case: EnvelopeCase
+    max_load_kg: float
+    limit: str
+    simulations: int
+
+
+@dataclass(frozen=True)
+class MaxLoadAnswer:
+    max_load_kg: float
+    limit: str  # "lift-off", "capacity", "unstable"
+    message: str
+    bracket_kg: tuple[float, float | None]
+    iterations: int
+    simulations: int
+    governing_support: int | None
+    governing_support_name: str | None
+    min_support_force_n: list[float]  # at the answer, per support, over the simulated window
+    min_support_force_time_s: list[float]
+    min_support_force_slew_deg: list[float]
+    # Lower bound of each support force over an unlimited hold after the motion (N).
+    hold_min_support_force_n: list[float]
+    peak_support_force_n: list[float]
+    static_support_force_n: list[float]
+    reserve_n: list[float]
+    dynamic_factor_support: float | None
+    dynamic_factor_boom: float | None
+    hoisting_factor_simulated: float | None
+    hoisting_factor_en13001_hc2: float | None
+    static_limits: StaticLimits
+    pad_pressure_kpa: list[float]
+    ground_allowable_kpa: float | None
+    warnings: list[str]
+    upper_end_reason: str | None
+    elapsed_s: float
+    versions: dict[str, str]
+    probes: list[tuple[float, bool, str]]
+    # The envelope: the answer above is the minimum over these cases (one case when off).
+    governing_case: EnvelopeCase | None = None
+    nominal_max_load_kg: float | None = None  # nominal parameters at the governing ground
+    cases: list[CaseAnswer] = field(default_factory=list)
