@@ -18,8 +18,8 @@ import numpy as np
 
 from model.configuration import GRAVITY_M_PER_S2
 from model.errors import InputRangeError, IntegrationError
-from model.layout import INPUTS_SHA256, SUPPORT_NAMES
-from model.operations import Hoisting
+from model.layout import INPUTS_SHA256, ROPE, SUPPORT_NAMES
+from model.operations import Hoisting, profiles
 from model.simulation import SimulationResult, initial_static, simulate
 from model.static_limits import (
     ASME_FRACTION,
@@ -38,6 +38,11 @@ from model.version import CODE_VERSION
 TOLERANCE_KG = 10.0
 TOLERANCE_FRACTION = 0.005
 MAX_SIMULATIONS = 40
+# Simulated after the motion ends before the hold bound takes over (model/hold.py): the drive
+# and chassis transients decay (at the damping of the parameter set in use); the bound covers
+# every later time whatever the run-out.
+RUN_OUT_MIN_S = 5.0
+RUN_OUT_SWAY_PERIODS = 1.0
 
 
 @dataclass(frozen=True)
@@ -69,12 +74,19 @@ def _thresholds(q: LiftQuery, static_forces: np.ndarray) -> tuple[float, float, 
 
 
 def probe(q: LiftQuery, load_kg: float) -> Probe:
-    """Simulate one load; never raises for a failed integration (it is simply not permitted)."""
+    """Simulate one load through the motion and a short run-out, then bound the unlimited hold.
+
+    Never raises for a failed integration (the load is simply not permitted)."""
     sc = _scenario(q, load_kg)
     try:
         st = initial_static(sc)
+        motion_end = max(
+            (pr.start_s + pr.duration_s for pr in profiles(sc.operations, sc.config.crane)),
+            default=0.0,
+        )
         res = simulate(
             sc,
+            duration_s=motion_end + run_out_s(float(st.q[ROPE])),
             sample_dt_s=0.0,
             stop_on_liftoff=False,
             static=st,
@@ -82,13 +94,26 @@ def probe(q: LiftQuery, load_kg: float) -> Probe:
         )
     except IntegrationError as exc:
         return Probe(load_kg, False, None, f"integration failed: {exc.reason}", None)
+    if res.hold is None:  # cannot happen with a run-out after the motion; never counted safe
+        return Probe(load_kg, False, None, "the hold after the motion was not bounded", None)
     reserve = np.array(_thresholds(q, res.static.support_forces_n))
-    # Safe side: a force may dip between monitored states by up to the monitoring allowance.
-    margin = float(np.min(res.min_support_force_n - res.monitoring_allowance_n - reserve))
+    # Safe side: a force may dip between monitored states by up to the monitoring allowance;
+    # after the run-out the hold bound covers every later time.
+    during = res.min_support_force_n - res.monitoring_allowance_n - reserve
+    after = res.hold.min_support_force_n - reserve
+    worst = np.minimum(during, after)
+    margin = float(np.min(worst))
     if margin >= 0:
         return Probe(load_kg, True, margin, "all supports kept down", res)
-    i = int(np.argmin(res.min_support_force_n - res.monitoring_allowance_n - reserve))
-    return Probe(load_kg, False, margin, f"support S{i} ({SUPPORT_NAMES[i]}) lifts off", res)
+    i = int(np.argmin(worst))
+    when = "during the motion" if during[i] <= after[i] else "while the load is held afterwards"
+    return Probe(load_kg, False, margin, f"support S{i} ({SUPPORT_NAMES[i]}) lifts off {when}", res)
+
+
+def run_out_s(rope_m: float) -> float:
+    """Run-out after the motion: RUN_OUT_SWAY_PERIODS sway periods, at least RUN_OUT_MIN_S."""
+    period = 2 * math.pi * math.sqrt(rope_m / GRAVITY_M_PER_S2)
+    return max(RUN_OUT_MIN_S, RUN_OUT_SWAY_PERIODS * period)
 
 
 def _static_slope(sw: StaticSweep, limits: StaticLimits) -> float:
@@ -322,7 +347,7 @@ def _answer(
         min_support_force_n=res.min_support_force_n.tolist(),
         min_support_force_time_s=res.min_support_force_time_s.tolist(),
         min_support_force_slew_deg=np.degrees(res.min_support_force_slew_rad).tolist(),
-        hold_min_support_force_n=res.min_support_force_n.tolist(),  # replaced by the hold bound
+        hold_min_support_force_n=res.hold.min_support_force_n.tolist() if res.hold else [],
         peak_support_force_n=peak.tolist(),
         static_support_force_n=static_f.tolist(),
         reserve_n=reserve.tolist(),

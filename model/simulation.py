@@ -10,6 +10,7 @@ import numpy as np
 from model.configuration import GRAVITY_M_PER_S2, Configuration
 from model.errors import InputRangeError, IntegrationError
 from model.evaluate import mass_forcing, points
+from model.hold import HoldBound, hold_bound
 from model.layout import COORDINATES, LENGTH, LUFF, NY, ROPE, SAMPLE_STRIDE, SLEW, TRAVEL, N
 from model.native.loader import FFI, LIB
 from model.operations import Profile, load_on_ground, profiles
@@ -73,6 +74,9 @@ class SimulationResult:
     n_rhs: int
     n_steps: int
     n_rejected: int
+    # Lower bound on each support force for every t >= t_final_s if the crane then holds still
+    # (None when the motion had not ended by t_final_s, or with stop_on_liftoff at a lift-off).
+    hold: HoldBound | None = None
 
     @property
     def energy_balance_j(self) -> np.ndarray:
@@ -258,6 +262,17 @@ def simulate(
                 f" outside [{lo[j]:.6g}, {hi[j]:.6g}]"
             )
         raise IntegrationError(int(res.status), reason, float(res.t_final))
+    motion_end = max((pr.start_s + pr.duration_s for pr in profs), default=0.0)
+    hold = None
+    if res.status == 0 and res.t_final >= motion_end:
+        hold = hold_bound(
+            float(res.t_final),
+            np.array(list(res.y_final)),
+            p,
+            drives,
+            contact,
+            cfg.ground_stiffness_n_per_m(),
+        )
     rows = samples[: res.n_samples * SAMPLE_STRIDE].reshape(res.n_samples, SAMPLE_STRIDE)
     first = rows[0] if len(rows) else np.zeros(SAMPLE_STRIDE)
     lifted = res.status == 1 or bool(
@@ -304,4 +319,5 @@ def simulate(
         n_rhs=int(res.n_rhs),
         n_steps=int(res.n_steps),
         n_rejected=int(res.n_rejected),
+        hold=hold,
     )

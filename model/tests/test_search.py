@@ -35,9 +35,14 @@ def test_bracket_is_honest(paper_answer) -> None:  # type: ignore[no-untyped-def
     at_answer = probe(q, a.max_load_kg)
     assert at_answer.permitted and at_answer.result is not None
     assert np.all(at_answer.result.min_support_force_n >= 0.0)
+    assert at_answer.result.hold is not None
+    assert np.all(at_answer.result.hold.min_support_force_n >= 0.0)
     above = probe(q, high)
     assert not above.permitted
-    assert above.result is not None and np.min(above.result.min_support_force_n) < 0.0
+    assert above.result is not None and above.result.hold is not None
+    # the upper end lifts a support during the motion or, by the bound, during the hold after it
+    worst = np.minimum(above.result.min_support_force_n, above.result.hold.min_support_force_n)
+    assert np.min(worst) < 0.0
     assert a.governing_support_name == "rear-left"
     assert a.simulations <= 12
 

@@ -1,0 +1,144 @@
+"""A lower bound on every support force over an unlimited hold after the motion.
+
+Once every drive reference is constant the crane is an autonomous, passive system: the drives are
+springs and dampers to fixed references, the ground, chassis, boom and rope are springs and
+dampers, and gravity is conservative. Its mechanical energy about the rest state q* can only fall.
+In the linear range about q* (stiffness K, mass M) the energy at the end of the simulation,
+
+    E = 1/2 u^T M u + 1/2 (q - q*)^T K (q - q*),
+
+bounds every later state to the ellipsoid 1/2 d^T K d <= E, and over that ellipsoid a support
+force F_i = c_t,i xi_i cannot fall below
+
+    F_i* - sqrt(2 E c_t,i^2 (K^-1)_ii)                    (Cauchy-Schwarz in the K metric).
+
+This covers any phase between the sway's radial and tangential components (the turning swing
+plane), any beat, and any transfer of energy between modes; damping is not counted (it only
+lowers E). docs/model.md, section 4.2, gives the argument and the allowance for nonlinearity.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.linalg
+
+from model.errors import IntegrationError
+from model.evaluate import mass_forcing
+from model.layout import NY, N
+from model.native.loader import FFI, LIB
+from model.variants import MODE_FREE, MODE_SERVO
+
+# The dynamic amplitude is raised by this fraction: it covers the pendulum's softening (for the
+# same energy a sway of 10 deg swings 0.2 % wider than its linearisation), the quadratic
+# approximation of the potential and finite-difference error in K (docs/model.md, 4.2).
+NONLINEAR_ALLOWANCE = 0.05
+_STEP = 1e-7
+# Modes this close in frequency (ratio of neighbours) may trade energy through small
+# nonlinearities (the spherical pendulum's turning swing plane): their energy is pooled.
+CLUSTER_RATIO = 1.10
+
+
+@dataclass(frozen=True)
+class HoldBound:
+    min_support_force_n: np.ndarray  # (4) lower bound for all t >= the end of the simulation
+    rest_support_force_n: np.ndarray  # (4) at the rest state q* the motion leads to
+    energy_j: float  # mechanical energy about q* at the end of the simulation
+
+
+def _rest_force(
+    t: float, q: np.ndarray, p: np.ndarray, drives: object, contact: object, moving: list[int]
+) -> np.ndarray:
+    """Generalized force at rest (u = 0) on the moving coordinates, drives and contact included."""
+    y = np.zeros(NY)
+    y[:N] = q
+    dy = np.zeros(NY)
+    status = LIB.crane_rhs(
+        t,
+        FFI.cast("double *", FFI.from_buffer(y)),
+        FFI.cast("double *", FFI.from_buffer(p)),
+        drives,
+        contact,
+        FFI.cast("double *", FFI.from_buffer(dy)),
+        FFI.NULL,
+    )
+    if status != 0:
+        raise IntegrationError(int(status), "the rest state after the motion is singular", t)
+    mass, _ = mass_forcing(q, np.zeros(N), p)
+    idx = np.ix_(moving, moving)
+    return np.asarray(mass[idx] @ dy[N : 2 * N][moving])
+
+
+def _stiffness(
+    t: float, q: np.ndarray, p: np.ndarray, drives: object, contact: object, moving: list[int]
+) -> np.ndarray:
+    k = np.empty((len(moving), len(moving)))
+    for col, j in enumerate(moving):
+        dq = np.zeros(N)
+        dq[j] = _STEP
+        plus = _rest_force(t, q + dq, p, drives, contact, moving)
+        minus = _rest_force(t, q - dq, p, drives, contact, moving)
+        k[:, col] = -(plus - minus) / (2 * _STEP)
+    return 0.5 * (k + k.T)  # the conservative part
+
+
+def hold_bound(
+    t_end_s: float,
+    y_end: np.ndarray,
+    p: np.ndarray,
+    drives: object,
+    contact: object,
+    ground_stiffness_n_per_m: list[float],
+) -> HoldBound:
+    """The bound at the end of a simulation whose drive references no longer move."""
+    moving = [j for j in range(N) if drives[j].mode in (MODE_FREE, MODE_SERVO)]  # type: ignore[index]
+    q_end = np.asarray(y_end[:N], dtype=float)
+    u_end = np.asarray(y_end[N : 2 * N], dtype=float)
+    k = _stiffness(t_end_s, q_end, p, drives, contact, moving)
+    try:
+        factor = np.linalg.cholesky(k)
+    except np.linalg.LinAlgError as exc:  # no stable rest state: never counted safe
+        raise IntegrationError(
+            -5, "the rest state after the motion is not stable", t_end_s
+        ) from exc
+
+    def solve(b: np.ndarray) -> np.ndarray:
+        return np.asarray(np.linalg.solve(factor.T, np.linalg.solve(factor, b)))
+
+    q_rest = q_end.copy()
+    for _ in range(3):  # Newton with the fixed K: the rest state is within mm of q_end
+        q_rest[moving] += solve(_rest_force(t_end_s, q_rest, p, drives, contact, moving))
+    mass, _ = mass_forcing(q_end, np.zeros(N), p)
+    m = mass[np.ix_(moving, moving)]
+    omega2, phi = scipy.linalg.eigh(k, m)  # mass-normalised: phi^T M phi = I
+    omega = np.sqrt(np.clip(omega2, 1e-12, None))
+    eta = phi.T @ m @ (q_end[moving] - q_rest[moving])
+    eta_dot = phi.T @ m @ u_end[moving]
+    amplitude2 = eta**2 + (eta_dot / omega) ** 2
+    energy = 0.5 * float(np.sum(omega2 * amplitude2))
+    ct = np.asarray(ground_stiffness_n_per_m)
+    rest = ct * q_rest[:4]
+    swing = np.zeros(4)
+    for cluster in clusters(omega):
+        a = math.sqrt(float(np.sum(amplitude2[cluster])))
+        for i in range(4):
+            if i in moving:  # a frozen support (reduced models) does not move
+                gain = ct[i] * phi[moving.index(i), cluster]
+                swing[i] += math.sqrt(float(np.sum(gain**2))) * a
+    for i in range(4):
+        if i not in moving:
+            rest[i] = ct[i] * q_end[i]
+    return HoldBound(rest - (1.0 + NONLINEAR_ALLOWANCE) * swing, rest, energy)
+
+
+def clusters(omega: np.ndarray) -> list[list[int]]:
+    """Modes (ascending frequency) grouped where neighbours lie within CLUSTER_RATIO."""
+    groups: list[list[int]] = [[0]]
+    for k in range(1, len(omega)):
+        if omega[k] <= CLUSTER_RATIO * omega[k - 1]:
+            groups[-1].append(k)
+        else:
+            groups.append([k])
+    return groups

@@ -1,0 +1,97 @@
+"""The hold after the motion: the answer stays valid however long the load is held."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from model.configuration import Configuration
+from model.operations import Luffing, Operation, Slewing, Static, profiles
+from model.search import max_load
+from model.simulation import simulate
+from model.types import LiftQuery, Scenario
+
+HOLD_S = 200.0
+
+OPERATIONS: dict[str, tuple[Operation, ...]] = {
+    # issue 7's worked example: it overstated by 11 % with a run-out of 1.5 sway periods
+    "fast slew 90 deg": (Slewing(angle_deg=90.0, speed_rad_per_s=0.2, ramp_s=0.3),),
+    "paper slew 120 deg": (Slewing(angle_deg=120.0, speed_rad_per_s=0.0675),),
+    "slow slew 60 deg": (Slewing(angle_deg=60.0, speed_rad_per_s=0.03, ramp_s=4.0),),
+    "fast luff down": (Luffing(angle_deg=-8.0, speed_rad_per_s=0.05, ramp_s=0.3),),
+    "slew and luff": (
+        Slewing(angle_deg=90.0, speed_rad_per_s=0.1, ramp_s=0.5),
+        Luffing(angle_deg=-5.0, speed_rad_per_s=0.03, ramp_s=0.5, start_s=2.0),
+    ),
+}
+
+
+def _held(q: LiftQuery, load_kg: float, hold_s: float) -> np.ndarray:
+    """Smallest support force (N, safe side of the monitoring allowance) with a long hold."""
+    sc = Scenario(
+        config=q.config.with_(load_kg=load_kg),
+        boom_length_m=q.boom_length_m,
+        radius_m=q.radius_m,
+        elevation_deg=None,
+        slew_start_deg=q.slew_start_deg,
+        operations=q.operations,
+    )
+    motion = max(p.start_s + p.duration_s for p in profiles(q.operations, q.config.crane))
+    res = simulate(sc, duration_s=motion + hold_s, sample_dt_s=0.0, stop_on_liftoff=False)
+    return np.asarray(res.min_support_force_n - res.monitoring_allowance_n)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", sorted(OPERATIONS))
+def test_answer_holds_for_200_s_after_the_motion(name: str) -> None:
+    q = LiftQuery(
+        config=Configuration(compressibility_mn_per_m3=(50.0, 50.0, 50.0, 50.0)),
+        radius_m=9.0,
+        boom_length_m=14.0,
+        operations=OPERATIONS[name],
+        envelope=False,
+    )
+    a = max_load(q)
+    assert a.limit == "lift-off"
+    assert np.all(_held(q, a.max_load_kg, HOLD_S) >= 0.0)
+    assert np.all(np.array(a.hold_min_support_force_n) >= 0.0)
+
+
+def test_worked_example_no_longer_overstates() -> None:
+    """Issue 7: 4229 kg answered, S1 lifted at 46 s of hold; 3808 kg held 150 s."""
+    q = LiftQuery(
+        config=Configuration(compressibility_mn_per_m3=(50.0, 50.0, 50.0, 50.0)),
+        radius_m=9.0,
+        boom_length_m=14.0,
+        operations=OPERATIONS["fast slew 90 deg"],
+        envelope=False,
+    )
+    a = max_load(q)
+    assert 0.75 * 3808.0 < a.max_load_kg <= 3808.0
+
+
+def test_bound_contains_an_undamped_free_sway_and_is_not_loose() -> None:
+    """A load released at a sway in both planes, no damping: the swing plane turns and the
+    radial and tangential components beat. The bound at t = 5 s must contain every later
+    support force of a 300 s run and not exceed the largest swing seen by more than 60 %."""
+    cfg = Configuration(compressibility_mn_per_m3=(60.0, 60.0, 60.0, 60.0), damping=False)
+    sc = Scenario(
+        config=cfg.with_(load_kg=2500.0),
+        boom_length_m=14.0,
+        radius_m=8.0,
+        elevation_deg=None,
+        slew_start_deg=45.0,
+        operations=(Static(),),
+        initial_sway_deg=(2.0, 1.5),
+    )
+    short = simulate(sc, duration_s=5.0, sample_dt_s=0.0, stop_on_liftoff=False)
+    long = simulate(sc, duration_s=300.0, sample_dt_s=0.05, stop_on_liftoff=False)
+    assert short.hold is not None
+    bound = short.hold.min_support_force_n
+    rest = short.hold.rest_support_force_n
+    seen = long.support_forces_n.min(axis=0)
+    assert np.all(seen >= bound)
+    assert np.all(rest - bound <= 1.6 * (rest - seen))
+    # energy is conserved without damping: the bound is the same an hour later
+    assert long.hold is not None
+    assert long.hold.energy_j == pytest.approx(short.hold.energy_j, rel=0.02)
