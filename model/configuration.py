@@ -138,6 +138,7 @@ class Configuration:
             d_b6=beta_ch * c["chassis_beam_stiffness_n_per_m"],
             k_tor=c["chassis_torsion_stiffness_n_m_per_rad"],
             d_tor=beta_ch * c["chassis_torsion_stiffness_n_m_per_rad"],
+            tau_0=c["levelling_twist_rad"],
             m_s=c["superstructure_mass_kg"],
             x_s=c["superstructure_cg_x_m"],
             z_s=c["superstructure_cg_z_m"],

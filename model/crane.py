@@ -9,7 +9,7 @@ from __future__ import annotations
 import json
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import cache
 from pathlib import Path
 from typing import Any
@@ -57,6 +57,7 @@ SPEC: dict[str, tuple[str, float, float]] = {
     "chassis_beam_stiffness_n_per_m": ("N/m", 1e4, 1e11),
     "chassis_damping_s": ("s", 0.0, 1.0),
     "chassis_torsion_stiffness_n_m_per_rad": ("N m/rad", 0.0, 1e10),
+    "levelling_twist_rad": ("rad", -0.05, 0.05),
     "superstructure_mass_kg": ("kg", 10.0, 1e5),
     "superstructure_cg_x_m": ("m", -10.0, 10.0),
     "superstructure_cg_z_m": ("m", -5.0, 5.0),
@@ -129,6 +130,8 @@ class CraneParameters:
     values: Mapping[str, float]
     units: Mapping[str, str]
     sources: Mapping[str, str]
+    # Documented uncertainty bands (min, max, source) of estimated values: the envelope.
+    bands: Mapping[str, tuple[float, float, str]] = field(default_factory=dict)
 
     def __getitem__(self, name: str) -> float:
         return self.values[name]
@@ -140,6 +143,7 @@ class CraneParameters:
             if key not in raw["parameters"]:
                 raise ParameterError(f"unknown parameter {key!r}")
             raw["parameters"][key]["value"] = value
+            raw["parameters"][key].pop("band", None)  # a what-if value is not the estimate
         return parse_parameters(raw)
 
     def as_json(self) -> dict[str, Any]:
@@ -150,6 +154,11 @@ class CraneParameters:
             "description": self.description,
             "parameters": {
                 k: {"value": v, "unit": self.units[k], "source": self.sources[k]}
+                | (
+                    {"band": dict(zip(("min", "max", "source"), self.bands[k], strict=True))}
+                    if k in self.bands
+                    else {}
+                )
                 for k, v in self.values.items()
             },
         }
@@ -177,6 +186,26 @@ def _number(name: str, entry: Any) -> tuple[float, str, str]:
     return value, unit, source
 
 
+def _band(name: str, entry: Mapping[str, Any], value: float) -> tuple[float, float, str] | None:
+    """An optional uncertainty band {min, max, source} that must contain the value."""
+    band = entry.get("band")
+    if band is None:
+        return None
+    if not isinstance(band, dict) or set(band) != {"min", "max", "source"}:
+        raise ParameterError(f"{name}: a band is an object with min, max and source")
+    _, low, high = SPEC[name]
+    lo, hi, source = band["min"], band["max"], band["source"]
+    if not all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in (lo, hi)):
+        raise ParameterError(f"{name}: band min and max must be numbers")
+    if not (low <= lo <= value <= hi <= high):
+        raise ParameterError(
+            f"{name}: band [{lo}, {hi}] must contain the value {value} and lie in [{low}, {high}]"
+        )
+    if not isinstance(source, str) or len(source.strip()) < 3:
+        raise ParameterError(f"{name}: every band needs a source or reasoning")
+    return float(lo), float(hi), source
+
+
 def parse_parameters(raw: Mapping[str, Any]) -> CraneParameters:
     """Validate a parameter set given as parsed JSON."""
     for key in ("id", "name", "version", "description", "parameters"):
@@ -194,8 +223,12 @@ def parse_parameters(raw: Mapping[str, Any]) -> CraneParameters:
     values: dict[str, float] = {}
     units: dict[str, str] = {}
     sources: dict[str, str] = {}
+    bands: dict[str, tuple[float, float, str]] = {}
     for name in SPEC:
         values[name], units[name], sources[name] = _number(name, given[name])
+        band = _band(name, given[name], values[name])
+        if band is not None:
+            bands[name] = band
     for small, large in _ORDERED:
         if not values[small] < values[large]:
             raise ParameterError(
@@ -211,6 +244,7 @@ def parse_parameters(raw: Mapping[str, Any]) -> CraneParameters:
         values=values,
         units=units,
         sources=sources,
+        bands=bands,
     )
 
 

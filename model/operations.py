@@ -148,21 +148,23 @@ def profiles(operations: tuple[Operation, ...], crane: CraneParameters) -> list[
     """Drive profiles of operations performed together; one operation per drive."""
     out: list[Profile] = []
     seen: set[int] = set()
-    for op in operations:
+    for k, op in enumerate(operations):
         if isinstance(op, Static):
             continue
+        # field paths as in a request: "operation.x" for one operation, "operation[k].x" for more
+        where = f"operation[{k}]" if len(operations) > 1 else "operation"
         coordinate, drive, unit = _DRIVES[op.type]
         speed_field = f"speed_{unit}"
         prof = Profile(
             coordinate,
             _travel(op),
             _speed(
-                speed_field,
+                f"{where}.{speed_field}",
                 getattr(op, speed_field),
                 crane[f"{drive}_speed_default_{unit}"],
                 crane[f"{drive}_speed_max_{unit}"],
             ),
-            _ramp("ramp_s", op.ramp_s, crane[f"{drive}_ramp_default_s"]),
+            _ramp(f"{where}.ramp_s", op.ramp_s, crane[f"{drive}_ramp_default_s"]),
             op.start_s,
         )
         if prof.coordinate in seen:
@@ -170,7 +172,9 @@ def profiles(operations: tuple[Operation, ...], crane: CraneParameters) -> list[
                 "operation", op.type, "one operation per drive", "the same drive appears twice"
             )
         if not 0.0 <= op.start_s <= 120.0:
-            raise InputRangeError("start_s", op.start_s, "0 to 120 s", "start time out of range")
+            raise InputRangeError(
+                f"{where}.start_s", op.start_s, "0 to 120 s", "start time out of range"
+            )
         seen.add(prof.coordinate)
         out.append(prof)
     return out

@@ -21,12 +21,22 @@ def table(crane: CraneParameters) -> str:
         "",
         crane.description,
         "",
-        "| parameter | value | unit | source or reasoning |",
-        "| --- | --- | --- | --- |",
+        "Band: the documented uncertainty of an estimated value; the answer is the minimum over "
+        "the bands (docs/model.md, section 5; their effect: docs/sensitivity.md).",
+        "",
+        "| parameter | value | band | unit | source or reasoning |",
+        "| --- | --- | --- | --- | --- |",
     ]
     for name, value in crane.values.items():
         source = crane.sources[name].replace("|", "/")
-        lines.append(f"| `{name}` | {_number(value)} | {crane.units[name]} | {source} |")
+        band = ""
+        if name in crane.bands:
+            lo, hi, why = crane.bands[name]
+            band = f"{_number(lo)} to {_number(hi)}"
+            source += " Band: " + why.replace("|", "/")
+        lines.append(
+            f"| `{name}` | {_number(value)} | {band} | {crane.units[name]} | {source} |"
+        )
     return "\n".join(lines) + "\n"
 
 

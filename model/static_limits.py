@@ -14,15 +14,18 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+import scipy.optimize
 
 from model.configuration import GRAVITY_M_PER_S2, Configuration
 from model.layout import ROPE
 from model.operations import Hoisting, Operation, Slewing
 from model.statics import StaticState, solve_for_radius, solve_static
+from model.types import LiftQuery, StaticLimits
 
 ASME_FRACTION = {"outriggers": 0.85, "tyres": 0.75}
 EN13001_HC = {"HC1": (1.05, 0.17), "HC2": (1.10, 0.34), "HC3": (1.15, 0.51), "HC4": (1.20, 0.68)}
 SLEW_SAMPLE_DEG = 10.0
+ANGLE_TOLERANCE_DEG = 0.05  # the continuous worst slew angle, to this
 
 
 def capacity_kg(cfg: Configuration) -> float:
@@ -56,6 +59,8 @@ class StaticSweep:
     angles_deg: np.ndarray
     forces_unloaded_n: np.ndarray  # (angles, 4)
     slope_n_per_kg: np.ndarray  # (angles, 4)
+    # (load kg, elevation rad, rope m) of the two reference states: more angles on demand
+    references: tuple[tuple[float, float, float], ...] = ()
 
     def forces_n(self, load_kg: float) -> np.ndarray:
         return np.asarray(self.forces_unloaded_n + load_kg * self.slope_n_per_kg)
@@ -70,8 +75,10 @@ def sweep(
 ) -> StaticSweep:
     m_b = min(1000.0, 0.5 * capacity_kg(cfg))  # a modest second load keeps the boom in range
     rows = []
+    refs = []
     for load in (0.0, m_b):
         ref = _state(cfg, load, radius_m, boom_length_m, float(slew_deg[0]), rope_length_m)
+        refs.append((load, ref.elevation_rad, float(ref.q[ROPE])))
         rows.append(
             [
                 solve_static(
@@ -85,7 +92,52 @@ def sweep(
             ]
         )
     f0, fb = np.array(rows[0]), np.array(rows[1])
-    return StaticSweep(np.asarray(slew_deg), f0, (fb - f0) / m_b)
+    return StaticSweep(np.asarray(slew_deg), f0, (fb - f0) / m_b, tuple(refs))
+
+
+def _roots_at(
+    cfg: Configuration, boom_length_m: float, sw: StaticSweep, angle_deg: float, reserve_n: float
+) -> np.ndarray:
+    """Per support, the load (kg) at which its static force falls to reserve_n at this angle."""
+    (l0, e0, r0), (l1, e1, r1) = sw.references
+    f0 = solve_static(cfg.with_(load_kg=l0), boom_length_m, e0, r0, math.radians(angle_deg))
+    f1 = solve_static(cfg.with_(load_kg=l1), boom_length_m, e1, r1, math.radians(angle_deg))
+    a, b = f0.support_forces_n, f1.support_forces_n
+    slope = (b - a) / (l1 - l0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.asarray(np.where(slope < 0, (reserve_n - a) / slope, np.inf))
+
+
+def _lowest_root_kg(
+    cfg: Configuration, boom_length_m: float, sw: StaticSweep, angle_deg: float, reserve_n: float
+) -> float:
+    return float(np.min(_roots_at(cfg, boom_length_m, sw, angle_deg, reserve_n)))
+
+
+def _worst_angle_deg(
+    cfg: Configuration, boom_length_m: float, sw: StaticSweep, k: int, reserve_n: float
+) -> float:
+    """The sampled worst angle refined to a continuous minimum between its grid neighbours."""
+    angles = sw.angles_deg
+    if len(angles) < 2:
+        return float(angles[k])
+    lo = float(angles[max(k - 1, 0)])
+    hi = float(angles[min(k + 1, len(angles) - 1)])
+    lo, hi = min(lo, hi), max(lo, hi)
+    found = scipy.optimize.minimize_scalar(
+        lambda a: _lowest_root_kg(cfg, boom_length_m, sw, float(a), reserve_n),
+        bounds=(lo, hi),
+        method="bounded",
+        options={"xatol": ANGLE_TOLERANCE_DEG},
+    )
+    best = float(found.x)
+    sampled = float(angles[k])
+    # bounded Brent finds a local minimum: never report one above the sampled value
+    if _lowest_root_kg(cfg, boom_length_m, sw, best, reserve_n) > _lowest_root_kg(
+        cfg, boom_length_m, sw, sampled, reserve_n
+    ):
+        return sampled
+    return best
 
 
 def static_liftoff(
@@ -95,10 +147,12 @@ def static_liftoff(
     sw: StaticSweep,
     reserve_n: float,
     rope_length_m: float | None = None,
+    refine: bool = True,
 ) -> tuple[float, float, int]:
     """(load kg, slew deg, support) at which the smallest static support force hits reserve_n.
 
-    From the affine sweep, refined by secant steps with exact radius solves at the worst angle.
+    From the affine sweep; refine: the worst angle as a continuous minimum (not the 10 deg
+    grid), then secant steps with exact radius solves at that angle.
     """
     with np.errstate(divide="ignore", invalid="ignore"):
         roots = np.where(
@@ -108,6 +162,9 @@ def static_liftoff(
     m, angle = float(roots[k, i]), float(sw.angles_deg[k])
     if not math.isfinite(m):
         return math.inf, angle, int(i)
+    if refine and sw.references:
+        angle = _worst_angle_deg(cfg, boom_length_m, sw, int(k), reserve_n)
+        i = np.int64(np.argmin(_roots_at(cfg, boom_length_m, sw, angle, reserve_n)))
     for _ in range(3):
         m = max(0.0, m)
         f1 = _state(cfg, m, radius_m, boom_length_m, angle, rope_length_m).support_forces_n[i]
@@ -120,6 +177,29 @@ def static_liftoff(
         if abs(step) < 0.01:
             break
     return max(0.0, m), angle, int(i)
+
+
+def static_limits_of(q: LiftQuery, refine: bool = True) -> tuple[StaticLimits, StaticSweep]:
+    """Static lift-off, tipping and rated loads of a query, and the sweep they came from."""
+    cfg = q.config
+    angles = slew_angles_deg(q.operations, q.slew_start_deg)
+    sw = sweep(cfg, q.radius_m, q.boom_length_m, angles, q.rope_length_m)
+    lift, lift_angle, support = static_liftoff(
+        cfg, q.radius_m, q.boom_length_m, sw, q.reserve.force_n, q.rope_length_m, refine
+    )
+    tip, tip_angle = static_tipping(cfg, q.radius_m, sw)
+    fraction = ASME_FRACTION[cfg.support]
+    cap = capacity_kg(cfg)
+    return StaticLimits(
+        lift_off_kg=lift,
+        lift_off_slew_deg=lift_angle,
+        lift_off_support=support,
+        tipping_kg=tip,
+        tipping_slew_deg=tip_angle,
+        rated_asme_kg=min(cap, fraction * tip),
+        asme_fraction=fraction,
+        capacity_kg=cap,
+    ), sw
 
 
 def support_polygon(cfg: Configuration) -> np.ndarray:

@@ -93,12 +93,19 @@ class EnvelopeCase:
 
 @dataclass(frozen=True)
 class CaseAnswer:
-    """The answer of the search at one envelope case."""
+    """What was done at one envelope case.
+
+    status: "searched" (max_load_kg is that case's own answer), "kept down at the answer" (the
+    answer was simulated at this case and kept every support down), or "screened out" (its
+    static lift-off load lies far enough above the governing case's: docs/model.md, 5).
+    """
 
     case: EnvelopeCase
-    max_load_kg: float
-    limit: str
-    simulations: int
+    status: str
+    static_lift_off_kg: float
+    max_load_kg: float | None = None
+    limit: str | None = None
+    simulations: int = 0
 
 
 @dataclass(frozen=True)

@@ -35,8 +35,8 @@ def check_configuration(cfg: Configuration) -> None:
                 "ground compressibility outside the validated range",
             )
     for name, value in (
-        ("slope_longitudinal_deg", cfg.slope_longitudinal_deg),
-        ("slope_transverse_deg", cfg.slope_transverse_deg),
+        ("slope.longitudinal_deg", cfg.slope_longitudinal_deg),  # field paths as in a request
+        ("slope.transverse_deg", cfg.slope_transverse_deg),
     ):
         if not (math.isfinite(value) and abs(value) <= SLOPE_DEG):
             raise InputRangeError(

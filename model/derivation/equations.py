@@ -97,9 +97,10 @@ def derive() -> Equations:
     # E_p4 bearing; E_p7 boom bending with the cantilever tip stiffness 3 EI / L^3.
     v_el = sum((P[f"c_t{i}"] * kin.k[i] * q[i] ** 2 / 2 for i in range(4)), sp.Integer(0))
     v_el += sum((P[f"k_b{j}"] * q[j] ** 2 / 2 for j in (4, 5, 6)), sp.Integer(0))
-    # Frame torsion (an addition to the paper's E_p2): twist = front-pair roll - rear-pair roll.
+    # Frame torsion (an addition to the paper's E_p2): twist = front-pair roll - rear-pair roll;
+    # levelling on the jacks can leave the frame twisted by -tau_0 when the pads are level.
     twist = kin.twist
-    v_el += P["k_tor"] * twist**2 / 2
+    v_el += P["k_tor"] * (twist - P["tau_0"]) ** 2 / 2
     v_el += P["c_b"] * q[14] ** 2 / 2
     v_el += sp.Rational(3, 2) * (P["EI_v"] * q[8] ** 2 + P["EI_h"] * q[7] ** 2) / q[15]
 

@@ -55,6 +55,11 @@ PARAMETERS: list[tuple[str, str, str]] = [
     ("k_tor", "N m/rad", "torsional stiffness of the carrier frame between the support pairs"),
     ("d_tor", "N m s/rad", "torsional damping of the carrier frame"),
     (
+        "tau_0",
+        "rad",
+        "frame twist at which the torsion spring is unstressed: the preload left by levelling",
+    ),
+    (
         "m_s",
         "kg",
         "superstructure mass (slewing platform, operator's cab, crane power unit, winch)",

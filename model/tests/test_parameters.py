@@ -67,3 +67,22 @@ def test_unknown_parameter_is_refused() -> None:
 
 def test_parameter_docs_are_current() -> None:
     assert DOCS.read_text() == table(get_crane()), "run: python -m model.parameter_table"
+
+
+def test_a_band_must_contain_its_value() -> None:
+    raw = _raw()
+    raw["parameters"]["counterweight_mass_kg"]["band"] = {
+        "min": 2600.0,
+        "max": 2700.0,
+        "source": "a band that misses the value",
+    }
+    with pytest.raises(ParameterError, match="counterweight_mass_kg: band"):
+        parse_parameters(raw)
+
+
+def test_a_what_if_value_drops_its_band() -> None:
+    crane = get_crane()
+    assert "chassis_torsion_stiffness_n_m_per_rad" in crane.bands
+    changed = crane.with_values(chassis_torsion_stiffness_n_m_per_rad=5e7)
+    assert "chassis_torsion_stiffness_n_m_per_rad" not in changed.bands
+    assert changed.bands["levelling_twist_rad"] == crane.bands["levelling_twist_rad"]

@@ -9,9 +9,10 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
+from model.bracket import probe
 from model.configuration import Configuration
 from model.operations import Slewing, Static
-from model.search import max_load, probe
+from model.search import max_load
 from model.simulation import initial_static
 from model.static_limits import slew_angles_deg, static_liftoff, sweep
 from model.tests import rigid_body_reference
@@ -22,7 +23,9 @@ SLEW = (Slewing(angle_deg=120.0, speed_rad_per_s=0.0675),)
 
 @pytest.fixture(scope="module")
 def paper_answer():  # type: ignore[no-untyped-def]
-    q = LiftQuery(config=Configuration(), radius_m=9.0, boom_length_m=14.0, operations=SLEW)
+    q = LiftQuery(
+        config=Configuration(), radius_m=9.0, boom_length_m=14.0, operations=SLEW, envelope=False
+    )
     return q, max_load(q)
 
 

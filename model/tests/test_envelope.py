@@ -1,0 +1,131 @@
+"""The uncertainty envelope: ground ranges, parameter bands, continuous static limits."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from model.bracket import probe
+from model.configuration import Configuration
+from model.crane import get_crane
+from model.envelope import TORSION, case_query, cases
+from model.operations import Slewing
+from model.search import max_load
+from model.static_limits import static_limits_of, sweep
+from model.types import GroundRange, LiftQuery
+
+SLEW = (Slewing(angle_deg=120.0, speed_rad_per_s=0.0675),)
+
+
+def _query(s0: GroundRange, rest: float = 80.0) -> LiftQuery:
+    return LiftQuery(
+        config=Configuration(),
+        radius_m=9.0,
+        boom_length_m=14.0,
+        operations=SLEW,
+        ground_ranges=(
+            s0,
+            GroundRange(rest, rest),
+            GroundRange(rest, rest),
+            GroundRange(rest, rest),
+        ),
+    )
+
+
+def _point(cp: tuple[float, float, float, float], envelope: bool = True) -> LiftQuery:
+    return LiftQuery(
+        config=Configuration(compressibility_mn_per_m3=cp),
+        radius_m=9.0,
+        boom_length_m=14.0,
+        operations=SLEW,
+        envelope=envelope,
+    )
+
+
+@pytest.fixture(scope="module")
+def ranged():  # type: ignore[no-untyped-def]
+    q = _query(GroundRange(25.0, 60.0))
+    return q, max_load(q)
+
+
+def test_zero_width_range_is_the_point_answer() -> None:
+    ranged = max_load(_query(GroundRange(40.0, 40.0)))
+    point = max_load(_point((40.0, 80.0, 80.0, 80.0)))
+    assert ranged.max_load_kg == point.max_load_kg
+
+
+@pytest.mark.slow
+def test_range_answer_is_below_every_point_inside(ranged) -> None:  # type: ignore[no-untyped-def]
+    _, a = ranged
+    rng = np.random.default_rng(7)
+    for cp0 in rng.uniform(25.0, 60.0, size=3):
+        inside = max_load(_point((float(cp0), 80.0, 80.0, 80.0)))
+        assert a.max_load_kg <= inside.max_load_kg, cp0
+
+
+@pytest.mark.slow
+def test_widening_the_range_never_raises_the_answer(ranged) -> None:  # type: ignore[no-untyped-def]
+    _, wide = ranged
+    narrow = max_load(_query(GroundRange(35.0, 50.0)))
+    assert wide.max_load_kg <= narrow.max_load_kg
+
+
+def test_envelope_answer_is_below_nominal_and_names_its_case(ranged) -> None:  # type: ignore[no-untyped-def]
+    q, a = ranged
+    assert a.governing_case is not None and a.nominal_max_load_kg is not None
+    assert a.max_load_kg <= a.nominal_max_load_kg
+    nominal = max_load(replace(_point(a.governing_case.compressibility_mn_per_m3), envelope=False))
+    assert a.nominal_max_load_kg == nominal.max_load_kg
+    # the evidence: the governing case, re-run at the answer, keeps every support down
+    again = probe(case_query(q, a.governing_case), a.max_load_kg)
+    assert again.permitted
+    assert len(a.cases) == len(cases(q))
+    assert {c.status for c in a.cases} <= {"searched", "kept down at the answer", "screened out"}
+
+
+def test_envelope_covers_each_torsion_stiffness_of_the_band() -> None:
+    """Issue 7: on mixed ground the answer swings with k_tor in both directions; the envelope
+    answer lies at or below the nominal-parameter answer at each k_tor of the band."""
+    cp = (250.0, 250.0, 250.0, 30.0)
+    a = max_load(_point(cp))
+    lo, hi, _ = get_crane().bands[TORSION]
+    for k_tor in (lo, get_crane()[TORSION], hi):
+        crane = get_crane().with_values(**{TORSION: k_tor})
+        q = replace(
+            _point(cp, envelope=False),
+            config=Configuration(crane=crane, compressibility_mn_per_m3=cp),
+        )
+        assert a.max_load_kg <= max_load(q).max_load_kg + 1e-9, k_tor
+
+
+@pytest.mark.parametrize(
+    ("k_tor", "independent_kg"), [(0.0, 7750.0), (8e6, 6936.0), (2.5e7, 6054.0)]
+)
+def test_static_lift_off_with_a_soft_pad_matches_the_independent_code(
+    k_tor: float, independent_kg: float
+) -> None:
+    """Issue 7's figures from an independent elastostatic code (four supports, frame torsion
+    spring): one soft pad under S0 (30 against 80), radius 6 m, boom 14 m, any slew angle."""
+    cfg = Configuration(
+        crane=get_crane().with_values(**{TORSION: k_tor}),
+        compressibility_mn_per_m3=(30.0, 80.0, 80.0, 80.0),
+    )
+    q = LiftQuery(config=cfg, radius_m=6.0, boom_length_m=14.0, operations=(Slewing(360.0),))
+    limits, _ = static_limits_of(q)
+    assert limits.lift_off_kg == pytest.approx(independent_kg, rel=2e-3)
+
+
+def test_static_lift_off_is_the_continuous_minimum() -> None:
+    """Not the 10 deg grid: no angle on a 0.25 deg grid gives a lower static lift-off."""
+    cfg = Configuration(compressibility_mn_per_m3=(30.0, 80.0, 80.0, 80.0))
+    q = LiftQuery(config=cfg, radius_m=6.0, boom_length_m=14.0, operations=(Slewing(360.0),))
+    limits, _ = static_limits_of(q)
+    fine = np.arange(200.0, 260.0, 0.25)
+    sw = sweep(cfg, 6.0, 14.0, fine)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        roots = np.where(sw.slope_n_per_kg < 0, -sw.forces_unloaded_n / sw.slope_n_per_kg, np.inf)
+    assert limits.lift_off_kg <= float(np.min(roots)) * (1 + 2e-4)
+    coarse, _ = static_limits_of(replace(q), refine=False)
+    assert limits.lift_off_kg <= coarse.lift_off_kg
