@@ -27,6 +27,9 @@ ENV PATH=/opt/venv/bin:$PATH \
     MPLCONFIGDIR=/tmp/matplotlib \
     CRANE_HOST=0.0.0.0 \
     CRANE_PORT=8000
+# Binding 0.0.0.0 needs API keys: give CRANE_API_KEYS (comma-separated, >= 16 characters each) at
+# `docker run -e ...`, or CRANE_ALLOW_OPEN=1 behind an authenticating proxy; without either the
+# service refuses to start. Test-only code (api_tests/) is not copied into the image.
 EXPOSE 8000
 HEALTHCHECK --interval=30s --timeout=5s --start-period=20s --retries=3 \
   CMD ["python", "-c", "import os, sys, urllib.request; url = 'http://127.0.0.1:%s/healthz' % os.environ.get('CRANE_PORT', '8000'); sys.exit(0 if urllib.request.urlopen(url, timeout=4).status == 200 else 1)"]

@@ -1,4 +1,5 @@
-"""Fixtures that run the REAL service: ``python -m uvicorn app.main:app`` in a subprocess.
+"""Fixtures that run the REAL service in a subprocess: ``uvicorn api_tests.harness:build_app``
+(``create_app()`` plus the test-only routes of ``api_tests/harness.py``).
 
 Each server gets its own CRANE_* environment, listens on a free loopback port, is waited for on
 ``/healthz`` (bounded) and is always stopped at the end of the session: SIGTERM, then SIGKILL of
@@ -103,7 +104,8 @@ def launch(overrides: dict[str, str], log_path: Path, port: int) -> subprocess.P
         sys.executable,
         "-m",
         "uvicorn",
-        "app.main:app",
+        "api_tests.harness:build_app",
+        "--factory",
         "--host",
         "127.0.0.1",
         "--port",
@@ -177,12 +179,11 @@ def _serve(overrides: dict[str, str], log_dir: Path, name: str) -> Iterator[Serv
 
 @pytest.fixture(scope="session")
 def server(log_dir: Path) -> Iterator[Server]:
-    """Two workers, queue of two, test routes, no API key, CORS for one origin."""
+    """Two workers, queue of two, no API key, CORS for one origin."""
     yield from _serve(
         {
             "CRANE_WORKERS": "2",
             "CRANE_MAX_QUEUE": "2",
-            "CRANE_ENABLE_TEST_ROUTES": "1",
             "CRANE_REQUEST_TIMEOUT_S": "10",
             "CRANE_CORS_ORIGINS": CORS_ORIGIN,
             "CRANE_MAX_BODY_BYTES": "65536",
@@ -199,7 +200,6 @@ def small_server(log_dir: Path) -> Iterator[Server]:
         {
             "CRANE_WORKERS": "1",
             "CRANE_MAX_QUEUE": "1",
-            "CRANE_ENABLE_TEST_ROUTES": "1",
             "CRANE_REQUEST_TIMEOUT_S": "2",
         },
         log_dir,
@@ -209,11 +209,10 @@ def small_server(log_dir: Path) -> Iterator[Server]:
 
 @pytest.fixture(scope="session")
 def auth_server(log_dir: Path) -> Iterator[Server]:
-    """API keys on (two keys), test routes, CORS for one origin."""
+    """API keys on (two keys), CORS for one origin."""
     yield from _serve(
         {
             "CRANE_WORKERS": "1",
-            "CRANE_ENABLE_TEST_ROUTES": "1",
             "CRANE_API_KEYS": f"{API_KEY_1},{API_KEY_2}",
             "CRANE_CORS_ORIGINS": CORS_ORIGIN,
         },

@@ -7,7 +7,8 @@ import asyncio
 import pytest
 
 from app.core.cache import ResultCache, cache_key, canonical_json
-from app.core.jobs import JobsBusy, JobStore
+from app.core.failures import JobsBusy
+from app.core.jobs import JobStore
 
 
 def test_key_is_canonical_and_versioned() -> None:

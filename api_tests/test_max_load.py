@@ -105,7 +105,9 @@ def test_per_support_ground_is_used(client: httpx.Client, paper: dict[str, Any])
 
 def test_ground_class_sets_compressibility_and_allowable(client: httpx.Client) -> None:
     classes = {g["name"]: g for g in client.get("/v1/ground-classes").json()}
-    response = client.post(MAX_LOAD, json=with_changes(ground={"ground_class": "stiff clay"}))
+    # envelope off: its own warning (which case governs) is not about the pads
+    body = with_changes(ground={"ground_class": "stiff clay"}, envelope=False)
+    response = client.post(MAX_LOAD, json=body)
     assert response.status_code == 200, response.text
     answer = response.json()
     clay = classes["stiff clay"]
@@ -142,7 +144,7 @@ BAD_INPUTS: list[tuple[str, dict[str, Any], str, str | None]] = [
     (
         "soft-pad",
         {"ground": {"compressibility_mn_per_m3": [50, 5, 50, 50]}},
-        "body.ground.compressibility_mn_per_m3.1",
+        "body.ground.compressibility_mn_per_m3[1]",
         "10 <= value <= 250",
     ),
     ("no-ground", {"ground": {}}, "body.ground", None),
@@ -156,7 +158,7 @@ BAD_INPUTS: list[tuple[str, dict[str, Any], str, str | None]] = [
     (
         "unknown-operation-in-list",
         {"operation": [{"type": "static"}, {"type": "juggling"}]},
-        "body.operation.1.type",
+        "body.operation[1].type",
         "hoisting",
     ),
     ("operation-without-type", {"operation": {}}, "body.operation.type", "static"),
@@ -178,7 +180,7 @@ BAD_INPUTS: list[tuple[str, dict[str, Any], str, str | None]] = [
     (
         "driving-on-outriggers-in-list",
         {"operation": [{"type": "slewing"}, {"type": "driving"}]},
-        "body.operation.1.type",
+        "body.operation[1].type",
         "tyres",
     ),
     (

@@ -2,16 +2,16 @@
 
 from __future__ import annotations
 
-import logging
 import subprocess
 import time
+from pathlib import Path
 
 import pytest
 from pydantic import ValidationError
 
 from api_tests.conftest import free_port, launch, stop
+from api_tests.harness import build_app
 from app.core.config import Settings, is_loopback
-from app.core.lifespan import warn_if_exposed
 from app.main import create_app
 
 SHORT_KEY = "tooshort-123"
@@ -19,7 +19,15 @@ SHORT_KEY = "tooshort-123"
 
 @pytest.fixture(autouse=True)
 def _clean_env(monkeypatch: pytest.MonkeyPatch) -> None:
-    for name in ("WORKERS", "MAX_QUEUE", "API_KEYS", "CORS_ORIGINS", "LOG_LEVEL", "HOST"):
+    for name in (
+        "WORKERS",
+        "MAX_QUEUE",
+        "API_KEYS",
+        "CORS_ORIGINS",
+        "LOG_LEVEL",
+        "HOST",
+        "ALLOW_OPEN",
+    ):
         monkeypatch.delenv(f"CRANE_{name}", raising=False)
 
 
@@ -86,23 +94,34 @@ def test_is_loopback(host: str, loopback: bool) -> None:
     assert is_loopback(host) is loopback
 
 
-def test_loud_warning_when_exposed_without_keys(caplog: pytest.LogCaptureFixture) -> None:
-    with caplog.at_level(logging.WARNING, logger="app.lifespan"):
-        warn_if_exposed(Settings(host="0.0.0.0"))
-    assert any("SECURITY" in r.getMessage() for r in caplog.records)
-    caplog.clear()
-    with caplog.at_level(logging.WARNING, logger="app.lifespan"):
-        warn_if_exposed(Settings(host="0.0.0.0", api_keys=["k" * 16]))
-        warn_if_exposed(Settings(host="127.0.0.1"))
-    assert not caplog.records
+def test_refuses_a_public_host_without_keys(monkeypatch: pytest.MonkeyPatch) -> None:
+    with pytest.raises(ValidationError) as info:
+        Settings(host="0.0.0.0")
+    assert "CRANE_API_KEYS" in str(info.value) and "CRANE_ALLOW_OPEN" in str(info.value)
+    assert Settings(host="0.0.0.0", api_keys=["k" * 16]).auth_enabled
+    assert Settings(host="0.0.0.0", allow_open=True).host == "0.0.0.0"
+    assert Settings(host="127.0.0.1").host == "127.0.0.1"
+    monkeypatch.setenv("CRANE_HOST", "192.0.2.7")
+    with pytest.raises(ValidationError):
+        Settings()
+    monkeypatch.setenv("CRANE_ALLOW_OPEN", "1")
+    assert Settings().allow_open
 
 
-def test_test_routes_only_with_flag() -> None:
-    paths = create_app(Settings(enable_test_routes=False)).openapi()["paths"]
+def test_test_routes_only_in_the_test_app() -> None:
+    paths = create_app(Settings()).openapi()["paths"]
     assert not any(p.startswith("/v1/_test") for p in paths)
     assert "/v1/jobs/{job_id}" in paths
-    with_flag = create_app(Settings(enable_test_routes=True)).openapi()["paths"]
-    assert "/v1/_test/compute" in with_flag
+    assert "/v1/_test/compute" in build_app().openapi()["paths"]
+
+
+def test_nothing_test_only_in_the_package() -> None:
+    import app
+
+    package = Path(app.__file__).parent
+    sources = "\n".join(p.read_text() for p in package.rglob("*.py"))
+    for marker in ("_test", "os._exit", "enable_test_routes", "api_tests"):
+        assert marker not in sources, marker
 
 
 @pytest.mark.slow

@@ -20,9 +20,10 @@ SUPPORTS = ["S0", "S1", "S2", "S3"]
 
 @pytest.fixture(scope="module")
 def answer(server: Server) -> dict[str, Any]:
-    """The paper case's max-load answer: the simulations below are checked against it."""
+    """The paper case's max-load answer with the nominal parameters (``envelope`` off, as
+    /v1/simulate uses them): the simulations below are checked against it."""
     with server.client() as client:
-        response = client.post("/v1/max-load", json=PAPER_SLEWING)
+        response = client.post("/v1/max-load", json={**PAPER_SLEWING, "envelope": False})
     assert response.status_code == 200, response.text
     return dict(response.json())
 
@@ -151,7 +152,7 @@ def test_too_many_samples_with_the_default_duration(client: httpx.Client) -> Non
         ({"load_kg": -1.0}, "body.load_kg"),
         ({"load_kg": 1e7}, "body.load_kg"),
         ({"duration_s": 0.0}, "body.duration_s"),
-        ({"initial_sway_deg": [25.0, 0.0]}, "body.initial_sway_deg.0"),
+        ({"initial_sway_deg": [25.0, 0.0]}, "body.initial_sway_deg[0]"),
         ({"sample_interval_s": 0.001}, "body.sample_interval_s"),
     ],
 )

@@ -1,25 +1,36 @@
-"""Builds the FastAPI application: ``app = create_app()`` (run: ``uvicorn app.main:app``)."""
+"""Builds the FastAPI application: ``app = create_app()`` (run: ``python -m app``)."""
 
 from __future__ import annotations
 
-from fastapi import FastAPI
+from fastapi import APIRouter, FastAPI
 from fastapi.middleware.cors import CORSMiddleware
 from fastapi.staticfiles import StaticFiles
+from starlette.middleware.gzip import GZipMiddleware
 
 from app.api.router import build_v1_router
 from app.api.routes import docs, health
 from app.core.body_limit import BodyLimitMiddleware
 from app.core.config import Settings, get_settings
 from app.core.errors import install_error_handlers
-from app.core.lifespan import lifespan
+from app.core.lifespan import lifespan_with
 from app.core.logging import RequestLogMiddleware, setup_logging
 from app.core.security import ApiKeyMiddleware
+from app.services.tasks import PRELOAD
 
 API_VERSION = "0.1.0"
 
 
-def create_app(settings: Settings | None = None) -> FastAPI:
-    """Build the app (no global side effects: logging is configured by the module below)."""
+def create_app(
+    settings: Settings | None = None,
+    *,
+    extra_routers: tuple[APIRouter, ...] = (),
+    preload: tuple[str, ...] = (),
+) -> FastAPI:
+    """Build the app (no global side effects: logging is configured by the module below).
+
+    ``extra_routers`` are mounted under ``/v1`` and ``preload`` adds modules every worker
+    imports: the tests' app uses both; the service uses neither.
+    """
     settings = settings or get_settings()
     app = FastAPI(
         title="Truck-crane dynamic load service",
@@ -28,17 +39,19 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         docs_url=None,
         redoc_url=None,
         swagger_ui_oauth2_redirect_url=None,
-        lifespan=lifespan,
+        lifespan=lifespan_with(PRELOAD + preload),
     )
     app.state.settings = settings
     app.dependency_overrides[get_settings] = lambda: settings
     install_error_handlers(app)
     app.include_router(health.router)
     app.include_router(docs.router)
-    app.include_router(build_v1_router(settings))
+    app.include_router(build_v1_router(settings, *extra_routers))
     app.mount("/static", StaticFiles(directory=docs.STATIC_DIR), name="static")
-    # Middleware: the last added is the outermost. Order: log -> CORS -> key -> size -> app.
-    app.add_middleware(BodyLimitMiddleware, max_bytes=settings.max_body_bytes)
+    # Middleware: the last added is the outermost. Order: log -> gzip -> CORS -> key -> size.
+    app.add_middleware(
+        BodyLimitMiddleware, max_bytes=settings.max_body_bytes, timeout_s=settings.body_timeout_s
+    )
     app.add_middleware(ApiKeyMiddleware, api_keys=settings.api_keys)
     if settings.cors_origins:
         app.add_middleware(
@@ -48,9 +61,12 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             allow_headers=["Content-Type", "X-API-Key", "X-Request-ID"],
             expose_headers=["Location", "Retry-After", "X-Request-ID"],
         )
+    app.add_middleware(GZipMiddleware, minimum_size=1024)
     app.add_middleware(RequestLogMiddleware)
     return app
 
 
-setup_logging(get_settings().log_level)  # before uvicorn's start-up lines, so all are JSON
-app = create_app()
+def serve() -> FastAPI:
+    """The service as ``uvicorn`` runs it: JSON logs, then the app from the environment."""
+    setup_logging(get_settings().log_level)  # before uvicorn's start-up lines, so all are JSON
+    return create_app()

@@ -1,7 +1,9 @@
-"""Refuse request bodies larger than ``CRANE_MAX_BODY_BYTES`` with a JSON 413."""
+"""Refuse request bodies larger than ``CRANE_MAX_BODY_BYTES`` (JSON 413) or slower than
+``CRANE_BODY_TIMEOUT_S`` between chunks (JSON 408: a truncated body is not held forever)."""
 
 from __future__ import annotations
 
+import asyncio
 import json
 
 from starlette.exceptions import HTTPException
@@ -11,9 +13,10 @@ from starlette.types import ASGIApp, Message, Receive, Scope, Send
 class BodyLimitMiddleware:
     """Checks Content-Length up front and counts streamed (chunked) bodies as they arrive."""
 
-    def __init__(self, app: ASGIApp, max_bytes: int) -> None:
+    def __init__(self, app: ASGIApp, max_bytes: int, timeout_s: float = 30.0) -> None:
         self.app = app
         self.max_bytes = max_bytes
+        self.timeout_s = timeout_s
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] != "http":
@@ -27,7 +30,11 @@ class BodyLimitMiddleware:
 
         async def limited_receive() -> Message:
             nonlocal seen
-            message = await receive()
+            try:
+                message = await asyncio.wait_for(receive(), self.timeout_s)
+            except TimeoutError:
+                detail = f"request body not received within {self.timeout_s:g} s"
+                raise HTTPException(408, detail + " (CRANE_BODY_TIMEOUT_S)") from None
             if message["type"] == "http.request":
                 seen += len(message.get("body", b""))
                 if seen > self.max_bytes:  # re-raised by FastAPI's body reader -> handler

@@ -51,8 +51,6 @@ class ResultCache:
         self._data: OrderedDict[str, object] = OrderedDict()
         self._lock = threading.Lock()
         self._inflight: dict[str, asyncio.Future[object]] = {}
-        self.hits = 0
-        self.misses = 0
 
     def __len__(self) -> int:
         return len(self._data)
@@ -70,18 +68,6 @@ class ResultCache:
             self._data.move_to_end(key)
             while len(self._data) > self.max_size:
                 self._data.popitem(last=False)
-
-    def clear(self) -> None:
-        with self._lock:
-            self._data.clear()
-
-    def stats(self) -> dict[str, int]:
-        return {
-            "size": len(self._data),
-            "max_size": self.max_size,
-            "hits": self.hits,
-            "misses": self.misses,
-        }
 
     async def get_or_compute(self, key: str, compute: Callable[[], Awaitable[T]]) -> tuple[T, bool]:
         """Return ``(value, from_cache)``; compute at most once per key at a time.
@@ -122,9 +108,7 @@ class ResultCache:
         with self._lock:
             if key in self._data:
                 self._data.move_to_end(key)
-                self.hits += 1
                 return self._data[key]
-        self.misses += 1
         return _MISSING
 
 

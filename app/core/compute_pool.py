@@ -6,7 +6,7 @@
   :class:`PoolBusy` (HTTP 503 + Retry-After).
 * ``timeout_s`` bounds queueing plus running. A job still running at the deadline has its worker
   killed and replaced, so a runaway computation never keeps a worker (:class:`ComputeTimeout`).
-* A worker that dies mid-job (crash, ``os._exit``, OOM kill) is replaced and the caller gets
+* A worker that dies mid-job (crash, a hard exit, OOM kill) is replaced and the caller gets
   :class:`WorkerDied`; the next job runs on the fresh worker.
 """
 
@@ -18,40 +18,15 @@ import multiprocessing
 from collections.abc import Callable, Coroutine, Sequence
 from concurrent.futures import ThreadPoolExecutor
 from contextlib import suppress
-from typing import Any, Literal, TypeVar, TypeVarTuple, Unpack, cast
+from typing import Any, TypeVar, TypeVarTuple, Unpack, cast
 
+from app.core.failures import ComputeTimeout, PoolBusy, WorkerDied
 from app.core.pool_worker import RemoteTraceback, WorkerExitedError, WorkerHandle, ping
 
 R = TypeVar("R")
 Ts = TypeVarTuple("Ts")
 
 DEFAULT_TIMEOUT_SETTING = "CRANE_REQUEST_TIMEOUT_S"
-
-
-class PoolError(Exception):
-    """Base class of the pool's own failures (not of errors raised by the job itself)."""
-
-
-class PoolBusy(PoolError):
-    def __init__(self, retry_after_s: int, waiting: int, max_queue: int) -> None:
-        super().__init__(f"compute pool busy: {waiting} jobs waiting (limit {max_queue})")
-        self.retry_after_s = retry_after_s
-        self.waiting = waiting
-        self.max_queue = max_queue
-
-
-class ComputeTimeout(PoolError):
-    def __init__(self, limit_s: float, setting: str, phase: Literal["queued", "running"]) -> None:
-        super().__init__(f"computation exceeded {limit_s:g} s while {phase}")
-        self.limit_s = limit_s
-        self.setting = setting
-        self.phase = phase
-
-
-class WorkerDied(PoolError):
-    def __init__(self, exitcode: int | None) -> None:
-        super().__init__(f"compute worker died (exit code {exitcode})")
-        self.exitcode = exitcode
 
 
 class ComputePool:
@@ -141,15 +116,6 @@ class ComputePool:
             return_exceptions=True,
         )
         return busy_alive + sum(1 for r in results if isinstance(r, int))
-
-    def stats(self) -> dict[str, int]:
-        return {
-            "workers": self.size,
-            "idle": self._idle.qsize(),
-            "running": self._running,
-            "waiting": self._waiting,
-            "max_queue": self.max_queue,
-        }
 
     # -- internals -------------------------------------------------------------------------
 

@@ -8,7 +8,7 @@ import os
 from functools import lru_cache
 from typing import Annotated, Any, Literal
 
-from pydantic import BeforeValidator, Field, field_validator
+from pydantic import BeforeValidator, Field, field_validator, model_validator
 from pydantic_settings import BaseSettings, NoDecode, SettingsConfigDict
 
 MIN_API_KEY_LENGTH = 16
@@ -69,8 +69,13 @@ class Settings(BaseSettings):
     jobs_max_active: int = Field(default=16, ge=1, description="Unfinished jobs allowed.")
     max_body_bytes: int = Field(default=1_048_576, ge=1024, description="Request body limit.")
     log_level: Annotated[LogLevel, BeforeValidator(_upper)] = "INFO"
-    enable_test_routes: bool = Field(
-        default=False, description="Mount /v1/_test/* (test-only; never in production)."
+    allow_open: bool = Field(
+        default=False,
+        description="Serve a non-loopback host without API keys (CRANE_ALLOW_OPEN=1): only "
+        "behind a proxy that authenticates.",
+    )
+    body_timeout_s: float = Field(
+        default=30.0, gt=0, le=600, description="Longest wait for the rest of a request body."
     )
 
     @field_validator("api_keys")
@@ -84,13 +89,20 @@ class Settings(BaseSettings):
                 )
         return keys
 
+    @model_validator(mode="after")
+    def _not_open_by_accident(self) -> Settings:
+        if not self.api_keys and not is_loopback(self.host) and not self.allow_open:
+            raise ValueError(
+                f"CRANE_HOST={self.host} is not a loopback address and CRANE_API_KEYS is empty: "
+                "the API would be open to anyone who can reach this host. Set CRANE_API_KEYS "
+                "(comma-separated, each at least 16 characters), or CRANE_ALLOW_OPEN=1 if a "
+                "proxy in front authenticates."
+            )
+        return self
+
     @property
     def auth_enabled(self) -> bool:
         return bool(self.api_keys)
-
-    @property
-    def host_is_loopback(self) -> bool:
-        return is_loopback(self.host)
 
 
 def is_loopback(host: str) -> bool:

@@ -17,6 +17,8 @@ from collections.abc import Awaitable, Callable
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
+from app.core.failures import JobsBusy
+
 JobStatus = Literal["queued", "running", "done", "failed"]
 Progress = Callable[[int], None]
 JobWork = Callable[[Progress], Awaitable[Any]]
@@ -41,15 +43,6 @@ class Job:
     @property
     def finished(self) -> bool:
         return self.status in ("done", "failed")
-
-
-class JobsBusy(Exception):
-    """Too many unfinished jobs (HTTP 503)."""
-
-    def __init__(self, active: int, max_active: int) -> None:
-        super().__init__(f"{active} jobs are unfinished (limit {max_active})")
-        self.active = active
-        self.max_active = max_active
 
 
 def default_error(exc: BaseException) -> dict[str, Any]:

@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 import logging
-from collections.abc import AsyncIterator
-from contextlib import asynccontextmanager
+from collections.abc import AsyncIterator, Callable, Sequence
+from contextlib import AbstractAsyncContextManager, asynccontextmanager
 
 from fastapi import FastAPI
 
@@ -15,25 +15,27 @@ from app.core.jobs import JobStore
 
 log = logging.getLogger("app.lifespan")
 
-MODEL_BRIDGE = "app.services.model_bridge"  # imported by each worker at start
-MODEL_RUNS = "app.services.model_runs"  # the compiled model: preloaded in workers only
 STARTUP_WARM_UP_S = 60.0
 
 
-def warn_if_exposed(settings: Settings) -> None:
-    if not settings.auth_enabled and not settings.host_is_loopback:
-        log.warning(
-            "!!! SECURITY: CRANE_HOST=%s is not a loopback address and CRANE_API_KEYS is empty: "
-            "the API is open to anyone who can reach this host. Set CRANE_API_KEYS. !!!",
-            settings.host,
-        )
+Lifespan = Callable[[FastAPI], AbstractAsyncContextManager[None]]
+
+
+def lifespan_with(preload: Sequence[str]) -> Lifespan:
+    """The app's lifespan; every worker imports ``preload`` when it starts."""
+
+    @asynccontextmanager
+    async def lifespan(app: FastAPI) -> AsyncIterator[None]:
+        async with resources(app, tuple(preload)):
+            yield
+
+    return lifespan
 
 
 @asynccontextmanager
-async def lifespan(app: FastAPI) -> AsyncIterator[None]:
+async def resources(app: FastAPI, preload: tuple[str, ...]) -> AsyncIterator[None]:
     settings: Settings = app.state.settings
-    warn_if_exposed(settings)
-    pool = ComputePool(settings.workers, settings.max_queue, preload=(MODEL_BRIDGE, MODEL_RUNS))
+    pool = ComputePool(settings.workers, settings.max_queue, preload=preload)
     await pool.start()
     healthy = await pool.warm_up(timeout_s=STARTUP_WARM_UP_S)
     log.info(

@@ -15,11 +15,31 @@ import signal
 import traceback
 from collections.abc import Callable, Sequence
 from contextlib import suppress
+from dataclasses import dataclass
 from multiprocessing.connection import Connection
 from multiprocessing.context import SpawnContext, SpawnProcess
-from typing import Any
+from typing import Any, Generic, TypeVar
 
 Reply = tuple[str, Any, str | None]
+R = TypeVar("R")
+
+
+@dataclass(frozen=True)
+class Task(Generic[R]):
+    """A worker function named by its module and name, imported in the worker only.
+
+    The web process hands the pool a ``Task`` instead of the function, so it never imports the
+    module (the compiled model stays out of the web process): ``Task("model.search",
+    "max_load")``. Its arguments and result cross the pipe pickled, as with a function.
+    """
+
+    module: str
+    name: str
+
+    def __call__(self, *args: Any) -> R:
+        fn = getattr(importlib.import_module(self.module), self.name)
+        result: R = fn(*args)
+        return result
 
 
 class RemoteTraceback(Exception):
@@ -34,7 +54,7 @@ class RemoteTraceback(Exception):
 
 
 class WorkerExitedError(Exception):
-    """The worker process ended (crash, kill, os._exit) before it replied."""
+    """The worker process ended (crash, kill, hard exit) before it replied."""
 
     def __init__(self, exitcode: int | None) -> None:
         super().__init__(exitcode)

@@ -5,10 +5,9 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping
 from typing import Any, TypeVar, TypeVarTuple, Unpack
 
-from pydantic import BaseModel
-
 from app.core.cache import ResultCache, cache_key
 from app.core.compute_pool import DEFAULT_TIMEOUT_SETTING, ComputePool
+from app.services.catalogue import CACHE_VERSION
 
 R = TypeVar("R")
 Ts = TypeVarTuple("Ts")
@@ -18,21 +17,21 @@ async def cached_compute(
     pool: ComputePool,
     cache: ResultCache,
     *,
-    version: str,
-    request: BaseModel | Mapping[str, Any],
+    key: Mapping[str, Any],
     fn: Callable[[Unpack[Ts]], R],
     args: tuple[*Ts],
     timeout_s: float,
     timeout_setting: str = DEFAULT_TIMEOUT_SETTING,
     wait_for_capacity: bool = False,
+    version: str = CACHE_VERSION,
 ) -> tuple[R, bool]:
     """``(result, from_cache)`` for ``fn(*args)`` run in a worker, cached under
-    sha256(canonical JSON of ``request`` + ``version``).
+    sha256(canonical JSON of ``key`` + ``version``).
 
-    ``request`` must be the *normalised* request (defaults filled, units converted, scalars
-    expanded), so that equivalent requests share one entry; ``version`` must change whenever the
-    answer could (model version, parameter-set hash, ...). Identical concurrent requests run once.
-    ``wait_for_capacity``: see :meth:`ComputePool.submit` (background jobs only).
+    ``key`` must be the *normalised* request (a schema's ``echo()``), so that equivalent
+    requests share one entry; ``version`` changes whenever the answer could (model inputs,
+    parameter sets). Identical concurrent requests run once. ``wait_for_capacity``: see
+    :meth:`ComputePool.submit` (background jobs only).
     """
 
     async def run() -> R:
@@ -44,4 +43,4 @@ async def cached_compute(
             wait_for_capacity=wait_for_capacity,
         )
 
-    return await cache.get_or_compute(cache_key(version, request), run)
+    return await cache.get_or_compute(cache_key(version, key), run)

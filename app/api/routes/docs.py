@@ -1,4 +1,5 @@
-"""Offline API docs (Swagger UI from ``app/static/swagger-ui``, no CDN) and the tablet page."""
+"""Offline API docs (Swagger UI from ``app/static/swagger-ui``, no CDN), the tablet page and its
+icon. Every URL in /docs carries the proxy's ``root_path``, so the docs work behind a prefix."""
 
 from __future__ import annotations
 
@@ -11,6 +12,7 @@ from fastapi.responses import FileResponse, HTMLResponse
 STATIC_DIR = Path(__file__).resolve().parents[2] / "static"
 TABLET_PAGE = STATIC_DIR / "tablet.html"
 SWAGGER_DIR = "/static/swagger-ui"
+FAVICON = STATIC_DIR / "swagger-ui" / "favicon-32x32.png"
 
 router = APIRouter(include_in_schema=False)
 
@@ -30,6 +32,11 @@ async def swagger_ui(request: Request) -> HTMLResponse:
             "persistAuthorization": True,
         },
     )
+
+
+@router.get("/favicon.ico")
+async def favicon() -> FileResponse:
+    return FileResponse(FAVICON, media_type="image/png")
 
 
 @router.get("/")

@@ -2,12 +2,11 @@
 
 from __future__ import annotations
 
-from typing import Any
-
 from fastapi import APIRouter
 from fastapi.responses import JSONResponse
 
 from app.api.deps import PoolDep
+from app.services import tasks
 
 router = APIRouter(tags=["health"])
 
@@ -21,16 +20,12 @@ async def healthz() -> dict[str, str]:
 
 @router.get(
     "/readyz",
-    summary="Readiness: every compute worker answers and the model imports",
+    summary="Readiness: every compute worker answers and the compiled model loads in them",
     responses={503: {"description": "Not ready (workers or model unavailable)."}},
 )
 async def readyz(pool: PoolDep) -> JSONResponse:
     try:
-        from app.services.model_bridge import (
-            model_info,
-        )  # lazy: never fail the app's import
-
-        model: dict[str, Any] = model_info()
+        model = await pool.submit(tasks.MODEL_INFO, timeout_s=READY_TIMEOUT_S)
     except Exception as exc:  # reported, not raised
         return _not_ready(f"model unavailable: {type(exc).__name__}: {exc}")
     healthy = await pool.warm_up(timeout_s=READY_TIMEOUT_S)

@@ -7,7 +7,7 @@ from fastapi import APIRouter, HTTPException, Response
 from app.api.deps import JobsDep
 from app.api.schemas.errors import ErrorBody
 from app.api.schemas.jobs import JobView
-from app.services import model_bridge
+from app.services.charts import chart_csv
 
 router = APIRouter(tags=["jobs"])
 
@@ -53,5 +53,5 @@ async def get_job_csv(job_id: str, jobs: JobsDep) -> Response:
             detail=f"job {job_id} {state}: no CSV",
             headers=None if job.finished else {"Retry-After": "1"},
         )
-    text = model_bridge.chart_csv_text(job.result["cells"])
+    text = chart_csv(job.result["cells"])
     return Response(content=text, media_type="text/csv; charset=utf-8")

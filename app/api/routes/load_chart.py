@@ -1,10 +1,7 @@
-"""``POST /v1/load-chart``: maximum loads over radius x boom length.
+"""``POST /v1/load-chart``: radius x boom length, directly (small) or as a background job.
 
-Up to ``DIRECT_CELLS`` cells are answered directly (200); larger charts become a background job
-(202, ``Location: /v1/jobs/{id}``; its result is the chart, ``/v1/jobs/{id}/result.csv`` the
-CSV). Each cell is one max-load search in the compute pool (cached per cell). A job runs at
-most ``workers - 1`` cells at a time (at least one), so interactive requests still find a
-worker.
+A background chart leaves one worker free (at most ``workers - 1`` of its cells run at once),
+so interactive requests still find a worker.
 """
 
 from __future__ import annotations
@@ -18,16 +15,14 @@ from fastapi.responses import JSONResponse
 from app.api.deps import CacheDep, JobsDep, PoolDep, SettingsDep
 from app.api.schemas.errors import ErrorBody
 from app.api.schemas.examples import LOAD_CHART_EXAMPLES
-from app.api.schemas.inputs import LoadChartIn
 from app.api.schemas.jobs import JobView, job_location
-from app.api.schemas.results import LoadChartOut
-from app.core.cache import ResultCache
-from app.core.compute_pool import ComputePool, ComputeTimeout, WorkerDied
-from app.core.config import Settings
-from app.core.errors import job_error_body
+from app.api.schemas.requests import LoadChartIn
+from app.api.schemas.results import ChartCellOut, LoadChartOut
+from app.core.errors import error_body
+from app.core.failures import ComputeTimeout
 from app.core.jobs import Progress
-from app.services import model_bridge, normalise
-from app.services.compute import cached_compute
+from app.services.catalogue import versions
+from app.services.charts import ChartRun
 
 router = APIRouter(tags=["load chart"])
 
@@ -35,78 +30,29 @@ DIRECT_CELLS = 4
 JOB_KIND = "load-chart"
 
 
-class ChartRun:
-    """Computes the cells of one chart with bounded concurrency."""
-
-    def __init__(
-        self,
-        pool: ComputePool,
-        cache: ResultCache,
-        settings: Settings,
-        *,
-        background: bool,
-    ) -> None:
-        self.pool, self.cache, self.settings = pool, cache, settings
-        self.background = background
-        width = max(1, pool.size - 1) if background else pool.size
-        self._slots = asyncio.Semaphore(width)
-
-    async def cell(self, cell: dict[str, Any]) -> dict[str, Any]:
-        async with self._slots:
-            try:
-                result, _ = await cached_compute(
-                    self.pool,
-                    self.cache,
-                    version=model_bridge.CACHE_VERSION,
-                    request={"kind": "chart-cell", **cell},
-                    fn=model_bridge.compute_chart_cell,
-                    args=(cell,),
-                    timeout_s=self.settings.request_timeout_s,
-                    wait_for_capacity=self.background,
-                )
-            except (ComputeTimeout, WorkerDied) as exc:  # that cell has no value; the rest do
-                return _failed_cell(cell, str(exc))
-            return result
-
-    async def chart(
-        self, norm: dict[str, Any], cells: list[dict[str, Any]], progress: Progress | None = None
-    ) -> dict[str, Any]:
-        done = 0
-
-        async def counted(cell: dict[str, Any]) -> dict[str, Any]:
-            nonlocal done
-            result = await self.cell(cell)
-            done += 1
-            if progress is not None:
-                progress(done)
-            return result
-
-        results = list(await asyncio.gather(*(counted(c) for c in cells)))
-        width = len(norm["radii_m"])
-        grid = [
-            [c["max_load_kg"] for c in results[row : row + width]]
-            for row in range(0, len(results), width)
-        ]
-        return {
-            "radii_m": norm["radii_m"],
-            "boom_lengths_m": norm["boom_lengths_m"],
-            "cells": results,
-            "max_load_kg": grid,
-            "versions": model_bridge.versions(norm),
-            "inputs": norm,
-        }
-
-
-def _failed_cell(cell: dict[str, Any], error: str) -> dict[str, Any]:
-    return {
-        "radius_m": cell["radius_m"],
-        "boom_length_m": cell["boom_length_m"],
-        "max_load_kg": None,
-        "limit": None,
-        "governing_support": None,
-        "governing_support_position": None,
-        "error": error,
-    }
+async def _chart(
+    body: LoadChartIn, run: ChartRun, progress: Progress | None = None
+) -> dict[str, Any]:
+    cells = body.cells()
+    answers = await run.cells(cells, progress)
+    out = [
+        ChartCellOut.failed(q.radius_m, q.boom_length_m, a)
+        if isinstance(a, str)
+        else ChartCellOut.of(q.radius_m, q.boom_length_m, a)
+        for (q, _), a in zip(cells, answers, strict=True)
+    ]
+    width = len(body.radii_m)
+    chart = LoadChartOut(
+        radii_m=body.radii_m,
+        boom_lengths_m=body.boom_lengths_m,
+        cells=out,
+        max_load_kg=[
+            [c.max_load_kg for c in out[i : i + width]] for i in range(0, len(out), width)
+        ],
+        versions=versions(body.crane, body.model),  # type: ignore[arg-type]
+        inputs=body.echo(),
+    )
+    return chart.model_dump(mode="json")
 
 
 @router.post(
@@ -132,21 +78,21 @@ async def load_chart(
     jobs: JobsDep,
     settings: SettingsDep,
 ) -> Any:
-    norm, cells = normalise.chart(body)
-    if len(cells) <= DIRECT_CELLS:
-        return await ChartRun(pool, cache, settings, background=False).chart(norm, cells)
-    job = jobs.create(JOB_KIND, total=len(cells))
-    run = ChartRun(pool, cache, settings, background=True)
+    body.cells()  # refuse a bad chart before anything is queued
+    n_cells = len(body.radii_m) * len(body.boom_lengths_m)
+    timeout = settings.request_timeout_s
+    if n_cells <= DIRECT_CELLS:
+        return await _chart(body, ChartRun(pool, cache, timeout, background=False))
+    job = jobs.create(JOB_KIND, total=n_cells)
+    run = ChartRun(pool, cache, timeout, background=True)
 
     async def work(progress: Progress) -> dict[str, Any]:
         try:
-            return await asyncio.wait_for(
-                run.chart(norm, cells, progress), settings.chart_timeout_s
-            )
+            return await asyncio.wait_for(_chart(body, run, progress), settings.chart_timeout_s)
         except TimeoutError:
             limit = settings.chart_timeout_s
             raise ComputeTimeout(limit, "CRANE_CHART_TIMEOUT_S", "running") from None
 
-    jobs.start(job, work, on_error=job_error_body)
+    jobs.start(job, work, on_error=error_body)
     view = JobView.of(job).model_dump(mode="json")
     return JSONResponse(status_code=202, content=view, headers={"Location": job_location(job)})

@@ -7,10 +7,10 @@ from typing import Annotated
 from fastapi import APIRouter, Body, Request
 
 from app.api.deps import CacheDep, PoolDep, SettingsDep
+from app.api.schemas.answers import MaxLoadOut
 from app.api.schemas.examples import MAX_LOAD_EXAMPLES
-from app.api.schemas.inputs import MaxLoadIn
-from app.api.schemas.results import MaxLoadOut
-from app.services import model_bridge, normalise
+from app.api.schemas.requests import MaxLoadIn
+from app.services import tasks
 from app.services.compute import cached_compute
 
 router = APIRouter(tags=["maximum load"])
@@ -22,7 +22,9 @@ router = APIRouter(tags=["maximum load"])
     description=(
         "Simulates the operation with the dynamic model and searches the load (bracketing, "
         "safe side): the answer is the largest load simulated and shown to keep every support "
-        "force at or above its reserve for the whole operation and run-out. Inputs outside "
+        "force at or above its reserve for the whole operation and run-out. A compressibility "
+        "given as a range, and the parameter envelope (`envelope`, on by default), make the "
+        "answer the minimum over every case (`cases`, `governing_case`). Inputs outside "
         "the model's validated range are refused with 422 naming the field. Identical "
         "requests are answered from the cache (`cached: true`)."
     ),
@@ -34,20 +36,20 @@ async def max_load(
     settings: SettingsDep,
     request: Request,
 ) -> MaxLoadOut:
-    norm = normalise.max_load(body)
+    query, inputs = body.to_query(), body.echo()
     answer, cached = await cached_compute(
         pool,
         cache,
-        version=model_bridge.CACHE_VERSION,
-        request={"kind": "max-load", **norm},
-        fn=model_bridge.compute_max_load,
-        args=(norm,),
+        key={"kind": "max-load", **inputs},
+        fn=tasks.MAX_LOAD,
+        args=(query,),
         timeout_s=settings.request_timeout_s,
     )
+    out = MaxLoadOut.of(answer, inputs, cached)
     request.state.log_summary = {
-        "max_load_kg": answer["max_load_kg"],
-        "limit": answer["limit"],
-        "governing_support": answer["governing_support"],
+        "max_load_kg": out.max_load_kg,
+        "limit": out.limit,
+        "governing_support": out.governing_support,
         "cached": cached,
     }
-    return MaxLoadOut.model_validate({**answer, "cached": cached})
+    return out

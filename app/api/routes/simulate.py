@@ -9,10 +9,12 @@ from fastapi.responses import Response
 
 from app.api.deps import PoolDep, SettingsDep
 from app.api.schemas.examples import SIMULATE_EXAMPLES
-from app.api.schemas.inputs import SimulateIn
+from app.api.schemas.requests import SimulateIn
 from app.api.schemas.results import SimulationOut
-from app.services import model_bridge, normalise
+from app.services import tasks
+from app.services.catalogue import versions
 from app.services.plotting import MEDIA_TYPES
+from app.services.tasks import SimulationRun
 
 router = APIRouter(tags=["simulation"])
 
@@ -23,6 +25,10 @@ NOTE = (
     " The simulation starts from the static equilibrium and stops at the first lift-off of a "
     "support (after it the support model is no longer valid); `outcome` says whether and when."
 )
+
+
+def _run(body: SimulateIn) -> SimulationRun:
+    return SimulationRun(body.to_scenario(), body.duration_s, body.sample_interval_s)
 
 
 @router.post(
@@ -46,18 +52,17 @@ async def simulate(
     request: Request,
     format: Annotated[Literal["json", "csv"], Query(description="json (default) or csv.")] = "json",
 ) -> Any:
-    norm = normalise.simulation(body)
-    result = await pool.submit(
-        model_bridge.compute_simulation, norm, format, timeout_s=settings.request_timeout_s
-    )
+    run, limit = _run(body), settings.request_timeout_s
     if format == "csv":
-        request.state.log_summary = {"format": "csv", "bytes": len(result)}
-        return Response(content=result, media_type="text/csv; charset=utf-8")
+        text = await pool.submit(tasks.SIMULATION_CSV, run, timeout_s=limit)
+        request.state.log_summary = {"format": "csv", "bytes": len(text)}
+        return Response(content=text, media_type="text/csv; charset=utf-8")
+    result = await pool.submit(tasks.SIMULATION_JSON, run, timeout_s=limit)
     request.state.log_summary = {
         "n_samples": result["n_samples"],
         "lifted_off": result["outcome"]["lifted_off"],
     }
-    return result
+    return {**result, "versions": versions(body.crane, body.model), "inputs": body.echo()}
 
 
 @router.post(
@@ -91,9 +96,8 @@ async def simulate_plot(
         ),
     ] = "S0,S1,S2,S3",
 ) -> Response:
-    norm = normalise.simulation(body)
     series = list(dict.fromkeys(coordinates.split(",")))
     image = await pool.submit(
-        model_bridge.compute_plot, norm, format, series, timeout_s=settings.request_timeout_s
+        tasks.SIMULATION_PLOT, _run(body), format, series, timeout_s=settings.request_timeout_s
     )
     return Response(content=image, media_type=MEDIA_TYPES[format])

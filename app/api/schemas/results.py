@@ -1,8 +1,4 @@
-"""Response bodies of the /v1 computing and catalogue endpoints.
-
-Support order everywhere: S0 front-left, S1 rear-left, S2 rear-right, S3 front-right. Values
-that are infinite in the model (e.g. no static lift-off at any load) are null.
-"""
+"""Response bodies of ``/v1/simulate``, ``/v1/load-chart`` and the catalogue endpoints."""
 
 from __future__ import annotations
 
@@ -10,112 +6,16 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, Field
 
-SupportId = Literal["S0", "S1", "S2", "S3"]
-SupportPosition = Literal["front-left", "rear-left", "rear-right", "front-right"]
-POSITION = "Position of the support on the carrier."
-PER_SUPPORT = "per support [S0 front-left, S1 rear-left, S2 rear-right, S3 front-right]"
-
-
-class Versions(BaseModel):
-    """What the answer was computed with."""
-
-    crane_id: str = Field(description="Crane parameter set id.")
-    parameter_set_version: str = Field(description="Version of that parameter set.")
-    model_variant: str = Field(description="Model variant ('full' or a reduced model).")
-    model_inputs_sha256: str = Field(description="sha256 of the compiled model's inputs.")
-    code_version: str = Field(description="Version of the model code.")
-
-
-class StaticLimitsOut(BaseModel):
-    """Static limits beside the dynamic answer (along the operation's slewing path)."""
-
-    lift_off_kg: float | None = Field(
-        description="Static load at which the least loaded support reaches the reserve, kg; "
-        "null: none at any load."
-    )
-    lift_off_slew_deg: float = Field(description="Slewing angle of that static lift-off, deg.")
-    lift_off_support: SupportId = Field(description="Support that lifts off statically.")
-    lift_off_support_position: SupportPosition = Field(description=POSITION)
-    tipping_kg: float | None = Field(
-        description="Rigid-body tipping load about the support polygon, kg; null: none."
-    )
-    tipping_slew_deg: float = Field(description="Slewing angle of the tipping load, deg.")
-    rated_asme_kg: float = Field(
-        description="ASME B30.5 rating: asme_fraction x tipping load, capped at capacity, kg."
-    )
-    asme_fraction: float = Field(description="0.85 on outriggers, 0.75 on tyres.")
-    capacity_kg: float = Field(
-        description="Structural capacity: rated capacity or winch pull x falls, kg."
-    )
-
-
-class Probe(BaseModel):
-    load_kg: float = Field(description="Simulated load, kg.")
-    permitted: bool = Field(description="True: every support stayed down (above its reserve).")
-    reason: str = Field(description="Why the load was (not) permitted.")
-
-
-class MaxLoadOut(BaseModel):
-    """The maximum permitted load and the evidence for it."""
-
-    max_load_kg: float = Field(
-        description="Maximum permitted load, kg: the largest load SIMULATED and shown to keep "
-        "every support down (never interpolated). 0 when limit is 'unstable'."
-    )
-    limit: Literal["lift-off", "capacity", "unstable"] = Field(
-        description="What limits the load: a support's lift-off, the crane's capacity, or "
-        "'unstable' (a support lifts off even without load: do not lift)."
-    )
-    message: str = Field(description="Plain-words summary.")
-    governing_support: SupportId | None = Field(description="The support that governs.")
-    governing_support_position: SupportPosition | None = Field(description=POSITION)
-    bracket_kg: tuple[float, float | None] = Field(
-        description="[safe, lifting]: the largest load simulated safe (= max_load_kg) and the "
-        "smallest simulated to lift a support off, kg (null when capacity governs)."
-    )
-    iterations: int = Field(description="Bracket-narrowing iterations.")
-    simulations: int = Field(description="Simulations run.")
-    min_support_force_n: list[float] = Field(
-        description=f"Minimum support force during the operation at max_load_kg, N, {PER_SUPPORT}."
-    )
-    min_support_force_time_s: list[float] = Field(description="When each minimum occurred, s.")
-    min_support_force_slew_deg: list[float] = Field(
-        description="Slewing angle at each minimum, deg."
-    )
-    peak_support_force_n: list[float] = Field(description=f"Peak support force, N, {PER_SUPPORT}.")
-    static_support_force_n: list[float] = Field(
-        description=f"Static support force at the start, N, {PER_SUPPORT}."
-    )
-    reserve_n: list[float] = Field(description=f"Force kept in reserve, N, {PER_SUPPORT}.")
-    dynamic_factor_support: float | None = Field(
-        description="Peak dynamic over peak static support force along the path."
-    )
-    dynamic_factor_boom: float | None = Field(
-        description="Peak over static vertical boom-tip deflection."
-    )
-    hoisting_factor_simulated: float | None = Field(
-        description="Peak over static rope force (hoisting only)."
-    )
-    hoisting_factor_en13001_hc2: float | None = Field(
-        description="EN 13001-2 phi_2 for hoisting class HC2 (hoisting only)."
-    )
-    static_limits: StaticLimitsOut = Field(description="Static limits beside the answer.")
-    pad_pressure_kpa: list[float] = Field(
-        description=f"Peak pad (ground) pressure, kPa, {PER_SUPPORT}."
-    )
-    ground_allowable_kpa: float | None = Field(
-        description="Allowable bearing pressure of the named ground class, kPa (null: none)."
-    )
-    warnings: list[str] = Field(description="E.g. pad pressure above the allowable.")
-    upper_end_reason: str | None = Field(description="Why the bracket's upper end failed.")
-    probes: list[Probe] = Field(description="Every simulated load, in order.")
-    versions: Versions = Field(description="What the answer was computed with.")
-    inputs: dict[str, Any] = Field(
-        description="The normalised request answered (defaults filled, ground class "
-        "resolved, compressibility as four values, operations as a list)."
-    )
-    elapsed_s: float = Field(description="Computation time, s (of the original computation).")
-    cached: bool = Field(description="True: served from the result cache.")
+from app.api.schemas.answers import (
+    PER_SUPPORT,
+    POSITION,
+    Answer,
+    Limit,
+    SupportId,
+    SupportPosition,
+    Versions,
+    position,
+)
 
 
 class Series(BaseModel):
@@ -177,16 +77,43 @@ class SimulationOut(BaseModel):
     inputs: dict[str, Any] = Field(description="The normalised request answered.")
 
 
-class ChartCellOut(BaseModel):
+class ChartCellOut(Answer):
     radius_m: float = Field(description="Radius of the cell, m.")
     boom_length_m: float = Field(description="Boom length of the cell, m.")
     max_load_kg: float | None = Field(description="Maximum permitted load, kg; null: error.")
-    limit: Literal["lift-off", "capacity", "unstable"] | None = Field(
+    limit: Limit | None = Field(
         description="What limits the load (as in /v1/max-load); null: error."
     )
     governing_support: SupportId | None = Field(description="The support that governs.")
     governing_support_position: SupportPosition | None = Field(description=POSITION)
     error: str | None = Field(description="Why the cell has no value (e.g. radius unreachable).")
+
+    @classmethod
+    def of(cls, radius_m: float, boom_length_m: float, answer: Any) -> ChartCellOut:
+        """The cell from a max-load answer (``max_load_kg``, ``limit``, governing support)."""
+        support = answer.governing_support
+        sid = None if support is None else f"S{support}"
+        return cls(
+            radius_m=radius_m,
+            boom_length_m=boom_length_m,
+            max_load_kg=answer.max_load_kg,
+            limit=answer.limit,
+            governing_support=sid,  # type: ignore[arg-type]
+            governing_support_position=position(sid),
+            error=None,
+        )
+
+    @classmethod
+    def failed(cls, radius_m: float, boom_length_m: float, error: str) -> ChartCellOut:
+        return cls(
+            radius_m=radius_m,
+            boom_length_m=boom_length_m,
+            max_load_kg=None,
+            limit=None,
+            governing_support=None,
+            governing_support_position=None,
+            error=error,
+        )
 
 
 class LoadChartOut(BaseModel):

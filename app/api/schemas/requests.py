@@ -1,0 +1,246 @@
+"""Request bodies of ``/v1/max-load``, ``/v1/simulate`` and ``/v1/load-chart``; each converts
+itself into the model's types (``to_query``, ``to_run``) and into its normalised echo.
+
+The checks the model can make without simulating (validated range, variant, drive speeds, ramps
+and start times against the crane's data) run in ``to_query``, in the web process, so a bad
+input is refused before anything is queued; they raise the model's ``InputRangeError``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+from typing import Annotated, Any, Literal
+
+from pydantic import AfterValidator, Field
+
+from app.api.schemas.fields import Bounded, Items, OneOf, StrictInput, distinct
+from app.api.schemas.ground import GroundIn
+from app.api.schemas.operations import Angle360, OperationIn, OperationInput
+from app.services.catalogue import (
+    BOOM_LENGTH_RANGE_M,
+    CRANE_IDS,
+    DEFAULT_CRANE,
+    LOAD_MAX_KG,
+    SLOPE_MAX_DEG,
+    VARIANT_NAMES,
+)
+from model.configuration import Configuration
+from model.crane import get_crane
+from model.operations import Operation, profiles
+from model.types import LiftQuery, Reserve, Scenario
+from model.validated_range import check_configuration
+from model.variants import get_variant
+
+B_LO, B_HI = BOOM_LENGTH_RANGE_M
+MAX_SAMPLES = 20_000
+Radius = Annotated[float, Bounded(2.5, 30.0)]
+BoomLength = Annotated[float, Bounded(B_LO, B_HI)]
+SlopeAngle = Annotated[float, Bounded(-SLOPE_MAX_DEG, SLOPE_MAX_DEG)]
+SwayAngle = Annotated[float, Bounded(-20.0, 20.0)]
+RADIUS_TEXT = "Loaded radius (slewing axis to hook), m, 2.5 to 30; must be reachable."
+BOOM_TEXT = (
+    f"Telescopic boom length, m, within the crane's range ({B_LO:g} to {B_HI:g} m over the "
+    "shipped cranes; GET /v1/cranes/{id})."
+)
+
+
+class SlopeIn(StrictInput):
+    longitudinal_deg: SlopeAngle = Field(
+        default=0.0,
+        description=f"Ground slope along the carrier (paper alpha_1), deg, +-{SLOPE_MAX_DEG:g}.",
+    )
+    transverse_deg: SlopeAngle = Field(
+        default=0.0,
+        description=f"Ground slope across the carrier (paper alpha_2), deg, +-{SLOPE_MAX_DEG:g}.",
+    )
+
+
+class ReserveIn(StrictInput):
+    """Minimum support force kept: max(force_n, fraction_of_static x static force)."""
+
+    force_n: Annotated[float, Bounded(0.0, 2e5)] = Field(
+        default=0.0, description="Minimum force kept on every support, N, 0 to 200000."
+    )
+    fraction_of_static: Annotated[float, Bounded(0.0, 0.9)] = Field(
+        default=0.0,
+        description="Minimum force kept, as a fraction of each support's static force, 0 to 0.9.",
+    )
+
+
+class CommonIn(StrictInput):
+    """Inputs shared by max-load, simulate and load-chart."""
+
+    ground: GroundIn = Field(description="The ground under the supports.")
+    operation: OperationInput = Field(
+        description="The operation: one object with a `type` (static, slewing, luffing, "
+        "hoisting, telescoping, driving) and its parameters, or a list of 1 to 6 of them "
+        "performed together (at most one per drive).",
+    )
+    crane: Annotated[str, OneOf(CRANE_IDS, "crane")] = Field(
+        default=DEFAULT_CRANE, description="Crane id (GET /v1/cranes)."
+    )
+    model: Annotated[str, OneOf(VARIANT_NAMES, "model variant")] = Field(
+        default="full",
+        description="Model variant (GET /v1/models): 'full' or a reduced model of the paper.",
+    )
+    support: Literal["outriggers", "tyres"] = Field(
+        default="outriggers", description="What the crane stands on: outriggers or tyres."
+    )
+    slope: SlopeIn = Field(default_factory=SlopeIn, description="Ground slope, deg.")
+    reserve: ReserveIn = Field(
+        default_factory=ReserveIn, description="Support force to keep in reserve, N."
+    )
+    slew_start_deg: Angle360 = Field(
+        default=0.0,
+        description="Slewing angle at the start, deg, -360 to 360 (0: boom over the rear).",
+    )
+    rope_length_m: Annotated[float, Bounded(0.5, 60.0)] | None = Field(
+        default=None,
+        description="Rope length, boom tip to load centre, m, 0.5 to 60; null: the load "
+        "centre 1.5 m above the ground.",
+    )
+
+    def operations_in(self) -> list[OperationIn]:
+        given = self.operation
+        return list(given) if isinstance(given, list) else [given]
+
+    def operations(self) -> tuple[Operation, ...]:
+        return tuple(op.model() for op in self.operations_in())
+
+    def configuration(self, load_kg: float = 0.0) -> Configuration:
+        """The configuration, checked against the model's validated range."""
+        config = Configuration(
+            crane=get_crane(self.crane),
+            support=self.support,
+            compressibility_mn_per_m3=self.ground.points(),
+            slope_longitudinal_deg=self.slope.longitudinal_deg,
+            slope_transverse_deg=self.slope.transverse_deg,
+            load_kg=load_kg,
+        )
+        check_configuration(config)
+        get_variant(self.model)
+        profiles(self.operations(), config.crane)
+        return config
+
+    def lift_query(self, radius_m: float, boom_length_m: float, envelope: bool) -> LiftQuery:
+        return LiftQuery(
+            config=self.configuration(),
+            radius_m=radius_m,
+            boom_length_m=boom_length_m,
+            operations=self.operations(),
+            variant=self.model,
+            reserve=Reserve(self.reserve.force_n, self.reserve.fraction_of_static),
+            slew_start_deg=self.slew_start_deg,
+            rope_length_m=self.rope_length_m,
+            ground_allowable_kpa=self.ground.allowable_kpa,
+            ground_ranges=self.ground.ranges(),
+            envelope=envelope,
+        )
+
+    def echo(self) -> dict[str, Any]:
+        """The normalised request: defaults filled, ground as four items, operations as a list.
+        Equal requests give equal echoes: the cache key, and the ``inputs`` of an answer."""
+        return {
+            "crane": self.crane,
+            "model": self.model,
+            "support": self.support,
+            "ground": self.ground.echo(),
+            "slope": self.slope.model_dump(),
+            "reserve": self.reserve.model_dump(),
+            "operations": [op.model_dump() for op in self.operations_in()],
+            "slew_start_deg": self.slew_start_deg,
+            "rope_length_m": self.rope_length_m,
+        }
+
+
+class MaxLoadIn(CommonIn):
+    radius_m: Radius = Field(description=RADIUS_TEXT)
+    boom_length_m: BoomLength = Field(description=BOOM_TEXT)
+    envelope: bool = Field(
+        default=True,
+        strict=True,
+        description="true: the answer is the minimum over the documented parameter bands "
+        "(docs/model.md); false: the nominal parameter set only.",
+    )
+
+    def to_query(self) -> LiftQuery:
+        return self.lift_query(self.radius_m, self.boom_length_m, self.envelope)
+
+    def echo(self) -> dict[str, Any]:
+        place = {"radius_m": self.radius_m, "boom_length_m": self.boom_length_m}
+        return {**super().echo(), **place, "envelope": self.envelope}
+
+
+class SimulateIn(CommonIn):
+    radius_m: Radius = Field(description=RADIUS_TEXT)
+    boom_length_m: BoomLength = Field(description=BOOM_TEXT)
+    load_kg: Annotated[float, Bounded(0.0, LOAD_MAX_KG)] = Field(
+        description="Payload (the model adds the hook block), kg, 0 to the crane's rated "
+        f"capacity ({LOAD_MAX_KG:g} kg over the shipped cranes)."
+    )
+    duration_s: Annotated[float, Bounded(0.1, 600.0)] | None = Field(
+        default=None,
+        description="Simulated time, s, 0.1 to 600; null: the motion plus a run-out of 1.5 "
+        "load-sway periods (at least 5 s).",
+    )
+    initial_sway_deg: tuple[SwayAngle, SwayAngle] = Field(
+        default=(0.0, 0.0),
+        description="Initial load sway [in the luffing plane, across it], deg, each -20 to 20.",
+    )
+    sample_interval_s: Annotated[float, Bounded(0.005, 1.0)] = Field(
+        default=0.05,
+        description=f"Output sample interval, s, 0.005 to 1; at most {MAX_SAMPLES} samples "
+        "(duration / interval + 1) per answer.",
+    )
+
+    def to_scenario(self) -> Scenario:
+        return Scenario(
+            config=self.configuration(self.load_kg),
+            boom_length_m=self.boom_length_m,
+            radius_m=self.radius_m,
+            elevation_deg=None,
+            rope_length_m=self.rope_length_m,
+            slew_start_deg=self.slew_start_deg,
+            operations=self.operations(),
+            variant=self.model,
+            initial_sway_deg=self.initial_sway_deg,
+        )
+
+    def echo(self) -> dict[str, Any]:
+        own = self.model_dump(
+            include={"radius_m", "boom_length_m", "load_kg", "duration_s", "sample_interval_s"}
+        )
+        return {**super().echo(), **own, "initial_sway_deg": list(self.initial_sway_deg)}
+
+
+Distinct = AfterValidator(distinct)
+BOOMS_TEXT = f"{B_LO:g} to {B_HI:g} m"
+
+
+class LoadChartIn(CommonIn):
+    radii_m: Annotated[Annotated[list[Radius], Items(1, 12, "2.5 to 30 m")], Distinct] = Field(
+        description="Radii, m, 1 to 12 distinct values, each 2.5 to 30.",
+        json_schema_extra={"uniqueItems": True},
+    )
+    boom_lengths_m: Annotated[
+        Annotated[list[BoomLength], Items(1, 8, f"{B_LO:g} to {B_HI:g} m")], Distinct
+    ] = Field(
+        description=f"Boom lengths, m, 1 to 8 distinct values, each {B_LO:g} to {B_HI:g}.",
+        json_schema_extra={"uniqueItems": True},
+    )
+
+    def cells(self) -> list[tuple[LiftQuery, dict[str, Any]]]:
+        """One max-load query and its echo per cell, row-major by boom length, then radius."""
+        first = self.lift_query(self.radii_m[0], self.boom_lengths_m[0], envelope=True)
+        common = super().echo()
+        return [
+            (
+                replace(first, radius_m=r, boom_length_m=b),
+                {**common, "radius_m": r, "boom_length_m": b, "envelope": True},
+            )
+            for b in self.boom_lengths_m
+            for r in self.radii_m
+        ]
+
+    def echo(self) -> dict[str, Any]:
+        return {**super().echo(), "radii_m": self.radii_m, "boom_lengths_m": self.boom_lengths_m}

@@ -1,0 +1,93 @@
+"""What the web process knows about the model without loading it: the shipped cranes, ground
+classes and variants, the bounds the request schemas quote, and the identity of the model.
+
+Imports the light model modules only (parameter sets, ground classes, variants, layout); the
+compiled model is never loaded here (import contract in pyproject.toml).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from model.crane import DEFAULT_CRANE_ID, CraneParameters, catalogue, get_crane
+from model.ground import GROUND_CLASSES
+from model.layout import COORDINATES, INPUTS_SHA256, SUPPORT_NAMES
+from model.validated_range import COMPRESSIBILITY_MN_PER_M3, SLOPE_DEG
+from model.variants import VARIANTS
+from model.version import CODE_VERSION
+
+CRANES: dict[str, CraneParameters] = catalogue()
+CRANE_IDS: tuple[str, ...] = tuple(CRANES)
+DEFAULT_CRANE = DEFAULT_CRANE_ID
+GROUND_CLASS_NAMES: tuple[str, ...] = tuple(GROUND_CLASSES)
+VARIANT_NAMES: tuple[str, ...] = tuple(VARIANTS)
+COMPRESSIBILITY_RANGE: tuple[float, float] = COMPRESSIBILITY_MN_PER_M3
+SLOPE_MAX_DEG: float = SLOPE_DEG
+# Envelopes over the shipped cranes (the schemas' bounds; each crane's own range is the model's).
+BOOM_LENGTH_RANGE_M = (
+    min(c["boom_length_min_m"] for c in CRANES.values()),
+    max(c["boom_length_max_m"] for c in CRANES.values()),
+)
+LOAD_MAX_KG: float = max(c["rated_capacity_kg"] for c in CRANES.values())
+SUPPORT_IDS: tuple[str, ...] = tuple(f"S{i}" for i in range(len(SUPPORT_NAMES)))
+SERIES_NAMES: tuple[str, ...] = tuple(name for name, _, _ in COORDINATES) + SUPPORT_IDS
+CACHE_VERSION = "|".join([f"inputs={INPUTS_SHA256}"] + [f"{c.crane_id}@{c.version}" for c in
+                                                        CRANES.values()])  # fmt: skip
+"""Changes whenever a cached answer could: compiled model inputs or any parameter set."""
+
+
+def support_id(index: int | None) -> str | None:
+    return None if index is None else f"S{index}"
+
+
+def versions(crane_id: str, variant: str) -> dict[str, str]:
+    """The ``versions`` block of an answer (crane, parameter set, variant, model, code)."""
+    crane = get_crane(crane_id)
+    return {
+        "crane_id": crane.crane_id,
+        "parameter_set_version": crane.version,
+        "model_variant": variant,
+        "model_inputs_sha256": INPUTS_SHA256,
+        "code_version": CODE_VERSION,
+    }
+
+
+def model_identity() -> dict[str, Any]:
+    return {
+        "name": "truck-crane dynamic model, 18 generalized coordinates (Mijailovic)",
+        "version": CODE_VERSION,
+        "code_version": CODE_VERSION,
+        "model_inputs_sha256": INPUTS_SHA256,
+        "default_crane": DEFAULT_CRANE_ID,
+        "cranes": [
+            {"id": c.crane_id, "name": c.name, "parameter_set_version": c.version}
+            for c in CRANES.values()
+        ],
+        "variants": list(VARIANTS),
+    }
+
+
+def ground_classes() -> list[dict[str, Any]]:
+    lo, hi = COMPRESSIBILITY_MN_PER_M3
+    return [
+        {
+            "name": g.name,
+            "allowable_kpa": g.allowable_kpa,
+            "compressibility_mn_per_m3": g.compressibility_mn_per_m3,
+            "within_validated_range": lo <= g.compressibility_mn_per_m3 <= hi,
+            "source": g.source,
+        }
+        for g in GROUND_CLASSES.values()
+    ]
+
+
+def variant_summaries() -> list[dict[str, Any]]:
+    return [
+        {
+            "name": v.name,
+            "description": v.description,
+            "free_coordinates": [f"xi_{i}" for i in sorted(v.free)],
+            "compliant_drives": v.compliant_drives,
+        }
+        for v in VARIANTS.values()
+    ]

@@ -1,0 +1,199 @@
+"""Worker side of ``/v1/simulate``: run one simulation and lay out its time histories.
+
+Imported in the compute workers only (it loads the compiled model); the web process names these
+functions through ``app.services.tasks``. No physics here: calls into ``model`` and the layout.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import math
+from typing import Any
+
+import numpy as np
+
+from app.services import plotting
+from app.services.catalogue import SUPPORT_IDS, model_identity, support_id
+from app.services.tasks import SimulationRun
+from model.errors import InputRangeError
+from model.layout import COORDINATES, ROPE, SUPPORT_NAMES
+from model.operations import profiles
+from model.simulation import SimulationResult, default_duration_s, initial_static, simulate
+
+MAX_SAMPLES = 20_000
+MAX_DURATION_S = 600.0
+LIFTOFF_NOTE = (
+    "The simulation stops at the first lift-off of a support: after it the support model "
+    "(linear ground springs) is no longer valid, so no later motion is reported."
+)
+ENERGY_TERMS = {
+    "kinetic": "kinetic energy E_k",
+    "potential_gravity": "gravitational potential energy, relative to the static state",
+    "potential_elastic": "elastic potential energy, relative to the static state",
+    "dissipated": "energy dissipated by the dampers since t = 0",
+    "drive_work": "work done by the drives since t = 0",
+    "contact_work": "work done by the load-ground contact since t = 0",
+    "balance": "E_k + E_p + dissipated - drive work - contact work (constant if consistent)",
+}
+
+
+def model_info() -> dict[str, Any]:
+    """The model's identity, from a worker that has loaded the compiled code (``/readyz``)."""
+    return {**model_identity(), "physics_loaded": True}
+
+
+def run(job: SimulationRun) -> tuple[SimulationResult, float]:
+    """(result, duration), the duration and the sample budget checked before integrating."""
+    scenario, dt = job.scenario, job.sample_interval_s
+    static = initial_static(scenario)
+    duration = job.duration_s
+    if duration is None:
+        motion = profiles(scenario.operations, scenario.config.crane)
+        duration = default_duration_s(scenario, motion, float(static.q[ROPE]))
+        if duration > MAX_DURATION_S:
+            raise InputRangeError(
+                "operation",
+                round(duration, 1),
+                f"operations lasting at most {MAX_DURATION_S:g} s (motion plus run-out)",
+                "the operation takes too long to simulate: shorten it or move faster",
+            )
+    samples = math.floor(duration / dt + 1e-9) + 1
+    if samples > MAX_SAMPLES:
+        smallest = duration / (MAX_SAMPLES - 1)
+        raise InputRangeError(
+            "sample_interval_s",
+            dt,
+            f">= {smallest:.6g} s for a duration of {duration:.6g} s",
+            f"{samples} samples requested; at most {MAX_SAMPLES} are returned",
+        )
+    result = simulate(
+        scenario, duration_s=duration, sample_dt_s=dt, stop_on_liftoff=True, static=static
+    )
+    return result, duration
+
+
+def _series(values: np.ndarray, unit: str, description: str) -> dict[str, Any]:
+    return {"unit": unit, "description": description, "values": _finite(values)}
+
+
+def _finite(values: Any) -> Any:
+    """numpy -> plain lists; inf and NaN -> None."""
+    if hasattr(values, "tolist"):
+        values = values.tolist()
+    if isinstance(values, list):
+        return [_finite(v) for v in values]
+    if isinstance(values, float) and not math.isfinite(values):
+        return None
+    return values
+
+
+def simulation_json(job: SimulationRun) -> dict[str, Any]:
+    r, duration = run(job)
+    st = r.static
+    return {
+        "time_s": _finite(r.time_s),
+        "coordinates": {
+            name: _series(r.q[:, i], unit, text) for i, (name, unit, text) in enumerate(COORDINATES)
+        },
+        "support_forces": {
+            sid: {
+                "position": SUPPORT_NAMES[i],
+                "unit": "N",
+                "description": f"ground reaction c_t,{i} xi_{i} under support {sid}",
+                "values": _finite(r.support_forces_n[:, i]),
+            }
+            for i, sid in enumerate(SUPPORT_IDS)
+        },
+        "energy": {k: _series(v, "J", ENERGY_TERMS[k]) for k, v in _energies(r).items()},
+        "rope_force_n": _series(r.rope_force_n, "N", "rope force at the load"),
+        "load_contact_force_n": _series(
+            r.load_contact_force_n, "N", "ground reaction on a load resting on the ground"
+        ),
+        "outcome": {
+            "ended": r.ended,
+            "lifted_off": r.lifted_off,
+            "liftoff_support": support_id(r.liftoff_support),
+            "liftoff_support_position": _position(r.liftoff_support),
+            "liftoff_time_s": r.liftoff_time_s,
+            "t_final_s": r.t_final_s,
+            "min_support_force_n": _finite(r.min_support_force_n),
+            "min_support_force_time_s": _finite(r.min_support_force_time_s),
+            "max_support_force_n": _finite(r.max_support_force_n),
+            "max_rope_force_n": r.max_rope_force_n,
+            "note": LIFTOFF_NOTE,
+        },
+        "static": {
+            "support_forces_n": _finite(st.support_forces_n),
+            "radius_m": st.radius_m,
+            "elevation_deg": math.degrees(st.elevation_rad),
+            "coordinates": {n: float(st.q[i]) for i, (n, _, _) in enumerate(COORDINATES)},
+        },
+        "duration_s": duration,
+        "sample_interval_s": job.sample_interval_s,
+        "n_samples": len(r.time_s),
+        "n_steps": r.n_steps,
+        "n_rhs": r.n_rhs,
+    }
+
+
+def _position(index: int | None) -> str | None:
+    return None if index is None else SUPPORT_NAMES[index]
+
+
+def _energies(r: SimulationResult) -> dict[str, np.ndarray]:
+    return {
+        "kinetic": r.kinetic_j,
+        "potential_gravity": r.potential_gravity_j,
+        "potential_elastic": r.potential_elastic_j,
+        "dissipated": r.dissipated_j,
+        "drive_work": r.drive_work_j,
+        "contact_work": r.contact_work_j,
+        "balance": r.energy_balance_j,
+    }
+
+
+def simulation_csv(job: SimulationRun) -> str:
+    r, _ = run(job)
+    columns = [
+        "time_s",
+        *(f"{name}_{unit}" for name, unit, _ in COORDINATES),
+        *(f"support_force_{sid}_n" for sid in SUPPORT_IDS),
+        *(f"{k}_j" for k in ENERGY_TERMS),
+        "rope_force_n",
+        "load_contact_force_n",
+    ]
+    table = np.column_stack(
+        [r.time_s, r.q, r.support_forces_n, *_energies(r).values(), r.rope_force_n,
+         r.load_contact_force_n]
+    )  # fmt: skip
+    out = io.StringIO()
+    writer = csv.writer(out, lineterminator="\n")
+    writer.writerow(columns)
+    for row in table:
+        writer.writerow([f"{x:.9g}" for x in row])
+    return out.getvalue()
+
+
+def simulation_plot(job: SimulationRun, image_format: str, series: list[str]) -> bytes:
+    r, _ = run(job)
+    lines: list[plotting.Line] = []
+    for name in series:
+        if name in SUPPORT_IDS:
+            i = SUPPORT_IDS.index(name)
+            label = f"{name} ({SUPPORT_NAMES[i]}) support force"
+            lines.append(plotting.Line(label, "kN", r.support_forces_n[:, i] / 1e3))
+        else:
+            i = int(name.removeprefix("xi_"))
+            coord, unit, text = COORDINATES[i]
+            lines.append(plotting.Line(f"{coord}: {text}", unit, r.q[:, i]))
+    s = job.scenario
+    kinds = "+".join(op.type for op in s.operations)
+    title = (
+        f"{s.config.crane.name}: {kinds}, load {s.config.load_kg:.0f} kg, radius "
+        f"{s.radius_m:g} m, boom {s.boom_length_m:g} m"
+    )
+    note = None
+    if r.lifted_off and r.liftoff_time_s is not None:
+        note = (r.liftoff_time_s, f"lift-off of {support_id(r.liftoff_support)}: simulation ends")
+    return plotting.render(r.time_s, lines, title, image_format, note)
