@@ -296,10 +296,11 @@ def test_stale_answer_is_labelled_on_change_and_while_calculating(tab: Tab) -> N
     page.wait_for_function("document.querySelector('#out').hasAttribute('aria-busy')")
     assert text(page, "#stale").startswith(STALE)
     assert page.is_visible("#cancel") and page.is_disabled("#go")
-    assert (
-        page.evaluate("getComputedStyle(document.querySelector('#go')).color")
-        == "rgb(255, 255, 255)"
+    busy = page.evaluate(
+        "(() => { const s = getComputedStyle(document.querySelector('#go'));"
+        " return [s.color, s.backgroundColor, document.querySelector('#go').textContent]; })()"
     )
+    assert busy[2] == "Calculating…" and _contrast(busy[0], busy[1]) >= 4.5, busy
     page.click("#cancel")  # AbortController: the fetch is abandoned, the page usable again
     page.wait_for_function("!document.querySelector('#out').hasAttribute('aria-busy')")
     assert "cancelled" in text(page, "#formerr").lower()
