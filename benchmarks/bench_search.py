@@ -1,7 +1,9 @@
 """Speed of a max-load query (paper's slewing case, full model) and of a 6 x 5 load chart.
 
-Side by side in one run: our search, and the naive cost estimate (one naive simulation times the
-number of simulations our search needed). Prints p50/p95 and the chart time on both cores.
+Side by side in one run: the nominal search (no envelope), the README example with the
+parameter envelope (point ground) and with ground ranges too, and the naive cost estimate (one
+naive simulation times the number of simulations our search needed). Prints medians and the
+chart time on both cores, with the envelope.
 Run: python -m benchmarks.bench_search [--queries N] [--skip-naive]
 """
 
@@ -11,6 +13,7 @@ import argparse
 import os
 import statistics
 import time
+from dataclasses import replace
 
 import numpy as np
 
@@ -18,14 +21,38 @@ from model.chart import load_chart
 from model.configuration import Configuration
 from model.operations import Slewing
 from model.search import max_load
-from model.types import LiftQuery
+from model.types import GroundRange, LiftQuery
 
 QUERY = LiftQuery(
     config=Configuration(compressibility_mn_per_m3=(50.0,) * 4),
     radius_m=9.0,
     boom_length_m=14.0,
     operations=(Slewing(angle_deg=120.0, speed_rad_per_s=0.0675),),
+    envelope=False,
 )
+README = LiftQuery(
+    config=Configuration(compressibility_mn_per_m3=(30.0, 80.0, 80.0, 80.0)),
+    radius_m=9.0,
+    boom_length_m=14.0,
+    operations=(Slewing(angle_deg=120.0, speed_rad_per_s=0.0675),),
+)
+# The README ground known to a factor of 1.5 either way at every support
+README_RANGES = replace(
+    README,
+    ground_ranges=tuple(
+        GroundRange(cp / 1.5, min(250.0, cp * 1.5)) for cp in (30.0, 80.0, 80.0, 80.0)
+    ),  # type: ignore[arg-type]
+)
+
+
+def _median_s(q: LiftQuery, n: int) -> tuple[float, int, float]:
+    times, sims, answer = [], 0, 0.0
+    for _ in range(n):
+        start = time.perf_counter()
+        a = max_load(q)
+        times.append(time.perf_counter() - start)
+        sims, answer = a.simulations, a.max_load_kg
+    return statistics.median(times), sims, answer
 
 
 def main() -> None:
@@ -50,6 +77,15 @@ def main() -> None:
         f"ours: p50 {p50 * 1e3:.0f} ms, p95 {p95 * 1e3:.0f} ms, {sims} simulations, "
         f"answer {answer.max_load_kg:.0f} kg, bracket {answer.bracket_kg}"
     )
+    for label, q, n in (
+        ("README example, parameter envelope", README, max(3, args.queries // 4)),
+        ("README example, envelope + ground ranges x/1.5", README_RANGES, 3),
+    ):
+        med, n_sims, kg = _median_s(q, n)
+        print(
+            f"{label}: p50 {med * 1e3:.0f} ms ({med / p50:.1f}x the nominal search), "
+            f"{n_sims} simulations, answer {kg:.0f} kg"
+        )
     if not args.skip_naive:
         from benchmarks.bench_simulation import CASE
         from benchmarks.naive_baseline import lambdified, simulate_naive
@@ -66,11 +102,11 @@ def main() -> None:
     booms = [8.5, 11.0, 14.0, 17.0, 20.0]
     workers = os.cpu_count() or 1
     start = time.perf_counter()
-    cells = load_chart(QUERY, radii, booms, workers=workers)
+    cells = load_chart(replace(QUERY, envelope=True), radii, booms, workers=workers)
     chart_s = time.perf_counter() - start
     ok = sum(c.max_load_kg is not None for c in cells)
     print(
-        f"load chart 6 x 5 = {len(cells)} cells on {workers} workers: {chart_s:.1f} s "
+        f"load chart 6 x 5 = {len(cells)} cells, envelope on, {workers} workers: {chart_s:.1f} s "
         f"({ok} computed, {len(cells) - ok} unreachable)"
     )
     for b in booms:

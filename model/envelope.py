@@ -1,7 +1,7 @@
 """The uncertainty box of a query: ground corners and documented parameter bands as cases.
 
 What the model cannot know enters as a band (the parameter set's ``band`` entries, the ground as
-ranges). The answer is the minimum over the box; docs/model.md, section 5, gives the argument:
+ranges). The answer is the minimum over the box; docs/model.md, section 8.2, gives the argument:
 
 - Frame torsion k_tor and the levelling twist tau_0 redistribute the support forces along the
   diagonals, in either direction depending on the ground: both ends of their bands and the

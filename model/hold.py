@@ -14,7 +14,7 @@ force F_i = c_t,i xi_i cannot fall below
 
 This covers any phase between the sway's radial and tangential components (the turning swing
 plane), any beat, and any transfer of energy between modes; damping is not counted (it only
-lowers E). docs/model.md, section 4.2, gives the argument and the allowance for nonlinearity.
+lowers E). docs/model.md, section 8.1, gives the argument and the allowance for nonlinearity.
 """
 
 from __future__ import annotations
@@ -33,7 +33,7 @@ from model.variants import MODE_FREE, MODE_SERVO
 
 # The dynamic amplitude is raised by this fraction: it covers the pendulum's softening (for the
 # same energy a sway of 10 deg swings 0.2 % wider than its linearisation), the quadratic
-# approximation of the potential and finite-difference error in K (docs/model.md, 4.2).
+# approximation of the potential and finite-difference error in K (docs/model.md, 8.1).
 NONLINEAR_ALLOWANCE = 0.05
 _STEP = 1e-7
 # Modes this close in frequency (ratio of neighbours) may trade energy through small

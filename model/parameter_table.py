@@ -22,7 +22,7 @@ def table(crane: CraneParameters) -> str:
         crane.description,
         "",
         "Band: the documented uncertainty of an estimated value; the answer is the minimum over "
-        "the bands (docs/model.md, section 5; their effect: docs/sensitivity.md).",
+        "the bands (docs/model.md, section 8.2; their effect: docs/sensitivity.md).",
         "",
         "| parameter | value | band | unit | source or reasoning |",
         "| --- | --- | --- | --- | --- |",
@@ -34,9 +34,7 @@ def table(crane: CraneParameters) -> str:
             lo, hi, why = crane.bands[name]
             band = f"{_number(lo)} to {_number(hi)}"
             source += " Band: " + why.replace("|", "/")
-        lines.append(
-            f"| `{name}` | {_number(value)} | {band} | {crane.units[name]} | {source} |"
-        )
+        lines.append(f"| `{name}` | {_number(value)} | {band} | {crane.units[name]} | {source} |")
     return "\n".join(lines) + "\n"
 
 

@@ -4,10 +4,9 @@
    screened by its static lift-off load, which is cheap.
 2. The statically worst case is searched (model/bracket.py): its answer was simulated and kept
    every support down through the motion and, by the hold bound, for any hold after it.
-3. The answer is simulated at every other case whose static lift-off lies within
-   SCREEN_FRACTION of the worst one; a case where a support lifts is searched in turn and the
-   lower answer kept. Cases further above are screened out: the dynamic share of the limit
-   differs between cases by far less than that (docs/model.md, 5, measured).
+3. The answer is simulated at every other case; a case where a support lifts is searched in turn
+   and the lower answer kept. No case is skipped on statics alone: the dynamic share of the
+   limit differs between cases by up to 40 points for fast motions (docs/model.md, 8.2).
 4. The nominal parameter set is searched at the governing ground for comparison.
 """
 
@@ -22,8 +21,6 @@ from model.envelope import case_query, cases, nominal_case
 from model.static_limits import static_limits_of
 from model.statics import solve_for_radius
 from model.types import CaseAnswer, EnvelopeCase, LiftQuery, MaxLoadAnswer
-
-SCREEN_FRACTION = 0.25
 
 
 def _screen_kg(q: LiftQuery) -> float:
@@ -50,8 +47,8 @@ def max_load(q: LiftQuery) -> MaxLoadAnswer:
         )
     }
     for k in order[1:]:
-        if screens[k] > (1.0 + SCREEN_FRACTION) * screens[first] or best.max_load_kg <= 0.0:
-            done[k] = CaseAnswer(box[k], "screened out", screens[k])
+        if best.max_load_kg <= 0.0:  # "unstable" already: nothing can lower it
+            done[k] = CaseAnswer(box[k], "not needed: the answer is already zero", screens[k])
             continue
         check = probe(queries[k], best.max_load_kg)
         simulations += 1
@@ -100,4 +97,4 @@ def _with_envelope(
     )
 
 
-__all__ = ["SCREEN_FRACTION", "max_load"]
+__all__ = ["max_load"]

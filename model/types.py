@@ -63,7 +63,7 @@ class LiftQuery:
     tolerance_kg: float | None = None
     ground_allowable_kpa: float | None = None
     ground_ranges: tuple[GroundRange, GroundRange, GroundRange, GroundRange] | None = None
-    envelope: bool = True  # minimum over the documented parameter bands (docs/model.md, 5)
+    envelope: bool = True  # minimum over the documented parameter bands (docs/model.md, 8.2)
 
 
 @dataclass(frozen=True)
@@ -96,8 +96,8 @@ class CaseAnswer:
     """What was done at one envelope case.
 
     status: "searched" (max_load_kg is that case's own answer), "kept down at the answer" (the
-    answer was simulated at this case and kept every support down), or "screened out" (its
-    static lift-off load lies far enough above the governing case's: docs/model.md, 5).
+    answer was simulated at this case and kept every support down), or "not needed: the answer
+    is already zero" (another case is unstable). docs/model.md, 8.2.
     """
 
     case: EnvelopeCase

@@ -82,7 +82,8 @@ def test_envelope_answer_is_below_nominal_and_names_its_case(ranged) -> None:  #
     again = probe(case_query(q, a.governing_case), a.max_load_kg)
     assert again.permitted
     assert len(a.cases) == len(cases(q))
-    assert {c.status for c in a.cases} <= {"searched", "kept down at the answer", "screened out"}
+    # every case was simulated at the answer, or searched
+    assert {c.status for c in a.cases} <= {"searched", "kept down at the answer"}
 
 
 def test_envelope_covers_each_torsion_stiffness_of_the_band() -> None:
