@@ -76,16 +76,26 @@ def test_at_the_max_load_no_support_lifts_off(client: httpx.Client, answer: dict
 def test_above_the_bracket_the_governing_support_lifts_off(
     client: httpx.Client, answer: dict[str, Any]
 ) -> None:
+    """The upper end lifts the governing support during the motion or, by the hold bound,
+    while the load is held afterwards (docs/model.md 8.1): /simulate shows which."""
     response = simulate(client, answer["bracket_kg"][1])
     assert response.status_code == 200, response.text
     body = response.json()
     outcome = body["outcome"]
-    assert outcome["lifted_off"] is True and outcome["ended"] == "lift-off"
-    assert outcome["liftoff_support"] == answer["governing_support"]
-    assert outcome["liftoff_support_position"] == answer["governing_support_position"]
-    assert outcome["liftoff_time_s"] == outcome["t_final_s"]
-    assert body["time_s"][-1] <= outcome["t_final_s"] < body["duration_s"]
-    assert "lift-off" in outcome["note"] and "no longer valid" in outcome["note"]
+    if outcome["lifted_off"]:
+        assert outcome["ended"] == "lift-off"
+        assert outcome["liftoff_support"] == answer["governing_support"]
+        assert outcome["liftoff_support_position"] == answer["governing_support_position"]
+        assert outcome["liftoff_time_s"] == outcome["t_final_s"]
+        assert body["time_s"][-1] <= outcome["t_final_s"] < body["duration_s"]
+        assert "lift-off" in outcome["note"] and "no longer valid" in outcome["note"]
+    else:
+        held = outcome["hold_min_support_force_n"]
+        governing = int(answer["governing_support"][1])
+        assert held is not None and held[governing] < 0.0
+        assert min(held) == held[governing]
+        at_answer = simulate(client, answer["max_load_kg"]).json()["outcome"]
+        assert min(at_answer["hold_min_support_force_n"]) >= 0.0
 
 
 def test_csv_one_row_per_sample(client: httpx.Client) -> None:

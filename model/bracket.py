@@ -18,8 +18,8 @@ import numpy as np
 
 from model.configuration import GRAVITY_M_PER_S2
 from model.errors import IntegrationError
-from model.layout import INPUTS_SHA256, ROPE, SUPPORT_NAMES
-from model.operations import Hoisting, profiles
+from model.layout import INPUTS_SHA256, SUPPORT_NAMES
+from model.operations import Hoisting
 from model.simulation import SimulationResult, initial_static, simulate
 from model.static_limits import (
     StaticSweep,
@@ -33,11 +33,6 @@ from model.version import CODE_VERSION
 TOLERANCE_KG = 10.0
 TOLERANCE_FRACTION = 0.005
 MAX_SIMULATIONS = 40
-# Simulated after the motion ends before the hold bound takes over (model/hold.py): the drive
-# and chassis transients decay (at the damping of the parameter set in use); the bound covers
-# every later time whatever the run-out.
-RUN_OUT_MIN_S = 5.0
-RUN_OUT_SWAY_PERIODS = 1.0
 
 
 @dataclass(frozen=True)
@@ -75,13 +70,8 @@ def probe(q: LiftQuery, load_kg: float) -> Probe:
     sc = _scenario(q, load_kg)
     try:
         st = initial_static(sc)
-        motion_end = max(
-            (pr.start_s + pr.duration_s for pr in profiles(sc.operations, sc.config.crane)),
-            default=0.0,
-        )
         res = simulate(
             sc,
-            duration_s=motion_end + run_out_s(float(st.q[ROPE])),
             sample_dt_s=0.0,
             stop_on_liftoff=False,
             static=st,
@@ -103,12 +93,6 @@ def probe(q: LiftQuery, load_kg: float) -> Probe:
     i = int(np.argmin(worst))
     when = "during the motion" if during[i] <= after[i] else "while the load is held afterwards"
     return Probe(load_kg, False, margin, f"support S{i} ({SUPPORT_NAMES[i]}) lifts off {when}", res)
-
-
-def run_out_s(rope_m: float) -> float:
-    """Run-out after the motion: RUN_OUT_SWAY_PERIODS sway periods, at least RUN_OUT_MIN_S."""
-    period = 2 * math.pi * math.sqrt(rope_m / GRAVITY_M_PER_S2)
-    return max(RUN_OUT_MIN_S, RUN_OUT_SWAY_PERIODS * period)
 
 
 def _static_slope(sw: StaticSweep, limits: StaticLimits) -> float:

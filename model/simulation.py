@@ -109,11 +109,19 @@ def initial_static(scenario: Scenario) -> StaticState:
     return solve_static(cfg, scenario.boom_length_m, e, rope, slew, on_ground)
 
 
+# Simulated after the motion ends before the hold bound takes over (model/hold.py): the drive
+# and chassis transients decay (at the damping of the parameter set in use); the bound covers
+# every later time whatever the run-out. The search and /v1/simulate use the same run-out, so
+# the answer re-simulated shows the bound the search saw.
+RUN_OUT_MIN_S = 5.0
+RUN_OUT_SWAY_PERIODS = 1.0
+
+
 def default_duration_s(scenario: Scenario, profs: list[Profile], rope_m: float) -> float:
-    """Motion plus a run-out of 1.5 load-sway periods (at least 5 s) after it stops."""
+    """Motion plus a run-out of one load-sway period (at least 5 s) after it stops."""
     motion = max((p.start_s + p.duration_s for p in profs), default=0.0)
     sway_period = 2 * math.pi * math.sqrt(rope_m / GRAVITY_M_PER_S2)
-    return motion + max(5.0, 1.5 * sway_period)
+    return motion + max(RUN_OUT_MIN_S, RUN_OUT_SWAY_PERIODS * sway_period)
 
 
 def _drive_stiffness(cfg: Configuration, j: int, boom_length_m: float) -> float:

@@ -121,6 +121,9 @@ def simulation_json(job: SimulationRun) -> dict[str, Any]:
             "min_support_force_time_s": _finite(r.min_support_force_time_s),
             "max_support_force_n": _finite(r.max_support_force_n),
             "max_rope_force_n": r.max_rope_force_n,
+            "hold_min_support_force_n": (
+                _finite(r.hold.min_support_force_n) if r.hold is not None else None
+            ),
             "note": LIFTOFF_NOTE,
         },
         "static": {

@@ -45,6 +45,11 @@ class LiftOffOutcome(BaseModel):
         description=f"Maximum support force, N, {PER_SUPPORT}."
     )
     max_rope_force_n: float = Field(description="Maximum rope force, N.")
+    hold_min_support_force_n: list[float] | None = Field(
+        description=f"Lower bound of each support force, N, {PER_SUPPORT}, for a hold of any "
+        "length after the end of the simulation (modal bound, docs/model.md 8.1); null when "
+        "the motion had not ended or the simulation stopped at a lift-off."
+    )
     note: str = Field(description="Why the output ends at a lift-off.")
 
 
