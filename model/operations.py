@@ -30,10 +30,11 @@ class Profile:
     def duration_s(self) -> float:
         if self.travel == 0.0:
             return 0.0
-        dist, v, a = abs(self.travel), self.speed, self.speed / self.ramp_s
-        if v * v / a > dist:  # triangular: the speed is never reached
-            return 2 * math.sqrt(dist / a)
-        return dist / v + v / a
+        # v / a = ramp_s: written without the acceleration, which underflows for tiny speeds
+        dist, v, ramp = abs(self.travel), self.speed, self.ramp_s
+        if v * ramp > dist:  # triangular: the speed is never reached
+            return 2 * math.sqrt(dist * ramp / v)
+        return dist / v + ramp
 
 
 @dataclass(frozen=True)
@@ -106,12 +107,34 @@ class Driving:
 
 Operation = Static | Slewing | Luffing | Hoisting | Telescoping | Driving
 
+MAX_MOTION_S = 300.0
+"""Longest motion (one drive, ramps included) simulated: a lower speed is refused."""
 
-def _speed(field: str, given: float | None, default: float, maximum: float) -> float:
+
+def _min_speed(travel: float, ramp_s: float) -> float:
+    """The lowest speed whose motion over ``travel`` ends within MAX_MOTION_S, rounded up to
+    three significant digits (so that the bound a refusal states is itself accepted)."""
+    if travel == 0.0:
+        return 0.0
+    exact = abs(travel) / (MAX_MOTION_S - ramp_s)  # trapezoid: duration = travel / v + ramp
+    scale = 10.0 ** (2 - math.floor(math.log10(exact)))
+    return math.ceil(exact * scale) / scale
+
+
+def _speed(
+    field: str, given: float | None, default: float, maximum: float, minimum: float
+) -> float:
     v = default if given is None else given
     if not 0 < v <= maximum:
         raise InputRangeError(
             field, v, f"0 < speed <= {maximum}", "speed outside the drive's range"
+        )
+    if v < minimum:
+        raise InputRangeError(
+            field,
+            v,
+            f"{minimum:g} to {maximum:g}",
+            f"speed too low: this motion would take longer than {MAX_MOTION_S:g} s",
         )
     return v
 
@@ -155,16 +178,19 @@ def profiles(operations: tuple[Operation, ...], crane: CraneParameters) -> list[
         where = f"operation[{k}]" if len(operations) > 1 else "operation"
         coordinate, drive, unit = _DRIVES[op.type]
         speed_field = f"speed_{unit}"
+        travel = _travel(op)
+        ramp = _ramp(f"{where}.ramp_s", op.ramp_s, crane[f"{drive}_ramp_default_s"])
         prof = Profile(
             coordinate,
-            _travel(op),
+            travel,
             _speed(
                 f"{where}.{speed_field}",
                 getattr(op, speed_field),
                 crane[f"{drive}_speed_default_{unit}"],
                 crane[f"{drive}_speed_max_{unit}"],
+                _min_speed(travel, ramp),
             ),
-            _ramp(f"{where}.ramp_s", op.ramp_s, crane[f"{drive}_ramp_default_s"]),
+            ramp,
             op.start_s,
         )
         if prof.coordinate in seen:
