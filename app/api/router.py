@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from fastapi import APIRouter, Security
 
-from app.api.routes import catalogue, jobs, load_chart, max_load, simulate
+from app.api.routes import capacity, catalogue, jobs, load_chart, max_load, simulate
 from app.api.schemas.errors import COMMON_ERROR_RESPONSES
 from app.core.config import Settings
 from app.core.security import api_key_scheme
@@ -18,7 +18,7 @@ def build_v1_router(settings: Settings, *extra: APIRouter) -> APIRouter:
         dependencies=[Security(api_key_scheme)] if settings.auth_enabled else [],
         responses=COMMON_ERROR_RESPONSES,
     )
-    for router in (max_load.router, simulate.router, load_chart.router, jobs.router,
-                   catalogue.router, *extra):  # fmt: skip
+    for router in (max_load.router, capacity.router, simulate.router, load_chart.router,
+                   jobs.router, catalogue.router, *extra):  # fmt: skip
         v1.include_router(router)
     return v1

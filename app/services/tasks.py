@@ -23,6 +23,7 @@ class SimulationRun:
 
 
 MAX_LOAD: Task[MaxLoadAnswer] = Task("model.search", "max_load")
+CAPACITY_AROUND: Task[Any] = Task("model.capacity_around", "capacity_around")
 SIMULATION_JSON: Task[dict[str, Any]] = Task("app.services.simulation", "simulation_json")
 SIMULATION_CSV: Task[str] = Task("app.services.simulation", "simulation_csv")
 SIMULATION_PLOT: Task[bytes] = Task("app.services.simulation", "simulation_plot")
