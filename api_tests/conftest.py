@@ -37,24 +37,29 @@ JOB_DEADLINE_S = 90.0
 PAPER_SLEWING: dict[str, Any] = {
     "radius_m": 9.0,
     "boom_length_m": 14.0,
-    "ground": {"compressibility_mn_per_m3": 50.0},
+    "ground": {"compressibility_mn_per_m3": 50.0, "mat_area_m2": 1.0},
     "operation": {"type": "slewing", "angle_deg": 120.0, "speed_rad_per_s": 0.0675},
 }
-"""The paper's slewing case (section 3): radius 9 m, boom 14 m, c_p = 50 MN/m3, 120 deg."""
+"""The paper's slewing case (section 3): radius 9 m, boom 14 m, c_p = 50 MN/m3, 120 deg; on
+1 m2 mats, so that the outriggers' lift-off governs (bare pads on c_p 50 ground cannot bear
+the crane's own weight: ground bearing would answer 0)."""
 
 
 def without(body: dict[str, Any], *keys: str) -> dict[str, Any]:
     return {k: v for k, v in body.items() if k not in keys}
 
 
+FINISHED = ("done", "done_with_errors", "failed", "cancelled", "interrupted")
+
+
 def poll_job(client: httpx.Client, location: str, deadline_s: float = JOB_DEADLINE_S) -> Any:
-    """GET ``location`` until the job is done or failed (bounded); the last job view."""
+    """GET ``location`` until the job has ended (bounded); the last job view."""
     deadline = time.monotonic() + deadline_s
     while True:
         response = client.get(location)
         assert response.status_code == 200, response.text
         view = response.json()
-        if view["status"] in ("done", "failed"):
+        if view["status"] in FINISHED:
             return view
         assert time.monotonic() < deadline, f"job not finished after {deadline_s} s: {view}"
         time.sleep(0.25)
@@ -150,6 +155,9 @@ def wait_healthy(process: subprocess.Popen[bytes], base_url: str) -> bool:
 
 
 def start_server(overrides: dict[str, str], log_dir: Path, name: str) -> Server:
+    """A server; without CRANE_DATA_DIR or CRANE_DATABASE_URL, its own SQLite database."""
+    if "CRANE_DATA_DIR" not in overrides and "CRANE_DATABASE_URL" not in overrides:
+        overrides = {**overrides, "CRANE_DATA_DIR": str(log_dir / f"{name}-data")}
     for attempt in range(3):  # a free port can be taken between probe and bind: retry
         port = free_port()
         log_path = log_dir / f"{name}-{attempt}.log"

@@ -8,13 +8,14 @@ from fastapi.staticfiles import StaticFiles
 from starlette.middleware.gzip import GZipMiddleware
 
 from app.api.router import build_v1_router
-from app.api.routes import docs, health
+from app.api.routes import advice, docs, health
 from app.core.body_limit import BodyLimitMiddleware
 from app.core.config import Settings, get_settings
 from app.core.errors import install_error_handlers
 from app.core.lifespan import lifespan_with
 from app.core.logging import RequestLogMiddleware, setup_logging
 from app.core.security import ApiKeyMiddleware
+from app.services.storage import storage
 from app.services.tasks import PRELOAD
 
 API_VERSION = "0.1.0"
@@ -39,14 +40,14 @@ def create_app(
         docs_url=None,
         redoc_url=None,
         swagger_ui_oauth2_redirect_url=None,
-        lifespan=lifespan_with(PRELOAD + preload),
+        lifespan=lifespan_with(PRELOAD + preload, hooks=(storage,)),
     )
     app.state.settings = settings
     app.dependency_overrides[get_settings] = lambda: settings
     install_error_handlers(app)
     app.include_router(health.router)
     app.include_router(docs.router)
-    app.include_router(build_v1_router(settings, *extra_routers))
+    app.include_router(build_v1_router(settings, advice.router, *extra_routers))
     app.mount("/static", StaticFiles(directory=docs.STATIC_DIR), name="static")
     # Middleware: the last added is the outermost. Order: log -> gzip -> CORS -> key -> size.
     app.add_middleware(
@@ -57,7 +58,7 @@ def create_app(
         app.add_middleware(
             CORSMiddleware,
             allow_origins=settings.cors_origins,
-            allow_methods=["GET", "POST", "OPTIONS"],
+            allow_methods=["GET", "POST", "DELETE", "OPTIONS"],
             allow_headers=["Content-Type", "X-API-Key", "X-Request-ID"],
             expose_headers=["Location", "Retry-After", "X-Request-ID"],
         )

@@ -10,6 +10,7 @@ from app.core.cache import ResultCache
 from app.core.compute_pool import ComputePool
 from app.core.config import Settings, get_settings
 from app.core.jobs import JobStore
+from app.services.advice import AdviceLog
 
 T = TypeVar("T")
 
@@ -33,7 +34,19 @@ def get_jobs(request: Request) -> JobStore:
     return _state(request, "jobs", JobStore)
 
 
+def get_advice(request: Request) -> AdviceLog:
+    return _state(request, "advice", AdviceLog)
+
+
+def get_api_key_id(request: Request) -> str | None:
+    """The id (a hash) of the API key that authenticated the request; None without keys."""
+    value = getattr(request.state, "api_key_id", None)
+    return value if isinstance(value, str) else None
+
+
 SettingsDep = Annotated[Settings, Depends(get_settings)]
 PoolDep = Annotated[ComputePool, Depends(get_pool)]
 CacheDep = Annotated[ResultCache, Depends(get_cache)]
 JobsDep = Annotated[JobStore, Depends(get_jobs)]
+AdviceDep = Annotated[AdviceLog, Depends(get_advice)]
+KeyIdDep = Annotated[str | None, Depends(get_api_key_id)]

@@ -2,10 +2,15 @@
 
 * ``submit`` never blocks the loop: the blocking pipe I/O runs in a small thread pool and is
   awaited with ``loop.run_in_executor``.
-* Admission control: at most ``workers`` jobs run and at most ``max_queue`` wait; one more gets
-  :class:`PoolBusy` (HTTP 503 + Retry-After).
-* ``timeout_s`` bounds queueing plus running. A job still running at the deadline has its worker
-  killed and replaced, so a runaway computation never keeps a worker (:class:`ComputeTimeout`).
+* Admission control: at most ``workers`` jobs run and at most ``max_queue`` interactive ones
+  wait; one more gets :class:`PoolBusy` (HTTP 503 + Retry-After).
+* Background work (chart cells, ``wait_for_capacity=True``) has its own unbounded queue (the
+  job store bounds it), never counts against ``max_queue``, and all of it together runs on at
+  most ``workers - interactive_workers`` workers: the rest stay for interactive requests
+  however many jobs run.
+* ``timeout_s`` bounds queueing plus running of an interactive request, and the running time
+  only of background work (its wait behind other jobs does not count). A job still running at
+  the deadline has its worker killed and replaced (:class:`ComputeTimeout`).
 * A worker that dies mid-job (crash, a hard exit, OOM kill) is replaced and the caller gets
   :class:`WorkerDied`; the next job runs on the fresh worker.
 """
@@ -32,11 +37,20 @@ DEFAULT_TIMEOUT_SETTING = "CRANE_REQUEST_TIMEOUT_S"
 class ComputePool:
     """``workers`` processes started with the 'spawn' method (no inherited locks or threads)."""
 
-    def __init__(self, workers: int, max_queue: int, *, preload: Sequence[str] = ()) -> None:
+    def __init__(
+        self,
+        workers: int,
+        max_queue: int,
+        *,
+        preload: Sequence[str] = (),
+        interactive_workers: int = 1,
+    ) -> None:
         if workers < 1 or max_queue < 0:
             raise ValueError("workers must be >= 1 and max_queue >= 0")
         self.size = workers
         self.max_queue = max_queue
+        self.interactive_workers = max(0, min(interactive_workers, workers - 1))
+        self._background_slots = asyncio.Semaphore(workers - self.interactive_workers)
         self._preload = tuple(preload)
         self._ctx = multiprocessing.get_context("spawn")
         self._threads = ThreadPoolExecutor(max_workers=workers + 4, thread_name_prefix="pool-io")
@@ -90,14 +104,20 @@ class ComputePool:
         ``fn`` and ``args`` must be picklable (``fn`` a module-level function). Exceptions raised
         by ``fn`` are re-raised here with the worker's traceback as ``__cause__``.
         ``timeout_setting`` names the setting to quote in the timeout error message.
-        ``wait_for_capacity=True`` waits for a worker even beyond ``max_queue`` (for background
-        jobs, which are bounded by the job store instead); interactive requests leave it False.
+        ``wait_for_capacity=True``: background work (see the module's description); interactive
+        requests leave it False.
         """
         if self._closed:
             raise PoolBusy(self._retry_after(), self._waiting, self.max_queue)
         loop = asyncio.get_running_loop()
+        if wait_for_capacity:
+            async with self._background_slots:
+                worker = await self._acquire_background()
+                deadline = loop.time() + timeout_s  # running time only
+                result = await self._run(worker, fn, args, deadline, timeout_s, timeout_setting)
+            return cast(R, result)
         deadline = loop.time() + timeout_s
-        worker = await self._acquire(deadline, timeout_s, timeout_setting, wait_for_capacity)
+        worker = await self._acquire(deadline, timeout_s, timeout_setting)
         result = await self._run(worker, fn, args, deadline, timeout_s, timeout_setting)
         return cast(R, result)
 
@@ -125,10 +145,16 @@ class ComputePool:
         self._workers.add(handle)
         return handle
 
-    async def _acquire(
-        self, deadline: float, limit_s: float, setting: str, always_wait: bool
-    ) -> WorkerHandle:
-        if self._idle.empty() and self._waiting >= self.max_queue and not always_wait:
+    async def _acquire_background(self) -> WorkerHandle:
+        """An idle worker for background work, however long that takes."""
+        while True:
+            worker = await self._idle.get()
+            if worker.is_alive():
+                return worker
+            await self._replace(worker, None)
+
+    async def _acquire(self, deadline: float, limit_s: float, setting: str) -> WorkerHandle:
+        if self._idle.empty() and self._waiting >= self.max_queue:
             raise PoolBusy(self._retry_after(), self._waiting, self.max_queue)
         self._waiting += 1
         try:

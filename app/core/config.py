@@ -6,6 +6,7 @@ import ipaddress
 import json
 import os
 from functools import lru_cache
+from pathlib import Path
 from typing import Annotated, Any, Literal
 
 from pydantic import BeforeValidator, Field, field_validator, model_validator
@@ -77,6 +78,30 @@ class Settings(BaseSettings):
     body_timeout_s: float = Field(
         default=30.0, gt=0, le=600, description="Longest wait for the rest of a request body."
     )
+    data_dir: Path = Field(
+        default=Path("var"), description="Where the embedded SQLite database lives."
+    )
+    database_url: str | None = Field(
+        default=None,
+        repr=False,  # may hold a password
+        description="SQLAlchemy URL of the advice and job database (postgresql://... uses "
+        "psycopg 3); default: SQLite at <data_dir>/crane.sqlite3.",
+    )
+    retention_days: float | None = Field(
+        default=None,
+        gt=0,
+        description="Advice records and finished jobs older than this are "
+        "deleted (the only deletion); default: kept forever.",
+    )
+    interactive_workers: int = Field(
+        default=1,
+        ge=0,
+        description="Workers chart jobs never use (all jobs together): kept "
+        "for interactive requests. At most workers - 1.",
+    )
+    cell_retries: int = Field(
+        default=1, ge=0, le=3, description="Retries of a chart cell whose worker died."
+    )
 
     @field_validator("api_keys")
     @classmethod
@@ -103,6 +128,15 @@ class Settings(BaseSettings):
     @property
     def auth_enabled(self) -> bool:
         return bool(self.api_keys)
+
+    @property
+    def database(self) -> str:
+        """The SQLAlchemy URL in use (``postgresql://`` is given the psycopg 3 driver)."""
+        url = self.database_url or f"sqlite:///{self.data_dir / 'crane.sqlite3'}"
+        for prefix in ("postgresql://", "postgres://"):
+            if url.startswith(prefix):
+                return "postgresql+psycopg://" + url[len(prefix) :]
+        return url
 
 
 def is_loopback(host: str) -> bool:

@@ -1,9 +1,14 @@
-"""In-memory store of long-running jobs (load charts), polled via ``GET /v1/jobs/{id}``.
+"""Store of long-running jobs (load charts), polled via ``GET /v1/jobs/{id}``.
 
 A route creates a job, starts its work with :meth:`JobStore.start` and answers ``202`` with
-``Location: /v1/jobs/{id}``. The work coroutine reports progress through the callback it gets.
-The store keeps every unfinished job and at most ``max_finished`` finished ones (oldest evicted).
-State lives in this process only: run one uvicorn process (parallelism comes from the pool).
+``Location: /v1/jobs/{id}``. The work coroutine reports progress through the callback it gets
+and returns the result (or a :class:`Outcome` when the job ended with failed cells). The store
+keeps every unfinished job and at most ``max_finished`` finished ones in memory; a ``sink``
+(the database, ``app.db.jobs``) keeps every state change, so a job outlives the process.
+
+Statuses: queued, running, then one of: done (every cell has a value or an input reason),
+done_with_errors (some cells could not be computed: see ``error``), failed, cancelled
+(``DELETE /v1/jobs/{id}``), interrupted (the service stopped or restarted while it ran).
 """
 
 from __future__ import annotations
@@ -14,17 +19,38 @@ import time
 import uuid
 from collections import OrderedDict
 from collections.abc import Awaitable, Callable
-from dataclasses import dataclass, field
-from typing import Any, Literal
+from dataclasses import dataclass, field, replace
+from typing import Any, Literal, Protocol
 
 from app.core.failures import JobsBusy
 
-JobStatus = Literal["queued", "running", "done", "failed"]
+JobStatus = Literal[
+    "queued", "running", "done", "done_with_errors", "failed", "cancelled", "interrupted"
+]
+UNFINISHED: tuple[JobStatus, ...] = ("queued", "running")
 Progress = Callable[[int], None]
-JobWork = Callable[[Progress], Awaitable[Any]]
 ErrorMapper = Callable[[BaseException], dict[str, Any]]
 
+INTERRUPTED = {
+    "error": "interrupted",
+    "detail": "the service stopped while this job ran; its cells were not all computed. "
+    "Submit the chart again.",
+}
+CANCELLED = {"error": "cancelled", "detail": "cancelled by DELETE /v1/jobs/{id}"}
+
 log = logging.getLogger("app.jobs")
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """What a job's work returns when the plain 'done' would hide something."""
+
+    result: Any
+    status: JobStatus = "done"
+    error: dict[str, Any] | None = None
+
+
+JobWork = Callable[[Progress], Awaitable[Any]]
 
 
 @dataclass
@@ -39,10 +65,22 @@ class Job:
     created_at: float = field(default_factory=time.time)
     started_at: float | None = None
     finished_at: float | None = None
+    request: dict[str, Any] | None = None
+    api_key_id: str | None = None
 
     @property
     def finished(self) -> bool:
-        return self.status in ("done", "failed")
+        return self.status not in UNFINISHED
+
+
+class JobSink(Protocol):
+    """Where job states are kept beyond this process (the database)."""
+
+    def save(self, job: Job) -> None:
+        """Record this state of the job (non-blocking, in order)."""
+
+    async def load(self, job_id: str) -> Job | None:
+        """A job not in memory (finished long ago, or from before a restart)."""
 
 
 def default_error(exc: BaseException) -> dict[str, Any]:
@@ -50,45 +88,69 @@ def default_error(exc: BaseException) -> dict[str, Any]:
 
 
 class JobStore:
-    def __init__(self, max_finished: int = 100, max_active: int = 16) -> None:
+    def __init__(
+        self, max_finished: int = 100, max_active: int = 16, sink: JobSink | None = None
+    ) -> None:
         self.max_finished = max_finished
         self.max_active = max_active
+        self.sink = sink
         self._jobs: OrderedDict[str, Job] = OrderedDict()
         self._tasks: dict[str, asyncio.Task[None]] = {}
+        self._cancelled: set[str] = set()
 
     def __len__(self) -> int:
         return len(self._jobs)
 
-    def create(self, kind: str, total: int) -> Job:
+    def create(
+        self,
+        kind: str,
+        total: int,
+        *,
+        request: dict[str, Any] | None = None,
+        api_key_id: str | None = None,
+    ) -> Job:
         """Register a queued job. Raises :class:`JobsBusy` beyond ``max_active`` unfinished."""
         active = sum(1 for j in self._jobs.values() if not j.finished)
         if active >= self.max_active:
             raise JobsBusy(active, self.max_active)
-        job = Job(id=uuid.uuid4().hex, kind=kind, total=max(total, 0))
+        job = Job(uuid.uuid4().hex, kind, max(total, 0), request=request, api_key_id=api_key_id)
         self._jobs[job.id] = job
+        self._save(job)
         self._evict()
         return job
 
     def get(self, job_id: str) -> Job | None:
+        """The job if it is in memory (see :meth:`find` for every job ever kept)."""
         return self._jobs.get(job_id)
+
+    async def find(self, job_id: str) -> Job | None:
+        job = self._jobs.get(job_id)
+        if job is None and self.sink is not None:
+            job = await self.sink.load(job_id)
+        return job
 
     def set_progress(self, job_id: str, done: int) -> None:
         job = self._jobs[job_id]
         job.done = max(0, min(done, job.total))
+        self._save(job)
 
     def mark_running(self, job_id: str) -> None:
         job = self._jobs[job_id]
         job.status, job.started_at = "running", time.time()
+        self._save(job)
 
-    def finish(self, job_id: str, result: Any) -> None:
+    def finish(self, job_id: str, result: Any, status: JobStatus = "done",
+               error: dict[str, Any] | None = None) -> None:  # fmt: skip
         job = self._jobs[job_id]
-        job.status, job.result, job.done = "done", result, job.total
+        job.status, job.result, job.error, job.done = status, result, error, job.total
         job.finished_at = time.time()
+        self._save(job)
         self._evict()
 
-    def fail(self, job_id: str, error: dict[str, Any]) -> None:
+    def fail(self, job_id: str, error: dict[str, Any], status: JobStatus = "failed") -> None:
         job = self._jobs[job_id]
-        job.status, job.error, job.finished_at = "failed", error, time.time()
+        job.status, job.error, job.finished_at = status, error, time.time()
+        self._save(job)
         self._evict()
 
     def start(self, job: Job, work: JobWork, on_error: ErrorMapper = default_error) -> None:
@@ -101,7 +163,23 @@ class JobStore:
         self._tasks[job.id] = task
         task.add_done_callback(lambda _: self._tasks.pop(job.id, None))
 
+    async def cancel(self, job_id: str) -> Job | None:
+        """Cancel an unfinished job (its queued and running cells with it); ``None``: unknown.
+        A finished job is returned unchanged."""
+        job = await self.find(job_id)
+        if job is None or job.finished:
+            return job
+        task = self._tasks.get(job_id)
+        self._cancelled.add(job_id)
+        if task is None:  # never started (or already gone): just record it
+            self.fail(job_id, CANCELLED, "cancelled")
+            return job
+        task.cancel()
+        await asyncio.gather(task, return_exceptions=True)
+        return job
+
     async def cancel_all(self) -> None:
+        """At shutdown: every running job ends ``interrupted``."""
         tasks = list(self._tasks.values())
         for task in tasks:
             task.cancel()
@@ -112,15 +190,26 @@ class JobStore:
         try:
             result = await work(lambda done: self.set_progress(job_id, done))
         except asyncio.CancelledError:
-            self.fail(job_id, {"error": "cancelled", "detail": "the service shut down"})
+            if job_id in self._cancelled:
+                self.fail(job_id, CANCELLED, "cancelled")
+                return
+            self.fail(job_id, INTERRUPTED, "interrupted")
             raise
         except Exception as exc:  # recorded on the job, not lost
             log.warning("job %s failed: %r", job_id, exc)
             self.fail(job_id, on_error(exc))
             return
-        self.finish(job_id, result)
+        if isinstance(result, Outcome):
+            self.finish(job_id, result.result, result.status, result.error)
+        else:
+            self.finish(job_id, result)
+
+    def _save(self, job: Job) -> None:
+        if self.sink is not None:
+            self.sink.save(replace(job))  # a snapshot: later changes do not race the write
 
     def _evict(self) -> None:
         finished = [j.id for j in self._jobs.values() if j.finished]
         for job_id in finished[: max(0, len(finished) - self.max_finished)]:
             del self._jobs[job_id]
+            self._cancelled.discard(job_id)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import logging
 from collections.abc import AsyncIterator, Callable, Sequence
-from contextlib import AbstractAsyncContextManager, asynccontextmanager
+from contextlib import AbstractAsyncContextManager, AsyncExitStack, asynccontextmanager
 
 from fastapi import FastAPI
 
@@ -21,12 +21,15 @@ STARTUP_WARM_UP_S = 60.0
 Lifespan = Callable[[FastAPI], AbstractAsyncContextManager[None]]
 
 
-def lifespan_with(preload: Sequence[str]) -> Lifespan:
-    """The app's lifespan; every worker imports ``preload`` when it starts."""
+def lifespan_with(preload: Sequence[str], hooks: Sequence[Lifespan] = ()) -> Lifespan:
+    """The app's lifespan; every worker imports ``preload`` when it starts. ``hooks`` run
+    inside, in order, once pool, cache and job store exist (the database: app.services)."""
 
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
-        async with resources(app, tuple(preload)):
+        async with resources(app, tuple(preload)), AsyncExitStack() as stack:
+            for hook in hooks:
+                await stack.enter_async_context(hook(app))
             yield
 
     return lifespan
@@ -35,7 +38,12 @@ def lifespan_with(preload: Sequence[str]) -> Lifespan:
 @asynccontextmanager
 async def resources(app: FastAPI, preload: tuple[str, ...]) -> AsyncIterator[None]:
     settings: Settings = app.state.settings
-    pool = ComputePool(settings.workers, settings.max_queue, preload=preload)
+    pool = ComputePool(
+        settings.workers,
+        settings.max_queue,
+        preload=preload,
+        interactive_workers=settings.interactive_workers,
+    )
     await pool.start()
     healthy = await pool.warm_up(timeout_s=STARTUP_WARM_UP_S)
     log.info(
@@ -44,6 +52,7 @@ async def resources(app: FastAPI, preload: tuple[str, ...]) -> AsyncIterator[Non
             "workers": settings.workers,
             "healthy": healthy,
             "max_queue": settings.max_queue,
+            "interactive_workers": pool.interactive_workers,
         },
     )
     jobs = JobStore(settings.jobs_max_finished, settings.jobs_max_active)

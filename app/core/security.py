@@ -10,6 +10,7 @@ middleware sits outside this one and answers them).
 
 from __future__ import annotations
 
+import hashlib
 import hmac
 import json
 from collections.abc import Sequence
@@ -28,12 +29,18 @@ api_key_scheme = APIKeyHeader(
 """Documents the header in OpenAPI (Swagger's Authorize button); the check is the middleware."""
 
 
-def key_matches(candidate: bytes, keys: Sequence[bytes]) -> bool:
-    """Constant-time comparison against every key (no early exit on a match)."""
-    matched = False
+def matching_key(candidate: bytes, keys: Sequence[bytes]) -> bytes | None:
+    """The key equal to ``candidate`` (every key is compared: no early exit), or None."""
+    found = None
     for key in keys:
-        matched |= hmac.compare_digest(candidate, key)
-    return matched
+        if hmac.compare_digest(candidate, key):
+            found = key
+    return found
+
+
+def key_id(key: bytes) -> str:
+    """What records name a key by: ``key-`` and 16 hex digits of its sha256, never the key."""
+    return "key-" + hashlib.sha256(key).hexdigest()[:16]
 
 
 def is_protected(path: str) -> bool:
@@ -50,7 +57,9 @@ class ApiKeyMiddleware:
             await self.app(scope, receive, send)
             return
         supplied = [v for k, v in scope.get("headers", []) if k == b"x-api-key"]
-        if len(supplied) == 1 and key_matches(supplied[0], self._keys):
+        key = matching_key(supplied[0], self._keys) if len(supplied) == 1 else None
+        if key is not None:
+            scope.setdefault("state", {})["api_key_id"] = key_id(key)  # request.state.api_key_id
             await self.app(scope, receive, send)
             return
         detail = f"missing {API_KEY_HEADER} header" if not supplied else f"invalid {API_KEY_HEADER}"

@@ -6,34 +6,58 @@ from __future__ import annotations
 import asyncio
 import csv
 import io
+import logging
 from collections.abc import Sequence
+from dataclasses import dataclass
 from typing import Any
 
 from app.core.cache import ResultCache
 from app.core.compute_pool import ComputePool
-from app.core.failures import ComputeTimeout, WorkerDied
+from app.core.failures import ComputeTimeout, ServiceError, WorkerDied
 from app.core.jobs import Progress
 from app.services import tasks
 from app.services.compute import cached_compute
 from model.errors import CraneModelError
 from model.types import LiftQuery, MaxLoadAnswer
 
+log = logging.getLogger("app.charts")
+
 Cell = tuple[LiftQuery, dict[str, Any]]
 
 
+@dataclass(frozen=True)
+class CellError:
+    """Why a cell has no value. ``lost``: the service failed (timeout, a worker died on every
+    try), not the input; ``failure`` is that failure."""
+
+    message: str
+    failure: ServiceError | None = None
+
+    @property
+    def lost(self) -> bool:
+        return self.failure is not None
+
+
 class ChartRun:
-    """Computes the cells of one chart; a background chart leaves one worker to other users."""
+    """Computes the cells of one chart. Background cells share the pool's background workers
+    with every other job (``ComputePool``); a cell whose worker dies is retried ``retries``
+    times; its time limit counts its running time, not its wait."""
 
     def __init__(
-        self, pool: ComputePool, cache: ResultCache, timeout_s: float, *, background: bool
+        self,
+        pool: ComputePool,
+        cache: ResultCache,
+        timeout_s: float,
+        *,
+        background: bool,
+        retries: int = 1,
     ) -> None:
         self.pool, self.cache, self.timeout_s = pool, cache, timeout_s
-        self.background = background
-        self._slots = asyncio.Semaphore(max(1, pool.size - 1) if background else pool.size)
+        self.background, self.retries = background, retries
 
-    async def cell(self, query: LiftQuery, key: dict[str, Any]) -> MaxLoadAnswer | str:
+    async def cell(self, query: LiftQuery, key: dict[str, Any]) -> MaxLoadAnswer | CellError:
         """The cell's answer, or why it has none (an unreachable radius, a lost worker)."""
-        async with self._slots:
+        for attempt in range(self.retries + 1):
             try:
                 answer, _ = await cached_compute(
                     self.pool,
@@ -44,16 +68,25 @@ class ChartRun:
                     timeout_s=self.timeout_s,
                     wait_for_capacity=self.background,
                 )
-            except (CraneModelError, ComputeTimeout, WorkerDied) as exc:
-                return str(exc)
+            except CraneModelError as exc:
+                return CellError(str(exc))
+            except ComputeTimeout as exc:
+                return CellError(f"not computed: {exc}", exc)
+            except WorkerDied as exc:
+                if attempt < self.retries:
+                    log.warning("chart cell: worker died, retrying", extra={"try": attempt + 1})
+                    continue
+                tries = self.retries + 1
+                return CellError(f"not computed: the worker died on each of {tries} tries", exc)
             return answer
+        raise AssertionError("unreachable")
 
     async def cells(
         self, cells: Sequence[Cell], progress: Progress | None = None
-    ) -> list[MaxLoadAnswer | str]:
+    ) -> list[MaxLoadAnswer | CellError]:
         done = 0
 
-        async def counted(query: LiftQuery, key: dict[str, Any]) -> MaxLoadAnswer | str:
+        async def counted(query: LiftQuery, key: dict[str, Any]) -> MaxLoadAnswer | CellError:
             nonlocal done
             result = await self.cell(query, key)
             done += 1
@@ -79,3 +112,13 @@ def chart_csv(rows: Sequence[Any]) -> str:
             [c["boom_length_m"], c["radius_m"], load, c["limit"] or "", where, c["error"] or ""]
         )
     return out.getvalue()
+
+
+def lost_cells_error(lost: Sequence[dict[str, Any]], total: int) -> dict[str, Any]:
+    """The job's ``error`` when cells were lost: each with its radius, boom length and why."""
+    return {
+        "error": "cells_not_computed",
+        "detail": f"{len(lost)} of {total} cells could not be computed (the service failed, "
+        "not the input): their load is null and their error says why. Submit the chart again.",
+        "cells": list(lost),
+    }

@@ -1,6 +1,8 @@
-"""Polling endpoint for background jobs (load charts), and a finished chart's CSV."""
+"""Background jobs (load charts): status, a finished chart's CSV, cancellation."""
 
 from __future__ import annotations
+
+from typing import Any
 
 from fastapi import APIRouter, HTTPException, Response
 
@@ -12,19 +14,49 @@ from app.services.charts import chart_csv
 router = APIRouter(tags=["jobs"])
 
 CHART_KIND = "load-chart"
+WITH_RESULT = ("done", "done_with_errors")
+NOT_FOUND: dict[int | str, dict[str, Any]] = {
+    404: {"model": ErrorBody, "description": "No such job."}
+}
+
+
+def _missing(job_id: str) -> HTTPException:
+    return HTTPException(status_code=404, detail=f"no job with id {job_id!r}")
 
 
 @router.get(
     "/jobs/{job_id}",
     summary="Status, progress and (when done) result of a background job",
-    responses={404: {"model": ErrorBody, "description": "No such job (or it was evicted)."}},
+    description="Jobs are kept in the database: a job from before a restart is still here "
+    "(ended `interrupted` if it was running then).",
+    responses=NOT_FOUND,
 )
 async def get_job(job_id: str, jobs: JobsDep, response: Response) -> JobView:
-    job = jobs.get(job_id)
+    job = await jobs.find(job_id)
     if job is None:
-        raise HTTPException(status_code=404, detail=f"no job with id {job_id!r}")
+        raise _missing(job_id)
     if not job.finished:
         response.headers["Retry-After"] = "1"  # polling hint
+    return JobView.of(job)
+
+
+@router.delete(
+    "/jobs/{job_id}",
+    summary="Cancel a background job (its queued and running cells with it)",
+    description="The job ends `cancelled` and stays readable. A finished job is left as it "
+    "is (409).",
+    responses={
+        **NOT_FOUND,
+        409: {"model": ErrorBody, "description": "The job had already finished."},
+    },
+)
+async def cancel_job(job_id: str, jobs: JobsDep) -> JobView:
+    job = await jobs.find(job_id)
+    if job is not None and job.finished:
+        raise HTTPException(status_code=409, detail=f"job {job_id} already ended {job.status}")
+    job = await jobs.cancel(job_id)
+    if job is None:
+        raise _missing(job_id)
     return JobView.of(job)
 
 
@@ -35,23 +67,25 @@ async def get_job(job_id: str, jobs: JobsDep, response: Response) -> JobView:
     responses={
         200: {
             "description": "Columns: boom_length_m, radius_m, max_load_kg, limit, "
-            "governing_support, error.",
+            "governing_support, error. `X-Job-Status`: done or done_with_errors (then the "
+            "error column of each lost cell says why it has no load).",
             "content": {"text/csv": {"schema": {"type": "string"}}},
         },
         404: {"model": ErrorBody, "description": "No such job, or it is not a load chart."},
-        409: {"model": ErrorBody, "description": "The job has not finished, or it failed."},
+        409: {"model": ErrorBody, "description": "The job has not finished, or has no chart."},
     },
 )
 async def get_job_csv(job_id: str, jobs: JobsDep) -> Response:
-    job = jobs.get(job_id)
+    job = await jobs.find(job_id)
     if job is None or job.kind != CHART_KIND:
         raise HTTPException(status_code=404, detail=f"no load-chart job with id {job_id!r}")
-    if job.status != "done":
-        state = "failed" if job.status == "failed" else f"is {job.status} ({job.done}/{job.total})"
+    if job.status not in WITH_RESULT:
+        state = f"ended {job.status}" if job.finished else f"is {job.status}"
         raise HTTPException(
             status_code=409,
-            detail=f"job {job_id} {state}: no CSV",
+            detail=f"job {job_id} {state} ({job.done}/{job.total}): no CSV",
             headers=None if job.finished else {"Retry-After": "1"},
         )
     text = chart_csv(job.result["cells"])
-    return Response(content=text, media_type="text/csv; charset=utf-8")
+    return Response(content=text, media_type="text/csv; charset=utf-8",
+                    headers={"X-Job-Status": job.status})  # fmt: skip

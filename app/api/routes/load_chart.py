@@ -1,7 +1,7 @@
 """``POST /v1/load-chart``: radius x boom length, directly (small) or as a background job.
 
-A background chart leaves one worker free (at most ``workers - 1`` of its cells run at once),
-so interactive requests still find a worker.
+Background cells run on the pool's background workers, shared by every job; the pool keeps
+``CRANE_INTERACTIVE_WORKERS`` workers for interactive requests however many jobs run.
 """
 
 from __future__ import annotations
@@ -12,7 +12,7 @@ from typing import Annotated, Any
 from fastapi import APIRouter, Body
 from fastapi.responses import JSONResponse
 
-from app.api.deps import CacheDep, JobsDep, PoolDep, SettingsDep
+from app.api.deps import AdviceDep, CacheDep, JobsDep, KeyIdDep, PoolDep, SettingsDep
 from app.api.schemas.errors import ErrorBody
 from app.api.schemas.examples import LOAD_CHART_EXAMPLES
 from app.api.schemas.jobs import JobView, job_location
@@ -20,9 +20,9 @@ from app.api.schemas.requests import LoadChartIn
 from app.api.schemas.results import ChartCellOut, LoadChartOut
 from app.core.errors import error_body
 from app.core.failures import ComputeTimeout
-from app.core.jobs import Progress
+from app.core.jobs import Outcome, Progress
 from app.services.catalogue import versions
-from app.services.charts import ChartRun
+from app.services.charts import CellError, ChartRun, lost_cells_error
 
 router = APIRouter(tags=["load chart"])
 
@@ -32,12 +32,13 @@ JOB_KIND = "load-chart"
 
 async def _chart(
     body: LoadChartIn, run: ChartRun, progress: Progress | None = None
-) -> dict[str, Any]:
+) -> tuple[LoadChartOut, dict[int, CellError]]:
+    """The chart and the cells the service lost, by index (none in a complete chart)."""
     cells = body.cells()
     answers = await run.cells(cells, progress)
     out = [
-        ChartCellOut.failed(q.radius_m, q.boom_length_m, a)
-        if isinstance(a, str)
+        ChartCellOut.failed(q.radius_m, q.boom_length_m, a.message)
+        if isinstance(a, CellError)
         else ChartCellOut.of(q.radius_m, q.boom_length_m, a)
         for (q, _), a in zip(cells, answers, strict=True)
     ]
@@ -52,17 +53,20 @@ async def _chart(
         versions=versions(body.crane, body.model),  # type: ignore[arg-type]
         inputs=body.echo(),
     )
-    return chart.model_dump(mode="json")
+    return chart, {i: a for i, a in enumerate(answers) if isinstance(a, CellError) and a.lost}
 
 
 @router.post(
     "/load-chart",
     summary="A load chart (radius x boom length) for one ground and operation",
     description=(
-        f"Up to {DIRECT_CELLS} cells: answered directly (200, the chart). More: a background "
+        f"Up to {DIRECT_CELLS} cells: answered directly (200, the chart; a cell the service "
+        "could not compute makes it a 503/504, never a chart with holes). More: a background "
         "job (202 with `Location: /v1/jobs/{id}`; poll it for progress; its `result` is the "
-        "chart and `/v1/jobs/{id}/result.csv` the CSV). Unreachable cells carry an `error` "
-        "instead of a load."
+        "chart and `/v1/jobs/{id}/result.csv` the CSV; `DELETE /v1/jobs/{id}` cancels it). "
+        "Unreachable cells carry an `error` instead of a load; cells the service lost (a "
+        "worker died on every try, a cell timeout) make the job `done_with_errors`. Every "
+        "chart is kept: `advice_id` names its record."
     ),
     response_model=LoadChartOut,
     status_code=200,
@@ -77,21 +81,35 @@ async def load_chart(
     cache: CacheDep,
     jobs: JobsDep,
     settings: SettingsDep,
+    advice: AdviceDep,
+    key_id: KeyIdDep,
 ) -> Any:
     body.cells()  # refuse a bad chart before anything is queued
     n_cells = len(body.radii_m) * len(body.boom_lengths_m)
-    timeout = settings.request_timeout_s
+    timeout, retries = settings.request_timeout_s, settings.cell_retries
     if n_cells <= DIRECT_CELLS:
-        return await _chart(body, ChartRun(pool, cache, timeout, background=False))
-    job = jobs.create(JOB_KIND, total=n_cells)
-    run = ChartRun(pool, cache, timeout, background=True)
+        run = ChartRun(pool, cache, timeout, background=False, retries=retries)
+        chart, lost = await _chart(body, run)
+        if lost:
+            raise next(iter(lost.values())).failure  # type: ignore[misc]
+        return await advice.kept("load-chart", chart, api_key_id=key_id)
+    job = jobs.create(JOB_KIND, total=n_cells, request=body.echo(), api_key_id=key_id)
+    run = ChartRun(pool, cache, timeout, background=True, retries=retries)
 
-    async def work(progress: Progress) -> dict[str, Any]:
+    async def work(progress: Progress) -> Outcome:
         try:
-            return await asyncio.wait_for(_chart(body, run, progress), settings.chart_timeout_s)
+            chart, lost = await asyncio.wait_for(_chart(body, run, progress),
+                                                 settings.chart_timeout_s)  # fmt: skip
         except TimeoutError:
             limit = settings.chart_timeout_s
             raise ComputeTimeout(limit, "CRANE_CHART_TIMEOUT_S", "running") from None
+        result = chart.model_dump(mode="json")
+        result["advice_id"] = await advice.keep("load-chart", result, api_key_id=key_id,
+                                                job_id=job.id)  # fmt: skip
+        if not lost:
+            return Outcome(result)
+        cells = [result["cells"][i] for i in sorted(lost)]
+        return Outcome(result, "done_with_errors", lost_cells_error(cells, n_cells))
 
     jobs.start(job, work, on_error=error_body)
     view = JobView.of(job).model_dump(mode="json")

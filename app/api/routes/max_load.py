@@ -6,7 +6,7 @@ from typing import Annotated
 
 from fastapi import APIRouter, Body, Request
 
-from app.api.deps import CacheDep, PoolDep, SettingsDep
+from app.api.deps import AdviceDep, CacheDep, KeyIdDep, PoolDep, SettingsDep
 from app.api.schemas.answers import MaxLoadOut
 from app.api.schemas.examples import MAX_LOAD_EXAMPLES
 from app.api.schemas.requests import MaxLoadIn
@@ -26,7 +26,8 @@ router = APIRouter(tags=["maximum load"])
         "given as a range, and the parameter envelope (`envelope`, on by default), make the "
         "answer the minimum over every case (`cases`, `governing_case`). Inputs outside "
         "the model's validated range are refused with 422 naming the field. Identical "
-        "requests are answered from the cache (`cached: true`)."
+        "requests are answered from the cache (`cached: true`). Every answer is kept: "
+        "`advice_id` names its record (`GET /v1/advice/{advice_id}`)."
     ),
 )
 async def max_load(
@@ -34,6 +35,8 @@ async def max_load(
     pool: PoolDep,
     cache: CacheDep,
     settings: SettingsDep,
+    advice: AdviceDep,
+    key_id: KeyIdDep,
     request: Request,
 ) -> MaxLoadOut:
     query, inputs = body.to_query(), body.echo()
@@ -45,11 +48,12 @@ async def max_load(
         args=(query,),
         timeout_s=settings.request_timeout_s,
     )
-    out = MaxLoadOut.of(answer, inputs, cached)
+    out = await advice.kept("max-load", MaxLoadOut.of(answer, inputs, cached), api_key_id=key_id)
     request.state.log_summary = {
         "max_load_kg": out.max_load_kg,
         "limit": out.limit,
         "governing_support": out.governing_support,
         "cached": cached,
+        "advice_id": out.advice_id,
     }
     return out

@@ -2,12 +2,13 @@
 
 from __future__ import annotations
 
+import hashlib
 from typing import Annotated, Any, Literal
 
 from fastapi import APIRouter, Body, Query, Request
 from fastapi.responses import Response
 
-from app.api.deps import PoolDep, SettingsDep
+from app.api.deps import AdviceDep, KeyIdDep, PoolDep, SettingsDep
 from app.api.schemas.examples import SIMULATE_EXAMPLES
 from app.api.schemas.requests import SimulateIn
 from app.api.schemas.results import SimulationOut
@@ -27,8 +28,17 @@ NOTE = (
 )
 
 
+ADVICE_HEADER = "X-Advice-ID"
+KEPT = " Every answer is kept: `advice_id` (CSV and images: the X-Advice-ID header) names its " \
+    "record (`GET /v1/advice/{advice_id}`)."  # fmt: skip
+
+
 def _run(body: SimulateIn) -> SimulationRun:
     return SimulationRun(body.to_scenario(), body.duration_s, body.sample_interval_s)
+
+
+def _kept(body: SimulateIn, **answer: Any) -> dict[str, Any]:
+    return {**answer, "versions": versions(body.crane, body.model), "inputs": body.echo()}
 
 
 @router.post(
@@ -36,7 +46,7 @@ def _run(body: SimulateIn) -> SimulationRun:
     summary="Time histories of one operation with a given load",
     description="The 18 generalized coordinates xi_0..xi_17 (with units and meaning), support "
     "forces, energy terms and rope force, sampled every `sample_interval_s`; `?format=csv` "
-    "returns one CSV row per sample instead." + NOTE,
+    "returns one CSV row per sample instead." + NOTE + KEPT,
     response_model=SimulationOut,
     responses={
         200: {
@@ -50,26 +60,34 @@ async def simulate(
     pool: PoolDep,
     settings: SettingsDep,
     request: Request,
+    advice: AdviceDep,
+    key_id: KeyIdDep,
     format: Annotated[Literal["json", "csv"], Query(description="json (default) or csv.")] = "json",
 ) -> Any:
     run, limit = _run(body), settings.request_timeout_s
     if format == "csv":
         text = await pool.submit(tasks.SIMULATION_CSV, run, timeout_s=limit)
-        request.state.log_summary = {"format": "csv", "bytes": len(text)}
-        return Response(content=text, media_type="text/csv; charset=utf-8")
+        advice_id = await advice.keep("simulate", _kept(body, format="csv", csv=text),
+                                      api_key_id=key_id)  # fmt: skip
+        request.state.log_summary = {"format": "csv", "bytes": len(text), "advice_id": advice_id}
+        return Response(content=text, media_type="text/csv; charset=utf-8",
+                        headers={ADVICE_HEADER: advice_id})  # fmt: skip
     result = await pool.submit(tasks.SIMULATION_JSON, run, timeout_s=limit)
+    out = _kept(body, **result)
+    out["advice_id"] = await advice.keep("simulate", out, api_key_id=key_id)
     request.state.log_summary = {
         "n_samples": result["n_samples"],
         "lifted_off": result["outcome"]["lifted_off"],
+        "advice_id": out["advice_id"],
     }
-    return {**result, "versions": versions(body.crane, body.model), "inputs": body.echo()}
+    return out
 
 
 @router.post(
     "/simulate/plot",
     summary="A plot (PNG or SVG) of chosen time histories",
     description="Plots the given coordinates (`xi_0`..`xi_17`) and/or support forces "
-    "(`S0`..`S3`, in kN), one panel per unit; default: the four support forces." + NOTE,
+    "(`S0`..`S3`, in kN), one panel per unit; default: the four support forces." + NOTE + KEPT,
     response_class=Response,
     responses={
         200: {
@@ -85,6 +103,8 @@ async def simulate_plot(
     body: Annotated[SimulateIn, BODY],
     pool: PoolDep,
     settings: SettingsDep,
+    advice: AdviceDep,
+    key_id: KeyIdDep,
     format: Annotated[Literal["png", "svg"], Query(description="png (default) or svg.")] = "png",
     coordinates: Annotated[
         str,
@@ -100,4 +120,8 @@ async def simulate_plot(
     image = await pool.submit(
         tasks.SIMULATION_PLOT, _run(body), format, series, timeout_s=settings.request_timeout_s
     )
-    return Response(content=image, media_type=MEDIA_TYPES[format])
+    digest = {"format": format, "series": series, "bytes": len(image),
+              "sha256": hashlib.sha256(image).hexdigest()}  # fmt: skip
+    advice_id = await advice.keep("simulate-plot", _kept(body, **digest), api_key_id=key_id)
+    return Response(content=image, media_type=MEDIA_TYPES[format],
+                    headers={ADVICE_HEADER: advice_id})  # fmt: skip

@@ -12,12 +12,14 @@ from typing import Annotated, Any, Literal
 
 from pydantic import AliasChoices, BaseModel, BeforeValidator, ConfigDict, Field, computed_field
 
+from model.types import Limit as ModelLimit
+
 SupportId = Literal["S0", "S1", "S2", "S3"]
 SupportPosition = Literal["front-left", "rear-left", "rear-right", "front-right"]
 POSITIONS: tuple[SupportPosition, ...] = ("front-left", "rear-left", "rear-right", "front-right")
 POSITION = "Position of the support on the carrier."
 PER_SUPPORT = "per support [S0 front-left, S1 rear-left, S2 rear-right, S3 front-right]"
-Limit = Literal["lift-off", "capacity", "unstable"]
+Limit = ModelLimit
 
 
 def _finite(value: Any) -> Any:
@@ -143,8 +145,11 @@ class MaxLoadOut(Answer):
         "every support down (never interpolated). 0 when limit is 'unstable'."
     )
     limit: Limit = Field(
-        description="What limits the load: a support's lift-off, the crane's capacity, or "
-        "'unstable' (a support lifts off even without load: do not lift)."
+        description="What limits the load: 'lift-off' (an outrigger lifts off), "
+        "'ground-bearing' (a pad's peak pressure reaches the allowable), 'capacity' (rated "
+        "capacity or winch), 'hoisting-factor' (a lift off the ground: static lift-off / EN "
+        "13001-2 phi_2), 'validated-range' (above the answer the simulation leaves the model's "
+        "validated range) or 'unstable' (a support lifts off even without load: do not lift)."
     )
     message: str = Field(description="Plain-words summary.")
     governing_support: Support = Field(description="The support that governs.")
@@ -191,7 +196,24 @@ class MaxLoadOut(Answer):
         description=f"Peak pad (ground) pressure, kPa, {PER_SUPPORT}."
     )
     ground_allowable_kpa: float | None = Field(
-        description="Allowable bearing pressure of the named ground class, kPa (null: none)."
+        description="Allowable bearing pressure given or of the named ground class, kPa (null: "
+        "derived from each support's compressibility, see allowable_pressure_kpa)."
+    )
+    allowable_pressure_kpa: list[float] = Field(
+        default_factory=list,
+        description=f"Allowable bearing pressure used per support, kPa, {PER_SUPPORT}: given, "
+        "of the ground class, or 1000 c_p / 120 (Bowles, safety factor 3).",
+    )
+    lift_off_only_max_load_kg: Annotated[float | None, BeforeValidator(_down_or_none)] = Field(
+        default=None,
+        description="When ground bearing governs: the answer the outriggers alone would allow, "
+        "kg (null otherwise).",
+    )
+    mat_area_needed_m2: list[float] = Field(
+        default_factory=list,
+        description=f"Mat area per support, m2, {PER_SUPPORT}, that keeps the peak pressure at "
+        "the allowable at the lift-off answer (when ground bearing governs) or at this answer. "
+        "Mats stiffen the ground: re-run with ground.mat_area_m2.",
     )
     warnings: list[str] = Field(description="E.g. pad pressure above the allowable.")
     upper_end_reason: str | None = Field(description="Why the bracket's upper end failed.")
@@ -217,6 +239,9 @@ class MaxLoadOut(Answer):
     )
     elapsed_s: float = Field(description="Computation time, s (of the original computation).")
     cached: bool = Field(default=False, description="True: served from the result cache.")
+    advice_id: str | None = Field(
+        default=None, description="Id of the kept record of this answer: GET /v1/advice/{id}."
+    )
 
     @classmethod
     def of(cls, answer: object, inputs: dict[str, Any], cached: bool) -> MaxLoadOut:

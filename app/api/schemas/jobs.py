@@ -22,13 +22,22 @@ class JobProgress(BaseModel):
 class JobView(BaseModel):
     id: str = Field(description="Job id (the last part of the Location URL).")
     kind: str = Field(description="What the job computes, e.g. 'load-chart'.")
-    status: JobStatus = Field(description="queued, running, done or failed.")
+    status: JobStatus = Field(
+        description="queued, running, then: done (every cell has a value or a reason that "
+        "belongs to the input), done_with_errors (cells the service could not compute: see "
+        "`error.cells`), failed, cancelled (DELETE), interrupted (the service stopped or "
+        "restarted while the job ran)."
+    )
     progress: JobProgress = Field(description="Progress of the job.")
     created_at: datetime = Field(description="When the job was created (UTC).")
     started_at: datetime | None = Field(default=None, description="When it started (UTC).")
     finished_at: datetime | None = Field(default=None, description="When it ended (UTC).")
-    result: Any = Field(default=None, description="Present when status is 'done'.")
-    error: dict[str, Any] | None = Field(default=None, description="When status is 'failed'.")
+    result: Any = Field(
+        default=None, description="The chart, when status is done or done_with_errors."
+    )
+    error: dict[str, Any] | None = Field(
+        default=None, description="Why the job is not plainly done (every status but done)."
+    )
 
     @classmethod
     def of(cls, job: Job) -> JobView:

@@ -80,6 +80,9 @@ class SimulationOut(BaseModel):
     n_rhs: int = Field(description="Right-hand-side evaluations.")
     versions: Versions = Field(description="What the simulation was computed with.")
     inputs: dict[str, Any] = Field(description="The normalised request answered.")
+    advice_id: str | None = Field(
+        default=None, description="Id of the kept record of this answer: GET /v1/advice/{id}."
+    )
 
 
 class ChartCellOut(Answer):
@@ -132,6 +135,9 @@ class LoadChartOut(BaseModel):
     )
     versions: Versions = Field(description="What the chart was computed with.")
     inputs: dict[str, Any] = Field(description="The normalised chart request.")
+    advice_id: str | None = Field(
+        default=None, description="Id of the kept record of this chart: GET /v1/advice/{id}."
+    )
 
 
 class CraneSummary(BaseModel):
