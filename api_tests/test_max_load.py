@@ -34,7 +34,8 @@ def paper(server: Server) -> dict[str, Any]:
 
 
 def test_paper_slewing_case_answer_and_evidence(paper: dict[str, Any]) -> None:
-    assert 2500.0 <= paper["max_load_kg"] <= 4500.0
+    # the minimum over the parameter bands (docs/model.md 8.2) lies below the nominal answer
+    assert 1500.0 <= paper["max_load_kg"] <= paper["nominal_max_load_kg"] <= 4500.0
     assert paper["limit"] == "lift-off"
     assert paper["governing_support"] == "S1"
     assert paper["governing_support_position"] == "rear-left"
@@ -70,7 +71,7 @@ def test_paper_slewing_case_answer_and_evidence(paper: dict[str, Any]) -> None:
 def test_four_equal_values_equal_the_single_value(
     client: httpx.Client, paper: dict[str, Any]
 ) -> None:
-    body = with_changes(ground={"compressibility_mn_per_m3": [50, 50, 50, 50]})
+    body = with_changes(ground={"compressibility_mn_per_m3": [50, 50, 50, 50], "mat_area_m2": 1})
     body["operation"] = [body["operation"]]  # a list of one operation: the same request
     response = client.post(MAX_LOAD, json=body)
     assert response.status_code == 200, response.text
@@ -93,31 +94,42 @@ def test_identical_requests_identical_answers_second_cached(client: httpx.Client
 
 def test_per_support_ground_is_used(client: httpx.Client, paper: dict[str, Any]) -> None:
     response = client.post(
-        MAX_LOAD, json=with_changes(ground={"compressibility_mn_per_m3": [50, 20, 50, 50]})
+        MAX_LOAD,
+        json=with_changes(
+            ground={"compressibility_mn_per_m3": [50, 20, 50, 50], "mat_area_m2": 1},
+            envelope=False,  # with the envelope, k_tor = 0 can govern: then the ground does not
+        ),
     )
     assert response.status_code == 200, response.text
     answer = response.json()
     assert answer["inputs"]["ground"]["compressibility_mn_per_m3"] == [50, 20, 50, 50]
     assert answer["max_load_kg"] > 0 and answer["bracket_kg"][0] == answer["max_load_kg"]
-    assert answer["max_load_kg"] != paper["max_load_kg"]  # the soft pad changes the answer
+    nominal = client.post(MAX_LOAD, json=with_changes(envelope=False)).json()
+    assert answer["max_load_kg"] != nominal["max_load_kg"]  # the soft pad changes the answer
     assert answer["static_support_force_n"] != paper["static_support_force_n"]
 
 
 def test_ground_class_sets_compressibility_and_allowable(client: httpx.Client) -> None:
     classes = {g["name"]: g for g in client.get("/v1/ground-classes").json()}
     # envelope off: its own warning (which case governs) is not about the pads
-    body = with_changes(ground={"ground_class": "stiff clay"}, envelope=False)
-    response = client.post(MAX_LOAD, json=body)
-    assert response.status_code == 200, response.text
-    answer = response.json()
     clay = classes["stiff clay"]
-    assert (
-        answer["inputs"]["ground"]["compressibility_mn_per_m3"]
-        == [clay["compressibility_mn_per_m3"]] * 4
-    )
-    assert answer["ground_allowable_kpa"] == clay["allowable_kpa"]
-    over = [p for p in answer["pad_pressure_kpa"] if p > clay["allowable_kpa"]]
-    assert len(answer["warnings"]) == len(over)
+    for mats in (None, 2.0):  # bare pads: the clay cannot bear the crane; on 2 m2 mats it can
+        ground = {"ground_class": "stiff clay", "mat_area_m2": mats}
+        response = client.post(MAX_LOAD, json=with_changes(ground=ground, envelope=False))
+        assert response.status_code == 200, response.text
+        answer = response.json()
+        assert (
+            answer["inputs"]["ground"]["compressibility_mn_per_m3"]
+            == [clay["compressibility_mn_per_m3"]] * 4
+        )
+        assert answer["ground_allowable_kpa"] == clay["allowable_kpa"]
+        assert answer["allowable_pressure_kpa"] == [clay["allowable_kpa"]] * 4
+        if mats is None:
+            assert answer["limit"] == "ground-bearing" and answer["max_load_kg"] == 0.0
+            assert min(answer["mat_area_needed_m2"]) > 0.126  # more than the bare pad
+        else:
+            assert answer["max_load_kg"] > 0.0
+            assert max(answer["pad_pressure_kpa"]) <= clay["allowable_kpa"]
 
 
 def _speed_max(client: httpx.Client) -> float:

@@ -25,6 +25,9 @@ class Configuration:
     slope_longitudinal_deg: float = 0.0  # paper alpha_1, about y
     slope_transverse_deg: float = 0.0  # paper alpha_2, about x
     load_kg: float = 0.0  # payload; the hook block is added
+    # Mat (load spreader) area under each support S0..S3, m^2: replaces the pad or tyre contact
+    # area in the ground stiffness c_t = c_p A and in the bearing pressure. None: no mats.
+    mat_area_m2: tuple[float, float, float, float] | None = None
     damping: bool = True  # False: every damper of (29) and of the drives off (tests)
 
     def with_(self, **changes: object) -> Configuration:
@@ -63,6 +66,9 @@ class Configuration:
         }
 
     def pad_areas_m2(self) -> list[float]:
+        """Area bearing on the ground under each support, m^2 (mats if given)."""
+        if self.mat_area_m2 is not None:
+            return list(self.mat_area_m2)
         c = self.crane
         if self.support == "outriggers":
             return [math.pi * c["outrigger_pad_diameter_m"] ** 2 / 4] * 4

@@ -21,11 +21,21 @@ class GroundClass:
     source: str
 
 
+# Bowles: k_s ~ 40 x SF x q_a with SF = 3 (k_s in kN/m^3, q_a in kPa).
+BOWLES_KS_PER_QA = 120.0
+
+
+def allowable_from_compressibility_kpa(compressibility_mn_per_m3: float) -> float:
+    """Allowable bearing pressure (kPa) implied by a compressibility c_p (MN/m^3): the inverse
+    of the class mapping, q_a = 1000 c_p / 120 (Bowles' estimate with a safety factor of 3)."""
+    return 1000.0 * compressibility_mn_per_m3 / BOWLES_KS_PER_QA
+
+
 def _klass(name: str, q_a: float) -> GroundClass:
     return GroundClass(
         name,
         q_a,
-        round(120.0 * q_a / 1000.0, 1),
+        round(BOWLES_KS_PER_QA * q_a / 1000.0, 1),
         "allowable pressure: Queensland mobile crane code; k_s = 120 q_a (Bowles)",
     )
 

@@ -44,6 +44,7 @@ CLUSTER_RATIO = 1.10
 @dataclass(frozen=True)
 class HoldBound:
     min_support_force_n: np.ndarray  # (4) lower bound for all t >= the end of the simulation
+    max_support_force_n: np.ndarray  # (4) upper bound for all t >= the end (pad pressure)
     rest_support_force_n: np.ndarray  # (4) at the rest state q* the motion leads to
     energy_j: float  # mechanical energy about q* at the end of the simulation
 
@@ -130,7 +131,8 @@ def hold_bound(
     for i in range(4):
         if i not in moving:
             rest[i] = ct[i] * q_end[i]
-    return HoldBound(rest - (1.0 + NONLINEAR_ALLOWANCE) * swing, rest, energy)
+    swing *= 1.0 + NONLINEAR_ALLOWANCE
+    return HoldBound(rest - swing, rest + swing, rest, energy)
 
 
 def clusters(omega: np.ndarray) -> list[list[int]]:

@@ -16,8 +16,11 @@ import math
 import time
 from dataclasses import replace
 
+import numpy as np
+
 from model.bracket import probe, search_case
 from model.envelope import case_query, cases, nominal_case
+from model.probe import peak_support_force_n
 from model.static_limits import static_limits_of
 from model.statics import solve_for_radius
 from model.types import CaseAnswer, EnvelopeCase, LiftQuery, MaxLoadAnswer
@@ -63,6 +66,9 @@ def max_load(q: LiftQuery) -> MaxLoadAnswer:
         if other.max_load_kg < best.max_load_kg:
             best, best_k = other, k
     governing = box[best_k]
+    if best.limit == "ground-bearing":
+        best, more = _with_mat_advice(best, queries[best_k])
+        simulations += more
     nominal = best
     if governing.parameters:
         nominal = search_case(case_query(q, nominal_case(q, governing.compressibility_mn_per_m3)))
@@ -70,6 +76,37 @@ def max_load(q: LiftQuery) -> MaxLoadAnswer:
     return _with_envelope(
         best, governing, nominal, [done[k] for k in range(len(box))], simulations, started
     )
+
+
+def _with_mat_advice(answer: MaxLoadAnswer, q: LiftQuery) -> tuple[MaxLoadAnswer, int]:
+    """Ground bearing governs: the lift-off answer without it, and the mat area per support
+    (m^2) that keeps the peak pressure at the allowable at the planned load (or, without one or
+    above the lift-off answer, at the lift-off answer). A mat also stiffens the ground: the
+    advice is to re-run with the mats (mat_area_m2), not an answer."""
+    free = replace(q, bearing_limit=False)
+    lift_only = search_case(free)
+    simulations = lift_only.simulations
+    allowable = np.array(lift_only.allowable_pressure_kpa) * 1e3
+    target = lift_only.max_load_kg
+    peak = np.array(lift_only.peak_support_force_n)
+    if q.planned_load_kg is not None and q.planned_load_kg < lift_only.max_load_kg:
+        at_plan = probe(free, q.planned_load_kg)
+        simulations += 1
+        if at_plan.result is not None:
+            target, peak = q.planned_load_kg, peak_support_force_n(at_plan.result)
+    needed = [float(a) for a in peak / allowable] if len(peak) else []
+    advised = replace(
+        answer,
+        lift_off_only_max_load_kg=lift_only.max_load_kg,
+        mat_area_needed_m2=needed,
+        warnings=[
+            *answer.warnings,
+            f"ground bearing governs: the outriggers alone would hold {lift_only.max_load_kg:.0f} "
+            f"kg; mats of the advised area per support (mat_area_needed_m2) bear {target:.0f} kg "
+            "- re-run with them (ground.mat_area_m2)",
+        ],
+    )
+    return advised, simulations
 
 
 def _with_envelope(

@@ -22,10 +22,12 @@ REFERENCE = LiftQuery(
     boom_length_m=14.0,
     operations=(Slewing(angle_deg=120.0, speed_rad_per_s=0.0675),),
     envelope=False,
+    bearing_limit=False,
 )
 REFERENCE_TEXT = (
     "radius 9 m, boom 14 m, c_p (30, 80, 80, 80) MN/m3, slewing 120 deg at 0.0675 rad/s "
-    "(the README example), nominal parameters, no envelope"
+    "(the README example), nominal parameters, no envelope, the lift-off limit alone (ground "
+    "bearing depends on the mats, not on these parameters)"
 )
 
 

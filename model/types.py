@@ -7,11 +7,18 @@ check requests and shape answers without loading the simulator. Units are in the
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Literal
 
 from model.configuration import Configuration
 from model.operations import Operation, Static
 
 Quad = tuple[float, float, float, float]
+# What limits the answer (docs/model.md, 8): a support lifts off; a pad's peak pressure reaches
+# the allowable; the crane's rated capacity or winch; EN 13001-2 phi_2 for a lift off the
+# ground; above the answer the simulation leaves the validated range; unstable without load.
+Limit = Literal[
+    "lift-off", "ground-bearing", "capacity", "hoisting-factor", "validated-range", "unstable"
+]
 
 
 @dataclass(frozen=True)
@@ -64,6 +71,11 @@ class LiftQuery:
     ground_allowable_kpa: float | None = None
     ground_ranges: tuple[GroundRange, GroundRange, GroundRange, GroundRange] | None = None
     envelope: bool = True  # minimum over the documented parameter bands (docs/model.md, 8.2)
+    # The peak dynamic pad pressure must stay at or below the allowable (ground_allowable_kpa,
+    # or derived from each support's c_p: model.ground); False: lift-off alone (comparisons).
+    bearing_limit: bool = True
+    # The load the planner means to lift, kg: mat advice aims at it (None: the lift-off limit).
+    planned_load_kg: float | None = None
 
 
 @dataclass(frozen=True)
@@ -138,6 +150,11 @@ class MaxLoadAnswer:
     elapsed_s: float
     versions: dict[str, str]
     probes: list[tuple[float, bool, str]]
+    # Ground bearing: allowable pressure per support (kPa) and, when it governs, the lift-off
+    # answer without it and the mat area per support (m^2) that admits that load.
+    allowable_pressure_kpa: list[float] = field(default_factory=list)
+    lift_off_only_max_load_kg: float | None = None
+    mat_area_needed_m2: list[float] = field(default_factory=list)
     # The envelope: the answer above is the minimum over these cases (one case when off).
     governing_case: EnvelopeCase | None = None
     nominal_max_load_kg: float | None = None  # nominal parameters at the governing ground

@@ -16,6 +16,7 @@ if TYPE_CHECKING:
     from model.statics import StaticState
 
 COMPRESSIBILITY_MN_PER_M3 = (10.0, 250.0)  # paper: 30-100; Bowles' table: 5-128
+MAT_AREA_M2 = (0.05, 9.0)  # a single pad to a 3 m x 3 m mat
 SLOPE_DEG = 2.0  # |alpha_1|, |alpha_2|: cranes are set up level within ~1 deg
 GROUND_DEFLECTION_MAX_M = 0.15  # linear subgrade reaction beyond this is not credible
 BEAM_DEFLECTION_MAX_M = 0.05
@@ -42,6 +43,16 @@ def check_configuration(cfg: Configuration) -> None:
             raise InputRangeError(
                 name, value, f"-{SLOPE_DEG} to {SLOPE_DEG} deg", "slope too steep"
             )
+    if cfg.mat_area_m2 is not None:
+        lo_a, hi_a = MAT_AREA_M2
+        for i, area in enumerate(cfg.mat_area_m2):
+            if not (math.isfinite(area) and lo_a <= area <= hi_a):
+                raise InputRangeError(
+                    f"ground.mat_area_m2[{i}]",
+                    area,
+                    f"{lo_a} to {hi_a} m2",
+                    "mat area out of range",
+                )
     cap = cfg.crane["rated_capacity_kg"]
     if not (math.isfinite(cfg.load_kg) and 0.0 <= cfg.load_kg <= cap):
         raise InputRangeError("load_kg", cfg.load_kg, f"0 to {cap} kg", "load outside the capacity")

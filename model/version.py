@@ -1,3 +1,16 @@
 """Version of the model code (reported with every answer). No heavy imports."""
 
+from model.layout import INPUTS_SHA256
+
 CODE_VERSION = "0.1.0"
+
+
+def versions(crane_id: str, parameter_set_version: str, variant: str) -> dict[str, str]:
+    """The versions block every answer carries: crane, parameter set, model and code."""
+    return {
+        "crane_id": crane_id,
+        "parameter_set_version": parameter_set_version,
+        "model_variant": variant,
+        "model_inputs_sha256": INPUTS_SHA256,
+        "code_version": CODE_VERSION,
+    }

@@ -21,6 +21,7 @@ SLEW = (Slewing(angle_deg=120.0, speed_rad_per_s=0.0675),)
 
 def _query(s0: GroundRange, rest: float = 80.0) -> LiftQuery:
     return LiftQuery(
+        bearing_limit=False,
         config=Configuration(),
         radius_m=9.0,
         boom_length_m=14.0,
@@ -36,6 +37,7 @@ def _query(s0: GroundRange, rest: float = 80.0) -> LiftQuery:
 
 def _point(cp: tuple[float, float, float, float], envelope: bool = True) -> LiftQuery:
     return LiftQuery(
+        bearing_limit=False,
         config=Configuration(compressibility_mn_per_m3=cp),
         radius_m=9.0,
         boom_length_m=14.0,
@@ -113,7 +115,13 @@ def test_static_lift_off_with_a_soft_pad_matches_the_independent_code(
         crane=get_crane().with_values(**{TORSION: k_tor}),
         compressibility_mn_per_m3=(30.0, 80.0, 80.0, 80.0),
     )
-    q = LiftQuery(config=cfg, radius_m=6.0, boom_length_m=14.0, operations=(Slewing(360.0),))
+    q = LiftQuery(
+        config=cfg,
+        radius_m=6.0,
+        boom_length_m=14.0,
+        operations=(Slewing(360.0),),
+        bearing_limit=False,
+    )
     limits, _ = static_limits_of(q)
     assert limits.lift_off_kg == pytest.approx(independent_kg, rel=2e-3)
 
@@ -121,7 +129,13 @@ def test_static_lift_off_with_a_soft_pad_matches_the_independent_code(
 def test_static_lift_off_is_the_continuous_minimum() -> None:
     """Not the 10 deg grid: no angle on a 0.25 deg grid gives a lower static lift-off."""
     cfg = Configuration(compressibility_mn_per_m3=(30.0, 80.0, 80.0, 80.0))
-    q = LiftQuery(config=cfg, radius_m=6.0, boom_length_m=14.0, operations=(Slewing(360.0),))
+    q = LiftQuery(
+        config=cfg,
+        radius_m=6.0,
+        boom_length_m=14.0,
+        operations=(Slewing(360.0),),
+        bearing_limit=False,
+    )
     limits, _ = static_limits_of(q)
     fine = np.arange(200.0, 260.0, 0.25)
     sw = sweep(cfg, 6.0, 14.0, fine)

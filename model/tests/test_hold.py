@@ -45,6 +45,7 @@ def _held(q: LiftQuery, load_kg: float, hold_s: float) -> np.ndarray:
 @pytest.mark.parametrize("name", sorted(OPERATIONS))
 def test_answer_holds_for_200_s_after_the_motion(name: str) -> None:
     q = LiftQuery(
+        bearing_limit=False,
         config=Configuration(compressibility_mn_per_m3=(50.0, 50.0, 50.0, 50.0)),
         radius_m=9.0,
         boom_length_m=14.0,
@@ -60,6 +61,7 @@ def test_answer_holds_for_200_s_after_the_motion(name: str) -> None:
 def test_worked_example_no_longer_overstates() -> None:
     """Issue 7: 4229 kg answered, S1 lifted at 46 s of hold; 3808 kg held 150 s."""
     q = LiftQuery(
+        bearing_limit=False,
         config=Configuration(compressibility_mn_per_m3=(50.0, 50.0, 50.0, 50.0)),
         radius_m=9.0,
         boom_length_m=14.0,

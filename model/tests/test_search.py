@@ -24,7 +24,12 @@ SLEW = (Slewing(angle_deg=120.0, speed_rad_per_s=0.0675),)
 @pytest.fixture(scope="module")
 def paper_answer():  # type: ignore[no-untyped-def]
     q = LiftQuery(
-        config=Configuration(), radius_m=9.0, boom_length_m=14.0, operations=SLEW, envelope=False
+        bearing_limit=False,
+        config=Configuration(),
+        radius_m=9.0,
+        boom_length_m=14.0,
+        operations=SLEW,
+        envelope=False,
     )
     return q, max_load(q)
 
@@ -60,6 +65,7 @@ def test_reserve_lowers_the_answer(paper_answer) -> None:  # type: ignore[no-unt
 def test_slow_operation_approaches_the_static_limit() -> None:
     slow = (Slewing(angle_deg=30.0, speed_rad_per_s=0.01, ramp_s=25.0),)
     q = LiftQuery(
+        bearing_limit=False,
         config=Configuration(damping=True),
         radius_m=9.0,
         boom_length_m=14.0,
@@ -95,6 +101,7 @@ def test_static_liftoff_of_model_II_matches_rigid_body_statics() -> None:
 
 def test_max_load_does_not_rise_with_radius() -> None:
     base = LiftQuery(
+        bearing_limit=False,
         config=Configuration(),
         boom_length_m=14.0,
         operations=(Slewing(angle_deg=45.0, speed_rad_per_s=0.1),),
@@ -105,7 +112,7 @@ def test_max_load_does_not_rise_with_radius() -> None:
 
 
 def test_mirrored_slewing_gives_the_same_answer() -> None:
-    base = LiftQuery(config=Configuration(), radius_m=10.0, boom_length_m=14.0)
+    base = LiftQuery(config=Configuration(), radius_m=10.0, boom_length_m=14.0, bearing_limit=False)
     right = max_load(replace(base, operations=(Slewing(angle_deg=90.0),)))
     left = max_load(replace(base, operations=(Slewing(angle_deg=-90.0),)))
     assert right.max_load_kg == pytest.approx(
@@ -119,6 +126,7 @@ def test_mirrored_slewing_gives_the_same_answer() -> None:
 
 def test_unstable_configuration_is_reported() -> None:
     q = LiftQuery(
+        bearing_limit=False,
         config=Configuration(support="tyres"),
         radius_m=18.0,
         boom_length_m=21.0,
@@ -131,6 +139,7 @@ def test_unstable_configuration_is_reported() -> None:
 
 def test_capacity_governs_at_short_radius() -> None:
     q = LiftQuery(
+        bearing_limit=False,
         config=Configuration(compressibility_mn_per_m3=(100.0,) * 4),
         radius_m=3.0,
         boom_length_m=8.5,

@@ -9,7 +9,7 @@ from fastapi.openapi.models import Example
 PAPER_SLEWING: dict[str, Any] = {
     "radius_m": 9.0,
     "boom_length_m": 14.0,
-    "ground": {"compressibility_mn_per_m3": 50.0},
+    "ground": {"compressibility_mn_per_m3": 50.0, "mat_area_m2": 1.0},
     "operation": {"type": "slewing", "angle_deg": 120.0, "speed_rad_per_s": 0.0675},
 }
 
@@ -27,7 +27,11 @@ MAX_LOAD_EXAMPLES: dict[str, Example] = {
         value={
             "radius_m": 9.0,
             "boom_length_m": 14.0,
-            "ground": {"compressibility_mn_per_m3": [80, 30, 80, 80], "ground_class": "stiff clay"},
+            "ground": {
+                "compressibility_mn_per_m3": [80, 30, 80, 80],
+                "ground_class": "stiff clay",
+                "mat_area_m2": 2.0,
+            },
             "operation": {"type": "slewing", "angle_deg": 120.0},
             "reserve": {"force_n": 5000.0},
         },
@@ -37,7 +41,7 @@ MAX_LOAD_EXAMPLES: dict[str, Example] = {
         value={
             "radius_m": 7.0,
             "boom_length_m": 12.0,
-            "ground": {"ground_class": "compacted gravel"},
+            "ground": {"ground_class": "compacted gravel", "mat_area_m2": 1.0},
             "operation": {"type": "hoisting", "distance_m": 1.0, "load_on_ground": True},
         },
     ),
@@ -46,7 +50,7 @@ MAX_LOAD_EXAMPLES: dict[str, Example] = {
         value={
             "radius_m": 8.0,
             "boom_length_m": 14.0,
-            "ground": {"compressibility_mn_per_m3": 60.0},
+            "ground": {"compressibility_mn_per_m3": 60.0, "mat_area_m2": 1.0},
             "operation": [
                 {"type": "slewing", "angle_deg": 90.0},
                 {"type": "hoisting", "distance_m": 2.0},
@@ -76,7 +80,7 @@ SIMULATE_EXAMPLES: dict[str, Example] = {
         value={
             "radius_m": 9.0,
             "boom_length_m": 14.0,
-            "ground": {"compressibility_mn_per_m3": 50.0},
+            "ground": {"compressibility_mn_per_m3": 50.0, "mat_area_m2": 1.0},
             "operation": {"type": "static"},
             "load_kg": 2000.0,
             "duration_s": 20.0,
@@ -92,7 +96,7 @@ LOAD_CHART_EXAMPLES: dict[str, Example] = {
         value={
             "radii_m": [6.0, 9.0],
             "boom_lengths_m": [12.0, 14.0],
-            "ground": {"compressibility_mn_per_m3": 50.0},
+            "ground": {"compressibility_mn_per_m3": 50.0, "mat_area_m2": 1.0},
             "operation": {"type": "slewing", "angle_deg": 120.0},
         },
     ),

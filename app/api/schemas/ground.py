@@ -11,11 +11,14 @@ from app.api.schemas.fields import Bounded, Items, OneOf, StrictInput, shape_tag
 from app.services.catalogue import COMPRESSIBILITY_RANGE, GROUND_CLASS_NAMES
 from model.ground import GROUND_CLASSES
 from model.types import GroundRange
+from model.validated_range import MAT_AREA_M2
 
 C_LO, C_HI = COMPRESSIBILITY_RANGE
 Compressibility = Annotated[float, Bounded(C_LO, C_HI)]
 C_TEXT = f"MN/m3, {C_LO:g} to {C_HI:g} (the range the model was validated for)"
 Quad = tuple[float, float, float, float]
+MatArea = Annotated[float, Bounded(MAT_AREA_M2[0], MAT_AREA_M2[1])]
+Allowable = Annotated[float, Bounded(20.0, 5000.0)]
 
 
 class RangeIn(StrictInput):
@@ -59,6 +62,16 @@ def _one_required(schema: dict[str, Any]) -> None:
     schema["anyOf"] = [{"required": ["compressibility_mn_per_m3"]}, {"required": ["ground_class"]}]
 
 
+MatAreaInput = Annotated[
+    Annotated[MatArea, Tag("<number>")]
+    | Annotated[
+        Annotated[list[MatArea], Items(4, 4, f"{MAT_AREA_M2[0]:g} to {MAT_AREA_M2[1]:g} m2")],
+        Tag("<list>"),
+    ],
+    Discriminator(shape_tag({list: "<list>"}, "<number>")),
+]
+
+
 class GroundIn(StrictInput):
     """The ground under the supports: a compressibility, a named class, or both."""
 
@@ -78,6 +91,20 @@ class GroundIn(StrictInput):
         "(unless given) and the allowable bearing pressure (kPa) for the pad-pressure warnings.",
     )
 
+    allowable_bearing_kpa: Allowable | None = Field(
+        default=None,
+        description="Allowable bearing pressure of the ground, kPa, 20 to 5000 (a geotechnical "
+        "figure for the site). Overrides the class's; without either it is derived from each "
+        "support's compressibility as 1000 c_p / 120 (Bowles, safety factor 3).",
+    )
+    mat_area_m2: MatAreaInput | None = Field(
+        default=None,
+        description=f"Area of the mat (load spreader) under each support, m2, {MAT_AREA_M2[0]:g} "
+        f"to {MAT_AREA_M2[1]:g}: one number for all four or a list [S0..S3]. It replaces the "
+        "pad area in the ground stiffness (c_t = c_p x area) and the bearing pressure. null: "
+        "the bare outrigger pads (0.4 m across) or tyres.",
+    )
+
     @model_validator(mode="after")
     def _one_given(self) -> GroundIn:
         if self.compressibility_mn_per_m3 is None and self.ground_class is None:
@@ -90,9 +117,19 @@ class GroundIn(StrictInput):
 
     @property
     def allowable_kpa(self) -> float | None:
+        """Given, or the class's; None: derived per support from c_p by the model."""
+        if self.allowable_bearing_kpa is not None:
+            return self.allowable_bearing_kpa
         return (
             None if self.ground_class is None else GROUND_CLASSES[self.ground_class].allowable_kpa
         )
+
+    def mats(self) -> Quad | None:
+        m = self.mat_area_m2
+        if m is None:
+            return None
+        quad = m if isinstance(m, list) else [m] * 4
+        return (quad[0], quad[1], quad[2], quad[3])
 
     def per_support(self) -> list[float | RangeIn]:
         """Four items, S0..S3: a number or a range each.
@@ -128,4 +165,5 @@ class GroundIn(StrictInput):
             "compressibility_mn_per_m3": quad,
             "ground_class": self.ground_class,
             "allowable_kpa": self.allowable_kpa,
+            "mat_area_m2": None if self.mats() is None else list(self.mats() or ()),
         }

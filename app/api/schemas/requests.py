@@ -116,13 +116,20 @@ class CommonIn(StrictInput):
             slope_longitudinal_deg=self.slope.longitudinal_deg,
             slope_transverse_deg=self.slope.transverse_deg,
             load_kg=load_kg,
+            mat_area_m2=self.ground.mats(),
         )
         check_configuration(config)
         get_variant(self.model)
         profiles(self.operations(), config.crane)
         return config
 
-    def lift_query(self, radius_m: float, boom_length_m: float, envelope: bool) -> LiftQuery:
+    def lift_query(
+        self,
+        radius_m: float,
+        boom_length_m: float,
+        envelope: bool,
+        planned_load_kg: float | None = None,
+    ) -> LiftQuery:
         return LiftQuery(
             config=self.configuration(),
             radius_m=radius_m,
@@ -135,6 +142,7 @@ class CommonIn(StrictInput):
             ground_allowable_kpa=self.ground.allowable_kpa,
             ground_ranges=self.ground.ranges(),
             envelope=envelope,
+            planned_load_kg=planned_load_kg,
         )
 
     def echo(self) -> dict[str, Any]:
@@ -163,12 +171,21 @@ class MaxLoadIn(CommonIn):
         "(docs/model.md); false: the nominal parameter set only.",
     )
 
+    planned_load_kg: Annotated[float, Bounded(0.0, LOAD_MAX_KG)] | None = Field(
+        default=None,
+        description="The load you mean to lift, kg: when ground bearing governs, the advised "
+        "mat area (mat_area_needed_m2) is for this load. null: for the lift-off limit.",
+    )
+
     def to_query(self) -> LiftQuery:
-        return self.lift_query(self.radius_m, self.boom_length_m, self.envelope)
+        return self.lift_query(
+            self.radius_m, self.boom_length_m, self.envelope, self.planned_load_kg
+        )
 
     def echo(self) -> dict[str, Any]:
         place = {"radius_m": self.radius_m, "boom_length_m": self.boom_length_m}
-        return {**super().echo(), **place, "envelope": self.envelope}
+        plan = {"envelope": self.envelope, "planned_load_kg": self.planned_load_kg}
+        return {**super().echo(), **place, **plan}
 
 
 class SimulateIn(CommonIn):

@@ -1,0 +1,109 @@
+"""One probe of the search: simulate one load and judge it against every limit.
+
+A load is permitted only if, through the motion and (by the hold bound, model/hold.py) for any
+hold after it: every support force stays at or above its reserve (lift-off), and every peak pad
+pressure stays at or below the allowable bearing pressure (ground bearing). A failed integration
+is never permitted. The margin (N) is the smaller of the two limits' margins, so the bracket can
+aim with it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from model.errors import IntegrationError
+from model.ground import allowable_from_compressibility_kpa
+from model.layout import SUPPORT_NAMES
+from model.simulation import SimulationResult, initial_static, simulate
+from model.types import LiftQuery, Scenario
+
+
+@dataclass(frozen=True)
+class Probe:
+    load_kg: float
+    permitted: bool
+    margin_n: float | None  # min over limits, supports and time; None: failed
+    reason: str
+    result: SimulationResult | None
+    limit: str | None = None  # what stopped it: "lift-off", "ground-bearing", "integration"
+
+
+def scenario_at(q: LiftQuery, load_kg: float) -> Scenario:
+    return Scenario(
+        config=q.config.with_(load_kg=load_kg),
+        boom_length_m=q.boom_length_m,
+        radius_m=q.radius_m,
+        elevation_deg=None,
+        rope_length_m=q.rope_length_m,
+        slew_start_deg=q.slew_start_deg,
+        operations=q.operations,
+        variant=q.variant,
+    )
+
+
+def reserve_n(q: LiftQuery, static_forces: np.ndarray) -> tuple[float, float, float, float]:
+    """Support force kept per support: max(force_n, fraction x static force), N."""
+    r = q.reserve
+    th = np.maximum(r.force_n, r.fraction_of_static * static_forces)
+    return (float(th[0]), float(th[1]), float(th[2]), float(th[3]))
+
+
+def allowable_kpa(q: LiftQuery) -> np.ndarray:
+    """Allowable bearing pressure under each support, kPa: given, or derived from its c_p."""
+    if q.ground_allowable_kpa is not None:
+        return np.full(4, q.ground_allowable_kpa)
+    return np.array(
+        [allowable_from_compressibility_kpa(cp) for cp in q.config.compressibility_mn_per_m3]
+    )
+
+
+def peak_support_force_n(res: SimulationResult) -> np.ndarray:
+    """Largest support force through the motion and any hold after it (safe side), N."""
+    peak = res.max_support_force_n + res.monitoring_allowance_n
+    if res.hold is not None:
+        peak = np.maximum(peak, res.hold.max_support_force_n)
+    return np.asarray(peak)
+
+
+def probe(q: LiftQuery, load_kg: float) -> Probe:
+    """Simulate one load through the motion and a run-out, then bound the unlimited hold."""
+    sc = scenario_at(q, load_kg)
+    try:
+        st = initial_static(sc)
+        res = simulate(
+            sc,
+            sample_dt_s=0.0,
+            stop_on_liftoff=False,
+            static=st,
+            force_threshold_n=reserve_n(q, st.support_forces_n),
+        )
+    except IntegrationError as exc:
+        return Probe(load_kg, False, None, f"integration failed: {exc.reason}", None, "integration")
+    if res.hold is None:  # cannot happen with a run-out after the motion; never counted safe
+        reason = "the hold after the motion was not bounded"
+        return Probe(load_kg, False, None, reason, None, "integration")
+    reserve = np.array(reserve_n(q, res.static.support_forces_n))
+    # Safe side: a force may dip (or peak) between monitored states by up to the monitoring
+    # allowance; after the run-out the hold bound covers every later time.
+    during = res.min_support_force_n - res.monitoring_allowance_n - reserve
+    after = res.hold.min_support_force_n - reserve
+    lift = np.minimum(during, after)
+    margins = [("lift-off", lift)]
+    if q.bearing_limit:
+        areas = np.array(q.config.pad_areas_m2())
+        margins.append(
+            ("ground-bearing", allowable_kpa(q) * 1e3 * areas - peak_support_force_n(res))
+        )
+    name, worst = min(margins, key=lambda m: float(np.min(m[1])))
+    margin = float(np.min(worst))
+    if margin >= 0:
+        return Probe(load_kg, True, margin, "all supports kept down within the bearing", res)
+    i = int(np.argmin(worst))
+    if name == "ground-bearing":
+        reason = f"the pad pressure under S{i} ({SUPPORT_NAMES[i]}) exceeds the allowable"
+    else:
+        when = "during the motion" if during[i] <= after[i] else "while the load is held after it"
+        reason = f"support S{i} ({SUPPORT_NAMES[i]}) lifts off {when}"
+    return Probe(load_kg, False, margin, reason, res, name)

@@ -1,0 +1,91 @@
+"""Limits met before an outrigger lifts: ground bearing (with mat advice), EN 13001 hoisting."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from model.bracket import probe
+from model.configuration import Configuration
+from model.operations import Hoisting, Slewing
+from model.probe import peak_support_force_n
+from model.search import max_load
+from model.static_limits import hoisting_factor_en13001, static_limits_of
+from model.types import LiftQuery
+
+SLEW = (Slewing(angle_deg=120.0, speed_rad_per_s=0.0675),)
+
+
+def _query(**changes: object) -> LiftQuery:
+    q = LiftQuery(
+        config=Configuration(compressibility_mn_per_m3=(50.0, 50.0, 50.0, 50.0)),
+        radius_m=9.0,
+        boom_length_m=14.0,
+        operations=SLEW,
+        envelope=False,
+    )
+    return replace(q, **changes)  # type: ignore[arg-type]
+
+
+@pytest.fixture(scope="module")
+def bearing_governs():  # type: ignore[no-untyped-def]
+    q = _query(ground_allowable_kpa=900.0)
+    return q, max_load(q)
+
+
+def test_ground_bearing_governs_with_the_peak_pressure_at_or_below_the_allowable(  # type: ignore[no-untyped-def]
+    bearing_governs,
+) -> None:
+    q, a = bearing_governs
+    assert a.limit == "ground-bearing"
+    assert 0.0 < a.max_load_kg < a.lift_off_only_max_load_kg
+    assert max(a.pad_pressure_kpa) <= 900.0
+    # independently: the answer re-simulated; its peak force over the pad area
+    again = probe(q, a.max_load_kg)
+    assert again.permitted and again.result is not None
+    area = math.pi * q.config.crane["outrigger_pad_diameter_m"] ** 2 / 4
+    assert np.all(peak_support_force_n(again.result) / area / 1e3 <= 900.0)
+    above = probe(q, a.bracket_kg[1])
+    assert not above.permitted and above.limit == "ground-bearing"
+
+
+def test_advised_mats_admit_the_planned_load(bearing_governs) -> None:  # type: ignore[no-untyped-def]
+    q, a = bearing_governs
+    planned = 0.9 * a.lift_off_only_max_load_kg
+    advised = max_load(replace(q, planned_load_kg=planned))
+    mats = tuple(math.ceil(m * 100) / 100 for m in advised.mat_area_needed_m2)
+    assert max(mats) > 0.126  # larger than the bare 0.4 m pad
+    with_mats = max_load(replace(q, config=q.config.with_(mat_area_m2=mats)))
+    assert with_mats.max_load_kg >= planned
+    assert max(with_mats.pad_pressure_kpa) <= 900.0
+
+
+def test_derived_allowable_and_no_load_on_weak_ground() -> None:
+    """Without an allowable, q_a = 1000 c_p / 120 (Bowles, SF 3); on c_p 30 ground the bare
+    0.4 m pads already carry more than that from the crane's own weight."""
+    a = max_load(_query(config=Configuration(compressibility_mn_per_m3=(30.0,) * 4)))
+    assert a.allowable_pressure_kpa == pytest.approx([250.0] * 4)
+    assert a.limit == "ground-bearing" and a.max_load_kg == 0.0
+    assert "mats" in a.message
+    assert a.mat_area_needed_m2 and min(a.mat_area_needed_m2) > 0.126
+
+
+def test_bearing_off_gives_the_lift_off_answer(bearing_governs) -> None:  # type: ignore[no-untyped-def]
+    q, a = bearing_governs
+    free = max_load(replace(q, bearing_limit=False))
+    assert free.limit == "lift-off"
+    assert free.max_load_kg == a.lift_off_only_max_load_kg
+
+
+def test_a_lift_off_the_ground_never_exceeds_static_lift_off_over_phi_2() -> None:
+    lift = (Hoisting(distance_m=1.0, speed_m_per_s=0.3, ramp_s=0.2, load_on_ground=True),)
+    q = _query(operations=lift, radius_m=7.0, bearing_limit=False)
+    a = max_load(q)
+    limits, _ = static_limits_of(q)
+    phi_2 = hoisting_factor_en13001(q.config, lift)
+    assert phi_2 is not None and phi_2 == pytest.approx(1.10 + 0.34 * 0.3)
+    assert a.max_load_kg <= limits.lift_off_kg / phi_2
+    assert a.limit in ("hoisting-factor", "lift-off")
