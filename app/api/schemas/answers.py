@@ -242,9 +242,6 @@ class MaxLoadOut(Answer):
     advice_id: str | None = Field(
         default=None, description="Id of the kept record of this answer: GET /v1/advice/{id}."
     )
-    advice_id: str | None = Field(
-        default=None, description="Id of the kept record of this answer: GET /v1/advice/{id}."
-    )
 
     @classmethod
     def of(cls, answer: object, inputs: dict[str, Any], cached: bool) -> MaxLoadOut:
