@@ -108,3 +108,58 @@ def test_failed_job_records_error() -> None:
         assert job.error == {"error": "x", "detail": "bad cell"}
 
     asyncio.run(run())
+
+
+def test_a_cell_lost_on_every_try_is_an_explained_error() -> None:
+    """A worker death is retried once; a second makes the cell a lost one (never a hole)."""
+    from app.core.compute_pool import ComputePool
+    from app.core.failures import WorkerDied
+    from app.services.charts import CellError, ChartRun
+
+    calls = 0
+
+    class DyingPool:
+        async def submit(self, *args: object, **kwargs: object) -> object:
+            nonlocal calls
+            calls += 1
+            raise WorkerDied(-9)
+
+    async def run() -> object:
+        pool: ComputePool = DyingPool()  # type: ignore[assignment]
+        chart = ChartRun(pool, ResultCache(0), 1.0, background=True, retries=1)
+        return await chart.cell(None, {"cell": 1})  # type: ignore[arg-type]
+
+    result = asyncio.run(run())
+    assert calls == 2
+    assert isinstance(result, CellError) and result.lost
+    assert "2 tries" in result.message
+
+
+def test_outcome_status_and_cancel() -> None:
+    from app.core.jobs import Outcome
+
+    async def run() -> None:
+        store = JobStore()
+        partial = store.create("chart", total=2)
+
+        async def holes(progress: object) -> Outcome:
+            return Outcome({"cells": []}, "done_with_errors", {"error": "cells_not_computed"})
+
+        store.start(partial, holes)
+        slow = store.create("chart", total=2)
+
+        async def forever(progress: object) -> None:
+            await asyncio.sleep(60)
+
+        store.start(slow, forever)
+        await asyncio.sleep(0.05)
+        assert partial.status == "done_with_errors" and partial.error is not None
+        cancelled = await store.cancel(slow.id)
+        assert cancelled is slow and slow.status == "cancelled" and slow.finished
+        left = store.create("chart", total=1)
+        store.start(left, forever)
+        await asyncio.sleep(0.01)
+        await store.cancel_all()  # shutdown
+        assert left.status == "interrupted"
+
+    asyncio.run(run())
