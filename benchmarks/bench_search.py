@@ -23,15 +23,16 @@ from model.operations import Slewing
 from model.search import max_load
 from model.types import GroundRange, LiftQuery
 
+MATS = (1.0, 1.0, 1.0, 1.0)  # 1 m x 1 m mats: the outriggers' lift-off governs, not the ground
 QUERY = LiftQuery(
-    config=Configuration(compressibility_mn_per_m3=(50.0,) * 4),
+    config=Configuration(compressibility_mn_per_m3=(50.0,) * 4, mat_area_m2=MATS),
     radius_m=9.0,
     boom_length_m=14.0,
     operations=(Slewing(angle_deg=120.0, speed_rad_per_s=0.0675),),
     envelope=False,
 )
 README = LiftQuery(
-    config=Configuration(compressibility_mn_per_m3=(30.0, 80.0, 80.0, 80.0)),
+    config=Configuration(compressibility_mn_per_m3=(30.0, 80.0, 80.0, 80.0), mat_area_m2=MATS),
     radius_m=9.0,
     boom_length_m=14.0,
     operations=(Slewing(angle_deg=120.0, speed_rad_per_s=0.0675),),

@@ -16,11 +16,12 @@ from scipy.integrate import solve_ivp
 
 from benchmarks.naive_baseline import lambdified, simulate_naive
 from model.configuration import Configuration
+from model.drives import build_drives
 from model.layout import NY
 from model.linearize import linearise
 from model.native.loader import FFI, LIB
 from model.operations import Slewing
-from model.simulation import build_drives, initial_static, simulate
+from model.simulation import initial_static, simulate
 from model.types import Scenario
 
 T_END_S = 40.0

@@ -16,8 +16,9 @@ from scipy.integrate import solve_ivp
 
 from model.derivation.equations import derive
 from model.derivation.symbols import p_vector, q, u
+from model.drives import build_drives
 from model.layout import N
-from model.simulation import build_drives, initial_static
+from model.simulation import initial_static
 from model.types import Scenario
 
 Array = np.ndarray

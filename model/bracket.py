@@ -18,7 +18,7 @@ import numpy as np
 from model.errors import IntegrationError
 from model.evidence import answer_from
 from model.operations import load_on_ground
-from model.probe import Probe, allowable_kpa, probe
+from model.probe import Probe, allowable_kpa, bearing_applies, probe
 from model.static_limits import StaticSweep, hoisting_factor_en13001, static_limits_of
 from model.statics import solve_for_radius
 from model.types import LiftQuery, MaxLoadAnswer, StaticLimits
@@ -77,7 +77,7 @@ def search_case(q: LiftQuery) -> MaxLoadAnswer:
         return pr
 
     guess = min(cap, limits.lift_off_kg) if math.isfinite(limits.lift_off_kg) else cap
-    if q.bearing_limit:
+    if bearing_applies(q):
         guess = min(guess, _static_bearing_kg(q, sw))
     lower: Probe | None = None
     upper: Probe | None = None

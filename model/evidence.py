@@ -8,9 +8,9 @@ import time
 import numpy as np
 
 from model.configuration import GRAVITY_M_PER_S2
-from model.layout import SUPPORT_NAMES
+from model.layout import BOOM_VERTICAL, LENGTH, SUPPORT_NAMES
 from model.operations import Hoisting
-from model.probe import Probe, allowable_kpa, peak_support_force_n, reserve_n
+from model.probe import Probe, allowable_kpa, bearing_applies, peak_support_force_n, reserve_n
 from model.static_limits import StaticSweep, hoisting_factor_en13001
 from model.statics import solve_for_radius
 from model.types import LiftQuery, MaxLoadAnswer, StaticLimits
@@ -97,7 +97,7 @@ def answer_from(
             hoisting_factor_en13001_hc2=hoisting_factor_en13001(cfg, q.operations),
             static_limits=limits,
             pad_pressure_kpa=[],
-            allowable_pressure_kpa=allowable_kpa(q).tolist(),
+            allowable_pressure_kpa=allowable_kpa(q).tolist() if bearing_applies(q) else [],
             ground_allowable_kpa=q.ground_allowable_kpa,
             warnings=[upper.reason],
             upper_end_reason=upper.reason,
@@ -117,7 +117,7 @@ def answer_from(
     gov = (
         int(np.argmax(bearing_use)) if limit == "ground-bearing" else int(np.argmin(lift - reserve))
     )
-    if not q.bearing_limit:
+    if not bearing_applies(q) and q.ground_allowable_kpa is not None:
         for i, pk in enumerate(pressure):
             if pk > allowable[i]:
                 warnings.append(
@@ -132,7 +132,7 @@ def answer_from(
         math.radians(q.slew_start_deg),
         q.rope_length_m,
     )
-    static_tip = abs(loaded.q[8] * loaded.q[15])
+    static_tip = abs(loaded.q[BOOM_VERTICAL] * loaded.q[LENGTH])
     df_boom = res.max_abs_tip_deflection_vertical_m / static_tip if static_tip > 0 else None
     rope_static = cfg.with_(load_kg=lower.load_kg).suspended_mass_kg * GRAVITY_M_PER_S2
     hoist_sim = None
@@ -156,7 +156,7 @@ def answer_from(
         min_support_force_slew_deg=np.degrees(res.min_support_force_slew_rad).tolist(),
         hold_min_support_force_n=res.hold.min_support_force_n.tolist() if res.hold else [],
         peak_support_force_n=peak.tolist(),
-        allowable_pressure_kpa=allowable.tolist(),
+        allowable_pressure_kpa=allowable.tolist() if bearing_applies(q) else [],
         mat_area_needed_m2=(peak / (allowable * 1e3)).tolist(),
         static_support_force_n=static_f.tolist(),
         reserve_n=reserve.tolist(),

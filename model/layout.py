@@ -13,7 +13,26 @@ PARAMETER_INDEX = {name: i for i, name in enumerate(PARAMETER_NAMES)}
 INPUTS_SHA256: str = _LAYOUT["inputs_sha256"]
 N = int(_LAYOUT["n_coordinates"])
 NY = 2 * N + 3  # q, u, dissipated energy, drive work, contact work
-SAMPLE_STRIDE = 49
+
+
+class Sample:
+    """Columns of one output sample row (write_sample in native/src/simulator.c)."""
+
+    TIME = 0
+    Q = slice(1, 1 + N)
+    U = slice(1 + N, 1 + 2 * N)
+    SUPPORT_FORCES = slice(1 + 2 * N, 5 + 2 * N)  # c_t,i xi_i, N
+    KINETIC = 5 + 2 * N  # J
+    POTENTIAL_GRAVITY = 6 + 2 * N
+    POTENTIAL_ELASTIC = 7 + 2 * N
+    DISSIPATED = 8 + 2 * N
+    DRIVE_WORK = 9 + 2 * N
+    CONTACT_WORK = 10 + 2 * N
+    ROPE_FORCE = 11 + 2 * N  # N
+    CONTACT_FORCE = 12 + 2 * N  # N
+
+
+SAMPLE_STRIDE = 13 + 2 * N
 
 # The paper's names, with units and plain words.
 COORDINATES: list[tuple[str, str, str]] = [
@@ -37,6 +56,10 @@ COORDINATES: list[tuple[str, str, str]] = [
     ("xi_17", "m", "lateral displacement of the carrier, to the right"),
 ]
 SUPPORT_NAMES = ["front-left", "rear-left", "rear-right", "front-right"]
+# Coordinates by name (the paper's xi_j): ground deflections, beams, boom, sway, drives.
+SUPPORTS = slice(0, 4)
+BOOM_HORIZONTAL, BOOM_VERTICAL = 7, 8
+SWAY_IN_PLANE, SWAY_ACROSS = 9, 10
 SLEW, LUFF, ROPE, BEARING, LENGTH, TRAVEL, LATERAL = 11, 12, 13, 14, 15, 16, 17
 DRIVEN = (SLEW, LUFF, ROPE, LENGTH, TRAVEL, LATERAL)
 ELASTIC = (0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 14)

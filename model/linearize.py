@@ -7,9 +7,10 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 
+from model.drives import build_drives, rope_stiffness_n_per_m
 from model.evaluate import mass_forcing
 from model.layout import N
-from model.simulation import build_drives, initial_static
+from model.simulation import initial_static
 from model.statics import StaticState
 from model.types import Scenario
 from model.variants import MODE_FREE, MODE_SERVO
@@ -55,7 +56,7 @@ def linearise(scenario: Scenario, static: StaticState | None = None) -> Linearis
         if d.mode == MODE_SERVO:
             k = d.stiffness
             if d.rope:
-                k = d.stiffness / (d.rope_falls * st.q[j] + d.rope_extra_m)
+                k = rope_stiffness_n_per_m(d, float(st.q[j]))
             k_full[j, j] += k
             c_full[j, j] += d.damping
     idx = np.ix_(moving, moving)

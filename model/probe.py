@@ -50,6 +50,16 @@ def reserve_n(q: LiftQuery, static_forces: np.ndarray) -> tuple[float, float, fl
     return (float(th[0]), float(th[1]), float(th[2]), float(th[3]))
 
 
+def bearing_applies(q: LiftQuery) -> bool:
+    """Ground bearing limits the answer on outrigger pads (and mats); on tyres only with an
+    allowable given: a tyre's contact pressure is its inflation pressure (about 0.8-1 MPa) at
+    any load, which a road-grade surface is built for, and the ground classes and the value
+    derived from c_p are for pads (docs/model.md 8.3)."""
+    return q.bearing_limit and (
+        q.config.support == "outriggers" or q.ground_allowable_kpa is not None
+    )
+
+
 def allowable_kpa(q: LiftQuery) -> np.ndarray:
     """Allowable bearing pressure under each support, kPa: given, or derived from its c_p."""
     if q.ground_allowable_kpa is not None:
@@ -91,7 +101,7 @@ def probe(q: LiftQuery, load_kg: float) -> Probe:
     after = res.hold.min_support_force_n - reserve
     lift = np.minimum(during, after)
     margins = [("lift-off", lift)]
-    if q.bearing_limit:
+    if bearing_applies(q):
         areas = np.array(q.config.pad_areas_m2())
         margins.append(
             ("ground-bearing", allowable_kpa(q) * 1e3 * areas - peak_support_force_n(res))

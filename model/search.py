@@ -20,7 +20,7 @@ import numpy as np
 
 from model.bracket import probe, search_case
 from model.envelope import case_query, cases, nominal_case
-from model.probe import peak_support_force_n
+from model.probe import allowable_kpa, peak_support_force_n
 from model.static_limits import static_limits_of
 from model.statics import solve_for_radius
 from model.types import CaseAnswer, EnvelopeCase, LiftQuery, MaxLoadAnswer
@@ -86,7 +86,7 @@ def _with_mat_advice(answer: MaxLoadAnswer, q: LiftQuery) -> tuple[MaxLoadAnswer
     free = replace(q, bearing_limit=False)
     lift_only = search_case(free)
     simulations = lift_only.simulations
-    allowable = np.array(lift_only.allowable_pressure_kpa) * 1e3
+    allowable = allowable_kpa(q) * 1e3
     target = lift_only.max_load_kg
     peak = np.array(lift_only.peak_support_force_n)
     if q.planned_load_kg is not None and q.planned_load_kg < lift_only.max_load_kg:

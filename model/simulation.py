@@ -7,11 +7,21 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from model.configuration import GRAVITY_M_PER_S2, Configuration
+from model.configuration import GRAVITY_M_PER_S2
+from model.drives import build_drives
 from model.errors import InputRangeError, IntegrationError
-from model.evaluate import mass_forcing, points
+from model.evaluate import points
 from model.hold import HoldBound, hold_bound
-from model.layout import COORDINATES, LENGTH, LUFF, NY, ROPE, SAMPLE_STRIDE, SLEW, TRAVEL, N
+from model.layout import (
+    COORDINATES,
+    NY,
+    ROPE,
+    SAMPLE_STRIDE,
+    SWAY_ACROSS,
+    SWAY_IN_PLANE,
+    N,
+    Sample,
+)
 from model.native.loader import FFI, LIB
 from model.operations import Profile, load_on_ground, profiles
 from model.statics import (
@@ -23,7 +33,7 @@ from model.statics import (
 )
 from model.types import Scenario
 from model.validated_range import check_configuration, check_operation_range, coordinate_bounds
-from model.variants import MODE_PRESCRIBED, MODE_SERVO, get_variant
+from model.variants import MODE_PRESCRIBED
 
 _STATUS = {
     -1: "the step size fell below its minimum (stiff or singular dynamics)",
@@ -33,7 +43,6 @@ _STATUS = {
     -5: "the mass matrix is not positive definite (singular configuration)",
     -6: "invalid integrator settings",
 }
-CONTACT_FREQUENCY_HZ = 15.0  # load-ground contact: stiffness m (2 pi f)^2, damping ratio 0.7
 
 
 @dataclass(frozen=True)
@@ -113,6 +122,7 @@ def initial_static(scenario: Scenario) -> StaticState:
 # and chassis transients decay (at the damping of the parameter set in use); the bound covers
 # every later time whatever the run-out. The search and /v1/simulate use the same run-out, so
 # the answer re-simulated shows the bound the search saw.
+MAX_DURATION_S = 600.0
 RUN_OUT_MIN_S = 5.0
 RUN_OUT_SWAY_PERIODS = 1.0
 
@@ -122,74 +132,6 @@ def default_duration_s(scenario: Scenario, profs: list[Profile], rope_m: float) 
     motion = max((p.start_s + p.duration_s for p in profs), default=0.0)
     sway_period = 2 * math.pi * math.sqrt(rope_m / GRAVITY_M_PER_S2)
     return motion + max(RUN_OUT_MIN_S, RUN_OUT_SWAY_PERIODS * sway_period)
-
-
-def _drive_stiffness(cfg: Configuration, j: int, boom_length_m: float) -> float:
-    c = cfg.crane
-    if j == SLEW:
-        return c["slewing_drive_stiffness_n_m_per_rad"]
-    if j == LUFF:
-        return c["luffing_drive_stiffness_n_m_per_rad"]
-    if j == LENGTH:
-        return c["telescoping_drive_stiffness_n_per_m"]
-    if cfg.support == "outriggers":
-        return c["outrigger_horizontal_stiffness_n_per_m"]
-    return (
-        c["travel_drive_stiffness_n_per_m"] if j == TRAVEL else c["tyre_lateral_stiffness_n_per_m"]
-    )
-
-
-def build_drives(scenario: Scenario, st: StaticState, p: np.ndarray) -> tuple[object, object]:
-    """The C Drive[18] array and the LoadContact for this scenario."""
-    cfg, c = scenario.config, scenario.config.crane
-    variant = get_variant(scenario.variant)
-    modes = variant.modes()
-    profs = {pr.coordinate: pr for pr in profiles(scenario.operations, c)}
-    drives = FFI.new("Drive[18]")
-    mass, _ = mass_forcing(st.q, np.zeros(N), p)
-    zeta = c["drive_damping_ratio"] if cfg.damping else 0.0
-    hoist = load_on_ground(scenario.operations)
-    for j in range(N):
-        d = drives[j]
-        d.mode = modes[j]
-        d.start = st.q[j]
-        d.t_acc = d.t_dec = 1.0
-        if j in profs:
-            pr = profs[j]
-            d.travel, d.v_max, d.t_acc, d.t_dec, d.t0 = (
-                pr.travel,
-                pr.speed,
-                pr.ramp_s,
-                pr.ramp_s,
-                pr.start_s,
-            )
-        if modes[j] != MODE_SERVO:
-            continue
-        if j == ROPE:
-            falls = c["rope_falls"]
-            d.rope, d.unilateral = 1, 1
-            d.rope_falls = falls
-            d.rope_extra_m = c["rope_extra_length_m"] + scenario.boom_length_m
-            d.stiffness = falls * falls * c["rope_axial_stiffness_n"]
-            k = d.stiffness / (falls * st.q[ROPE] + d.rope_extra_m)
-            d.start = st.q[ROPE] - st.rope_tension_n / k
-            if hoist is not None:
-                d.start = st.q[ROPE] + hoist.slack_m
-            d.damping = 2 * zeta * math.sqrt(k * max(cfg.suspended_mass_kg, 1.0))
-        else:
-            d.stiffness = _drive_stiffness(cfg, j, scenario.boom_length_m)
-            d.hold = st.hold[j]
-            d.damping = 2 * zeta * math.sqrt(d.stiffness * mass[j, j])
-    contact = FFI.new("LoadContact *")
-    if hoist is not None:
-        m = cfg.suspended_mass_kg
-        k_c = m * (2 * math.pi * CONTACT_FREQUENCY_HZ) ** 2
-        contact.active = 1
-        contact.stiffness = k_c
-        contact.damping = 2 * 0.7 * math.sqrt(k_c * m)
-        contact.friction_damping = 2 * math.sqrt(k_c * m)
-        contact.z_ground = points(st.q, p)["load"][2] + m * GRAVITY_M_PER_S2 / k_c
-    return drives, contact
 
 
 def _tolerances(rtol: float) -> np.ndarray:
@@ -212,7 +154,7 @@ def simulate(
 ) -> SimulationResult:
     """Simulate the scenario from static equilibrium. Failure raises IntegrationError."""
     st = static or initial_static(scenario)
-    check_operation_range(scenario, st)
+    check_operation_range(scenario, st, float(points(st.q, st.p)["load"][2]))
     cfg, c = scenario.config, scenario.config.crane
     p = cfg.parameter_vector(suspended=True)
     drives, contact = build_drives(scenario, st, p)
@@ -220,15 +162,24 @@ def simulate(
     t_end = (
         duration_s if duration_s is not None else default_duration_s(scenario, profs, st.q[ROPE])
     )
-    if not 0.1 <= t_end <= 600.0:
-        raise InputRangeError("duration_s", t_end, "0.1 to 600 s", "simulated time out of range")
+    if not 0.1 <= t_end <= MAX_DURATION_S:
+        if duration_s is not None:
+            raise InputRangeError(
+                "duration_s", t_end, "0.1 to 600 s", "simulated time out of range"
+            )
+        raise InputRangeError(  # the operation itself is too long (max-load has no duration)
+            "operation",
+            round(t_end, 1),
+            f"a motion and its run-out of at most {MAX_DURATION_S:g} s",
+            "the operation takes too long to simulate: raise its speeds or shorten it",
+        )
     y0 = np.zeros(NY)
     y0[:N] = st.q
     for j in range(N):
         if drives[j].mode == MODE_PRESCRIBED:  # type: ignore[index]
             y0[j] = st.q[j]
-    y0[9] += math.radians(scenario.initial_sway_deg[0])
-    y0[10] += math.radians(scenario.initial_sway_deg[1])
+    y0[SWAY_IN_PLANE] += math.radians(scenario.initial_sway_deg[0])
+    y0[SWAY_ACROSS] += math.radians(scenario.initial_sway_deg[1])
     for j, offset in scenario.initial_offset:
         y0[j] += offset
     cfg_c = FFI.new("SimConfig *")
@@ -295,18 +246,18 @@ def simulate(
     return SimulationResult(
         scenario=scenario,
         static=st,
-        time_s=rows[:, 0].copy(),
-        q=rows[:, 1 : 1 + N].copy(),
-        u=rows[:, 1 + N : 1 + 2 * N].copy(),
-        support_forces_n=rows[:, 37:41].copy(),
-        kinetic_j=rows[:, 41].copy(),
-        potential_gravity_j=rows[:, 42] - first[42],
-        potential_elastic_j=rows[:, 43] - first[43],
-        dissipated_j=rows[:, 44].copy(),
-        drive_work_j=rows[:, 45].copy(),
-        contact_work_j=rows[:, 46].copy(),
-        rope_force_n=rows[:, 47].copy(),
-        load_contact_force_n=rows[:, 48].copy(),
+        time_s=rows[:, Sample.TIME].copy(),
+        q=rows[:, Sample.Q].copy(),
+        u=rows[:, Sample.U].copy(),
+        support_forces_n=rows[:, Sample.SUPPORT_FORCES].copy(),
+        kinetic_j=rows[:, Sample.KINETIC].copy(),
+        potential_gravity_j=rows[:, Sample.POTENTIAL_GRAVITY] - first[Sample.POTENTIAL_GRAVITY],
+        potential_elastic_j=rows[:, Sample.POTENTIAL_ELASTIC] - first[Sample.POTENTIAL_ELASTIC],
+        dissipated_j=rows[:, Sample.DISSIPATED].copy(),
+        drive_work_j=rows[:, Sample.DRIVE_WORK].copy(),
+        contact_work_j=rows[:, Sample.CONTACT_WORK].copy(),
+        rope_force_n=rows[:, Sample.ROPE_FORCE].copy(),
+        load_contact_force_n=rows[:, Sample.CONTACT_FORCE].copy(),
         ended="lift-off" if res.status == 1 else "end",
         t_final_s=float(res.t_final),
         lifted_off=lifted,

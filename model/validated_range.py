@@ -77,7 +77,7 @@ def coordinate_bounds(cfg: Configuration, boom_length_m: float) -> tuple[np.ndar
     return lo, hi
 
 
-def check_operation_range(scenario: Scenario, static: StaticState) -> None:
+def check_operation_range(scenario: Scenario, static: StaticState, load_height_m: float) -> None:
     """Refuse operations whose end lies outside the crane's range (before simulating)."""
     from model.operations import Driving, Hoisting, Luffing, Telescoping
 
@@ -113,7 +113,7 @@ def check_operation_range(scenario: Scenario, static: StaticState) -> None:
                     f"at most {rope - MIN_ROPE_M:.2f} m up (rope tip-to-load {rope:.2f} m)",
                     f"hoisting would bring the load within {MIN_ROPE_M} m of the boom tip",
                 )
-            height = _load_height_m(scenario, static)
+            height = load_height_m
             if op.distance_m < 0 and height + op.distance_m < LOAD_LOWEST_M:
                 raise InputRangeError(
                     f"{where}.distance_m",
@@ -129,9 +129,3 @@ def check_operation_range(scenario: Scenario, static: StaticState) -> None:
 
 MIN_ROPE_M = 1.0  # two-blocking margin: load centre at least this far below the tip
 LOAD_LOWEST_M = 0.5  # a suspended load's centre stays at least this high above the ground
-
-
-def _load_height_m(scenario: Scenario, static: StaticState) -> float:
-    from model.evaluate import points
-
-    return float(points(static.q, static.p)["load"][2])

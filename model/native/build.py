@@ -13,6 +13,8 @@ from pathlib import Path
 
 from cffi import FFI
 
+from model.layout import NY, N
+
 HERE = Path(__file__).resolve().parent
 SRC = HERE / "src"
 GENERATED = HERE / "generated"
@@ -32,7 +34,7 @@ def _cdef() -> str:
         f"void crane_{name}(const double *q, const double *u, const double *p, double *out);\n"
         for name in ("mass_forcing", "energy", "dissipation", "points")
     )
-    return text.replace("CRANE_NY", "39").replace("CRANE_NQ", "18") + "\n" + signatures
+    return text.replace("CRANE_NY", str(NY)).replace("CRANE_NQ", str(N)) + "\n" + signatures
 
 
 DEFAULT_EXTRA_FLAGS = "-march=native -funroll-loops"

@@ -139,7 +139,12 @@ class CommonIn(StrictInput):
             reserve=Reserve(self.reserve.force_n, self.reserve.fraction_of_static),
             slew_start_deg=self.slew_start_deg,
             rope_length_m=self.rope_length_m,
-            ground_allowable_kpa=self.ground.allowable_kpa,
+            # on tyres only an allowable given explicitly limits the answer (docs/model.md 8.3)
+            ground_allowable_kpa=(
+                self.ground.allowable_kpa
+                if self.support == "outriggers"
+                else self.ground.allowable_bearing_kpa
+            ),
             ground_ranges=self.ground.ranges(),
             envelope=envelope,
             planned_load_kg=planned_load_kg,
