@@ -12,13 +12,17 @@ The browser is the system's (``apt-get install chromium``); Playwright never dow
 
 from __future__ import annotations
 
+import io
 import json
+import math
 import os
 import re
 import shutil
 import tempfile
+import unicodedata
 from collections.abc import Iterator
 from contextlib import suppress
+from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
 from urllib.parse import urlsplit
@@ -26,6 +30,7 @@ from urllib.parse import urlsplit
 import pytest
 from axe_playwright_python.sync_playwright import Axe
 from playwright.sync_api import Browser, Page, Request, Route, sync_playwright
+from pypdf import PdfReader
 
 from api_tests.conftest import Server
 
@@ -477,3 +482,125 @@ def test_no_request_leaves_the_host(tab: Tab) -> None:
     page.click("#unit")
     urls = [r.url for r in seen]
     assert urls and all(urlsplit(u).hostname == "127.0.0.1" for u in urls), urls
+
+
+# --- capacity around the crane, the evidence plot, the printed lift plan ----------------------
+
+
+def _bounded_around(route: Route) -> None:
+    """The page's capacity-around request, made cheap for the test server's 10 s limit:
+    nominal parameters and 90 deg motion steps (the drawing is what is tested here)."""
+    body = json.loads(route.request.post_data or "{}")
+    route.continue_(post_data=json.dumps({**body, "envelope": False, "motion_step_deg": 90}))
+
+
+def _answer_with_band(t: Tab) -> tuple[dict[str, Any], dict[str, Any]]:
+    page = t.page
+    page.select_option("#gclass", "hard rock")  # lift-off governs, not the ground bearing
+    page.route("**/v1/capacity-around", _bounded_around)
+    with page.expect_response("**/v1/max-load") as first:
+        t.calculate()
+    page.wait_for_selector("#big")
+    assert page.query_selector("#band-motion") is None  # on request only: it costs seconds
+    with page.expect_response("**/v1/capacity-around", timeout=30_000) as second:
+        page.click("#around-btn")
+    page.wait_for_selector("#band-motion")
+    return first.value.json(), second.value.json()
+
+
+def _radius(point: str) -> float:
+    x, y = (float(v) for v in point.split(","))
+    return float((x * x + y * y) ** 0.5)
+
+
+@pytest.mark.parametrize("name", ["tablet", "phone"])
+def test_capacity_band_envelope_and_evidence_plot(
+    browser: Browser, server: Server, name: str
+) -> None:
+    t = make_tab(browser, server, VIEWPORTS[name])
+    try:
+        page = t.open()
+        answer, around = _answer_with_band(t)
+        band = around["motion_band"]
+        points = (page.get_attribute("#band-motion", "points") or "").split()
+        assert len(points) == len(band) and len(band) >= 36
+        radii = [_radius(p) for p in points]
+        loads = [p["max_load_kg"] for p in band]
+        top = max(min(p["max_load_kg"], around["capacity_kg"]) for p in around["static_hold"])
+        for r, kg in zip(radii, loads, strict=True):  # distance from the centre = permitted load
+            assert (r - 1.2) / 4.4 * top == pytest.approx(min(kg, top), abs=0.002 * top)
+        static = (page.get_attribute("#band-static", "points") or "").split()
+        assert len(static) == len(around["static_hold"])
+        lowest = min(band, key=lambda p: p["max_load_kg"])
+        words = text(page, "#around")
+        low_t = math.floor(lowest["max_load_kg"] / 10) / 100
+        assert f"Planned motion: lowest {low_t:.2f} t" in words
+        assert "over the rear" in words and "front" in words and "Static hold: lowest" in words
+        gov = int(answer["governing_support"][1])
+        assert page.get_attribute(f"#view circle:nth-of-type({gov + 1})", "fill") == "#b00020"
+        # the envelope beside the answer, and in the evidence
+        nominal = answer["nominal_max_load_kg"]
+        assert nominal is not None and "Nominal parameters: " in text(page, "#env")
+        cost = (1 - answer["max_load_kg"] / nominal) * 100
+        assert (f"costs {cost:.1f} %" if cost > 0.05 else "costs nothing") in text(page, "#env")
+        page.click("#evidence summary")
+        evidence = text(page, "#evidence")
+        assert answer["governing_case"]["label"] in evidence and "held (bound)" in evidence
+        # the time history, one tap away, from this host
+        with page.expect_response("**/v1/simulate/plot?format=svg*") as plot:
+            page.click("#plot-btn")
+        assert plot.value.ok
+        page.wait_for_selector("#plot svg")
+        height = page.evaluate("document.querySelector('#plot svg').getBoundingClientRect().height")
+        assert height > 100
+        ARTEFACTS.mkdir(parents=True, exist_ok=True)
+        page.screenshot(path=str(ARTEFACTS / f"around-{name}-full.png"), full_page=True)
+        assert _serious(page) == []
+        assert page.evaluate(TARGETS_JS) == []
+        assert t.off_host() == [] and t.errors == []
+    finally:
+        t.context.close()
+
+
+def test_printed_lift_plan_is_one_page_with_every_limit(browser: Browser, server: Server) -> None:
+    t = make_tab(browser, server, VIEWPORTS["tablet"])
+    try:
+        page = t.open()
+        page.fill("#job", "Job 4711 roof units")
+        page.fill("#site", "Harbour Road 12")
+        answer, around = _answer_with_band(t)
+        assert page.is_hidden("#stale")  # job and site are printed, not calculated
+        page.emulate_media(media="print")
+        page.screenshot(path=str(ARTEFACTS / "lift-plan-print.png"), full_page=True)
+        pdf = page.pdf(format="A4", print_background=True)
+        ARTEFACTS.mkdir(parents=True, exist_ok=True)
+        (ARTEFACTS / "lift-plan.pdf").write_bytes(pdf)
+        reader = PdfReader(io.BytesIO(pdf))
+        assert len(reader.pages) == 1
+        raw = unicodedata.normalize("NFKC", reader.pages[0].extract_text() or "")  # ligatures
+        plan = " ".join(raw.split())
+        limits = answer["static_limits"]
+
+        def t_(kg: float) -> str:
+            return f"{math.floor(kg / 10) / 100:,.2f} t"
+
+        expected = [
+            "Lift plan", "Job 4711 roof units", "Harbour Road 12",
+            f"Date: {datetime.now(UTC):%Y-%m-%d}", "ad16-class",
+            t_(answer["max_load_kg"]), "Limited by outrigger lift-off",
+            "radius 9 m", "boom 14 m", "slewing 120°",
+            "Static lift-off", t_(limits["lift_off_kg"]),
+            "Static tipping", t_(limits["tipping_kg"]),
+            "ASME B30.5", t_(limits["rated_asme_kg"]), "Crane capacity", "16.00 t",
+            "Nominal parameters", answer["governing_case"]["label"][:20],
+            "Capacity around the crane", "Static hold: lowest",
+            t_(around["static_minimum"]["max_load_kg"]),
+            "kept every pad on the ground", answer["versions"]["parameter_set_version"],
+        ]  # fmt: skip
+        if answer.get("advice_id"):
+            expected.append(answer["advice_id"])
+        missing = [e for e in expected if e not in plan]
+        assert missing == [], (missing, plan)
+        assert "Calculate" not in plan and "Print the lift plan" not in plan
+    finally:
+        t.context.close()

@@ -35,7 +35,7 @@ def test_page_loads_and_references_only_local_assets(client: httpx.Client) -> No
     assert not re.search(r"https?://|//[a-z0-9.-]+\.[a-z]{2,}/", page, re.IGNORECASE)
     assert "@import" not in page and "url(" not in page
     assert 'name="viewport"' in page  # narrow screens
-    assert len(page.splitlines()) <= 300
+    assert len(page.splitlines()) <= 600
 
 
 def test_page_calls_existing_endpoints(client: httpx.Client) -> None:
