@@ -52,12 +52,17 @@ def _tolerance(q: LiftQuery, load: float) -> float:
     return max(TOLERANCE_KG, TOLERANCE_FRACTION * load)
 
 
-def search_case(q: LiftQuery) -> MaxLoadAnswer:
-    """The maximum permitted load (kg) at this query's point values, with its evidence."""
+def search_case(q: LiftQuery, start_kg: float | None = None) -> MaxLoadAnswer:
+    """The maximum permitted load (kg) at this query's point values, with its evidence.
+
+    start_kg: where to probe first (e.g. a neighbouring case's answer scaled by the static
+    limits); only where the search starts, never evidence."""
     started = time.perf_counter()
     solve_for_radius(q.config, q.radius_m, q.boom_length_m)  # geometry errors first, clearly
     limits, sw = static_limits_of(q)
     cap, cap_limit = limits.capacity_kg, "capacity"
+    if limits.structural_kg < cap:
+        cap, cap_limit = limits.structural_kg, "structure"
     phi_2 = hoisting_factor_en13001(q.config, q.operations)
     off_ground = load_on_ground(q.operations) is not None and phi_2 is not None
     # EN 13001-2 is the floor for a lift off the ground: at most static lift-off / phi_2
@@ -84,7 +89,7 @@ def search_case(q: LiftQuery) -> MaxLoadAnswer:
     # The margin falls with the load about as fast as the governing static support force does:
     # that slope turns the first safe margin into an estimate of the limit (fewer probes).
     slope = _static_slope(sw, limits)
-    first = run(0.9 * guess)
+    first = run(0.9 * guess if start_kg is None else min(start_kg, cap))
     if first.permitted:
         lower = first
         while upper is None:
@@ -104,6 +109,11 @@ def search_case(q: LiftQuery) -> MaxLoadAnswer:
     else:
         upper = first
         lo_try = 0.7 * first.load_kg
+        if slope < 0 and first.margin_n is not None and first.load_kg > 0:
+            # the margin's static slope points below the failed probe: aim just under it
+            tol = _tolerance(q, first.load_kg)
+            estimate = first.load_kg + first.margin_n / -slope - 0.4 * tol
+            lo_try = min(max(estimate, 0.5 * first.load_kg), first.load_kg - tol)
         while lower is None:
             if upper.load_kg <= 0.0:
                 if upper.margin_n is None:

@@ -83,6 +83,8 @@ SPEC: dict[str, tuple[str, float, float]] = {
     "hook_block_mass_kg": ("kg", 0.0, 1e4),
     "winch_line_pull_n": ("N", 1e2, 1e7),
     "rated_capacity_kg": ("kg", 1.0, 1e6),
+    "structural_load_moment_retracted_kg_m": ("kg m", 1e3, 1e7),
+    "structural_load_moment_extended_kg_m": ("kg m", 1e3, 1e7),
     "slewing_speed_default_rad_per_s": ("rad/s", 1e-3, 1.0),
     "slewing_speed_max_rad_per_s": ("rad/s", 1e-3, 1.0),
     "slewing_ramp_default_s": ("s", 0.1, 30.0),

@@ -33,6 +33,12 @@ def _message(
             f"the crane's capacity governs: {cap_kg:.0f} kg (rated capacity, winch "
             "line pull x falls); no support lifts off and the ground bears it"
         )
+    if limit == "structure":
+        return (
+            f"the crane's strength governs: {cap_kg:.0f} kg at this radius and boom length "
+            "(the strength table: a published 22 t chart scaled to 16 t); no support lifts off "
+            "and the ground bears it"
+        )
     if limit == "hoisting-factor":
         return (
             f"lifting off the ground: at most the static lift-off load {limits.lift_off_kg:.0f} kg "

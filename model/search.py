@@ -29,7 +29,7 @@ from model.types import CaseAnswer, EnvelopeCase, LiftQuery, MaxLoadAnswer
 def _screen_kg(q: LiftQuery) -> float:
     limits, _ = static_limits_of(q, refine=False)
     lift = limits.lift_off_kg if math.isfinite(limits.lift_off_kg) else math.inf
-    return min(lift, limits.capacity_kg)
+    return min(lift, limits.capacity_kg, limits.structural_kg)
 
 
 def max_load(q: LiftQuery) -> MaxLoadAnswer:
@@ -71,7 +71,11 @@ def max_load(q: LiftQuery) -> MaxLoadAnswer:
         simulations += more
     nominal = best
     if governing.parameters:
-        nominal = search_case(case_query(q, nominal_case(q, governing.compressibility_mn_per_m3)))
+        nominal_q = case_query(q, nominal_case(q, governing.compressibility_mn_per_m3))
+        # start where the governing answer scaled by the static limits points (a hint only)
+        scale = _screen_kg(nominal_q) / screens[best_k] if screens[best_k] > 0 else 1.0
+        hint = best.max_load_kg * scale if math.isfinite(scale) and best.max_load_kg > 0 else None
+        nominal = search_case(nominal_q, start_kg=hint)
         simulations += nominal.simulations
     return _with_envelope(
         best, governing, nominal, [done[k] for k in range(len(box))], simulations, started

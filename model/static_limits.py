@@ -20,6 +20,7 @@ from model.configuration import GRAVITY_M_PER_S2, Configuration
 from model.layout import ROPE
 from model.operations import Hoisting, Operation, Slewing
 from model.statics import StaticState, solve_for_radius, solve_static
+from model.structure import structural_capacity_along_kg
 from model.types import LiftQuery, StaticLimits
 
 ASME_FRACTION = {"outriggers": 0.85, "tyres": 0.75}
@@ -190,15 +191,20 @@ def static_limits_of(q: LiftQuery, refine: bool = True) -> tuple[StaticLimits, S
     tip, tip_angle = static_tipping(cfg, q.radius_m, sw)
     fraction = ASME_FRACTION[cfg.support]
     cap = capacity_kg(cfg)
+    elevation = sw.references[0][1] if sw.references else math.radians(45.0)
+    strength = structural_capacity_along_kg(
+        cfg, q.radius_m, q.boom_length_m, elevation, q.operations
+    )
     return StaticLimits(
         lift_off_kg=lift,
         lift_off_slew_deg=lift_angle,
         lift_off_support=support,
         tipping_kg=tip,
         tipping_slew_deg=tip_angle,
-        rated_asme_kg=min(cap, fraction * tip),
+        rated_asme_kg=min(cap, strength, fraction * tip),
         asme_fraction=fraction,
         capacity_kg=cap,
+        structural_kg=strength,
     ), sw
 
 

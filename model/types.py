@@ -6,6 +6,7 @@ check requests and shape answers without loading the simulator. Units are in the
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import Literal
 
@@ -17,7 +18,13 @@ Quad = tuple[float, float, float, float]
 # the allowable; the crane's rated capacity or winch; EN 13001-2 phi_2 for a lift off the
 # ground; above the answer the simulation leaves the validated range; unstable without load.
 Limit = Literal[
-    "lift-off", "ground-bearing", "capacity", "hoisting-factor", "validated-range", "unstable"
+    "lift-off",
+    "ground-bearing",
+    "structure",
+    "capacity",
+    "hoisting-factor",
+    "validated-range",
+    "unstable",
 ]
 
 
@@ -87,7 +94,9 @@ class StaticLimits:
     tipping_slew_deg: float
     rated_asme_kg: float
     asme_fraction: float
-    capacity_kg: float  # structural: rated capacity, winch line pull x falls
+    capacity_kg: float  # rated capacity, winch line pull x falls - hook block
+    # the strength table (model/structure.py) at the start and end of the operation, kg
+    structural_kg: float = math.inf
 
 
 @dataclass(frozen=True)

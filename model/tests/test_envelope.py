@@ -79,7 +79,9 @@ def test_envelope_answer_is_below_nominal_and_names_its_case(ranged) -> None:  #
     assert a.governing_case is not None and a.nominal_max_load_kg is not None
     assert a.max_load_kg <= a.nominal_max_load_kg
     nominal = max_load(replace(_point(a.governing_case.compressibility_mn_per_m3), envelope=False))
-    assert a.nominal_max_load_kg == nominal.max_load_kg
+    # the same limit, found from another start: equal within the search's bracket tolerance
+    tol = max(10.0, 0.005 * nominal.max_load_kg)
+    assert a.nominal_max_load_kg == pytest.approx(nominal.max_load_kg, abs=tol)
     # the evidence: the governing case, re-run at the answer, keeps every support down
     again = probe(case_query(q, a.governing_case), a.max_load_kg)
     assert again.permitted

@@ -41,6 +41,11 @@ def _held(q: LiftQuery, load_kg: float, hold_s: float) -> np.ndarray:
     return np.asarray(res.min_support_force_n - res.monitoring_allowance_n)
 
 
+# Where each motion starts (deg from over the rear): over the side, where lift-off governs
+# rather than the strength table.
+START_DEG = {"slow slew 60 deg": 60.0, "fast luff down": 90.0}
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("name", sorted(OPERATIONS))
 def test_answer_holds_for_200_s_after_the_motion(name: str) -> None:
@@ -51,6 +56,7 @@ def test_answer_holds_for_200_s_after_the_motion(name: str) -> None:
         boom_length_m=14.0,
         operations=OPERATIONS[name],
         envelope=False,
+        slew_start_deg=START_DEG.get(name, 0.0),
     )
     a = max_load(q)
     assert a.limit == "lift-off"

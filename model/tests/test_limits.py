@@ -88,4 +88,4 @@ def test_a_lift_off_the_ground_never_exceeds_static_lift_off_over_phi_2() -> Non
     phi_2 = hoisting_factor_en13001(q.config, lift)
     assert phi_2 is not None and phi_2 == pytest.approx(1.10 + 0.34 * 0.3)
     assert a.max_load_kg <= limits.lift_off_kg / phi_2
-    assert a.limit in ("hoisting-factor", "lift-off")
+    assert a.limit in ("hoisting-factor", "lift-off", "structure")

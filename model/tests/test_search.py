@@ -141,7 +141,7 @@ def test_capacity_governs_at_short_radius() -> None:
     q = LiftQuery(
         bearing_limit=False,
         config=Configuration(compressibility_mn_per_m3=(100.0,) * 4),
-        radius_m=3.0,
+        radius_m=2.9,
         boom_length_m=8.5,
     )
     a = max_load(q)

@@ -75,11 +75,17 @@ class StaticLimitsOut(Answer):
     )
     tipping_slew_deg: float = Field(description="Slewing angle of the tipping load, deg.")
     rated_asme_kg: float = Field(
-        description="ASME B30.5 rating: asme_fraction x tipping load, capped at capacity, kg."
+        description="ASME B30.5 rating: asme_fraction x tipping load, capped at capacity and "
+        "strength, kg (for comparison)."
     )
     asme_fraction: float = Field(description="0.85 on outriggers, 0.75 on tyres.")
     capacity_kg: float = Field(
-        description="Structural capacity: rated capacity or winch pull x falls, kg."
+        description="Rated capacity or winch pull x falls (hook block deducted), kg."
+    )
+    structural_kg: Finite = Field(
+        default=None,
+        description="The strength table's limit at this radius and boom length, at the start "
+        "and end of the operation, kg (a published 22 t chart scaled to 16 t; docs/model.md).",
     )
 
     @computed_field(description=POSITION)  # type: ignore[prop-decorator]
