@@ -87,8 +87,11 @@ def test_identical_requests_identical_answers_second_cached(client: httpx.Client
     assert first.status_code == second.status_code == 200, first.text
     a, b = first.json(), second.json()
     assert a["cached"] is False and b["cached"] is True
-    assert {k: v for k, v in a.items() if k != "cached"} == {
-        k: v for k, v in b.items() if k != "cached"
+    # every answer given is its own advice record; the advice itself is identical
+    assert a["advice_id"] != b["advice_id"]
+    own = ("cached", "advice_id")
+    assert {k: v for k, v in a.items() if k not in own} == {
+        k: v for k, v in b.items() if k not in own
     }
 
 
@@ -283,3 +286,19 @@ def test_documented_examples_are_answered(client: httpx.Client) -> None:
         response = client.post(MAX_LOAD, json=example["value"])
         assert response.status_code == 200, (name, response.text)
         assert response.json()["max_load_kg"] > 0, name
+
+
+def test_an_emergency_stop_at_the_worst_moment_never_allows_more(client: httpx.Client) -> None:
+    body = with_changes(envelope=False)
+    body["operation"] = {**body["operation"], "speed_rad_per_s": 0.1, "ramp_s": 2.0}
+    plain = client.post(MAX_LOAD, json=body)
+    body["operation"]["emergency_stop"] = {"at_s": "worst", "ramp_s": 0.2}
+    braked = client.post(MAX_LOAD, json=body)
+    assert plain.status_code == braked.status_code == 200, braked.text
+    assert braked.json()["max_load_kg"] <= plain.json()["max_load_kg"]
+    labels = [c["case"]["label"] for c in braked.json()["cases"]]
+    assert any("emergency stop at" in label for label in labels)
+    bad = {**body, "operation": {**body["operation"], "emergency_stop": {"ramp_s": 9}}}
+    refused = client.post(MAX_LOAD, json=bad)
+    assert refused.status_code == 422
+    assert "emergency_stop.ramp_s" in refused.text

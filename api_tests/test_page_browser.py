@@ -2,8 +2,11 @@
 
 Against the real server (the session ``server`` fixture of conftest.py), as an operator uses it:
 decimal commas, a stale answer, Enter, focus and scroll on a phone, errors next to their field,
-the governing limit in plain words, the top view, no request off the host, axe (no serious or
-critical violations) and touch targets at 1280x800, 800x1280 and 390x844. Screenshots of the
+the governing limit in plain words (lift-off, ground bearing with the mat advice, structure,
+capacity, hoisting factor, validated range), mats under the pads, the top view, no request off
+the host, axe (no serious or critical violations) and touch targets at 1280x800, 800x1280 and
+390x844. The page's default ground is stiff clay on 1 m x 1 m mats (lift-off governs); on bare
+pads that ground cannot bear the crane's own weight (0 kg, ground bearing). Screenshots of the
 answer at the three viewports are written to $CRANE_ARTEFACTS_DIR (default: the temp dir)
 /crane-page/.
 
@@ -161,12 +164,15 @@ def test_decimal_comma_is_sent_as_the_number_typed(
         page = t.open()
         page.fill("#radius", "8,5")
         page.fill("#amount", "12,5")
+        page.fill("#matside", "1,2")
         body = t.calculate()
         assert body["radius_m"] == 8.5
         assert body["operation"] == {"type": "slewing", "angle_deg": 12.5}
+        assert body["ground"]["mat_area_m2"] == 1.44  # 1.2 m x 1.2 m
         page.wait_for_selector("#big")
         echoed = text(page, "#for")
         assert "radius 8.5 m" in echoed and "slewing 12.5°" in echoed, echoed
+        assert "mats 1.2 m × 1.2 m (1.44 m²)" in echoed, echoed
         assert t.off_host() == [] and t.errors == []
     finally:
         t.context.close()
@@ -179,6 +185,9 @@ def test_decimal_comma_is_sent_as_the_number_typed(
         ("#radius", "1.234,5", "one decimal mark"),
         ("#boom", "14 m", "Enter a number"),
         ("#radius", "", "Enter the radius"),
+        ("#matside", "1.000,5", "one decimal mark"),
+        ("#matside", "0,2", "Mat side must be between 0.23 and 3 m"),
+        ("#matside", "", "Enter the mat side length"),
     ],
 )
 def test_malformed_or_ambiguous_number_is_refused_next_to_its_field(
@@ -239,7 +248,8 @@ def test_enter_submits_and_the_answer_gets_focus_on_a_phone(tab: Tab) -> None:
 def test_lift_off_answer_in_plain_words_with_one_number(tab: Tab) -> None:
     page = tab.open()
     with page.expect_response("**/v1/max-load") as response:
-        tab.calculate()
+        body = tab.calculate()
+    assert body["ground"] == {"ground_class": "stiff clay", "mat_area_m2": 1.0}  # the default
     answer = response.value.json()
     assert answer["limit"] == "lift-off"
     n = int(answer["governing_support"][1])
@@ -265,9 +275,11 @@ def test_capacity_answer_names_no_support(tab: Tab) -> None:
     page = tab.open()
     page.select_option("#gclass", "hard rock")
     page.select_option("#op", "static")
-    page.fill("#radius", "3")
-    page.fill("#boom", "9")
-    tab.calculate()
+    page.fill("#radius", "2,8")  # the strength table allows more than 16 t only this close in
+    page.fill("#boom", "8,5")
+    with page.expect_response("**/v1/max-load") as response:
+        tab.calculate()
+    assert response.value.json()["limit"] == "capacity"
     page.wait_for_selector("#big")
     assert text(page, "#gov") == "Limited by the crane capacity (16.00 t)"
     whole = text(page, "#out")
@@ -276,6 +288,32 @@ def test_capacity_answer_names_no_support(tab: Tab) -> None:
     page.click("#evidence summary")
     assert "no heavier load was tried" in page.inner_text("#evidence")
     assert page.query_selector("#view circle[fill='#b00020']") is None
+
+
+def test_structure_answer_says_the_strength_limits_it(tab: Tab) -> None:
+    page = tab.open()
+    page.select_option("#gclass", "hard rock")
+    page.select_option("#op", "static")
+    page.fill("#radius", "3")
+    page.fill("#boom", "9")
+    with page.expect_response("**/v1/max-load") as response:
+        tab.calculate()
+    answer = response.value.json()
+    assert answer["limit"] == "structure"
+    page.wait_for_selector("#big")
+    assert (
+        text(page, "#gov") == "The crane's strength limits the load at this radius and boom length"
+    )
+    big = text(page, "#big")
+    assert (
+        float(big[:-2]) <= answer["static_limits"]["structural_kg"] / 1000 < float(big[:-2]) + 0.01
+    )
+    assert page.query_selector(".nolift") is None and page.query_selector("#mats-advice") is None
+    assert page.query_selector("#view circle[fill='#b00020']") is None  # no pad governs
+    page.click("#evidence summary")
+    evidence = text(page, "#evidence")
+    assert f"Crane strength at this radius and boom\t{big}" in evidence, evidence
+    assert "no heavier load was tried, as that is the crane's strength" in evidence
 
 
 def test_stale_answer_is_labelled_on_change_and_while_calculating(tab: Tab) -> None:
@@ -322,15 +360,31 @@ def test_per_pad_values_keep_the_ground_class_for_the_bearing_check(tab: Tab) ->
     page.click("#cmode button[data-mode='four']")
     for i, value in enumerate(["30", "80", "80", "80"]):
         page.fill(f"#c{i}", value)
-    body = tab.calculate("Enter", "#c2")
+    with page.expect_response("**/v1/max-load") as response:
+        body = tab.calculate("Enter", "#c2")
     assert body["ground"] == {
         "ground_class": "soft clay",
         "compressibility_mn_per_m3": [30, 80, 80, 80],
+        "mat_area_m2": 1.0,
     }
+    answer = response.value.json()
+    assert answer["limit"] == "ground-bearing" and answer["max_load_kg"] > 0  # the class's 98 kPa
+    n, position = int(answer["governing_support"][1]), answer["governing_support_position"]
     page.wait_for_selector("#big")
-    warning = text(page, ".warn")
-    assert "allowable 98 kPa" in warning and "mats of at least" in warning, warning
-    assert "soft clay (allowable 98 kPa), 30 / 80 / 80 / 80 MN/m³" in text(page, "#for")
+    assert text(page, "#gov") == (
+        f"The ground under the {position} pad (S{n}) limits the load: at more, its pressure "
+        "would exceed the allowable 98 kPa"
+    )
+    assert "Use mats of at least" in text(page, "#mats-advice")
+    assert page.query_selector(".nolift") is None  # a load is permitted: no banner
+    assert page.get_attribute(f"#view circle:nth-of-type({n + 1})", "fill") == "#b00020"
+    assert "soft clay (allowable 98 kPa), 30 / 80 / 80 / 80 MN/m³, mats 1 m × 1 m" in text(
+        page, "#for"
+    )
+    page.click("#evidence summary")
+    row = text(page, f"#evidence tr:has(th:text-is('S{n} {position}'))")
+    assert f"{answer['pad_pressure_kpa'][n]:.0f} / 98 kPa" in row, row
+    assert "pressed the ground under the" in text(page, "#evidence")
 
 
 def test_unstable_answer_is_a_do_not_lift_banner(tab: Tab) -> None:
@@ -360,9 +414,119 @@ def test_planned_load_utilisation(tab: Tab) -> None:
     permitted_t = response.value.json()["max_load_kg"] / 1000
     page.fill("#planned", f"{permitted_t / 2:.3f}".replace(".", ","))
     assert re.search(r"(49|50) % of the permitted load", text(page, "#util"))
-    assert page.is_hidden("#stale")  # the planned load is not part of the calculation
+    assert page.is_hidden("#stale")  # it aims only the mat advice: a lift-off answer stands
     page.fill("#planned", f"{permitted_t * 1.2:.2f}")
     assert "DO NOT LIFT this load" in text(page, "#util")
+    page.fill("#planned", "1,5")
+    assert tab.calculate()["planned_load_kg"] == 1500  # sent in kg
+    page.click("#unit")
+    page.fill("#planned", "1200")
+    assert tab.calculate()["planned_load_kg"] == 1200
+
+
+# --- the ground bearing, mats and the other limits ---------------------------------------
+
+
+def test_mats_are_sent_as_the_area_of_the_square_typed(tab: Tab) -> None:
+    page = tab.open()
+    assert "square mat" in text(page, "label[for=matside]")  # the label says what to type
+    page.fill("#matside", "1,5")
+    assert tab.calculate()["ground"]["mat_area_m2"] == 2.25
+    page.wait_for_selector("#big")
+    assert "mats 1.5 m × 1.5 m (2.25 m²)" in text(page, "#for")
+    page.select_option("#mats", "none")
+    assert page.is_hidden("#matside") and page.is_visible("#stale")
+    assert "mat_area_m2" not in tab.calculate()["ground"]
+    page.select_option("#mats", "square")
+    page.select_option("#support", "tyres")  # mats are for outrigger pads only
+    assert page.is_hidden("#mats")
+    assert "mat_area_m2" not in tab.calculate()["ground"]
+
+
+@pytest.mark.parametrize("name", ["tablet", "phone"])
+def test_bare_pads_on_soft_ground_say_do_not_lift_and_advise_mats(
+    browser: Browser, server: Server, name: str
+) -> None:
+    t = make_tab(browser, server, VIEWPORTS[name])
+    try:
+        page = t.open()
+        page.select_option("#mats", "none")  # stiff clay (196 kPa) on bare 0.4 m pads
+        page.fill("#planned", "2,0")
+        with page.expect_response("**/v1/max-load") as response:
+            body = t.calculate()
+        assert body["planned_load_kg"] == 2000 and "mat_area_m2" not in body["ground"]
+        answer = response.value.json()
+        assert answer["limit"] == "ground-bearing" and answer["max_load_kg"] == 0
+        page.wait_for_selector(".nolift")
+        assert text(page, ".nolift") == "DO NOT LIFT" and text(page, "#big") == "0 — do not lift"
+        need = answer["mat_area_needed_m2"]
+        worst = need.index(max(need))
+        side = math.ceil(math.sqrt(max(need)) * 10) / 10
+        area = math.ceil(max(need) * 100) / 100
+        assert text(page, "#gov") == (
+            "The ground cannot bear the crane's own weight on bare pads: under the "
+            f"{['front-left', 'rear-left', 'rear-right', 'front-right'][worst]} pad (S{worst}) "
+            "the pressure exceeds the allowable 196 kPa even without a load"
+        )
+        advice = text(page, "#mats-advice")
+        assert advice.startswith(
+            f"Use mats of at least {area:.2f} m² ({side:.1f} m × {side:.1f} m) under every pad "
+            "to bear the planned 2.00 t"
+        ), advice
+        assert page.is_visible("#mats-advice") and "DO NOT LIFT" in text(page, "#util")
+        assert "ground bearing governs" not in text(page, "#out")  # the API's words, replaced
+        page.click("#evidence summary")
+        evidence = text(page, "#evidence")
+        assert evidence.count("/ 196 kPa") == 4 and evidence.count("mat ≥") == 4, evidence
+        assert "Even without a load a pad pressed the ground" in evidence
+        ARTEFACTS.mkdir(parents=True, exist_ok=True)
+        page.screenshot(path=str(ARTEFACTS / f"ground-bearing-{name}-full.png"), full_page=True)
+        assert _serious(page) == [] and page.evaluate(TARGETS_JS) == []
+        page.fill("#planned", "2")  # the advice was for the planned load
+        assert page.is_visible("#stale")
+        # follow the advice: the planned load is then permitted
+        page.select_option("#mats", "square")
+        page.fill("#matside", f"{side:.1f}".replace(".", ","))
+        with page.expect_response("**/v1/max-load") as again:
+            assert t.calculate()["ground"]["mat_area_m2"] == pytest.approx(side * side)
+        assert again.value.json()["max_load_kg"] >= 2000
+        page.wait_for_selector("#big")
+        assert page.query_selector(".nolift") is None
+        assert t.off_host() == [] and t.errors == []
+    finally:
+        t.context.close()
+
+
+@pytest.mark.parametrize(
+    ("limit", "words"),
+    [
+        (
+            "hoisting-factor",
+            "Lifting the load off the ground limits it: the static lift-off load divided by the "
+            "EN 13001 hoisting factor 1.15 for the jolt as the load leaves the ground",
+        ),
+        (
+            "validated-range",
+            "The model's validated range limits the load: at more, the simulation would leave "
+            "the range the model was checked for",
+        ),
+    ],
+)
+def test_other_limits_in_plain_words(tab: Tab, limit: str, words: str) -> None:
+    def answered(route: Route) -> None:  # the page's wording of a limit the default case lacks
+        answer = route.fetch().json()
+        answer.update(limit=limit, hoisting_factor_en13001_hc2=1.151)
+        answer["bracket_kg"][1] = None
+        route.fulfill(json=answer)
+
+    page = tab.open()
+    page.route("**/v1/max-load", answered)
+    tab.calculate()
+    page.wait_for_selector("#big")
+    assert text(page, "#gov") == words
+    assert page.query_selector(".nolift") is None and page.query_selector("#mats-advice") is None
+    page.click("#evidence summary")
+    assert "no heavier load was tried, as that is " in text(page, "#evidence")
 
 
 # --- orientation ---------------------------------------------------------------------------

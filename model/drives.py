@@ -66,7 +66,7 @@ def build_drives(scenario: Scenario, st: StaticState, p: np.ndarray) -> tuple[ob
                 pr.travel,
                 pr.speed,
                 pr.ramp_s,
-                pr.ramp_s,
+                pr.ramp_s if pr.stop_ramp_s is None else pr.stop_ramp_s,
                 pr.start_s,
             )
         if modes[j] != MODE_SERVO:

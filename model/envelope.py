@@ -19,6 +19,8 @@ import itertools
 import math
 from dataclasses import replace
 
+from model.emergency import EmergencyStop
+from model.operations import Luffing, Slewing
 from model.static_limits import static_limits_of
 from model.statics import solve_for_radius, solve_static
 from model.types import EnvelopeCase, LiftQuery, Quad
@@ -110,7 +112,28 @@ def nominal_case(q: LiftQuery, cp: Quad) -> EnvelopeCase:
 
 
 def case_query(q: LiftQuery, case: EnvelopeCase) -> LiftQuery:
-    """The point query of one case: its ground and its parameter values."""
+    """The point query of one case: its ground, its parameter values, its emergency stop."""
     crane = q.config.crane.with_values(**case.parameters) if case.parameters else q.config.crane
     cfg = q.config.with_(crane=crane, compressibility_mn_per_m3=case.compressibility_mn_per_m3)
-    return replace(q, config=cfg, ground_ranges=None, envelope=False)
+    operations = tuple(
+        replace(op, emergency_stop=_stop_of(op.emergency_stop, case.emergency_stop_s))
+        if isinstance(op, Slewing | Luffing) and op.emergency_stop is not None
+        else op
+        for op in q.operations
+    )
+    return replace(q, config=cfg, ground_ranges=None, envelope=False, operations=operations)
+
+
+def worst_stop_asked(q: LiftQuery) -> Slewing | Luffing | None:
+    """The operation whose emergency stop is asked at the worst moment (at most one is)."""
+    for op in q.operations:
+        stop = op.emergency_stop if isinstance(op, Slewing | Luffing) else None
+        if stop is not None and stop.at_s is None:
+            return op  # type: ignore[return-value]
+    return None
+
+
+def _stop_of(stop: EmergencyStop, at_s: float | None) -> EmergencyStop | None:
+    if stop.at_s is not None:  # a stop at a given moment stays as asked
+        return stop
+    return None if at_s is None else replace(stop, at_s=at_s)

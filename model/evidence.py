@@ -98,6 +98,7 @@ def answer_from(
             static_support_force_n=[],
             reserve_n=[],
             dynamic_factor_support=None,
+            dynamic_factor_support_paper=None,
             dynamic_factor_boom=None,
             hoisting_factor_simulated=None,
             hoisting_factor_en13001_hc2=hoisting_factor_en13001(cfg, q.operations),
@@ -167,6 +168,9 @@ def answer_from(
         static_support_force_n=static_f.tolist(),
         reserve_n=reserve.tolist(),
         dynamic_factor_support=df_support,
+        dynamic_factor_support_paper=float(
+            np.max(res.max_support_force_n / np.maximum(static_f, 1.0))
+        ),
         dynamic_factor_boom=df_boom,
         hoisting_factor_simulated=hoist_sim,
         hoisting_factor_en13001_hc2=hoisting_factor_en13001(cfg, q.operations),

@@ -12,6 +12,7 @@ from dataclasses import dataclass
 from typing import Literal
 
 from model.crane import CraneParameters
+from model.emergency import EmergencyStop, stopped
 from model.errors import InputRangeError
 from model.layout import LENGTH, LUFF, ROPE, SLEW, TRAVEL
 
@@ -25,6 +26,7 @@ class Profile:
     speed: float
     ramp_s: float
     start_s: float
+    stop_ramp_s: float | None = None  # deceleration ramp when it differs (emergency stop)
 
     @property
     def duration_s(self) -> float:
@@ -32,9 +34,10 @@ class Profile:
             return 0.0
         # v / a = ramp_s: written without the acceleration, which underflows for tiny speeds
         dist, v, ramp = abs(self.travel), self.speed, self.ramp_s
-        if v * ramp > dist:  # triangular: the speed is never reached
-            return 2 * math.sqrt(dist * ramp / v)
-        return dist / v + ramp
+        down = self.ramp_s if self.stop_ramp_s is None else self.stop_ramp_s
+        if 0.5 * v * (ramp + down) > dist:  # triangular: the speed is never reached
+            return math.sqrt(2 * dist * (ramp + down) / v)
+        return dist / v + 0.5 * (ramp + down)
 
 
 @dataclass(frozen=True)
@@ -52,6 +55,7 @@ class Slewing:
     speed_rad_per_s: float | None = None
     ramp_s: float | None = None
     start_s: float = 0.0
+    emergency_stop: EmergencyStop | None = None  # the brake stops the slew (model/emergency.py)
     type: Literal["slewing"] = "slewing"
 
 
@@ -63,6 +67,7 @@ class Luffing:
     speed_rad_per_s: float | None = None
     ramp_s: float | None = None
     start_s: float = 0.0
+    emergency_stop: EmergencyStop | None = None
     type: Literal["luffing"] = "luffing"
 
 
@@ -193,6 +198,13 @@ def profiles(operations: tuple[Operation, ...], crane: CraneParameters) -> list[
             ramp,
             op.start_s,
         )
+        stop = getattr(op, "emergency_stop", None)
+        if stop is not None and stop.at_s is not None:
+            if not 0.05 <= stop.ramp_s <= 5.0:
+                raise InputRangeError(
+                    f"{where}.emergency_stop.ramp_s", stop.ramp_s, "0.05 to 5 s", "brake time"
+                )
+            prof = stopped(prof, stop)
         if prof.coordinate in seen:
             raise InputRangeError(
                 "operation", op.type, "one operation per drive", "the same drive appears twice"

@@ -19,7 +19,9 @@ from dataclasses import replace
 import numpy as np
 
 from model.bracket import probe, search_case
-from model.envelope import case_query, cases, nominal_case
+from model.emergency import stop_candidates_s
+from model.envelope import case_query, cases, nominal_case, worst_stop_asked
+from model.operations import Slewing, profiles
 from model.probe import allowable_kpa, peak_support_force_n
 from model.static_limits import static_limits_of
 from model.statics import solve_for_radius
@@ -36,7 +38,7 @@ def max_load(q: LiftQuery) -> MaxLoadAnswer:
     """The maximum permitted load (kg) over the query's uncertainty box, with its evidence."""
     started = time.perf_counter()
     solve_for_radius(q.config, q.radius_m, q.boom_length_m)  # geometry errors first, clearly
-    box = cases(q)
+    box = _with_stop_moments(q, cases(q))
     queries = [case_query(q, c) for c in box]
     screens = [_screen_kg(cq) for cq in queries]
     order = sorted(range(len(box)), key=lambda k: screens[k])
@@ -80,6 +82,26 @@ def max_load(q: LiftQuery) -> MaxLoadAnswer:
     return _with_envelope(
         best, governing, nominal, [done[k] for k in range(len(box))], simulations, started
     )
+
+
+def _with_stop_moments(q: LiftQuery, box: list[EnvelopeCase]) -> list[EnvelopeCase]:
+    """An emergency stop asked at the worst moment: every case with the motion unbraked and
+    braked at each candidate moment (model/emergency.py), so the answer is never above the
+    motion without the stop."""
+    op = worst_stop_asked(q)
+    if op is None:
+        return box
+    prof = profiles((replace(op, emergency_stop=None),), q.config.crane)[0]
+    worst = None
+    if isinstance(op, Slewing):
+        limits, _ = static_limits_of(case_query(q, box[0]), refine=False)
+        worst = abs(math.radians(limits.lift_off_slew_deg - q.slew_start_deg))
+    moments = stop_candidates_s(prof, worst)
+    return [
+        replace(c, label=f"{c.label}, emergency stop at {t:g} s", emergency_stop_s=t)
+        for c in box
+        for t in moments
+    ] + box
 
 
 def _with_mat_advice(answer: MaxLoadAnswer, q: LiftQuery) -> tuple[MaxLoadAnswer, int]:

@@ -110,6 +110,9 @@ class EnvelopeCase:
     label: str
     compressibility_mn_per_m3: Quad
     parameters: dict[str, float] = field(default_factory=dict)
+    # an operation's emergency stop asked "at the worst moment": this case brakes at this time
+    # (s from the operation's start); None: the motion without a stop
+    emergency_stop_s: float | None = None
 
 
 @dataclass(frozen=True)
@@ -148,6 +151,9 @@ class MaxLoadAnswer:
     static_support_force_n: list[float]
     reserve_n: list[float]
     dynamic_factor_support: float | None
+    # the paper's definition: the largest over the initial static value, of the most amplified
+    # support
+    dynamic_factor_support_paper: float | None
     dynamic_factor_boom: float | None
     hoisting_factor_simulated: float | None
     hoisting_factor_en13001_hc2: float | None

@@ -188,6 +188,11 @@ class MaxLoadOut(Answer):
     dynamic_factor_support: Finite = Field(
         description="Peak dynamic over peak static support force along the path."
     )
+    dynamic_factor_support_paper: Finite = Field(
+        default=None,
+        description="The paper's definition: the largest support force over its initial "
+        "static value, for the most amplified support.",
+    )
     dynamic_factor_boom: Finite = Field(
         description="Peak over static vertical boom-tip deflection."
     )

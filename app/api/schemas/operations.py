@@ -8,6 +8,7 @@ from pydantic import Discriminator, Field, Tag
 from typing_extensions import TypeAliasType
 
 from app.api.schemas.fields import Bounded, Items, StrictInput, shape_tag
+from model.emergency import STOP_RAMP_DEFAULT_S, EmergencyStop
 from model.operations import Driving, Hoisting, Luffing, Operation, Slewing, Static, Telescoping
 
 Angle360 = Annotated[float, Bounded(-360.0, 360.0)]
@@ -15,6 +16,24 @@ Ramp = Annotated[float, Bounded(0.1, 30.0)]
 StartTime = Annotated[float, Bounded(0.0, 120.0)]
 RAMP_TEXT = "Acceleration (= deceleration) ramp time, s, 0.1 to 30; null: the crane's default."
 START_TEXT = "Time the drive starts, s after t = 0, 0 to 120."
+
+
+class EmergencyStopIn(StrictInput):
+    """The brake stops this drive during its motion (docs/model.md 8.3)."""
+
+    at_s: Annotated[float, Bounded(0.0, 300.0)] | Literal["worst"] = Field(
+        default="worst",
+        description="When the brake is applied, s after the operation starts, 0 to 300; "
+        "'worst': at the worst moment (the answer is then the minimum over the candidate "
+        "moments and the motion without a stop).",
+    )
+    ramp_s: Annotated[float, Bounded(0.05, 5.0)] = Field(
+        default=STOP_RAMP_DEFAULT_S,
+        description="Time the brake takes to stop the drive from full speed, s, 0.05 to 5.",
+    )
+
+    def model(self) -> EmergencyStop:
+        return EmergencyStop(None if self.at_s == "worst" else float(self.at_s), self.ramp_s)
 
 
 def _speed_text(what: str, unit: str, parameter: str) -> str:
@@ -28,7 +47,11 @@ class OperationIn(StrictInput):
     type: str
 
     def model(self) -> Operation:
-        operation: Operation = MODEL_TYPES[self.type](**self.model_dump(exclude={"type"}))
+        fields = self.model_dump(exclude={"type", "emergency_stop"})
+        stop = getattr(self, "emergency_stop", None)
+        if stop is not None:
+            fields["emergency_stop"] = stop.model()
+        operation: Operation = MODEL_TYPES[self.type](**fields)
         return operation
 
 
@@ -50,6 +73,9 @@ class SlewingOp(OperationIn):
     )
     ramp_s: Ramp | None = Field(default=None, description=RAMP_TEXT)
     start_s: StartTime = Field(default=0.0, description=START_TEXT)
+    emergency_stop: EmergencyStopIn | None = Field(
+        default=None, description="An emergency stop of this drive (null: none)."
+    )
 
 
 class LuffingOp(OperationIn):
@@ -64,6 +90,9 @@ class LuffingOp(OperationIn):
     )
     ramp_s: Ramp | None = Field(default=None, description=RAMP_TEXT)
     start_s: StartTime = Field(default=0.0, description=START_TEXT)
+    emergency_stop: EmergencyStopIn | None = Field(
+        default=None, description="An emergency stop of this drive (null: none)."
+    )
 
 
 class HoistingOp(OperationIn):
