@@ -438,6 +438,7 @@ def test_mats_are_sent_as_the_area_of_the_square_typed(tab: Tab) -> None:
     assert page.is_hidden("#matside") and page.is_visible("#stale")
     assert "mat_area_m2" not in tab.calculate()["ground"]
     page.select_option("#mats", "square")
+    page.click("details summary")  # "More"
     page.select_option("#support", "tyres")  # mats are for outrigger pads only
     assert page.is_hidden("#mats")
     assert "mat_area_m2" not in tab.calculate()["ground"]
@@ -473,7 +474,9 @@ def test_bare_pads_on_soft_ground_say_do_not_lift_and_advise_mats(
             f"Use mats of at least {area:.2f} m² ({side:.1f} m × {side:.1f} m) under every pad "
             "to bear the planned 2.00 t"
         ), advice
-        assert page.is_visible("#mats-advice") and "DO NOT LIFT" in text(page, "#util")
+        assert page.is_visible("#mats-advice")
+        assert text(page, "#util") == "Planned 2.00 t: no load is permitted here"
+        assert "NaN" not in text(page, "#out") and page.query_selector("#around-btn") is None
         assert "ground bearing governs" not in text(page, "#out")  # the API's words, replaced
         page.click("#evidence summary")
         evidence = text(page, "#evidence")
