@@ -117,7 +117,8 @@ def test_container_answers_a_max_load_query(image: str) -> None:
         body = {
             "radius_m": 9.0,
             "boom_length_m": 14.0,
-            "ground": {"compressibility_mn_per_m3": 50.0},
+            # on 1 m2 mats: bare pads on c_p 50 cannot bear the crane (ground bearing: 0 kg)
+            "ground": {"compressibility_mn_per_m3": 50.0, "mat_area_m2": 1.0},
             "operation": {"type": "slewing", "angle_deg": 120.0, "speed_rad_per_s": 0.0675},
         }
         r = httpx.post(f"{base}/v1/max-load", json=body, timeout=60)
