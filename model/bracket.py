@@ -63,7 +63,7 @@ def search_case(q: LiftQuery, start_kg: float | None = None) -> MaxLoadAnswer:
     cap, cap_limit = limits.capacity_kg, "capacity"
     if limits.structural_kg < cap:
         cap, cap_limit = limits.structural_kg, "structure"
-    phi_2 = hoisting_factor_en13001(q.config, q.operations)
+    phi_2 = hoisting_factor_en13001(q.config, q.operations, q.hoisting_class)
     off_ground = load_on_ground(q.operations) is not None and phi_2 is not None
     # EN 13001-2 is the floor for a lift off the ground: at most static lift-off / phi_2
     if off_ground and phi_2 is not None and limits.lift_off_kg / phi_2 < cap:

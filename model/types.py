@@ -83,6 +83,8 @@ class LiftQuery:
     bearing_limit: bool = True
     # The load the planner means to lift, kg: mat advice aims at it (None: the lift-off limit).
     planned_load_kg: float | None = None
+    # EN 13001-2 hoisting class for phi_2 of a lift off the ground (HC1 to HC4)
+    hoisting_class: Literal["HC1", "HC2", "HC3", "HC4"] = "HC2"
 
 
 @dataclass(frozen=True)
@@ -165,6 +167,9 @@ class MaxLoadAnswer:
     elapsed_s: float
     versions: dict[str, str]
     probes: list[tuple[float, bool, str]]
+    # phi_2 of EN 13001-2 for the query's hoisting class (None without hoisting)
+    hoisting_class: str = "HC2"
+    hoisting_factor_en13001: float | None = None
     # Ground bearing: allowable pressure per support (kPa) and, when it governs, the lift-off
     # answer without it and the mat area per support (m^2) that admits that load.
     allowable_pressure_kpa: list[float] = field(default_factory=list)

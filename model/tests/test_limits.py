@@ -89,3 +89,16 @@ def test_a_lift_off_the_ground_never_exceeds_static_lift_off_over_phi_2() -> Non
     assert phi_2 is not None and phi_2 == pytest.approx(1.10 + 0.34 * 0.3)
     assert a.max_load_kg <= limits.lift_off_kg / phi_2
     assert a.limit in ("hoisting-factor", "lift-off", "structure")
+
+
+def test_a_higher_hoisting_class_lowers_a_lift_off_the_ground() -> None:
+    lift = (Hoisting(distance_m=1.0, speed_m_per_s=0.3, ramp_s=0.2, load_on_ground=True),)
+    base = _query(operations=lift, radius_m=11.0, bearing_limit=False)
+    gentle = max_load(replace(base, hoisting_class="HC1"))
+    hard = max_load(replace(base, hoisting_class="HC4"))
+    assert hard.hoisting_factor_en13001 == pytest.approx(1.20 + 0.68 * 0.3)
+    assert gentle.hoisting_factor_en13001 == pytest.approx(1.05 + 0.17 * 0.3)
+    limits, _ = static_limits_of(base)
+    assert hard.hoisting_factor_en13001 is not None
+    assert hard.max_load_kg <= limits.lift_off_kg / hard.hoisting_factor_en13001
+    assert hard.max_load_kg <= gentle.max_load_kg

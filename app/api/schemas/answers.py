@@ -202,6 +202,12 @@ class MaxLoadOut(Answer):
     hoisting_factor_en13001_hc2: Finite = Field(
         description="EN 13001-2 phi_2 for hoisting class HC2 (hoisting only)."
     )
+    hoisting_class: str = Field(default="HC2", description="The EN 13001-2 hoisting class used.")
+    hoisting_factor_en13001: Finite = Field(
+        default=None,
+        description="EN 13001-2 phi_2 for that class (hoisting only): a lift off the ground is "
+        "at most the static lift-off load / phi_2.",
+    )
     static_limits: StaticLimitsOut = Field(description="Static limits beside the answer.")
     pad_pressure_kpa: list[float] = Field(
         description=f"Peak pad (ground) pressure, kPa, {PER_SUPPORT}."

@@ -182,14 +182,25 @@ class MaxLoadIn(CommonIn):
         "mat area (mat_area_needed_m2) is for this load. null: for the lift-off limit.",
     )
 
+    hoisting_class: Literal["HC1", "HC2", "HC3", "HC4"] = Field(
+        default="HC2",
+        description="EN 13001-2 hoisting class for phi_2 of a lift off the ground: HC1 (1.05 + "
+        "0.17 v) to HC4 (1.20 + 0.68 v); mobile cranes are usually HC1-HC2.",
+    )
+
     def to_query(self) -> LiftQuery:
-        return self.lift_query(
+        query = self.lift_query(
             self.radius_m, self.boom_length_m, self.envelope, self.planned_load_kg
         )
+        return replace(query, hoisting_class=self.hoisting_class)
 
     def echo(self) -> dict[str, Any]:
         place = {"radius_m": self.radius_m, "boom_length_m": self.boom_length_m}
-        plan = {"envelope": self.envelope, "planned_load_kg": self.planned_load_kg}
+        plan = {
+            "envelope": self.envelope,
+            "planned_load_kg": self.planned_load_kg,
+            "hoisting_class": self.hoisting_class,
+        }
         return {**super().echo(), **place, **plan}
 
 
