@@ -54,9 +54,11 @@ def test_bad_bodies_are_422(client: httpx.Client, raw: bytes) -> None:
     assert_invalid_input(client.post(COMPUTE, content=raw, headers=JSON))
 
 
-def test_non_json_content_type_is_422(client: httpx.Client) -> None:
+def test_non_json_content_type_is_415(client: httpx.Client) -> None:
+    """Issue 10: a wrong content type is 415 (it was a 422 before anything was parsed)."""
     response = client.post(COMPUTE, content=b'{"x": 1}', headers={"content-type": "text/plain"})
-    assert_invalid_input(response)
+    assert response.status_code == 415, response.text
+    assert response.json()["error"] == "unsupported_media_type"
 
 
 def test_out_of_range_names_field_value_and_range(client: httpx.Client) -> None:

@@ -12,6 +12,7 @@ from app.api.routes import advice, docs, health
 from app.core.body_limit import BodyLimitMiddleware
 from app.core.config import Settings, get_settings
 from app.core.errors import install_error_handlers
+from app.core.http_rules import HttpRulesMiddleware
 from app.core.lifespan import lifespan_with
 from app.core.logging import RequestLogMiddleware, setup_logging
 from app.core.security import ApiKeyMiddleware
@@ -49,7 +50,8 @@ def create_app(
     app.include_router(docs.router)
     app.include_router(build_v1_router(settings, advice.router, *extra_routers))
     app.mount("/static", StaticFiles(directory=docs.STATIC_DIR), name="static")
-    # Middleware: the last added is the outermost. Order: log -> gzip -> CORS -> key -> size.
+    # Middleware: the last added is the outermost. Order: log -> HTTP rules -> gzip -> CORS ->
+    # key -> size.
     app.add_middleware(
         BodyLimitMiddleware, max_bytes=settings.max_body_bytes, timeout_s=settings.body_timeout_s
     )
@@ -63,6 +65,7 @@ def create_app(
             expose_headers=["Location", "Retry-After", "X-Request-ID"],
         )
     app.add_middleware(GZipMiddleware, minimum_size=1024)
+    app.add_middleware(HttpRulesMiddleware)  # HEAD as GET without a body; 415 before parsing
     app.add_middleware(RequestLogMiddleware)
     return app
 
