@@ -8,6 +8,7 @@ from typing import Literal
 
 import numpy as np
 
+from model.boom import mass_taper
 from model.crane import CraneParameters, get_crane
 from model.layout import PARAMETER_INDEX, PARAMETER_NAMES
 
@@ -101,8 +102,13 @@ class Configuration:
         )
         return m + (self.suspended_mass_kg if with_load else 0.0)
 
-    def parameter_vector(self, suspended: bool = True) -> np.ndarray:
-        """The generated code's p. suspended=False: the load rests on the ground (no mass)."""
+    def parameter_vector(
+        self, suspended: bool = True, boom_length_m: float | None = None
+    ) -> np.ndarray:
+        """The generated code's p. suspended=False: the load rests on the ground (no mass).
+
+        boom_length_m: sets the boom's mass distribution from its sections' extension
+        (model/boom.py); None: that of the retracted boom (checks of the generated code)."""
         c = self.crane
         g2 = self.rotation_02().T @ np.array([0.0, 0.0, -GRAVITY_M_PER_S2])
         ct = self.ground_stiffness_n_per_m()
@@ -156,7 +162,9 @@ class Configuration:
             d_b=(c["bearing_damping_s"] if self.damping else 0.0)
             * c["bearing_tilt_stiffness_n_m_per_rad"],
             m_boom=c["boom_mass_kg"],
-            gamma_boom=c["boom_mass_taper"],
+            gamma_boom=mass_taper(
+                c, c["boom_length_min_m"] if boom_length_m is None else boom_length_m
+            ),
             m_head=c["boom_head_mass_kg"],
             EI_v=c["boom_bending_stiffness_vertical_n_m2"],
             EI_h=c["boom_bending_stiffness_horizontal_n_m2"],

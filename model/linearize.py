@@ -37,7 +37,9 @@ class Linearisation:
 
 def linearise(scenario: Scenario, static: StaticState | None = None) -> Linearisation:
     st = static or initial_static(scenario)
-    p = scenario.config.parameter_vector(suspended=not st.load_on_ground)
+    p = scenario.config.parameter_vector(
+        suspended=not st.load_on_ground, boom_length_m=scenario.boom_length_m
+    )
     drives, _ = build_drives(scenario, st, p)
     moving = [j for j in range(N) if drives[j].mode in (MODE_FREE, MODE_SERVO)]  # type: ignore[index]
     zero = np.zeros(N)

@@ -156,7 +156,7 @@ def simulate(
     st = static or initial_static(scenario)
     check_operation_range(scenario, st, float(points(st.q, st.p)["load"][2]))
     cfg, c = scenario.config, scenario.config.crane
-    p = cfg.parameter_vector(suspended=True)
+    p = cfg.parameter_vector(suspended=True, boom_length_m=scenario.boom_length_m)
     drives, contact = build_drives(scenario, st, p)
     profs = profiles(scenario.operations, c)
     t_end = (

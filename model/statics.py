@@ -76,7 +76,7 @@ def solve_static(
     elevation_rad with the bearing deflected. A load resting on the ground has no influence on
     the static deformation (paper, section 2.3): it is solved without the load, sway angles 0.
     """
-    p = config.parameter_vector(suspended=not load_on_ground)
+    p = config.parameter_vector(suspended=not load_on_ground, boom_length_m=boom_length_m)
     q = np.zeros(N)
     q[SLEW], q[LUFF], q[ROPE], q[LENGTH] = slew_rad, elevation_rad, rope_length_m, boom_length_m
     unknowns = [i for i in ELASTIC if not (load_on_ground and i in (9, 10))]

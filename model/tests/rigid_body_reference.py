@@ -63,10 +63,19 @@ def build(cfg: Configuration, q_static: np.ndarray, boom_points: int = 4000) -> 
             ),
         ),
     ]
-    s = (np.arange(boom_points) + 0.5) / boom_points
-    density = 1 - c["boom_mass_taper"] * s
-    dm = c["boom_mass_kg"] * density / density.sum()
-    for si, mi in zip(s, dm, strict=True):
+    # three uniform nested sections of the retracted length, telescoped synchronously (written
+    # here from the section geometry, not from the model's taper fit)
+    l_min = c["boom_length_min_m"]
+    e = length - l_min
+    f_base = c["boom_section_mass_fraction_base"]
+    f_mid = c["boom_section_mass_fraction_middle"]
+    sections = [(f_base, 0.0), (f_mid, e / 2), (1.0 - f_base - f_mid, e)]
+    u = (np.arange(boom_points) + 0.5) / boom_points * l_min
+    s_all, dm_all = [], []
+    for fraction, start in sections:
+        s_all.append((start + u) / length)
+        dm_all.append(np.full(boom_points, c["boom_mass_kg"] * fraction / boom_points))
+    for si, mi in zip(np.concatenate(s_all), np.concatenate(dm_all), strict=True):
         pts.append(
             (float(mi), foot + si * length * axis + si**2 * length * (xi7 * side - xi8 * normal))
         )

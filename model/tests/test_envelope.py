@@ -7,6 +7,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
+from model.boom import cg_fraction
 from model.bracket import probe
 from model.configuration import Configuration
 from model.crane import get_crane
@@ -113,10 +114,17 @@ def test_static_lift_off_with_a_soft_pad_matches_the_independent_code(
 ) -> None:
     """Issue 7's figures from an independent elastostatic code (four supports, frame torsion
     spring): one soft pad under S0 (30 against 80), radius 6 m, boom 14 m, any slew angle."""
+    # the independent code's boom has its centre of gravity at 4/9 of its length (the earlier
+    # fixed taper 0.5): give the sections the base share that puts it there at 14 m
+    crane = get_crane()
+    lo, hi = (crane.with_values(boom_section_mass_fraction_base=f) for f in (0.3, 0.6))
+    c_lo, c_hi = cg_fraction(lo, 14.0), cg_fraction(hi, 14.0)
+    base = 0.3 + (4.0 / 9.0 - c_lo) * (0.6 - 0.3) / (c_hi - c_lo)  # cg is linear in it
     cfg = Configuration(
-        crane=get_crane().with_values(**{TORSION: k_tor}),
+        crane=crane.with_values(**{TORSION: k_tor, "boom_section_mass_fraction_base": base}),
         compressibility_mn_per_m3=(30.0, 80.0, 80.0, 80.0),
     )
+    assert cg_fraction(cfg.crane, 14.0) == pytest.approx(4.0 / 9.0, rel=1e-12)
     q = LiftQuery(
         config=cfg,
         radius_m=6.0,

@@ -4,8 +4,10 @@ from __future__ import annotations
 
 import itertools
 
+import numpy as np
 import pytest
 
+from model.boom import cg_fraction, mass_taper
 from model.configuration import Configuration
 from model.crane import get_crane
 from model.operations import Luffing
@@ -40,3 +42,19 @@ def test_luffing_down_moves_the_load_out_and_lowers_the_strength_limit() -> None
     start = structural_capacity_kg(CFG, 6.0, 14.0)
     along = structural_capacity_along_kg(CFG, 6.0, 14.0, 1.0, (Luffing(angle_deg=-10.0),))
     assert along < start
+
+
+def test_the_boom_centre_of_gravity_follows_the_sections() -> None:
+    """Retracted: the nested sections' centre at half the length; extending moves the middle
+    and tip sections out, so the centre moves out in metres but falls as a fraction."""
+    crane = get_crane()
+    lengths = np.linspace(crane["boom_length_min_m"], crane["boom_length_max_m"], 6)
+    fractions = [cg_fraction(crane, float(b)) for b in lengths]
+    assert fractions[0] == pytest.approx(0.5)
+    assert all(a > b for a, b in itertools.pairwise(fractions))
+    metres = [f * b for f, b in zip(fractions, lengths, strict=True)]
+    assert all(a < b for a, b in itertools.pairwise(metres))
+    for b, c in zip(lengths, fractions, strict=True):  # the generated taper has that centre
+        g = mass_taper(crane, float(b))
+        assert -1e-12 <= g < 1.0  # a uniform boom (gamma 0) when retracted
+        assert (0.5 - g / 3.0) / (1.0 - g / 2.0) == pytest.approx(c, rel=1e-12)
