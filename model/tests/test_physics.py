@@ -52,7 +52,7 @@ def test_energy_is_conserved_without_damping_and_drives() -> None:
     )
     res = simulate(sc, duration_s=20.0, sample_dt_s=0.05, stop_on_liftoff=False, rtol=1e-10)
     st = res.static
-    p = cfg.parameter_vector()
+    p = st.p  # the parameter vector the simulation used (boom taper of its length)
     e_static = energies(st.q, np.zeros(18), p)
     e_start = energies(res.q[0], res.u[0], p)
     disturbance = (
