@@ -39,6 +39,7 @@ test: lint
 bench: install
 	$(BIN)/python -m benchmarks.bench_simulation
 	$(BIN)/python -m benchmarks.bench_search
+	$(BIN)/python -m benchmarks.bench_dask_chart
 
 clean:
 	rm -rf $(VENV) build model/native/_crane*.so

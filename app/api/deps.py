@@ -11,6 +11,7 @@ from app.core.compute_pool import ComputePool
 from app.core.config import Settings, get_settings
 from app.core.jobs import JobStore
 from app.services.advice import AdviceLog
+from app.services.compute import Submitter
 
 T = TypeVar("T")
 
@@ -24,6 +25,12 @@ def _state(request: Request, name: str, kind: type[T]) -> T:
 
 def get_pool(request: Request) -> ComputePool:
     return _state(request, "pool", ComputePool)
+
+
+def get_chart_cells(request: Request) -> Submitter:
+    """Where chart jobs' cells run: the Dask cluster (CRANE_DASK_SCHEDULER) or the pool."""
+    cells = getattr(request.app.state, "chart_cells", None)
+    return cells if cells is not None else get_pool(request)
 
 
 def get_cache(request: Request) -> ResultCache:
@@ -46,6 +53,7 @@ def get_api_key_id(request: Request) -> str | None:
 
 SettingsDep = Annotated[Settings, Depends(get_settings)]
 PoolDep = Annotated[ComputePool, Depends(get_pool)]
+ChartCellsDep = Annotated[Submitter, Depends(get_chart_cells)]
 CacheDep = Annotated[ResultCache, Depends(get_cache)]
 JobsDep = Annotated[JobStore, Depends(get_jobs)]
 AdviceDep = Annotated[AdviceLog, Depends(get_advice)]

@@ -99,9 +99,19 @@ class Settings(BaseSettings):
         description="Workers chart jobs never use (all jobs together): kept "
         "for interactive requests. At most workers - 1.",
     )
+    dask_scheduler: str | None = Field(
+        default=None,
+        description="Address of a Dask distributed scheduler (tcp://host:8786): chart jobs' "
+        "cells run on its workers; default: on the local compute pool.",
+    )
     cell_retries: int = Field(
         default=1, ge=0, le=3, description="Retries of a chart cell whose worker died."
     )
+
+    @field_validator("dask_scheduler", mode="before")
+    @classmethod
+    def _blank_is_none(cls, value: Any) -> Any:
+        return None if isinstance(value, str) and not value.strip() else value
 
     @field_validator("api_keys")
     @classmethod

@@ -1,4 +1,5 @@
-"""Start-up and shut-down of the shared resources: compute pool, result cache, job store."""
+"""Start-up and shut-down of the shared resources: compute pool, result cache, job store, and
+the Dask client when ``CRANE_DASK_SCHEDULER`` is set (chart jobs' cells then run there)."""
 
 from __future__ import annotations
 
@@ -11,6 +12,7 @@ from fastapi import FastAPI
 from app.core.cache import ResultCache
 from app.core.compute_pool import ComputePool
 from app.core.config import Settings
+from app.core.dask_cells import DaskCells
 from app.core.jobs import JobStore
 
 log = logging.getLogger("app.lifespan")
@@ -56,12 +58,22 @@ async def resources(app: FastAPI, preload: tuple[str, ...]) -> AsyncIterator[Non
         },
     )
     jobs = JobStore(settings.jobs_max_finished, settings.jobs_max_active)
+    dask: DaskCells | None = None
+    if settings.dask_scheduler:
+        try:
+            dask = await DaskCells.connect(settings.dask_scheduler)
+        except BaseException:
+            await pool.shutdown()
+            raise
     app.state.pool = pool
+    app.state.chart_cells = dask or pool  # where chart jobs' cells run
     app.state.cache = ResultCache(settings.cache_size)
     app.state.jobs = jobs
     try:
         yield
     finally:
         await jobs.cancel_all()
+        if dask is not None:
+            await dask.close()
         await pool.shutdown()
         log.info("compute pool stopped")

@@ -159,3 +159,13 @@ class WorkerHandle:
         self.process.join(timeout=grace_s)
         self.kill()
         self.close()
+
+
+def run_named(module: str, name: str, *args: Any) -> Any:
+    """``Task(module, name)(*args)``, for a Dask worker (``app.core.dask_cells``): submitted by
+    reference, so only the names and the plain inputs are pickled. An exception that would not
+    unpickle in the web process comes back as a RuntimeError with its type and message."""
+    try:
+        return Task[Any](module, name)(*args)
+    except Exception as exc:
+        raise portable(exc) from None

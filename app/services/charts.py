@@ -12,11 +12,10 @@ from dataclasses import dataclass
 from typing import Any
 
 from app.core.cache import ResultCache
-from app.core.compute_pool import ComputePool
 from app.core.failures import ComputeTimeout, ServiceError, WorkerDied
 from app.core.jobs import Progress
 from app.services import tasks
-from app.services.compute import cached_compute
+from app.services.compute import Submitter, cached_compute
 from model.errors import CraneModelError
 from model.types import LiftQuery, MaxLoadAnswer
 
@@ -40,12 +39,13 @@ class CellError:
 
 class ChartRun:
     """Computes the cells of one chart. Background cells share the pool's background workers
-    with every other job (``ComputePool``); a cell whose worker dies is retried ``retries``
-    times; its time limit counts its running time, not its wait."""
+    (``ComputePool``), or the Dask cluster's (``DaskCells``), with every other job; a cell
+    whose worker dies is retried ``retries`` times; its time limit counts its running time,
+    not its wait; any other failure of the service is the cell's error, with its reason."""
 
     def __init__(
         self,
-        pool: ComputePool,
+        pool: Submitter,
         cache: ResultCache,
         timeout_s: float,
         *,
@@ -78,6 +78,8 @@ class ChartRun:
                     continue
                 tries = self.retries + 1
                 return CellError(f"not computed: the worker died on each of {tries} tries", exc)
+            except ServiceError as exc:  # e.g. the Dask cluster failed it: said, not a hole
+                return CellError(f"not computed: {exc}", exc)
             return answer
         raise AssertionError("unreachable")
 

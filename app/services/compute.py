@@ -3,18 +3,32 @@
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
-from typing import Any, TypeVar, TypeVarTuple, Unpack
+from typing import Any, Protocol, TypeVar, TypeVarTuple, Unpack
 
 from app.core.cache import ResultCache, cache_key
-from app.core.compute_pool import DEFAULT_TIMEOUT_SETTING, ComputePool
+from app.core.compute_pool import DEFAULT_TIMEOUT_SETTING
 from app.services.catalogue import CACHE_VERSION
 
 R = TypeVar("R")
 Ts = TypeVarTuple("Ts")
 
 
+class Submitter(Protocol):
+    """Where computations run: the local :class:`ComputePool`, or for chart cells a Dask
+    cluster (``app.core.dask_cells.DaskCells``), with the same ``submit``."""
+
+    async def submit(
+        self,
+        fn: Callable[[Unpack[Ts]], R],
+        *args: *Ts,
+        timeout_s: float,
+        timeout_setting: str = ...,
+        wait_for_capacity: bool = ...,
+    ) -> R: ...
+
+
 async def cached_compute(
-    pool: ComputePool,
+    pool: Submitter,
     cache: ResultCache,
     *,
     key: Mapping[str, Any],

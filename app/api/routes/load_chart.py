@@ -1,7 +1,9 @@
 """``POST /v1/load-chart``: radius x boom length, directly (small) or as a background job.
 
 Background cells run on the pool's background workers, shared by every job; the pool keeps
-``CRANE_INTERACTIVE_WORKERS`` workers for interactive requests however many jobs run.
+``CRANE_INTERACTIVE_WORKERS`` workers for interactive requests however many jobs run. With
+``CRANE_DASK_SCHEDULER`` a job's cells run on the Dask cluster instead (a direct chart, being
+interactive, stays on the pool).
 """
 
 from __future__ import annotations
@@ -12,7 +14,15 @@ from typing import Annotated, Any
 from fastapi import APIRouter, Body
 from fastapi.responses import JSONResponse
 
-from app.api.deps import AdviceDep, CacheDep, JobsDep, KeyIdDep, PoolDep, SettingsDep
+from app.api.deps import (
+    AdviceDep,
+    CacheDep,
+    ChartCellsDep,
+    JobsDep,
+    KeyIdDep,
+    PoolDep,
+    SettingsDep,
+)
 from app.api.schemas.errors import ErrorBody
 from app.api.schemas.examples import LOAD_CHART_EXAMPLES
 from app.api.schemas.jobs import JobView, job_location
@@ -78,6 +88,7 @@ async def _chart(
 async def load_chart(
     body: Annotated[LoadChartIn, Body(openapi_examples=LOAD_CHART_EXAMPLES)],
     pool: PoolDep,
+    chart_cells: ChartCellsDep,
     cache: CacheDep,
     jobs: JobsDep,
     settings: SettingsDep,
@@ -94,7 +105,7 @@ async def load_chart(
             raise next(iter(lost.values())).failure  # type: ignore[misc]
         return await advice.kept("load-chart", chart, api_key_id=key_id)
     job = jobs.create(JOB_KIND, total=n_cells, request=body.echo(), api_key_id=key_id)
-    run = ChartRun(pool, cache, timeout, background=True, retries=retries)
+    run = ChartRun(chart_cells, cache, timeout, background=True, retries=retries)
 
     async def work(progress: Progress) -> Outcome:
         try:

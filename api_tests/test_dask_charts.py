@@ -1,0 +1,134 @@
+"""Chart jobs on a Dask cluster (``CRANE_DASK_SCHEDULER``): a real ``distributed.LocalCluster``
+of separate worker processes on 127.0.0.1, always closed.
+
+Over HTTP, a chart job on the cluster ends ``done`` with the same cells as the local pool gives,
+also when a Dask worker is killed mid-job (its cell is retried, like a dead local worker); in
+the test process, the cluster's failures map onto the service's (a lost worker is
+``WorkerDied``, anything else a failure with its reason, a timeout a ``ComputeTimeout``).
+"""
+
+from __future__ import annotations
+
+import asyncio
+import os
+import signal
+import time
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import dask
+import httpx
+import pytest
+from distributed import LocalCluster
+
+from api_tests.conftest import PAPER_SLEWING, Server, poll_job, start_server, stop, without
+from app.core.dask_cells import DaskCellFailed, DaskCells, DaskWorkerLost
+from app.core.failures import ComputeTimeout, WorkerDied
+from app.core.pool_worker import Task
+
+CHART = "/v1/load-chart"
+BODY = {**without(PAPER_SLEWING, "radius_m", "boom_length_m"),
+        "radii_m": [5.0, 7.0, 9.0], "boom_lengths_m": [10.0, 12.0, 14.0]}  # fmt: skip
+CLOSE_TIMEOUT_S = 30
+
+
+@pytest.fixture(scope="module")
+def cluster() -> Iterator[LocalCluster]:
+    # a task whose worker dies fails at once (the service retries it), as the pool's does
+    with dask.config.set({"distributed.scheduler.allowed-failures": 0}):
+        local = LocalCluster(  # type: ignore[no-untyped-call]
+            n_workers=2,
+            threads_per_worker=1,
+            processes=True,
+            host="127.0.0.1",
+            dashboard_address=None,
+            worker_dashboard_address=None,
+            preload=["app.services.dask_worker"],
+            timeout=60,
+        )
+    try:
+        yield local
+    finally:
+        local.close(timeout=CLOSE_TIMEOUT_S)
+
+
+@pytest.fixture(scope="module")
+def dask_server(cluster: LocalCluster, log_dir: Path) -> Iterator[Server]:
+    overrides = {"CRANE_WORKERS": "1", "CRANE_DASK_SCHEDULER": cluster.scheduler_address}
+    server = start_server(overrides, log_dir, "dask")
+    try:
+        yield server
+    finally:
+        stop(server.process)
+
+
+def cells(view: dict[str, Any]) -> list[tuple[Any, ...]]:
+    keys = ("radius_m", "boom_length_m", "max_load_kg", "limit", "error")
+    return [tuple(c[k] for k in keys) for c in view["result"]["cells"]]
+
+
+def kill_one_worker(cluster: LocalCluster) -> int:
+    nanny = next(iter(cluster.workers.values()))
+    pid = int(nanny.process.process.pid)
+    os.kill(pid, signal.SIGKILL)  # the nanny starts a fresh one
+    return pid
+
+
+@pytest.mark.slow
+def test_chart_job_on_dask_equals_local_pool_even_with_a_killed_worker(
+    cluster: LocalCluster, dask_server: Server, server: Server
+) -> None:
+    with dask_server.client() as remote, server.client() as local:
+        started = remote.post(CHART, json=BODY)
+        assert started.status_code == 202, started.text
+        location = started.headers["location"]
+        deadline = time.monotonic() + 60
+        while remote.get(location).json()["progress"]["done"] < 1:  # mid-job: both busy
+            assert time.monotonic() < deadline
+            time.sleep(0.05)
+        kill_one_worker(cluster)
+        on_dask = poll_job(remote, location)
+        reference = local.post(CHART, json=BODY)
+        assert reference.status_code == 202, reference.text
+        on_pool = poll_job(local, reference.headers["location"])
+    assert on_dask["status"] == "done", on_dask
+    assert on_pool["status"] == "done", on_pool
+    assert cells(on_dask) == cells(on_pool)
+    assert all(c[2] is not None for c in cells(on_dask))
+    scheduler: Any = cluster.scheduler
+    counts = dict(scheduler.task_prefixes["crane-cell"].state_counts)
+    assert sum(counts.values()) >= len(cells(on_dask)) + 1, counts  # on the cluster, 1 retry
+    retried = [r for r in dask_server.log_records() if "worker died, retrying" in str(r.get("msg"))]
+    assert retried, "the killed worker's cell was not retried"
+
+
+@pytest.mark.slow
+def test_dask_failures_are_service_failures_with_reasons(cluster: LocalCluster) -> None:
+    async def check() -> None:
+        cells = await DaskCells.connect(cluster.scheduler_address)
+        try:
+            assert await cells.capacity() == 2
+            pid = await cells.submit(Task[int]("os", "getpid"), timeout_s=30)
+            assert pid != os.getpid()
+            with pytest.raises(DaskCellFailed, match="ModuleNotFoundError"):
+                await cells.submit(Task[Any]("app.no_such_module", "f"), timeout_s=30)
+            with pytest.raises(WorkerDied) as died:
+                await cells.submit(Task[None]("os", "_exit"), 1, timeout_s=30)
+            assert isinstance(died.value, DaskWorkerLost) and "KilledWorker" in str(died.value)
+            with pytest.raises(ComputeTimeout):
+                await cells.submit(Task[None]("time", "sleep"), 3.0, timeout_s=0.5)
+            with pytest.raises(TypeError, match="named tasks"):
+                await cells.submit(os.getpid, timeout_s=1)
+        finally:
+            await cells.close()
+
+    asyncio.run(check())
+
+
+def test_blank_scheduler_setting_means_the_local_pool() -> None:
+    from app.core.config import Settings
+
+    assert Settings(dask_scheduler="  ").dask_scheduler is None
+    assert Settings(dask_scheduler="tcp://127.0.0.1:8786").dask_scheduler is not None
+    assert httpx  # (imported for the fixtures' clients)
