@@ -7,6 +7,7 @@ import pytest
 
 from model.configuration import Configuration
 from model.operations import Luffing, Operation, Slewing, Static, profiles
+from model.probe import scenario_at
 from model.search import max_load
 from model.simulation import simulate
 from model.types import LiftQuery, Scenario
@@ -28,14 +29,7 @@ OPERATIONS: dict[str, tuple[Operation, ...]] = {
 
 def _held(q: LiftQuery, load_kg: float, hold_s: float) -> np.ndarray:
     """Smallest support force (N, safe side of the monitoring allowance) with a long hold."""
-    sc = Scenario(
-        config=q.config.with_(load_kg=load_kg),
-        boom_length_m=q.boom_length_m,
-        radius_m=q.radius_m,
-        elevation_deg=None,
-        slew_start_deg=q.slew_start_deg,
-        operations=q.operations,
-    )
+    sc = scenario_at(q, load_kg)  # the scenario the search's probes simulate
     motion = max(p.start_s + p.duration_s for p in profiles(q.operations, q.config.crane))
     res = simulate(sc, duration_s=motion + hold_s, sample_dt_s=0.0, stop_on_liftoff=False)
     return np.asarray(res.min_support_force_n - res.monitoring_allowance_n)
