@@ -1,0 +1,113 @@
+"""Tap to answer on the site page, beside the same request sent straight to the API.
+
+Starts the service on loopback (its own data directory), then, side by side in one run: the
+time from tapping Calculate in headless Debian chromium to the answer on screen, and the time of
+the same max-load request posted directly (the page's own cost is the difference). Medians of N
+taps; each tap changes the radius slightly so no answer comes from the cache.
+Run: python -m benchmarks.bench_page [--taps N]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import shutil
+import socket
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import httpx
+from playwright.sync_api import sync_playwright
+
+ARGS = [
+    "--headless=new",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--no-first-run",
+]
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
+def _serve(port: int, data: Path) -> subprocess.Popen[bytes]:
+    env = {k: v for k, v in os.environ.items() if not k.startswith("CRANE_")}
+    env.update(CRANE_PORT=str(port), CRANE_DATA_DIR=str(data), CRANE_WORKERS="2")
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "app"], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL
+    )
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline:
+        try:
+            if httpx.get(f"http://127.0.0.1:{port}/readyz", timeout=2).status_code == 200:
+                return proc
+        except httpx.HTTPError:
+            time.sleep(0.3)
+    proc.terminate()
+    raise SystemExit("the service did not start in 60 s")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--taps", type=int, default=5)
+    args = parser.parse_args()
+    chromium = shutil.which("chromium")
+    if chromium is None:
+        raise SystemExit("Debian's chromium is needed (apt-get install chromium)")
+    port = _free_port()
+    base = f"http://127.0.0.1:{port}"
+    with tempfile.TemporaryDirectory() as data:
+        proc = _serve(port, Path(data))
+        try:
+            page_s, api_s = [], []
+            with sync_playwright() as p:
+                browser = p.chromium.launch(executable_path=chromium, args=ARGS)
+                page = browser.new_page(viewport={"width": 800, "height": 1280})
+                page.goto(base + "/")
+                sent: list[dict[str, object]] = []
+                page.on(
+                    "request",
+                    lambda r: (
+                        sent.append(json.loads(r.post_data or "{}"))
+                        if r.url.endswith("/v1/max-load")
+                        else None
+                    ),
+                )
+                for k in range(args.taps):
+                    radius = f"{9.0 + 0.01 * (k + 1):.2f}"
+                    page.fill("#radius", radius)
+                    start = time.perf_counter()
+                    page.click("#go")
+                    page.wait_for_selector("#big", timeout=60_000)
+                    page.wait_for_function(
+                        "!document.querySelector('#out').hasAttribute('aria-busy')",
+                        timeout=60_000,
+                    )
+                    page_s.append(time.perf_counter() - start)
+                    body = {**sent[-1], "radius_m": float(radius) + 0.005}  # not cached either
+                    start = time.perf_counter()
+                    r = httpx.post(base + "/v1/max-load", json=body, timeout=60)
+                    api_s.append(time.perf_counter() - start)
+                    assert r.status_code == 200, r.text
+                browser.close()
+        finally:
+            proc.terminate()
+            proc.wait(timeout=30)
+    page_med, api_med = statistics.median(page_s), statistics.median(api_s)
+    print(f"tap to answer on the page (800 x 1280), {args.taps} taps: p50 {page_med * 1e3:.0f} ms")
+    print(f"the same request straight to the API: p50 {api_med * 1e3:.0f} ms")
+    print(f"the page's own cost: {(page_med - api_med) * 1e3:.0f} ms ({page_med / api_med:.2f}x)")
+
+
+if __name__ == "__main__":
+    main()
