@@ -107,9 +107,11 @@ def test_per_support_ground_is_used(client: httpx.Client, paper: dict[str, Any])
     answer = response.json()
     assert answer["inputs"]["ground"]["compressibility_mn_per_m3"] == [50, 20, 50, 50]
     assert answer["max_load_kg"] > 0 and answer["bracket_kg"][0] == answer["max_load_kg"]
-    nominal = client.post(MAX_LOAD, json=with_changes(envelope=False)).json()
-    assert answer["max_load_kg"] != nominal["max_load_kg"]  # the soft pad changes the answer
-    assert answer["static_support_force_n"] != paper["static_support_force_n"]
+    uniform = client.post(MAX_LOAD, json=with_changes(envelope=False)).json()
+    # the soft pad sheds static load through the frame's torsion to its diagonal (the answers
+    # may still agree within the 10 kg bracket)
+    soft, even = answer["static_support_force_n"], uniform["static_support_force_n"]
+    assert soft[1] < even[1] and soft[0] > even[0] and soft[2] > even[2]
 
 
 def test_ground_class_sets_compressibility_and_allowable(client: httpx.Client) -> None:

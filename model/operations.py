@@ -16,6 +16,10 @@ from model.emergency import EmergencyStop, stopped
 from model.errors import InputRangeError
 from model.layout import LENGTH, LUFF, ROPE, SLEW, TRAVEL
 
+# Bounds the model was built for, declared once: the request schemas take them from here.
+RAMP_RANGE_S = (0.1, 30.0)  # acceleration / deceleration ramps
+START_RANGE_S = (0.0, 120.0)  # when a drive starts after t = 0
+
 
 @dataclass(frozen=True)
 class Profile:
@@ -146,8 +150,11 @@ def _speed(
 
 def _ramp(field: str, given: float | None, default: float) -> float:
     r = default if given is None else given
-    if not 0.1 <= r <= 30.0:
-        raise InputRangeError(field, r, "0.1 to 30 s", "ramp time outside the modelled range")
+    lo, hi = RAMP_RANGE_S
+    if not lo <= r <= hi:
+        raise InputRangeError(
+            field, r, f"{lo:g} to {hi:g} s", "ramp time outside the modelled range"
+        )
     return r
 
 
@@ -209,9 +216,12 @@ def profiles(operations: tuple[Operation, ...], crane: CraneParameters) -> list[
             raise InputRangeError(
                 "operation", op.type, "one operation per drive", "the same drive appears twice"
             )
-        if not 0.0 <= op.start_s <= 120.0:
+        if not START_RANGE_S[0] <= op.start_s <= START_RANGE_S[1]:
             raise InputRangeError(
-                f"{where}.start_s", op.start_s, "0 to 120 s", "start time out of range"
+                f"{where}.start_s",
+                op.start_s,
+                f"{START_RANGE_S[0]:g} to {START_RANGE_S[1]:g} s",
+                "start time out of range",
             )
         seen.add(prof.coordinate)
         out.append(prof)

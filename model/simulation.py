@@ -32,7 +32,12 @@ from model.statics import (
     solve_static,
 )
 from model.types import Scenario
-from model.validated_range import check_configuration, check_operation_range, coordinate_bounds
+from model.validated_range import (
+    DURATION_RANGE_S,
+    check_configuration,
+    check_operation_range,
+    coordinate_bounds,
+)
 from model.variants import MODE_PRESCRIBED
 
 _STATUS = {
@@ -122,7 +127,7 @@ def initial_static(scenario: Scenario) -> StaticState:
 # and chassis transients decay (at the damping of the parameter set in use); the bound covers
 # every later time whatever the run-out. The search and /v1/simulate use the same run-out, so
 # the answer re-simulated shows the bound the search saw.
-MAX_DURATION_S = 600.0
+MAX_DURATION_S = DURATION_RANGE_S[1]
 RUN_OUT_MIN_S = 5.0
 RUN_OUT_SWAY_PERIODS = 1.0
 

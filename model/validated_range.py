@@ -17,6 +17,7 @@ if TYPE_CHECKING:
 
 COMPRESSIBILITY_MN_PER_M3 = (10.0, 250.0)  # paper: 30-100; Bowles' table: 5-128
 MAT_AREA_M2 = (0.05, 9.0)  # a single pad to a 3 m x 3 m mat
+DURATION_RANGE_S = (0.1, 600.0)  # simulated time of one simulation
 SLOPE_DEG = 2.0  # |alpha_1|, |alpha_2|: cranes are set up level within ~1 deg
 GROUND_DEFLECTION_MAX_M = 0.15  # linear subgrade reaction beyond this is not credible
 BEAM_DEFLECTION_MAX_M = 0.05

@@ -9,13 +9,26 @@ from typing_extensions import TypeAliasType
 
 from app.api.schemas.fields import Bounded, Items, StrictInput, shape_tag
 from model.emergency import STOP_RAMP_DEFAULT_S, EmergencyStop
-from model.operations import Driving, Hoisting, Luffing, Operation, Slewing, Static, Telescoping
+from model.operations import (
+    RAMP_RANGE_S,
+    START_RANGE_S,
+    Driving,
+    Hoisting,
+    Luffing,
+    Operation,
+    Slewing,
+    Static,
+    Telescoping,
+)
 
 Angle360 = Annotated[float, Bounded(-360.0, 360.0)]
-Ramp = Annotated[float, Bounded(0.1, 30.0)]
-StartTime = Annotated[float, Bounded(0.0, 120.0)]
-RAMP_TEXT = "Acceleration (= deceleration) ramp time, s, 0.1 to 30; null: the crane's default."
-START_TEXT = "Time the drive starts, s after t = 0, 0 to 120."
+Ramp = Annotated[float, Bounded(*RAMP_RANGE_S)]
+StartTime = Annotated[float, Bounded(*START_RANGE_S)]
+RAMP_TEXT = (
+    f"Acceleration (= deceleration) ramp time, s, {RAMP_RANGE_S[0]:g} to {RAMP_RANGE_S[1]:g}; "
+    "null: the crane's default."
+)
+START_TEXT = f"Time the drive starts, s after t = 0, {START_RANGE_S[0]:g} to {START_RANGE_S[1]:g}."
 
 
 class EmergencyStopIn(StrictInput):

@@ -28,7 +28,7 @@ from model.configuration import Configuration
 from model.crane import get_crane
 from model.operations import Operation, profiles
 from model.types import LiftQuery, Reserve, Scenario
-from model.validated_range import check_configuration
+from model.validated_range import DURATION_RANGE_S, check_configuration
 from model.variants import get_variant
 
 B_LO, B_HI = BOOM_LENGTH_RANGE_M
@@ -211,10 +211,11 @@ class SimulateIn(CommonIn):
         description="Payload (the model adds the hook block), kg, 0 to the crane's rated "
         f"capacity ({LOAD_MAX_KG:g} kg over the shipped cranes)."
     )
-    duration_s: Annotated[float, Bounded(0.1, 600.0)] | None = Field(
+    duration_s: Annotated[float, Bounded(*DURATION_RANGE_S)] | None = Field(
         default=None,
-        description="Simulated time, s, 0.1 to 600; null: the motion plus a run-out of 1.5 "
-        "load-sway periods (at least 5 s).",
+        description=f"Simulated time, s, {DURATION_RANGE_S[0]:g} to {DURATION_RANGE_S[1]:g}; "
+        "null: the motion plus a run-out of one load-sway period (at least 5 s), the run-out "
+        "the max-load search simulates before its hold bound.",
     )
     initial_sway_deg: tuple[SwayAngle, SwayAngle] = Field(
         default=(0.0, 0.0),
