@@ -1,0 +1,118 @@
+"""/healthz while the service refuses a storm of max-load requests with 503 (issue 10).
+
+Starts the service on loopback with one worker and a queue of one, then, side by side in one
+run: /healthz latency on the idle service, and while 32 clients hammer /v1/max-load for a
+bounded time (most get 503 + Retry-After). Prints p50 and p99 of both and the storm's status
+counts. Loopback only; stops by itself.
+Run: python -m benchmarks.bench_healthz_storm [--seconds S]
+"""
+
+from __future__ import annotations
+
+import argparse
+import asyncio
+import itertools
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from collections import Counter
+from pathlib import Path
+
+import httpx
+
+from benchmarks.bench_page import _free_port
+
+BODY = {
+    "radius_m": 9.0,
+    "boom_length_m": 14.0,
+    "ground": {"compressibility_mn_per_m3": 50.0, "mat_area_m2": 1.0},
+    "operation": {"type": "slewing", "angle_deg": 120.0, "speed_rad_per_s": 0.0675},
+    "envelope": False,
+}
+
+
+def _serve(port: int, data: Path) -> subprocess.Popen[bytes]:
+    env = {k: v for k, v in os.environ.items() if not k.startswith("CRANE_")}
+    env.update(
+        CRANE_PORT=str(port), CRANE_DATA_DIR=str(data), CRANE_WORKERS="1", CRANE_MAX_QUEUE="1"
+    )
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "app"], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL
+    )
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline:
+        try:
+            if httpx.get(f"http://127.0.0.1:{port}/readyz", timeout=2).status_code == 200:
+                return proc
+        except httpx.HTTPError:
+            time.sleep(0.3)
+    proc.terminate()
+    raise SystemExit("the service did not start in 60 s")
+
+
+async def _health(client: httpx.AsyncClient, n: int) -> list[float]:
+    times = []
+    for _ in range(n):
+        start = time.perf_counter()
+        r = await client.get("/healthz")
+        times.append(time.perf_counter() - start)
+        assert r.status_code == 200
+        await asyncio.sleep(0.01)
+    return times
+
+
+_SEQUENCE = itertools.count(1)  # shared by every client: no two ask the same thing
+
+
+async def _storm(client: httpx.AsyncClient, until: float, counts: Counter[int]) -> None:
+    while time.monotonic() < until:
+        k = next(_SEQUENCE)
+        body = {**BODY, "radius_m": 9.0 + k * 1e-4}  # never cached, never shared in flight
+        try:
+            r = await client.post("/v1/max-load", json=body)
+            counts[r.status_code] += 1
+        except httpx.HTTPError:
+            counts[0] += 1
+
+
+def _p(times: list[float], q: float) -> float:
+    return sorted(times)[min(len(times) - 1, int(q * len(times)))] * 1e3
+
+
+async def _run(base: str, seconds: float) -> None:
+    limits = httpx.Limits(max_connections=64)
+    async with httpx.AsyncClient(base_url=base, timeout=30, limits=limits) as client:
+        idle = await _health(client, 200)
+        counts: Counter[int] = Counter()
+        until = time.monotonic() + seconds
+        storm = [asyncio.create_task(_storm(client, until, counts)) for _ in range(32)]
+        await asyncio.sleep(1.0)  # the storm is under way
+        loaded = await _health(client, 200)
+        await asyncio.gather(*storm)
+    print(f"/healthz idle: p50 {statistics.median(idle) * 1e3:.1f} ms, p99 {_p(idle, 0.99):.1f} ms")
+    print(
+        f"/healthz during the storm: p50 {statistics.median(loaded) * 1e3:.1f} ms, "
+        f"p99 {_p(loaded, 0.99):.1f} ms (target p99 < 100 ms)"
+    )
+    print(f"storm of 32 clients for {seconds:.0f} s: status counts {dict(sorted(counts.items()))}")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--seconds", type=float, default=10.0)
+    args = parser.parse_args()
+    port = _free_port()
+    with tempfile.TemporaryDirectory() as data:
+        proc = _serve(port, Path(data))
+        try:
+            asyncio.run(_run(f"http://127.0.0.1:{port}", args.seconds))
+        finally:
+            proc.terminate()
+            proc.wait(timeout=30)
+
+
+if __name__ == "__main__":
+    main()
