@@ -24,26 +24,33 @@ from model.envelope import case_query, cases, nominal_case, worst_stop_asked
 from model.operations import Slewing, profiles
 from model.probe import allowable_kpa, peak_support_force_n
 from model.static_limits import static_limits_of
-from model.statics import solve_for_radius
-from model.types import CaseAnswer, EnvelopeCase, LiftQuery, MaxLoadAnswer
+from model.types import CaseAnswer, EnvelopeCase, LiftQuery, MaxLoadAnswer, StaticLimits
+
+
+def _limit_of(limits: StaticLimits) -> float:
+    """The static ranking value of a case: its static lift-off or strength or capacity, kg."""
+    lift = limits.lift_off_kg if math.isfinite(limits.lift_off_kg) else math.inf
+    return min(lift, limits.capacity_kg, limits.structural_kg)
 
 
 def _screen_kg(q: LiftQuery) -> float:
-    limits, _ = static_limits_of(q, refine=False)
-    lift = limits.lift_off_kg if math.isfinite(limits.lift_off_kg) else math.inf
-    return min(lift, limits.capacity_kg, limits.structural_kg)
+    return _limit_of(static_limits_of(q, refine=False)[0])
 
 
 def max_load(q: LiftQuery) -> MaxLoadAnswer:
     """The maximum permitted load (kg) over the query's uncertainty box, with its evidence."""
     started = time.perf_counter()
-    solve_for_radius(q.config, q.radius_m, q.boom_length_m)  # geometry errors first, clearly
-    box = _with_stop_moments(q, cases(q))
+    box = _with_stop_moments(q, cases(q))  # geometry errors surface here, or in search_case
     queries = [case_query(q, c) for c in box]
-    screens = [_screen_kg(cq) for cq in queries]
+    if len(box) == 1:  # nothing to rank: the search's own static limits stand for the screen
+        best = search_case(queries[0])
+        screens = [_limit_of(best.static_limits)]
+    else:
+        screens = [_screen_kg(cq) for cq in queries]
     order = sorted(range(len(box)), key=lambda k: screens[k])
     first = order[0]
-    best = search_case(queries[first])
+    if len(box) > 1:
+        best = search_case(queries[first])
     best_k = first
     simulations = best.simulations
     done: dict[int, CaseAnswer] = {
