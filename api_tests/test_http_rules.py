@@ -3,10 +3,13 @@
 from __future__ import annotations
 
 import json
+import time
+from concurrent.futures import ThreadPoolExecutor
 
 import httpx
+import pytest
 
-from api_tests.conftest import PAPER_SLEWING
+from api_tests.conftest import PAPER_SLEWING, Server
 
 
 def test_head_on_get_routes_has_the_headers_and_no_body(client: httpx.Client) -> None:
@@ -44,3 +47,24 @@ def test_json_with_a_charset_is_accepted(client: httpx.Client) -> None:
         headers={"content-type": "application/json; charset=utf-8"},
     )
     assert r.status_code == 422, r.text
+
+
+@pytest.mark.slow
+def test_a_busy_pool_refuses_computing_requests_before_reading_them(small_server: Server) -> None:
+    """Worker and queue held by two hanging computations: a max-load gets the busy 503 before
+    its body is parsed (even an invalid one), while /healthz answers; afterwards the same body
+    is parsed again and refused with 422."""
+    invalid = {**PAPER_SLEWING, "radius_m": 999.0}
+    with ThreadPoolExecutor(2) as hold, small_server.client() as client:
+        hanging = [hold.submit(client.post, "/v1/_test/hang") for _ in range(2)]
+        deadline = time.monotonic() + 5
+        refused = client.post("/v1/max-load", json=invalid)
+        while refused.status_code != 503 and time.monotonic() < deadline:
+            time.sleep(0.05)
+            refused = client.post("/v1/max-load", json=invalid)
+        assert refused.status_code == 503, refused.text
+        assert refused.json()["error"] == "busy" and int(refused.headers["retry-after"]) >= 1
+        assert client.get("/healthz").status_code == 200
+        for h in hanging:
+            h.result(timeout=30)
+        assert client.post("/v1/max-load", json=invalid).status_code == 422

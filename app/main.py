@@ -50,11 +50,13 @@ def create_app(
     app.include_router(docs.router)
     app.include_router(build_v1_router(settings, advice.router, *extra_routers))
     app.mount("/static", StaticFiles(directory=docs.STATIC_DIR), name="static")
-    # Middleware: the last added is the outermost. Order: log -> HTTP rules -> gzip -> CORS ->
-    # key -> size.
+    # Middleware: the last added is the outermost. Order: log -> gzip -> CORS -> key -> HTTP
+    # rules -> size.
     app.add_middleware(
         BodyLimitMiddleware, max_bytes=settings.max_body_bytes, timeout_s=settings.body_timeout_s
     )
+    # HEAD as GET without a body; 415 and a busy pool's 503 before the body is parsed
+    app.add_middleware(HttpRulesMiddleware)
     app.add_middleware(ApiKeyMiddleware, api_keys=settings.api_keys)
     if settings.cors_origins:
         app.add_middleware(
@@ -65,7 +67,6 @@ def create_app(
             expose_headers=["Location", "Retry-After", "X-Request-ID"],
         )
     app.add_middleware(GZipMiddleware, minimum_size=1024)
-    app.add_middleware(HttpRulesMiddleware)  # HEAD as GET without a body; 415 before parsing
     app.add_middleware(RequestLogMiddleware)
     return app
 

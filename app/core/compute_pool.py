@@ -91,6 +91,12 @@ class ComputePool:
 
     # -- public API ------------------------------------------------------------------------
 
+    def busy(self) -> PoolBusy | None:
+        """The refusal an interactive request would get now (None: it would be admitted)."""
+        if self._closed or (self._idle.empty() and self._waiting >= self.max_queue):
+            return PoolBusy(self._retry_after(), self._waiting, self.max_queue)
+        return None
+
     async def submit(
         self,
         fn: Callable[[Unpack[Ts]], R],

@@ -91,14 +91,19 @@ async def _model_refused(request: Request, exc: Exception) -> JSONResponse:
     return error_response(request, 422, "invalid_input", [refused_input(exc)])
 
 
-async def _service(request: Request, exc: Exception) -> JSONResponse:
-    assert isinstance(exc, ServiceError)
+def service_error_response(request: Request, exc: ServiceError) -> JSONResponse:
+    """The stable body and headers (e.g. Retry-After) of a service failure."""
     if exc.status >= 504 or exc.code == "worker_died":
         log.warning("%s: %s", exc.code, exc.detail())
     body = exc.body()
     return error_response(
         request, exc.status, body.pop("error"), body.pop("detail"), exc.headers(), **body
     )
+
+
+async def _service(request: Request, exc: Exception) -> JSONResponse:
+    assert isinstance(exc, ServiceError)
+    return service_error_response(request, exc)
 
 
 async def _http(request: Request, exc: Exception) -> JSONResponse:

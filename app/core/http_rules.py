@@ -1,14 +1,18 @@
 """HTTP rules every route keeps: HEAD answers like GET without a body; a request body that is
-not JSON gets 415 (before any parsing), with the service's error body and request id."""
+not JSON gets 415 (before any parsing); a computing request that the pool would refuse gets its
+503 before its body is read or parsed, so that a storm of refusals costs the event loop little
+and /healthz stays fast. All with the service's error body and request id."""
 
 from __future__ import annotations
 
 from starlette.requests import Request
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
-from app.core.errors import error_response
+from app.core.errors import error_response, service_error_response
 
 _BODY_METHODS = {"POST", "PUT", "PATCH"}
+# interactive computing routes: refused early when every worker is busy and the queue is full
+_COMPUTING = {"/v1/max-load", "/v1/simulate", "/v1/simulate/plot", "/v1/capacity-around"}
 
 
 def _is_json(content_type: str) -> bool:
@@ -38,6 +42,12 @@ class HttpRulesMiddleware:
                     "send the request body as JSON with 'Content-Type: application/json'",
                 )
                 await response(scope, receive, send)
+                return
+        if method == "POST" and scope["path"] in _COMPUTING:
+            pool = getattr(scope["app"].state, "pool", None) if "app" in scope else None
+            refusal = pool.busy() if pool is not None else None
+            if refusal is not None:
+                await service_error_response(Request(scope), refusal)(scope, receive, send)
                 return
         if method != "HEAD":
             await self.app(scope, receive, send)
