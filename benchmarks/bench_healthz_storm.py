@@ -13,10 +13,7 @@ from __future__ import annotations
 import argparse
 import asyncio
 import itertools
-import os
 import statistics
-import subprocess
-import sys
 import tempfile
 import time
 from collections import Counter
@@ -25,7 +22,7 @@ from pathlib import Path
 
 import httpx
 
-from benchmarks.bench_page import _free_port
+from benchmarks.live_service import free_port, serve
 
 BODY = {
     "radius_m": 9.0,
@@ -34,25 +31,6 @@ BODY = {
     "operation": {"type": "slewing", "angle_deg": 120.0, "speed_rad_per_s": 0.0675},
     "envelope": False,
 }
-
-
-def _serve(port: int, data: Path) -> subprocess.Popen[bytes]:
-    env = {k: v for k, v in os.environ.items() if not k.startswith("CRANE_")}
-    env.update(
-        CRANE_PORT=str(port), CRANE_DATA_DIR=str(data), CRANE_WORKERS="1", CRANE_MAX_QUEUE="1"
-    )
-    proc = subprocess.Popen(
-        [sys.executable, "-m", "app"], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL
-    )
-    deadline = time.monotonic() + 60
-    while time.monotonic() < deadline:
-        try:
-            if httpx.get(f"http://127.0.0.1:{port}/readyz", timeout=2).status_code == 200:
-                return proc
-        except httpx.HTTPError:
-            time.sleep(0.3)
-    proc.terminate()
-    raise SystemExit("the service did not start in 60 s")
 
 
 def _health(base: str, n: int) -> list[float]:
@@ -121,9 +99,9 @@ def main() -> None:
     parser.add_argument("--seconds", type=float, default=10.0)
     parser.add_argument("--clients", type=int, default=32)
     args = parser.parse_args()
-    port = _free_port()
+    port = free_port()
     with tempfile.TemporaryDirectory() as data:
-        proc = _serve(port, Path(data))
+        proc = serve(port, Path(data), CRANE_WORKERS="1", CRANE_MAX_QUEUE="1")
         try:
             _run(f"http://127.0.0.1:{port}", args.seconds, args.clients)
         finally:

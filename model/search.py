@@ -45,13 +45,12 @@ def max_load(q: LiftQuery) -> MaxLoadAnswer:
     if len(box) == 1:  # nothing to rank: the search's own static limits stand for the screen
         best = search_case(queries[0])
         screens = [_limit_of(best.static_limits)]
+        order = [0]
     else:
         screens = [_screen_kg(cq) for cq in queries]
-    order = sorted(range(len(box)), key=lambda k: screens[k])
-    first = order[0]
-    if len(box) > 1:
-        best = search_case(queries[first])
-    best_k = first
+        order = sorted(range(len(box)), key=lambda k: screens[k])
+        best = search_case(queries[order[0]])
+    first = best_k = order[0]
     simulations = best.simulations
     done: dict[int, CaseAnswer] = {
         first: CaseAnswer(

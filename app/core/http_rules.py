@@ -5,6 +5,7 @@ and /healthz stays fast. All with the service's error body and request id."""
 
 from __future__ import annotations
 
+from starlette.datastructures import Headers
 from starlette.requests import Request
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
@@ -31,7 +32,7 @@ class HttpRulesMiddleware:
             await self.app(scope, receive, send)
             return
         method = scope["method"]
-        headers = {k.decode("latin-1").lower(): v.decode("latin-1") for k, v in scope["headers"]}
+        headers = Headers(scope=scope)
         if method in _BODY_METHODS and scope["path"].startswith("/v1/"):
             has_body = headers.get("content-length", "0") != "0" or "transfer-encoding" in headers
             if has_body and not _is_json(headers.get("content-type", "")):
