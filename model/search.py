@@ -141,7 +141,7 @@ def _with_mat_advice(answer: MaxLoadAnswer, q: LiftQuery) -> tuple[MaxLoadAnswer
     return advised, simulations
 
 
-def _with_envelope(
+def _with_envelope(  # what the envelope cost is nominal_max_load_kg, not a warning
     best: MaxLoadAnswer,
     governing: EnvelopeCase,
     nominal: MaxLoadAnswer,
@@ -149,16 +149,9 @@ def _with_envelope(
     simulations: int,
     started: float,
 ) -> MaxLoadAnswer:
-    warnings = list(best.warnings)
-    if len(table) > 1 and nominal.max_load_kg > best.max_load_kg:
-        warnings.append(
-            f"the uncertainty envelope governs: {best.max_load_kg:.0f} kg at '{governing.label}' "
-            f"against {nominal.max_load_kg:.0f} kg with nominal parameters"
-        )
     return replace(
         best,
         simulations=simulations,
-        warnings=warnings,
         elapsed_s=time.perf_counter() - started,
         governing_case=governing,
         nominal_max_load_kg=nominal.max_load_kg,
