@@ -29,7 +29,9 @@ from app.core.pool_worker import Task
 
 CHART = "/v1/load-chart"
 BODY = {**without(PAPER_SLEWING, "radius_m", "boom_length_m"),
-        "radii_m": [5.0, 7.0, 9.0], "boom_lengths_m": [10.0, 12.0, 14.0]}  # fmt: skip
+        "radii_m": [5.5, 7.5, 8.5], "boom_lengths_m": [10.0, 12.0, 14.0]}  # fmt: skip
+# radii no other test asks for: the shared server caches cells, and test_load_chart needs its
+# job still running when it first looks
 CLOSE_TIMEOUT_S = 30
 
 
