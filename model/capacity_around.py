@@ -2,14 +2,8 @@
 
 Two curves, each read on the safe side between its samples (docs/capacity_around.md):
 
-- Static hold (no motion): the static lift-off load at each slew angle, capped by the crane's
-  capacity, the minimum over the uncertainty box's cases (model/envelope.py). A cheap affine scan
-  (model.static_limits.sweep, every SCAN_STEP_DEG, every case) locates the troughs and the cases
-  that can govern; the values returned are exact static solves (model.static_limits
-  .static_liftoff at that single angle) every STATIC_STEP_DEG, plus every trough refined to a
-  continuous minimum (static_limits_of on the trough's neighbourhood). Between two samples the
-  curve has no trough (they are all samples), so it is monotone there and the LOWER NEIGHBOUR is
-  a safe reading.
+- Static hold (no motion): model/static_hold.py (exact static solves every few degrees plus
+  every trough, the minimum over the uncertainty box; the lower neighbour is a safe reading).
 - Planned motion: model.search.max_load with the motion starting at each sampled angle (for a
   slewing operation the angle is where the slew starts; the motion then passes
   [start, start + travel]); samples every ``motion_step_deg`` plus the angle asked, the static
@@ -27,182 +21,25 @@ time budget, else refused.
 
 from __future__ import annotations
 
-import math
 import time
-from dataclasses import dataclass, field, replace
+from dataclasses import replace
 
 import numpy as np
 
-from model.envelope import case_query, cases
+from model.capacity_types import AngleLoad, CapacityAround, MotionSample
 from model.errors import InputRangeError
 from model.operations import Slewing
 from model.search import max_load
-from model.static_limits import capacity_kg, static_liftoff, static_limits_of, sweep
+from model.static_hold import STATIC_STEP_DEG, norm_deg, static_along_path, static_hold
+from model.static_limits import capacity_kg
 from model.types import LiftQuery, MaxLoadAnswer
 
-SCAN_STEP_DEG = 5.0  # affine scan: troughs and governing cases
-STATIC_STEP_DEG = 10.0  # exact static samples
 MOTION_STEPS_DEG = (30.0, 45.0, 60.0, 90.0)  # dynamic samples: the finest that fits the budget
-CANDIDATE_MARGIN = 0.03  # cases within 3 % of the lowest affine value are solved exactly
 SAME_ANGLE_DEG = 0.5
-
-
-@dataclass(frozen=True)
-class AngleLoad:
-    """The permitted load at one slew angle (deg, 0 over the rear, 90 over the right side)."""
-
-    slew_deg: float
-    max_load_kg: float
-    limit: str
-    governing_support: int | None
-    source: str  # "sample", "trough (refined)", "read between samples"
-
-
-@dataclass(frozen=True)
-class MotionSample:
-    """max_load with the motion starting at ``slew_start_deg``: the search's own answer."""
-
-    slew_start_deg: float
-    source: str  # "grid", "asked", "static minimum", "slew ends at the static minimum"
-    max_load_kg: float
-    limit: str
-    governing_support: int | None
-    bracket_kg: tuple[float, float | None]
-    nominal_max_load_kg: float | None
-    governing_case_label: str | None
-    static_along_path_kg: float  # the static hold capacity along the motion's path
-    simulations: int
-    elapsed_s: float
-
-
-@dataclass(frozen=True)
-class CapacityAround:
-    static_hold: list[AngleLoad]
-    static_minimum: AngleLoad
-    motion: list[MotionSample]
-    motion_band: list[AngleLoad]  # the motion's safe reading at every static angle
-    angle_is_slew_start: bool  # True for a slewing operation: the motion starts at the angle
-    slew_travel_deg: float
-    static_step_deg: float
-    motion_step_deg: float
-    capacity_kg: float
-    simulations: int
-    elapsed_s: float
-    versions: dict[str, str]
-    warnings: list[str] = field(default_factory=list)
-
-
-def _norm(a: float) -> float:
-    return float(a % 360.0)
 
 
 def _travel_deg(q: LiftQuery) -> float:
     return float(sum(op.angle_deg for op in q.operations if isinstance(op, Slewing)))
-
-
-# --- the static hold ------------------------------------------------------------------------
-
-
-def _affine_lowest(q: LiftQuery, case_q: LiftQuery, angles: np.ndarray) -> np.ndarray:
-    """(angles, 4): affine estimate of each support's static lift-off load, kg."""
-    sw = sweep(case_q.config, q.radius_m, q.boom_length_m, angles, q.rope_length_m)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        roots = np.where(
-            sw.slope_n_per_kg < 0,
-            (q.reserve.force_n - sw.forces_unloaded_n) / sw.slope_n_per_kg,
-            np.inf,
-        )
-    return np.asarray(np.maximum(roots, 0.0))
-
-
-def _exact_at(q: LiftQuery, case_q: LiftQuery, angle: float) -> tuple[float, int]:
-    sw = sweep(case_q.config, q.radius_m, q.boom_length_m, np.array([angle]), q.rope_length_m)
-    kg, _, support = static_liftoff(
-        case_q.config, q.radius_m, q.boom_length_m, sw, q.reserve.force_n, q.rope_length_m
-    )
-    return float(kg), support
-
-
-def _limited(angle: float, lift_kg: float, support: int, cap: float, source: str) -> AngleLoad:
-    if lift_kg >= cap:
-        return AngleLoad(angle, cap, "capacity", None, source)
-    if lift_kg <= 0.0:
-        return AngleLoad(angle, 0.0, "unstable", support, source)
-    return AngleLoad(angle, lift_kg, "lift-off", support, source)
-
-
-def static_hold(q: LiftQuery) -> tuple[list[AngleLoad], AngleLoad]:
-    """The static hold capacity every STATIC_STEP_DEG plus its refined troughs, and its minimum."""
-    full = replace(q, operations=(Slewing(angle_deg=360.0),), slew_start_deg=0.0)
-    box = [case_query(full, c) for c in cases(full)]
-    scan = np.arange(0.0, 360.0, SCAN_STEP_DEG)
-    per_case = np.stack([_affine_lowest(q, cq, scan).min(axis=1) for cq in box])  # (cases, n)
-    lowest = per_case.min(axis=0)
-    cap = capacity_kg(q.config)
-
-    def candidates(k: int) -> list[int]:
-        return [c for c in range(len(box)) if per_case[c, k] <= lowest[k] * (1 + CANDIDATE_MARGIN)]
-
-    samples: dict[float, AngleLoad] = {}
-    every = round(STATIC_STEP_DEG / SCAN_STEP_DEG)
-    for k in range(0, len(scan), every):
-        found = [_exact_at(q, box[c], float(scan[k])) for c in candidates(k)]
-        kg, support = min(found)
-        samples[float(scan[k])] = _limited(float(scan[k]), kg, support, cap, "sample")
-    n = len(scan)
-    troughs = [
-        k
-        for k in range(n)
-        if math.isfinite(lowest[k])
-        and lowest[k] <= lowest[(k - 1) % n]
-        and lowest[k] < lowest[(k + 1) % n]
-    ]
-    for k in troughs:
-        start = float(scan[k]) - SCAN_STEP_DEG
-        best: tuple[float, float, int] | None = None
-        for c in candidates(k):
-            window = replace(
-                box[c], operations=(Slewing(angle_deg=2 * SCAN_STEP_DEG),), slew_start_deg=start
-            )
-            limits, _ = static_limits_of(window)
-            kg_c = float(limits.lift_off_kg)
-            if best is None or kg_c < best[0]:
-                best = (kg_c, _norm(limits.lift_off_slew_deg), limits.lift_off_support)
-        assert best is not None
-        kg, angle, support = best
-        key = round(angle, 3)
-        if key in samples and samples[key].max_load_kg <= min(kg, cap):
-            continue
-        samples[key] = _limited(key, kg, support, cap, "trough (refined)")
-    curve = sorted(samples.values(), key=lambda s: s.slew_deg)
-    minimum = min(curve, key=lambda s: s.max_load_kg)
-    return curve, minimum
-
-
-def read_lower_neighbour(curve: list[AngleLoad], angle: float) -> AngleLoad:
-    """The safe reading of a curve at ``angle``: the sample there, else the lower neighbour."""
-    a = _norm(angle)
-    angles = [s.slew_deg for s in curve]
-    for s in curve:
-        if abs(s.slew_deg - a) < 1e-9:
-            return s
-    after = next((i for i, x in enumerate(angles) if x > a), 0)
-    lo, hi = curve[after - 1], curve[after]
-    low = lo if lo.max_load_kg <= hi.max_load_kg else hi
-    return replace(low, slew_deg=a, source="read between samples")
-
-
-def static_along_path(curve: list[AngleLoad], start: float, travel: float) -> float:
-    """The lowest safe reading of the static curve over the arc [start, start + travel]."""
-    ends = [read_lower_neighbour(curve, start), read_lower_neighbour(curve, start + travel)]
-    lo, hi = sorted((start, start + travel))
-    inside = [
-        s for s in curve if any(lo <= s.slew_deg + turn <= hi for turn in (-720, -360, 0, 360))
-    ]
-    return min(s.max_load_kg for s in ends + inside)
-
-
-# --- the planned motion ---------------------------------------------------------------------
 
 
 def _sample(
@@ -283,14 +120,14 @@ def capacity_around(
     started = time.perf_counter()
     travel = _travel_deg(q)
     curve, minimum = static_hold(q)
-    first = [(_norm(minimum.slew_deg), "static minimum")]
-    asked = _norm(q.slew_start_deg)
+    first = [(norm_deg(minimum.slew_deg), "static minimum")]
+    asked = norm_deg(q.slew_start_deg)
     if _is_new(asked, [a for a, _ in first]):
         first.append((asked, "asked"))
     else:
         first[0] = (first[0][0], "asked; static minimum")
-    if travel and _is_new(_norm(minimum.slew_deg - travel), [a for a, _ in first]):
-        first.append((_norm(minimum.slew_deg - travel), "slew ends at the static minimum"))
+    if travel and _is_new(norm_deg(minimum.slew_deg - travel), [a for a, _ in first]):
+        first.append((norm_deg(minimum.slew_deg - travel), "slew ends at the static minimum"))
     motion: list[MotionSample] = []
     versions: dict[str, str] = {}
     for angle, source in first[:2]:
