@@ -26,6 +26,7 @@ Limit = Literal[
     "validated-range",
     "unstable",
 ]
+HoistingClass = Literal["HC1", "HC2", "HC3", "HC4"]  # EN 13001-2 (phi_2: static_limits)
 
 
 @dataclass(frozen=True)
@@ -84,7 +85,7 @@ class LiftQuery:
     # The load the planner means to lift, kg: mat advice aims at it (None: the lift-off limit).
     planned_load_kg: float | None = None
     # EN 13001-2 hoisting class for phi_2 of a lift off the ground (HC1 to HC4)
-    hoisting_class: Literal["HC1", "HC2", "HC3", "HC4"] = "HC2"
+    hoisting_class: HoistingClass = "HC2"
 
 
 @dataclass(frozen=True)

@@ -1,5 +1,5 @@
 """What the web process knows about the model without loading it: the shipped cranes, ground
-classes and variants, the bounds the request schemas quote, and the identity of the model.
+classes and variants, and the identity of the model (the request bounds: ``model.bounds``).
 
 Imports the light model modules only (parameter sets, ground classes, variants, layout); the
 compiled model is never loaded here (import contract in pyproject.toml).
@@ -12,7 +12,7 @@ from typing import Any
 from model.crane import DEFAULT_CRANE_ID, CraneParameters, catalogue, get_crane
 from model.ground import GROUND_CLASSES
 from model.layout import COORDINATES, INPUTS_SHA256, SUPPORT_NAMES
-from model.validated_range import COMPRESSIBILITY_MN_PER_M3, SLOPE_DEG
+from model.validated_range import COMPRESSIBILITY_MN_PER_M3
 from model.variants import VARIANTS
 from model.version import CODE_VERSION
 
@@ -21,14 +21,6 @@ CRANE_IDS: tuple[str, ...] = tuple(CRANES)
 DEFAULT_CRANE = DEFAULT_CRANE_ID
 GROUND_CLASS_NAMES: tuple[str, ...] = tuple(GROUND_CLASSES)
 VARIANT_NAMES: tuple[str, ...] = tuple(VARIANTS)
-COMPRESSIBILITY_RANGE: tuple[float, float] = COMPRESSIBILITY_MN_PER_M3
-SLOPE_MAX_DEG: float = SLOPE_DEG
-# Envelopes over the shipped cranes (the schemas' bounds; each crane's own range is the model's).
-BOOM_LENGTH_RANGE_M = (
-    min(c["boom_length_min_m"] for c in CRANES.values()),
-    max(c["boom_length_max_m"] for c in CRANES.values()),
-)
-LOAD_MAX_KG: float = max(c["rated_capacity_kg"] for c in CRANES.values())
 SUPPORT_IDS: tuple[str, ...] = tuple(f"S{i}" for i in range(len(SUPPORT_NAMES)))
 SERIES_NAMES: tuple[str, ...] = tuple(name for name, _, _ in COORDINATES) + SUPPORT_IDS
 CACHE_VERSION = "|".join([f"inputs={INPUTS_SHA256}"] + [f"{c.crane_id}@{c.version}" for c in

@@ -16,13 +16,12 @@ import numpy as np
 from app.services import plotting
 from app.services.catalogue import SUPPORT_IDS, model_identity, support_id
 from app.services.tasks import SimulationRun
+from model.bounds import DURATION_S, MAX_SAMPLES
 from model.errors import InputRangeError
 from model.layout import COORDINATES, ROPE, SUPPORT_NAMES
 from model.operations import profiles
 from model.simulation import SimulationResult, default_duration_s, initial_static, simulate
 
-MAX_SAMPLES = 20_000
-MAX_DURATION_S = 600.0
 LIFTOFF_NOTE = (
     "The simulation stops at the first lift-off of a support: after it the support model "
     "(linear ground springs) is no longer valid, so no later motion is reported."
@@ -51,11 +50,11 @@ def run(job: SimulationRun) -> tuple[SimulationResult, float]:
     if duration is None:
         motion = profiles(scenario.operations, scenario.config.crane)
         duration = default_duration_s(scenario, motion, float(static.q[ROPE]))
-        if duration > MAX_DURATION_S:
+        if duration > DURATION_S.hi:
             raise InputRangeError(
                 "operation",
                 round(duration, 1),
-                f"operations lasting at most {MAX_DURATION_S:g} s (motion plus run-out)",
+                f"operations lasting at most {DURATION_S.hi:g} s (motion plus run-out)",
                 "the operation takes too long to simulate: shorten it or move faster",
             )
     samples = math.floor(duration / dt + 1e-9) + 1

@@ -1,9 +1,10 @@
 """Building blocks of the request schemas: strict objects and numbers that carry their range.
 
-Every bound is written once, as ``Field`` constraints (so the OpenAPI document shows it), and the
-same numbers travel in pydantic's error context as ``allowed`` (so a 422 names the range without
-reading the OpenAPI document back). Union members are tagged ``<name>``: the 422 handler drops
-such parts from an error's location, so the field path is the one the client wrote.
+Every bound is the model's (``model.bounds``), applied by ``Bounded.of`` as ``Field``
+constraints (so the OpenAPI document shows it); the same numbers travel in pydantic's error
+context as ``allowed`` (so a 422 names the range without reading the OpenAPI document back).
+Union members are tagged ``<name>``: the 422 handler drops such parts from an error's location,
+so the field path is the one the client wrote.
 """
 
 from __future__ import annotations
@@ -26,6 +27,8 @@ from pydantic import (
 )
 from pydantic.types import AllowInfNan
 from pydantic_core import InitErrorDetails, PydanticCustomError
+
+from model.bounds import Bound
 
 
 def _with_allowed(text: str) -> WrapValidator:
@@ -69,6 +72,11 @@ class Bounded(GroupedMetadata):
             yield AllowInfNan(False)
         yield _with_allowed(f"{noun}, {low} <= {_fmt(self.hi)}")
 
+    @classmethod
+    def of(cls, bound: Bound) -> Bounded:
+        """The model's bound (``model.bounds``) as a strict request number."""
+        return cls(bound.lo, bound.hi, above=bound.above)
+
 
 @dataclass(frozen=True)
 class Items(GroupedMetadata):
@@ -83,6 +91,10 @@ class Items(GroupedMetadata):
         yield MinLen(self.lo)
         yield MaxLen(self.hi)
         yield _with_allowed(f"a list of {size} items, each {self.what}")
+
+    @classmethod
+    def of(cls, lo: int, hi: int, bound: Bound) -> Items:
+        return cls(lo, hi, bound.span)
 
 
 def distinct(values: list[float]) -> list[float]:

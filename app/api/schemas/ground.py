@@ -8,17 +8,16 @@ from pydantic import ConfigDict, Discriminator, Field, Tag, model_validator
 from pydantic_core import PydanticCustomError
 
 from app.api.schemas.fields import Bounded, Items, OneOf, StrictInput, shape_tag
-from app.services.catalogue import COMPRESSIBILITY_RANGE, GROUND_CLASS_NAMES
+from app.services.catalogue import GROUND_CLASS_NAMES
+from model.bounds import ALLOWABLE_KPA, COMPRESSIBILITY, MAT_AREA
 from model.ground import GROUND_CLASSES
 from model.types import GroundRange
-from model.validated_range import MAT_AREA_M2
 
-C_LO, C_HI = COMPRESSIBILITY_RANGE
-Compressibility = Annotated[float, Bounded(C_LO, C_HI)]
-C_TEXT = f"MN/m3, {C_LO:g} to {C_HI:g} (the range the model was validated for)"
+Compressibility = Annotated[float, Bounded.of(COMPRESSIBILITY)]
+C_TEXT = f"{COMPRESSIBILITY} (the range the model was validated for)"
 Quad = tuple[float, float, float, float]
-MatArea = Annotated[float, Bounded(MAT_AREA_M2[0], MAT_AREA_M2[1])]
-Allowable = Annotated[float, Bounded(20.0, 5000.0)]
+MatArea = Annotated[float, Bounded.of(MAT_AREA)]
+Allowable = Annotated[float, Bounded.of(ALLOWABLE_KPA)]
 
 
 class RangeIn(StrictInput):
@@ -65,7 +64,7 @@ def _one_required(schema: dict[str, Any]) -> None:
 MatAreaInput = Annotated[
     Annotated[MatArea, Tag("<number>")]
     | Annotated[
-        Annotated[list[MatArea], Items(4, 4, f"{MAT_AREA_M2[0]:g} to {MAT_AREA_M2[1]:g} m2")],
+        Annotated[list[MatArea], Items.of(4, 4, MAT_AREA)],
         Tag("<list>"),
     ],
     Discriminator(shape_tag({list: "<list>"}, "<number>")),
@@ -93,16 +92,16 @@ class GroundIn(StrictInput):
 
     allowable_bearing_kpa: Allowable | None = Field(
         default=None,
-        description="Allowable bearing pressure of the ground, kPa, 20 to 5000 (a geotechnical "
+        description=f"Allowable bearing pressure of the ground, {ALLOWABLE_KPA} (a geotechnical "
         "figure for the site). Overrides the class's; without either it is derived from each "
         "support's compressibility as 1000 c_p / 120 (Bowles, safety factor 3).",
     )
     mat_area_m2: MatAreaInput | None = Field(
         default=None,
-        description=f"Area of the mat (load spreader) under each support, m2, {MAT_AREA_M2[0]:g} "
-        f"to {MAT_AREA_M2[1]:g}: one number for all four or a list [S0..S3]. It replaces the "
-        "pad area in the ground stiffness (c_t = c_p x area) and the bearing pressure. null: "
-        "the bare outrigger pads (0.4 m across) or tyres.",
+        description=f"Area of the mat (load spreader) under each support, {MAT_AREA}: one "
+        "number for all four or a list [S0..S3]. It replaces the pad area in the ground "
+        "stiffness (c_t = c_p x area) and the bearing pressure. null: the bare outrigger pads "
+        "(0.4 m across) or tyres.",
     )
 
     @model_validator(mode="after")

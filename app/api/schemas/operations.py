@@ -8,10 +8,9 @@ from pydantic import Discriminator, Field, Tag
 from typing_extensions import TypeAliasType
 
 from app.api.schemas.fields import Bounded, Items, StrictInput, shape_tag
+from model import bounds
 from model.emergency import STOP_RAMP_DEFAULT_S, EmergencyStop
 from model.operations import (
-    RAMP_RANGE_S,
-    START_RANGE_S,
     Driving,
     Hoisting,
     Luffing,
@@ -21,28 +20,27 @@ from model.operations import (
     Telescoping,
 )
 
-Angle360 = Annotated[float, Bounded(-360.0, 360.0)]
-Ramp = Annotated[float, Bounded(*RAMP_RANGE_S)]
-StartTime = Annotated[float, Bounded(*START_RANGE_S)]
-RAMP_TEXT = (
-    f"Acceleration (= deceleration) ramp time, s, {RAMP_RANGE_S[0]:g} to {RAMP_RANGE_S[1]:g}; "
-    "null: the crane's default."
-)
-START_TEXT = f"Time the drive starts, s after t = 0, {START_RANGE_S[0]:g} to {START_RANGE_S[1]:g}."
+Angle360 = Annotated[float, Bounded.of(bounds.SLEW_ANGLE_DEG)]
+Ramp = Annotated[float, Bounded.of(bounds.RAMP_S)]
+StartTime = Annotated[float, Bounded.of(bounds.START_S)]
+RAMP_TEXT = f"Acceleration (= deceleration) ramp time, {bounds.RAMP_S}; null: the crane's default."
+START_TEXT = f"Time the drive starts, s after t = 0, {bounds.START_S.numbers}."
 
 
 class EmergencyStopIn(StrictInput):
     """The brake stops this drive during its motion (docs/model.md 8.3)."""
 
-    at_s: Annotated[float, Bounded(0.0, 300.0)] | Literal["worst"] = Field(
+    at_s: Annotated[float, Bounded.of(bounds.STOP_AT_S)] | Literal["worst"] = Field(
         default="worst",
-        description="When the brake is applied, s after the operation starts, 0 to 300; "
+        description="When the brake is applied, s after the operation starts, "
+        f"{bounds.STOP_AT_S.numbers}; "
         "'worst': at the worst moment (the answer is then the minimum over the candidate "
         "moments and the motion without a stop).",
     )
-    ramp_s: Annotated[float, Bounded(0.05, 5.0)] = Field(
+    ramp_s: Annotated[float, Bounded.of(bounds.STOP_RAMP_S)] = Field(
         default=STOP_RAMP_DEFAULT_S,
-        description="Time the brake takes to stop the drive from full speed, s, 0.05 to 5.",
+        description=f"Time the brake takes to stop the drive from full speed, "
+        f"{bounds.STOP_RAMP_S}.",
     )
 
     def model(self) -> EmergencyStop:
@@ -78,8 +76,10 @@ class SlewingOp(OperationIn):
     """Slew the superstructure (+: from over the rear towards the right)."""
 
     type: Literal["slewing"] = Field(description="Operation type.")
-    angle_deg: Angle360 = Field(default=120.0, description="Slewing angle, deg, -360 to 360.")
-    speed_rad_per_s: Annotated[float, Bounded(0.0, 1.0, above=True)] | None = Field(
+    angle_deg: Angle360 = Field(
+        default=120.0, description=f"Slewing angle, {bounds.SLEW_ANGLE_DEG}."
+    )
+    speed_rad_per_s: Annotated[float, Bounded.of(bounds.SLEW_SPEED)] | None = Field(
         default=None,
         description=_speed_text("Slewing", "rad/s", "slewing_speed_max_rad_per_s")
         + " The paper's speed is 0.0675.",
@@ -95,10 +95,10 @@ class LuffingOp(OperationIn):
     """Change the boom elevation (+: raise the boom, the radius shrinks)."""
 
     type: Literal["luffing"] = Field(description="Operation type.")
-    angle_deg: Annotated[float, Bounded(-80.0, 80.0)] = Field(
-        default=-10.0, description="Elevation change, deg, -80 to 80 (+: raise)."
+    angle_deg: Annotated[float, Bounded.of(bounds.LUFF_ANGLE_DEG)] = Field(
+        default=-10.0, description=f"Elevation change, {bounds.LUFF_ANGLE_DEG} (+: raise)."
     )
-    speed_rad_per_s: Annotated[float, Bounded(0.0, 1.0, above=True)] | None = Field(
+    speed_rad_per_s: Annotated[float, Bounded.of(bounds.LUFF_SPEED)] | None = Field(
         default=None, description=_speed_text("Luffing", "rad/s", "luffing_speed_max_rad_per_s")
     )
     ramp_s: Ramp | None = Field(default=None, description=RAMP_TEXT)
@@ -112,10 +112,10 @@ class HoistingOp(OperationIn):
     """Hoist (+) or lower (-) the hook; optionally lift a load resting on the ground."""
 
     type: Literal["hoisting"] = Field(description="Operation type.")
-    distance_m: Annotated[float, Bounded(-30.0, 30.0)] = Field(
-        default=1.0, description="Hook travel, m, -30 to 30 (+: up)."
+    distance_m: Annotated[float, Bounded.of(bounds.HOIST_DISTANCE_M)] = Field(
+        default=1.0, description=f"Hook travel, {bounds.HOIST_DISTANCE_M} (+: up)."
     )
-    speed_m_per_s: Annotated[float, Bounded(0.0, 3.0, above=True)] | None = Field(
+    speed_m_per_s: Annotated[float, Bounded.of(bounds.HOIST_SPEED)] | None = Field(
         default=None, description=_speed_text("Hoisting", "m/s", "hoisting_speed_max_m_per_s")
     )
     ramp_s: Ramp | None = Field(default=None, description=RAMP_TEXT)
@@ -126,8 +126,8 @@ class HoistingOp(OperationIn):
         description="true: the load starts on the ground with a slack rope and is lifted off; "
         "false: it hangs on a tight rope from the start.",
     )
-    slack_m: Annotated[float, Bounded(0.0, 1.0)] = Field(
-        default=0.05, description="Slack rope taken in before the load lifts, m, 0 to 1."
+    slack_m: Annotated[float, Bounded.of(bounds.SLACK_M)] = Field(
+        default=0.05, description=f"Slack rope taken in before the load lifts, {bounds.SLACK_M}."
     )
 
 
@@ -135,10 +135,10 @@ class TelescopingOp(OperationIn):
     """Extend (+) or retract (-) the telescopic boom."""
 
     type: Literal["telescoping"] = Field(description="Operation type.")
-    distance_m: Annotated[float, Bounded(-12.5, 12.5)] = Field(
-        default=1.0, description="Boom length change, m, -12.5 to 12.5 (+: extend)."
+    distance_m: Annotated[float, Bounded.of(bounds.TELESCOPE_DISTANCE_M)] = Field(
+        default=1.0, description=f"Boom length change, {bounds.TELESCOPE_DISTANCE_M} (+: extend)."
     )
-    speed_m_per_s: Annotated[float, Bounded(0.0, 3.0, above=True)] | None = Field(
+    speed_m_per_s: Annotated[float, Bounded.of(bounds.TELESCOPE_SPEED)] | None = Field(
         default=None,
         description=_speed_text("Telescoping", "m/s", "telescoping_speed_max_m_per_s"),
     )
@@ -150,10 +150,10 @@ class DrivingOp(OperationIn):
     """Drive the carrier on its tyres (pick and carry): needs support 'tyres'."""
 
     type: Literal["driving"] = Field(description="Operation type.")
-    distance_m: Annotated[float, Bounded(-50.0, 50.0)] = Field(
-        default=5.0, description="Travel distance, m, -50 to 50 (+: forwards)."
+    distance_m: Annotated[float, Bounded.of(bounds.DRIVE_DISTANCE_M)] = Field(
+        default=5.0, description=f"Travel distance, {bounds.DRIVE_DISTANCE_M} (+: forwards)."
     )
-    speed_m_per_s: Annotated[float, Bounded(0.0, 10.0, above=True)] | None = Field(
+    speed_m_per_s: Annotated[float, Bounded.of(bounds.TRAVEL_SPEED)] | None = Field(
         default=None, description=_speed_text("Travel", "m/s", "travel_speed_max_m_per_s")
     )
     ramp_s: Ramp | None = Field(default=None, description=RAMP_TEXT)

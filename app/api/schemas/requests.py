@@ -9,61 +9,55 @@ input is refused before anything is queued; they raise the model's ``InputRangeE
 from __future__ import annotations
 
 from dataclasses import replace
-from typing import Annotated, Any, Literal
+from typing import Annotated, Any
 
 from pydantic import AfterValidator, Field
 
 from app.api.schemas.fields import Bounded, Items, OneOf, StrictInput, distinct
 from app.api.schemas.ground import GroundIn
 from app.api.schemas.operations import Angle360, OperationIn, OperationInput
-from app.services.catalogue import (
-    BOOM_LENGTH_RANGE_M,
-    CRANE_IDS,
-    DEFAULT_CRANE,
-    LOAD_MAX_KG,
-    SLOPE_MAX_DEG,
-    VARIANT_NAMES,
-)
-from model.configuration import Configuration
+from app.services.catalogue import CRANE_IDS, DEFAULT_CRANE, VARIANT_NAMES
+from model import bounds
+from model.configuration import Configuration, SupportKind
 from model.crane import get_crane
 from model.operations import Operation, profiles
-from model.types import LiftQuery, Reserve, Scenario
-from model.validated_range import DURATION_RANGE_S, check_configuration
+from model.types import HoistingClass, LiftQuery, Reserve, Scenario
+from model.validated_range import check_configuration
 from model.variants import get_variant
 
-B_LO, B_HI = BOOM_LENGTH_RANGE_M
-MAX_SAMPLES = 20_000
-Radius = Annotated[float, Bounded(2.5, 30.0)]
-BoomLength = Annotated[float, Bounded(B_LO, B_HI)]
-SlopeAngle = Annotated[float, Bounded(-SLOPE_MAX_DEG, SLOPE_MAX_DEG)]
-SwayAngle = Annotated[float, Bounded(-20.0, 20.0)]
-RADIUS_TEXT = "Loaded radius (slewing axis to hook), m, 2.5 to 30; must be reachable."
+Radius = Annotated[float, Bounded.of(bounds.RADIUS_M)]
+BoomLength = Annotated[float, Bounded.of(bounds.BOOM_LENGTH_M)]
+Load = Annotated[float, Bounded.of(bounds.LOAD_KG)]
+SlopeAngle = Annotated[float, Bounded.of(bounds.SLOPE)]
+SwayAngle = Annotated[float, Bounded.of(bounds.SWAY_DEG)]
+RADIUS_TEXT = f"Loaded radius (slewing axis to hook), {bounds.RADIUS_M}; must be reachable."
 BOOM_TEXT = (
-    f"Telescopic boom length, m, within the crane's range ({B_LO:g} to {B_HI:g} m over the "
-    "shipped cranes; GET /v1/cranes/{id})."
+    f"Telescopic boom length, {bounds.BOOM_LENGTH_M} over the shipped cranes, within the "
+    "crane's own range (GET /v1/cranes/{id})."
 )
 
 
 class SlopeIn(StrictInput):
     longitudinal_deg: SlopeAngle = Field(
         default=0.0,
-        description=f"Ground slope along the carrier (paper alpha_1), deg, +-{SLOPE_MAX_DEG:g}.",
+        description=f"Ground slope along the carrier (paper alpha_1), {bounds.SLOPE}.",
     )
     transverse_deg: SlopeAngle = Field(
         default=0.0,
-        description=f"Ground slope across the carrier (paper alpha_2), deg, +-{SLOPE_MAX_DEG:g}.",
+        description=f"Ground slope across the carrier (paper alpha_2), {bounds.SLOPE}.",
     )
 
 
 class ReserveIn(StrictInput):
     """Minimum support force kept: max(force_n, fraction_of_static x static force)."""
 
-    force_n: Annotated[float, Bounded(0.0, 2e5)] = Field(
-        default=0.0, description="Minimum force kept on every support, N, 0 to 200000."
+    force_n: Annotated[float, Bounded.of(bounds.RESERVE_FORCE_N)] = Field(
+        default=0.0, description=f"Minimum force kept on every support, {bounds.RESERVE_FORCE_N}."
     )
-    fraction_of_static: Annotated[float, Bounded(0.0, 0.9)] = Field(
+    fraction_of_static: Annotated[float, Bounded.of(bounds.RESERVE_FRACTION)] = Field(
         default=0.0,
-        description="Minimum force kept, as a fraction of each support's static force, 0 to 0.9.",
+        description="Minimum force kept, as a fraction of each support's static force, "
+        f"{bounds.RESERVE_FRACTION}.",
     )
 
 
@@ -83,7 +77,7 @@ class CommonIn(StrictInput):
         default="full",
         description="Model variant (GET /v1/models): 'full' or a reduced model of the paper.",
     )
-    support: Literal["outriggers", "tyres"] = Field(
+    support: SupportKind = Field(
         default="outriggers", description="What the crane stands on: outriggers or tyres."
     )
     slope: SlopeIn = Field(default_factory=SlopeIn, description="Ground slope, deg.")
@@ -92,12 +86,12 @@ class CommonIn(StrictInput):
     )
     slew_start_deg: Angle360 = Field(
         default=0.0,
-        description="Slewing angle at the start, deg, -360 to 360 (0: boom over the rear).",
+        description=f"Slewing angle at the start, {bounds.SLEW_ANGLE_DEG} (0: boom over the rear).",
     )
-    rope_length_m: Annotated[float, Bounded(0.5, 60.0)] | None = Field(
+    rope_length_m: Annotated[float, Bounded.of(bounds.ROPE_LENGTH_M)] | None = Field(
         default=None,
-        description="Rope length, boom tip to load centre, m, 0.5 to 60; null: the load "
-        "centre 1.5 m above the ground.",
+        description=f"Rope length, boom tip to load centre, {bounds.ROPE_LENGTH_M}; null: the "
+        "load centre 1.5 m above the ground.",
     )
 
     def operations_in(self) -> list[OperationIn]:
@@ -176,13 +170,13 @@ class MaxLoadIn(CommonIn):
         "(docs/model.md); false: the nominal parameter set only.",
     )
 
-    planned_load_kg: Annotated[float, Bounded(0.0, LOAD_MAX_KG)] | None = Field(
+    planned_load_kg: Load | None = Field(
         default=None,
         description="The load you mean to lift, kg: when ground bearing governs, the advised "
         "mat area (mat_area_needed_m2) is for this load. null: for the lift-off limit.",
     )
 
-    hoisting_class: Literal["HC1", "HC2", "HC3", "HC4"] = Field(
+    hoisting_class: HoistingClass = Field(
         default="HC2",
         description="EN 13001-2 hoisting class for phi_2 of a lift off the ground: HC1 (1.05 + "
         "0.17 v) to HC4 (1.20 + 0.68 v); mobile cranes are usually HC1-HC2.",
@@ -207,24 +201,24 @@ class MaxLoadIn(CommonIn):
 class SimulateIn(CommonIn):
     radius_m: Radius = Field(description=RADIUS_TEXT)
     boom_length_m: BoomLength = Field(description=BOOM_TEXT)
-    load_kg: Annotated[float, Bounded(0.0, LOAD_MAX_KG)] = Field(
+    load_kg: Load = Field(
         description="Payload (the model adds the hook block), kg, 0 to the crane's rated "
-        f"capacity ({LOAD_MAX_KG:g} kg over the shipped cranes)."
+        f"capacity ({bounds.LOAD_KG.hi:g} kg over the shipped cranes)."
     )
-    duration_s: Annotated[float, Bounded(*DURATION_RANGE_S)] | None = Field(
+    duration_s: Annotated[float, Bounded.of(bounds.DURATION_S)] | None = Field(
         default=None,
-        description=f"Simulated time, s, {DURATION_RANGE_S[0]:g} to {DURATION_RANGE_S[1]:g}; "
-        "null: the motion plus a run-out of one load-sway period (at least 5 s), the run-out "
-        "the max-load search simulates before its hold bound.",
+        description=f"Simulated time, {bounds.DURATION_S}; null: the motion plus a run-out of "
+        "one load-sway period (at least 5 s), the run-out the max-load search simulates before "
+        "its hold bound.",
     )
     initial_sway_deg: tuple[SwayAngle, SwayAngle] = Field(
         default=(0.0, 0.0),
-        description="Initial load sway [in the luffing plane, across it], deg, each -20 to 20.",
+        description=f"Initial load sway [in the luffing plane, across it], {bounds.SWAY_DEG} each.",
     )
-    sample_interval_s: Annotated[float, Bounded(0.005, 1.0)] = Field(
+    sample_interval_s: Annotated[float, Bounded.of(bounds.SAMPLE_INTERVAL_S)] = Field(
         default=0.05,
-        description=f"Output sample interval, s, 0.005 to 1; at most {MAX_SAMPLES} samples "
-        "(duration / interval + 1) per answer.",
+        description=f"Output sample interval, {bounds.SAMPLE_INTERVAL_S}; at most "
+        f"{bounds.MAX_SAMPLES} samples (duration / interval + 1) per answer.",
     )
 
     def to_scenario(self) -> Scenario:
@@ -248,18 +242,17 @@ class SimulateIn(CommonIn):
 
 
 Distinct = AfterValidator(distinct)
-BOOMS_TEXT = f"{B_LO:g} to {B_HI:g} m"
 
 
 class LoadChartIn(CommonIn):
-    radii_m: Annotated[Annotated[list[Radius], Items(1, 12, "2.5 to 30 m")], Distinct] = Field(
-        description="Radii, m, 1 to 12 distinct values, each 2.5 to 30.",
+    radii_m: Annotated[Annotated[list[Radius], Items.of(1, 12, bounds.RADIUS_M)], Distinct] = Field(
+        description=f"Radii, 1 to 12 distinct values, each {bounds.RADIUS_M.span}.",
         json_schema_extra={"uniqueItems": True},
     )
     boom_lengths_m: Annotated[
-        Annotated[list[BoomLength], Items(1, 8, f"{B_LO:g} to {B_HI:g} m")], Distinct
+        Annotated[list[BoomLength], Items.of(1, 8, bounds.BOOM_LENGTH_M)], Distinct
     ] = Field(
-        description=f"Boom lengths, m, 1 to 8 distinct values, each {B_LO:g} to {B_HI:g}.",
+        description=f"Boom lengths, 1 to 8 distinct values, each {bounds.BOOM_LENGTH_M.span}.",
         json_schema_extra={"uniqueItems": True},
     )
 

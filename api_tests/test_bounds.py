@@ -1,0 +1,111 @@
+"""Every bound of a request number in the OpenAPI document is the model's (``model.bounds``).
+
+The document is walked, so a bound written in a schema and not in the model fails here.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from typing import Any
+
+from app.main import create_app
+from model import bounds
+from model.bounds import Bound
+
+OPERATION = {"ramp_s": bounds.RAMP_S, "start_s": bounds.START_S}
+POSITION = {
+    "radius_m": bounds.RADIUS_M,
+    "boom_length_m": bounds.BOOM_LENGTH_M,
+    "rope_length_m": bounds.ROPE_LENGTH_M,
+    "slew_start_deg": bounds.SLEW_ANGLE_DEG,
+}
+MAX_LOAD = {**POSITION, "planned_load_kg": bounds.LOAD_KG}
+EXPECTED: dict[str, dict[str, Bound]] = {
+    "MaxLoadIn": MAX_LOAD,
+    "CapacityAroundIn": MAX_LOAD,
+    "SimulateIn": {
+        **POSITION,
+        "load_kg": bounds.LOAD_KG,
+        "duration_s": bounds.DURATION_S,
+        "sample_interval_s": bounds.SAMPLE_INTERVAL_S,
+        "initial_sway_deg": bounds.SWAY_DEG,
+    },
+    "LoadChartIn": {
+        "radii_m": bounds.RADIUS_M,
+        "boom_lengths_m": bounds.BOOM_LENGTH_M,
+        "rope_length_m": bounds.ROPE_LENGTH_M,
+        "slew_start_deg": bounds.SLEW_ANGLE_DEG,
+    },
+    "SlopeIn": {"longitudinal_deg": bounds.SLOPE, "transverse_deg": bounds.SLOPE},
+    "ReserveIn": {
+        "force_n": bounds.RESERVE_FORCE_N,
+        "fraction_of_static": bounds.RESERVE_FRACTION,
+    },
+    "GroundIn": {
+        "compressibility_mn_per_m3": bounds.COMPRESSIBILITY,
+        "mat_area_m2": bounds.MAT_AREA,
+        "allowable_bearing_kpa": bounds.ALLOWABLE_KPA,
+    },
+    "RangeIn": {"min": bounds.COMPRESSIBILITY, "max": bounds.COMPRESSIBILITY},
+    "EmergencyStopIn": {"at_s": bounds.STOP_AT_S, "ramp_s": bounds.STOP_RAMP_S},
+    "SlewingOp": {
+        **OPERATION,
+        "angle_deg": bounds.SLEW_ANGLE_DEG,
+        "speed_rad_per_s": bounds.SLEW_SPEED,
+    },
+    "LuffingOp": {
+        **OPERATION,
+        "angle_deg": bounds.LUFF_ANGLE_DEG,
+        "speed_rad_per_s": bounds.LUFF_SPEED,
+    },
+    "HoistingOp": {
+        **OPERATION,
+        "distance_m": bounds.HOIST_DISTANCE_M,
+        "speed_m_per_s": bounds.HOIST_SPEED,
+        "slack_m": bounds.SLACK_M,
+    },
+    "TelescopingOp": {
+        **OPERATION,
+        "distance_m": bounds.TELESCOPE_DISTANCE_M,
+        "speed_m_per_s": bounds.TELESCOPE_SPEED,
+    },
+    "DrivingOp": {
+        **OPERATION,
+        "distance_m": bounds.DRIVE_DISTANCE_M,
+        "speed_m_per_s": bounds.TRAVEL_SPEED,
+    },
+}
+
+
+def _numbers(schema: dict[str, Any]) -> Iterator[dict[str, Any]]:
+    """Every bounded number inside a property (through unions, lists and tuples)."""
+    if any(k in schema for k in ("minimum", "exclusiveMinimum", "maximum")):
+        yield schema
+    for key in ("anyOf", "oneOf", "prefixItems"):
+        for branch in schema.get(key, []):
+            yield from _numbers(branch)
+    if isinstance(schema.get("items"), dict):
+        yield from _numbers(schema["items"])
+
+
+def test_every_request_bound_is_the_models() -> None:
+    spec = create_app().openapi()["components"]["schemas"]
+    seen: dict[str, dict[str, Bound]] = {}
+    for name, schema in spec.items():
+        if not name.endswith(("In", "Op")):  # requests only (answers carry no bounds)
+            continue
+        for prop, sub in schema.get("properties", {}).items():
+            for number in _numbers(sub):
+                bound = EXPECTED.get(name, {}).get(prop)
+                assert bound is not None, f"{name}.{prop}: a bound not declared in model.bounds"
+                low = "exclusiveMinimum" if bound.above else "minimum"
+                assert (number[low], number["maximum"]) == bound.range, f"{name}.{prop}"
+                seen.setdefault(name, {})[prop] = bound
+    assert seen == EXPECTED  # every declared bound reaches the document
+
+
+def test_bound_texts() -> None:
+    assert str(bounds.RADIUS_M) == "m, 2.5 to 30"
+    assert bounds.RADIUS_M.span == "2.5 to 30 m"
+    assert str(bounds.SLEW_SPEED) == "rad/s, > 0 and at most 1"
+    assert "| `RADIUS_M` | m, 2.5 to 30 |" in bounds.table()
