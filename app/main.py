@@ -16,6 +16,7 @@ from app.core.http_rules import HttpRulesMiddleware
 from app.core.lifespan import lifespan_with
 from app.core.logging import RequestLogMiddleware, setup_logging
 from app.core.security import ApiKeyMiddleware
+from app.services.catalogue import CACHE_VERSION
 from app.services.storage import storage
 from app.services.tasks import PRELOAD
 
@@ -41,7 +42,7 @@ def create_app(
         docs_url=None,
         redoc_url=None,
         swagger_ui_oauth2_redirect_url=None,
-        lifespan=lifespan_with(PRELOAD + preload, hooks=(storage,)),
+        lifespan=lifespan_with(PRELOAD + preload, CACHE_VERSION, hooks=(storage,)),
     )
     app.state.settings = settings
     app.dependency_overrides[get_settings] = lambda: settings

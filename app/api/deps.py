@@ -7,11 +7,10 @@ from typing import Annotated, TypeVar
 from fastapi import Depends, Request
 
 from app.core.cache import ResultCache
-from app.core.compute_pool import ComputePool
+from app.core.compute_pool import ComputePool, Submitter
 from app.core.config import Settings, get_settings
 from app.core.jobs import JobStore
 from app.services.advice import AdviceLog
-from app.services.compute import Submitter
 
 T = TypeVar("T")
 

@@ -1,9 +1,11 @@
 """Bounded LRU cache of computation results, keyed by a hash of the normalised request.
 
 The key is the sha256 of a canonical JSON document ``{"request": ..., "version": ...}``; the
-caller supplies the version string (model version + parameter-set hash, ...) so that a new model
-or parameter set never serves stale answers. Concurrent identical requests share one computation
-(single flight). Meant for one event loop; the lock only guards the dictionary against threads.
+cache is given the version string (compiled model inputs + parameter sets, ...) so that a new
+model or parameter set never serves stale answers. Concurrent identical requests share one
+computation (single flight). ``computed`` is the one pattern every computing route uses: the
+cached answer, else the computation run in the pool. Meant for one event loop; the lock only
+guards the dictionary against threads.
 """
 
 from __future__ import annotations
@@ -14,11 +16,15 @@ import json
 import threading
 from collections import OrderedDict
 from collections.abc import Awaitable, Callable, Mapping
-from typing import Any, TypeVar, cast
+from typing import Any, TypeVar, TypeVarTuple, Unpack, cast
 
 from pydantic import BaseModel
 
+from app.core.compute_pool import DEFAULT_TIMEOUT_SETTING, Submitter
+
 T = TypeVar("T")
+R = TypeVar("R")
+Ts = TypeVarTuple("Ts")
 
 _MISSING = object()
 
@@ -46,8 +52,8 @@ def cache_key(version: str, request: BaseModel | Mapping[str, Any]) -> str:
 class ResultCache:
     """LRU of at most ``max_size`` entries (0 disables storing; single flight still applies)."""
 
-    def __init__(self, max_size: int) -> None:
-        self.max_size = max_size
+    def __init__(self, max_size: int, version: str = "") -> None:
+        self.max_size, self.version = max_size, version
         self._data: OrderedDict[str, object] = OrderedDict()
         self._lock = threading.Lock()
         self._inflight: dict[str, asyncio.Future[object]] = {}
@@ -103,6 +109,35 @@ class ResultCache:
         self.put(key, result)
         future.set_result(result)
         return result, False
+
+    async def computed(
+        self,
+        pool: Submitter,
+        fn: Callable[[Unpack[Ts]], R],
+        *args: *Ts,
+        key: Mapping[str, Any],
+        timeout_s: float,
+        timeout_setting: str = DEFAULT_TIMEOUT_SETTING,
+        wait_for_capacity: bool = False,
+    ) -> tuple[R, bool]:
+        """``(result, from_cache)`` for ``fn(*args)`` run in a worker of ``pool``, cached under
+        ``key`` and the cache's version.
+
+        ``key`` must be the *normalised* request (a schema's ``echo()``), so that equivalent
+        requests share one entry. ``wait_for_capacity``: see :meth:`ComputePool.submit`
+        (background jobs only).
+        """
+
+        async def run() -> R:
+            return await pool.submit(
+                fn,
+                *args,
+                timeout_s=timeout_s,
+                timeout_setting=timeout_setting,
+                wait_for_capacity=wait_for_capacity,
+            )
+
+        return await self.get_or_compute(cache_key(self.version, key), run)
 
     def _lookup(self, key: str) -> object:
         with self._lock:

@@ -23,7 +23,7 @@ import multiprocessing
 from collections.abc import Callable, Coroutine, Sequence
 from concurrent.futures import ThreadPoolExecutor
 from contextlib import suppress
-from typing import Any, TypeVar, TypeVarTuple, Unpack, cast
+from typing import Any, Protocol, TypeVar, TypeVarTuple, Unpack, cast
 
 from app.core.failures import ComputeTimeout, PoolBusy, WorkerDied
 from app.core.pool_worker import RemoteTraceback, WorkerExitedError, WorkerHandle, ping
@@ -32,6 +32,20 @@ R = TypeVar("R")
 Ts = TypeVarTuple("Ts")
 
 DEFAULT_TIMEOUT_SETTING = "CRANE_REQUEST_TIMEOUT_S"
+
+
+class Submitter(Protocol):
+    """Where computations run: the :class:`ComputePool`, or for chart cells a Dask cluster
+    (``app.core.dask_cells.DaskCells``), with the same ``submit``."""
+
+    async def submit(
+        self,
+        fn: Callable[[Unpack[Ts]], R],
+        *args: *Ts,
+        timeout_s: float,
+        timeout_setting: str = ...,
+        wait_for_capacity: bool = ...,
+    ) -> R: ...
 
 
 class ComputePool:

@@ -23,13 +23,16 @@ STARTUP_WARM_UP_S = 60.0
 Lifespan = Callable[[FastAPI], AbstractAsyncContextManager[None]]
 
 
-def lifespan_with(preload: Sequence[str], hooks: Sequence[Lifespan] = ()) -> Lifespan:
-    """The app's lifespan; every worker imports ``preload`` when it starts. ``hooks`` run
-    inside, in order, once pool, cache and job store exist (the database: app.services)."""
+def lifespan_with(
+    preload: Sequence[str], cache_version: str, hooks: Sequence[Lifespan] = ()
+) -> Lifespan:
+    """The app's lifespan; every worker imports ``preload`` when it starts; cached answers are
+    keyed with ``cache_version``. ``hooks`` run inside, in order, once pool, cache and job
+    store exist (the database: app.services)."""
 
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
-        async with resources(app, tuple(preload)), AsyncExitStack() as stack:
+        async with resources(app, tuple(preload), cache_version), AsyncExitStack() as stack:
             for hook in hooks:
                 await stack.enter_async_context(hook(app))
             yield
@@ -38,7 +41,9 @@ def lifespan_with(preload: Sequence[str], hooks: Sequence[Lifespan] = ()) -> Lif
 
 
 @asynccontextmanager
-async def resources(app: FastAPI, preload: tuple[str, ...]) -> AsyncIterator[None]:
+async def resources(
+    app: FastAPI, preload: tuple[str, ...], cache_version: str
+) -> AsyncIterator[None]:
     settings: Settings = app.state.settings
     pool = ComputePool(
         settings.workers,
@@ -67,7 +72,7 @@ async def resources(app: FastAPI, preload: tuple[str, ...]) -> AsyncIterator[Non
             raise
     app.state.pool = pool
     app.state.chart_cells = dask or pool  # where chart jobs' cells run
-    app.state.cache = ResultCache(settings.cache_size)
+    app.state.cache = ResultCache(settings.cache_size, cache_version)
     app.state.jobs = jobs
     try:
         yield

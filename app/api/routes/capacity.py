@@ -10,7 +10,6 @@ from app.api.deps import CacheDep, PoolDep, SettingsDep
 from app.api.schemas.capacity import CapacityAroundIn, CapacityAroundOut
 from app.api.schemas.examples import MAX_LOAD_EXAMPLES
 from app.services import tasks
-from app.services.compute import cached_compute
 
 router = APIRouter(tags=["maximum load"])
 BUDGET_FRACTION = 0.8  # of the request time limit: the worker stops itself before the pool does
@@ -37,12 +36,13 @@ async def capacity_around(
 ) -> CapacityAroundOut:
     query, inputs = body.to_query(), body.echo()
     budget_s = BUDGET_FRACTION * settings.request_timeout_s
-    answer, cached = await cached_compute(
+    answer, cached = await cache.computed(
         pool,
-        cache,
+        tasks.CAPACITY_AROUND,
+        query,
+        float(body.motion_step_deg),
+        budget_s,
         key={"kind": "capacity-around", **inputs},
-        fn=tasks.CAPACITY_AROUND,
-        args=(query, float(body.motion_step_deg), budget_s),
         timeout_s=settings.request_timeout_s,
     )
     out = CapacityAroundOut.of(answer, inputs, cached)

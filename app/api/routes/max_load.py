@@ -11,7 +11,6 @@ from app.api.schemas.answers import MaxLoadOut
 from app.api.schemas.examples import MAX_LOAD_EXAMPLES
 from app.api.schemas.requests import MaxLoadIn
 from app.services import tasks
-from app.services.compute import cached_compute
 
 router = APIRouter(tags=["maximum load"])
 
@@ -40,12 +39,11 @@ async def max_load(
     request: Request,
 ) -> MaxLoadOut:
     query, inputs = body.to_query(), body.echo()
-    answer, cached = await cached_compute(
+    answer, cached = await cache.computed(
         pool,
-        cache,
+        tasks.MAX_LOAD,
+        query,
         key={"kind": "max-load", **inputs},
-        fn=tasks.MAX_LOAD,
-        args=(query,),
         timeout_s=settings.request_timeout_s,
     )
     out = await advice.kept("max-load", MaxLoadOut.of(answer, inputs, cached), api_key_id=key_id)
