@@ -71,13 +71,15 @@ def search_case(q: LiftQuery, start_kg: float | None = None) -> MaxLoadAnswer:
     cap = math.floor(cap * 10.0) / 10.0
     probes: list[Probe] = []
 
-    def run(load: float) -> Probe:
+    def run(load: float, closing: bool = False) -> Probe:
+        """closing: the probe only closes the bracket (its margin is not needed): a lift-off
+        ends its simulation early."""
         if len(probes) >= MAX_SIMULATIONS:
             raise IntegrationError(
                 -2, "the search did not converge within its simulation budget", 0
             )
         # loads on a 0.1 kg grid, rounded down: the answer is stated to 0.1 kg exactly
-        pr = probe(q, math.floor(min(cap, max(0.0, load)) * 10.0) / 10.0)
+        pr = probe(q, math.floor(min(cap, max(0.0, load)) * 10.0) / 10.0, closing)
         probes.append(pr)
         return pr
 
@@ -101,7 +103,7 @@ def search_case(q: LiftQuery, start_kg: float | None = None) -> MaxLoadAnswer:
                 x = max(estimate - 0.4 * tol, lower.load_kg + 0.6 * tol)
             else:
                 x = lower.load_kg * 1.25 + 50.0
-            pr = run(min(cap, x))
+            pr = run(min(cap, x), closing=x - lower.load_kg <= tol)
             if pr.permitted:
                 lower = pr
             else:
@@ -150,7 +152,8 @@ def search_case(q: LiftQuery, start_kg: float | None = None) -> MaxLoadAnswer:
             side = -1
             if upper.load_kg - lower.load_kg > _tolerance(q, lower.load_kg):
                 nxt = run(
-                    min(upper.load_kg - 0.1, lower.load_kg + 0.8 * _tolerance(q, lower.load_kg))
+                    min(upper.load_kg - 0.1, lower.load_kg + 0.8 * _tolerance(q, lower.load_kg)),
+                    closing=True,
                 )
                 if nxt.permitted:
                     lower, m_lo = nxt, nxt.margin_n or 0.0

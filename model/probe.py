@@ -77,20 +77,30 @@ def peak_support_force_n(res: SimulationResult) -> np.ndarray:
     return np.asarray(peak)
 
 
-def probe(q: LiftQuery, load_kg: float) -> Probe:
-    """Simulate one load through the motion and a run-out, then bound the unlimited hold."""
+def probe(q: LiftQuery, load_kg: float, stop_at_liftoff: bool = False) -> Probe:
+    """Simulate one load through the motion and a run-out, then bound the unlimited hold.
+
+    stop_at_liftoff: end the simulation when a support force first falls below its reserve
+    (a probe whose margin nobody needs, only whether it holds); its margin is then the smallest
+    force reached before the stop, an upper bound of the full run's."""
     sc = scenario_at(q, load_kg)
     try:
         st = initial_static(sc)
         res = simulate(
             sc,
             sample_dt_s=0.0,
-            stop_on_liftoff=False,
+            stop_on_liftoff=stop_at_liftoff,
             static=st,
             force_threshold_n=reserve_n(q, st.support_forces_n),
         )
     except IntegrationError as exc:
         return Probe(load_kg, False, None, f"integration failed: {exc.reason}", None, "integration")
+    if res.ended == "lift-off":
+        i = res.liftoff_support if res.liftoff_support is not None else 0
+        reserve_at_lift = np.array(reserve_n(q, st.support_forces_n))
+        margin = float(np.min(res.min_support_force_n - reserve_at_lift))
+        reason = f"support S{i} ({SUPPORT_NAMES[i]}) lifts off during the motion"
+        return Probe(load_kg, False, min(margin, 0.0), reason, res, "lift-off")
     if res.hold is None:  # cannot happen with a run-out after the motion; never counted safe
         reason = "the hold after the motion was not bounded"
         return Probe(load_kg, False, None, reason, None, "integration")

@@ -61,7 +61,7 @@ def max_load(q: LiftQuery) -> MaxLoadAnswer:
         if best.max_load_kg <= 0.0:  # "unstable" already: nothing can lower it
             done[k] = CaseAnswer(box[k], "not needed: the answer is already zero", screens[k])
             continue
-        check = probe(queries[k], best.max_load_kg)
+        check = probe(queries[k], best.max_load_kg, stop_at_liftoff=True)
         simulations += 1
         if check.permitted:
             done[k] = CaseAnswer(box[k], "kept down at the answer", screens[k], simulations=1)
