@@ -55,6 +55,23 @@ def test_bracket_is_honest(paper_answer) -> None:  # type: ignore[no-untyped-def
     assert a.simulations <= 12
 
 
+def test_a_probe_stopped_at_lift_off_agrees_with_the_full_run(paper_answer) -> None:  # type: ignore[no-untyped-def]
+    """A closing probe ends at the first lift-off: never permitted, shorter, and its margin is
+    an upper bound of the full run's (the full run can only fall further)."""
+    q, a = paper_answer
+    load = a.max_load_kg * 1.3
+    full, stopped = probe(q, load), probe(q, load, stop_at_liftoff=True)
+    assert not full.permitted and not stopped.permitted
+    assert full.result is not None and stopped.result is not None
+    assert stopped.result.t_final_s < full.result.t_final_s
+    assert (
+        stopped.limit == "lift-off" and stopped.margin_n is not None and full.margin_n is not None
+    )
+    assert full.margin_n <= stopped.margin_n <= 0.0
+    held = probe(q, a.max_load_kg, stop_at_liftoff=True)  # nothing lifts: the whole run
+    assert held.permitted and held.result is not None and held.result.hold is not None
+
+
 def test_reserve_lowers_the_answer(paper_answer) -> None:  # type: ignore[no-untyped-def]
     q, a = paper_answer
     with_reserve = max_load(replace(q, reserve=Reserve(force_n=5000.0)))
