@@ -4,10 +4,12 @@
 from __future__ import annotations
 
 import asyncio
-import json
 
 from starlette.exceptions import HTTPException
+from starlette.requests import Request
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
+
+from app.core.errors import error_response
 
 
 class BodyLimitMiddleware:
@@ -24,7 +26,7 @@ class BodyLimitMiddleware:
             return
         declared = _content_length(scope)
         if declared is not None and declared > self.max_bytes:
-            await self._refuse(scope, send)
+            await self._refuse(scope, receive, send)
             return
         seen = 0
 
@@ -46,18 +48,10 @@ class BodyLimitMiddleware:
     def _detail(self) -> str:
         return f"request body larger than {self.max_bytes} bytes (CRANE_MAX_BODY_BYTES)"
 
-    async def _refuse(self, scope: Scope, send: Send) -> None:
-        request_id = scope.get("state", {}).get("request_id")
-        body = json.dumps(
-            {"error": "payload_too_large", "detail": self._detail(), "request_id": request_id}
-        ).encode("utf-8")
-        headers = [
-            (b"content-type", b"application/json"),
-            (b"connection", b"close"),
-            (b"content-length", str(len(body)).encode("ascii")),
-        ]
-        await send({"type": "http.response.start", "status": 413, "headers": headers})
-        await send({"type": "http.response.body", "body": body})
+    async def _refuse(self, scope: Scope, receive: Receive, send: Send) -> None:
+        headers = {"Connection": "close"}
+        response = error_response(Request(scope), 413, "payload_too_large", self._detail(), headers)
+        await response(scope, receive, send)
 
 
 def _content_length(scope: Scope) -> int | None:

@@ -12,11 +12,13 @@ from __future__ import annotations
 
 import hashlib
 import hmac
-import json
 from collections.abc import Sequence
 
 from fastapi.security import APIKeyHeader
+from starlette.requests import Request
 from starlette.types import ASGIApp, Receive, Scope, Send
+
+from app.core.errors import error_response
 
 API_KEY_HEADER = "X-API-Key"
 PROTECTED_PREFIX = "/v1"
@@ -63,7 +65,7 @@ class ApiKeyMiddleware:
             await self.app(scope, receive, send)
             return
         detail = f"missing {API_KEY_HEADER} header" if not supplied else f"invalid {API_KEY_HEADER}"
-        await _send_unauthorized(scope, send, detail)
+        await _send_unauthorized(scope, receive, send, detail)
 
 
 def _route_path(scope: Scope) -> str:
@@ -73,18 +75,7 @@ def _route_path(scope: Scope) -> str:
     return path[len(root) :] if root and path.startswith(root) else path
 
 
-async def _send_unauthorized(scope: Scope, send: Send, detail: str) -> None:
-    request_id = scope.get("state", {}).get("request_id")
-    body = json.dumps({"error": "unauthorized", "detail": detail, "request_id": request_id})
-    await send(
-        {
-            "type": "http.response.start",
-            "status": 401,
-            "headers": [
-                (b"content-type", b"application/json"),
-                (b"content-length", str(len(body)).encode("ascii")),
-                (b"www-authenticate", API_KEY_HEADER.encode("ascii")),
-            ],
-        }
-    )
-    await send({"type": "http.response.body", "body": body.encode("utf-8")})
+async def _send_unauthorized(scope: Scope, receive: Receive, send: Send, detail: str) -> None:
+    headers = {"WWW-Authenticate": API_KEY_HEADER}
+    response = error_response(Request(scope), 401, "unauthorized", detail, headers)
+    await response(scope, receive, send)
