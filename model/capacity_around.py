@@ -42,10 +42,31 @@ def _travel_deg(q: LiftQuery) -> float:
     return float(sum(op.angle_deg for op in q.operations if isinstance(op, Slewing)))
 
 
+def _start_hint_kg(done: list[MotionSample], angle: float, along_kg: float) -> float | None:
+    """Where a sample's search starts: the nearest sample's answer scaled by the static hold
+    along the two paths (a start only; every answer is its own bracketed search)."""
+    near = [m for m in done if m.max_load_kg > 0 and m.static_along_path_kg > 0]
+    if not near or along_kg <= 0:
+        return None
+    m = min(near, key=lambda m: abs(norm_deg(m.slew_start_deg - angle + 180.0) - 180.0))
+    return m.max_load_kg * along_kg / m.static_along_path_kg
+
+
 def _sample(
-    q: LiftQuery, angle: float, source: str, curve: list[AngleLoad], travel: float
+    q: LiftQuery,
+    angle: float,
+    source: str,
+    curve: list[AngleLoad],
+    travel: float,
+    done: list[MotionSample],
 ) -> tuple[MotionSample, dict[str, str]]:
-    a: MaxLoadAnswer = max_load(replace(q, slew_start_deg=angle))
+    along = static_along_path(curve, angle, travel)
+    # the nominal comparison only where it is shown: at the angle asked
+    a: MaxLoadAnswer = max_load(
+        replace(q, slew_start_deg=angle),
+        start_kg=_start_hint_kg(done, angle, along),
+        with_nominal="asked" in source,
+    )
     sample = MotionSample(
         slew_start_deg=angle,
         source=source,
@@ -55,7 +76,7 @@ def _sample(
         bracket_kg=a.bracket_kg,
         nominal_max_load_kg=a.nominal_max_load_kg,
         governing_case_label=a.governing_case.label if a.governing_case else None,
-        static_along_path_kg=static_along_path(curve, angle, travel),
+        static_along_path_kg=along,
         simulations=a.simulations,
         elapsed_s=a.elapsed_s,
     )
@@ -131,7 +152,7 @@ def capacity_around(
     motion: list[MotionSample] = []
     versions: dict[str, str] = {}
     for angle, source in first[:2]:
-        sample, versions = _sample(q, angle, source, curve, travel)
+        sample, versions = _sample(q, angle, source, curve, travel, motion)
         motion.append(sample)
     per_s = sum(m.elapsed_s for m in motion) / len(motion)
     rest_first = first[2:]
@@ -159,7 +180,7 @@ def capacity_around(
     for angle, source in todo_list:
         if budget_s is not None and time.perf_counter() - started > budget_s:
             raise _over_budget(q, len(todo_list) + 2, per_s, budget_s)
-        sample, _ = _sample(q, angle, source, curve, travel)
+        sample, _ = _sample(q, angle, source, curve, travel, motion)
         motion.append(sample)
     motion.sort(key=lambda m: m.slew_start_deg)
     return CapacityAround(

@@ -37,19 +37,25 @@ def _screen_kg(q: LiftQuery) -> float:
     return _limit_of(static_limits_of(q, refine=False)[0])
 
 
-def max_load(q: LiftQuery) -> MaxLoadAnswer:
-    """The maximum permitted load (kg) over the query's uncertainty box, with its evidence."""
+def max_load(
+    q: LiftQuery, start_kg: float | None = None, with_nominal: bool = True
+) -> MaxLoadAnswer:
+    """The maximum permitted load (kg) over the query's uncertainty box, with its evidence.
+
+    start_kg: where the worst case's search starts (a neighbouring answer; never evidence).
+    with_nominal: also search the nominal parameter set for comparison (nominal_max_load_kg;
+    None without it)."""
     started = time.perf_counter()
     box = _with_stop_moments(q, cases(q))  # geometry errors surface here, or in search_case
     queries = [case_query(q, c) for c in box]
     if len(box) == 1:  # nothing to rank: the search's own static limits stand for the screen
-        best = search_case(queries[0])
+        best = search_case(queries[0], start_kg=start_kg)
         screens = [_limit_of(best.static_limits)]
         order = [0]
     else:
         screens = [_screen_kg(cq) for cq in queries]
         order = sorted(range(len(box)), key=lambda k: screens[k])
-        best = search_case(queries[order[0]])
+        best = search_case(queries[order[0]], start_kg=start_kg)
     first = best_k = order[0]
     simulations = best.simulations
     done: dict[int, CaseAnswer] = {
@@ -77,8 +83,10 @@ def max_load(q: LiftQuery) -> MaxLoadAnswer:
     if best.limit == "ground-bearing":
         best, more = _with_mat_advice(best, queries[best_k])
         simulations += more
-    nominal = best
-    if governing.parameters:
+    nominal: MaxLoadAnswer | None = best
+    if not with_nominal:
+        nominal = None
+    elif governing.parameters:
         nominal_q = case_query(q, nominal_case(q, governing.compressibility_mn_per_m3))
         # start where the governing answer scaled by the static limits points (a hint only)
         scale = _screen_kg(nominal_q) / screens[best_k] if screens[best_k] > 0 else 1.0
@@ -144,7 +152,7 @@ def _with_mat_advice(answer: MaxLoadAnswer, q: LiftQuery) -> tuple[MaxLoadAnswer
 def _with_envelope(  # what the envelope cost is nominal_max_load_kg, not a warning
     best: MaxLoadAnswer,
     governing: EnvelopeCase,
-    nominal: MaxLoadAnswer,
+    nominal: MaxLoadAnswer | None,
     table: list[CaseAnswer],
     simulations: int,
     started: float,
@@ -154,7 +162,7 @@ def _with_envelope(  # what the envelope cost is nominal_max_load_kg, not a warn
         simulations=simulations,
         elapsed_s=time.perf_counter() - started,
         governing_case=governing,
-        nominal_max_load_kg=nominal.max_load_kg,
+        nominal_max_load_kg=None if nominal is None else nominal.max_load_kg,
         cases=table,
     )
 

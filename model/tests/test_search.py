@@ -72,6 +72,20 @@ def test_a_probe_stopped_at_lift_off_agrees_with_the_full_run(paper_answer) -> N
     assert held.permitted and held.result is not None and held.result.hold is not None
 
 
+@pytest.mark.parametrize("factor", [0.5, 1.0, 1.6])
+def test_a_start_hint_moves_where_the_search_starts_not_the_answer(paper_answer, factor) -> None:  # type: ignore[no-untyped-def]
+    """A neighbour's answer as the start (capacity around the crane): the answer is still a
+    bracketed search, so it lies within one bracket tolerance of the unhinted answer, and it
+    was simulated at its load."""
+    q, a = paper_answer
+    hinted = max_load(q, start_kg=factor * a.max_load_kg, with_nominal=False)
+    low, high = hinted.bracket_kg
+    assert high is not None and low == hinted.max_load_kg
+    assert abs(hinted.max_load_kg - a.max_load_kg) <= max(10.0, 0.005 * a.max_load_kg)
+    assert any(load == low and ok for load, ok, _ in hinted.probes)
+    assert hinted.nominal_max_load_kg is None
+
+
 def test_reserve_lowers_the_answer(paper_answer) -> None:  # type: ignore[no-untyped-def]
     q, a = paper_answer
     with_reserve = max_load(replace(q, reserve=Reserve(force_n=5000.0)))
