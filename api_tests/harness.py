@@ -26,7 +26,6 @@ from app.core.jobs import Progress
 from app.core.logging import setup_logging
 from app.core.pool_worker import Task
 from app.main import create_app
-from app.services.compute import cached_compute
 from model.errors import InputRangeError
 
 router = APIRouter(prefix="/_test", tags=["test-only"])
@@ -103,9 +102,7 @@ async def compute(
     limit = settings.request_timeout_s
     if body.use_cache:
         key = {"x": body.x}
-        y, cached = await cached_compute(
-            pool, cache, key=key, fn=EXAMPLE, args=(body.x,), timeout_s=limit
-        )
+        y, cached = await cache.computed(pool, EXAMPLE, body.x, key=key, timeout_s=limit)
     else:
         y, cached = await pool.submit(EXAMPLE, body.x, timeout_s=limit), False
     request.state.log_summary = {"y": y, "cached": cached}

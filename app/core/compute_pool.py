@@ -91,9 +91,7 @@ class ComputePool:
         for task in list(self._background):
             with suppress(BaseException):
                 await asyncio.wait_for(task, timeout=10)
-        idle: list[WorkerHandle] = []
-        while not self._idle.empty():
-            idle.append(self._idle.get_nowait())
+        idle = self._take_idle()
         busy = [w for w in self._workers if w not in idle]
         await asyncio.gather(
             *(loop.run_in_executor(self._threads, w.stop) for w in idle),
@@ -147,9 +145,7 @@ class ComputePool:
         Returns the number of healthy workers; failed ones are replaced.
         """
         deadline = asyncio.get_running_loop().time() + timeout_s
-        idle: list[WorkerHandle] = []
-        while not self._idle.empty():
-            idle.append(self._idle.get_nowait())
+        idle = self._take_idle()
         busy_alive = sum(1 for w in self._workers if w not in idle and w.is_alive())
         results = await asyncio.gather(
             *(self._run(w, ping, (), deadline, timeout_s, "warm-up") for w in idle),
@@ -158,6 +154,10 @@ class ComputePool:
         return busy_alive + sum(1 for r in results if isinstance(r, int))
 
     # -- internals -------------------------------------------------------------------------
+
+    def _take_idle(self) -> list[WorkerHandle]:
+        """Every idle worker, taken out of the idle queue."""
+        return [self._idle.get_nowait() for _ in range(self._idle.qsize())]
 
     async def _spawn(self) -> WorkerHandle:
         loop = asyncio.get_running_loop()

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import uuid
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from datetime import UTC, datetime, timedelta
 from typing import Any, TypeVar
 
@@ -40,18 +40,7 @@ class AdviceRecord:
 
     @classmethod
     def of(cls, row: AdviceRow) -> AdviceRecord:
-        return cls(
-            advice_id=row.advice_id,
-            kind=row.kind,
-            created_at=row.created_at,
-            crane_id=row.crane_id,
-            api_key_id=row.api_key_id,
-            job_id=row.job_id,
-            versions=row.versions,
-            inputs=row.inputs,
-            answer=row.answer,
-            seq=row.seq,
-        )
+        return cls(**{f.name: getattr(row, f.name) for f in fields(cls)})
 
 
 def new_advice_id() -> str:

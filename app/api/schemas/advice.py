@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from datetime import datetime
-from typing import Any
+from typing import Any, Self
 
 from pydantic import BaseModel, Field
 
@@ -25,7 +25,7 @@ class AdviceSummary(BaseModel):
     inputs: dict[str, Any] = Field(description="The normalised request answered.")
 
     @classmethod
-    def of(cls, record: AdviceRecord) -> AdviceSummary:
+    def of(cls, record: AdviceRecord) -> Self:
         return cls.model_validate(record, from_attributes=True)
 
 
@@ -33,10 +33,6 @@ class AdviceOut(AdviceSummary):
     """A kept answer: exactly what was given, with its inputs and versions."""
 
     answer: dict[str, Any] = Field(description="The answer as it was given (JSON).")
-
-    @classmethod
-    def of(cls, record: AdviceRecord) -> AdviceOut:
-        return cls.model_validate(record, from_attributes=True)
 
 
 class AdvicePage(BaseModel):

@@ -113,15 +113,12 @@ class ChartCellOut(Answer):
 
     @classmethod
     def failed(cls, radius_m: float, boom_length_m: float, error: str) -> ChartCellOut:
-        return cls(
-            radius_m=radius_m,
-            boom_length_m=boom_length_m,
-            max_load_kg=None,
-            limit=None,
-            governing_support=None,
-            governing_support_position=None,
-            error=error,
-        )
+        """A cell without a value: every answer field null, and why."""
+        empty = dict.fromkeys(_ANSWER_FIELDS)
+        return cls(radius_m=radius_m, boom_length_m=boom_length_m, error=error, **empty)
+
+
+_ANSWER_FIELDS = ("max_load_kg", "limit", "governing_support", "governing_support_position")
 
 
 class LoadChartOut(BaseModel):
