@@ -30,9 +30,6 @@ class CapacityAroundIn(MaxLoadIn):
         "service coarsens it (and says so in warnings) to stay within its time limit.",
     )
 
-    def echo(self) -> dict[str, Any]:
-        return {**super().echo(), "motion_step_deg": self.motion_step_deg}
-
 
 class AngleLoadOut(Answer):
     slew_deg: float = Field(description="Slew position, deg (0 rear, 90 right, 180 front).")

@@ -145,19 +145,12 @@ class CommonIn(StrictInput):
         )
 
     def echo(self) -> dict[str, Any]:
-        """The normalised request: defaults filled, ground as four items, operations as a list.
-        Equal requests give equal echoes: the cache key, and the ``inputs`` of an answer."""
-        return {
-            "crane": self.crane,
-            "model": self.model,
-            "support": self.support,
-            "ground": self.ground.echo(),
-            "slope": self.slope.model_dump(),
-            "reserve": self.reserve.model_dump(),
-            "operations": [op.model_dump() for op in self.operations_in()],
-            "slew_start_deg": self.slew_start_deg,
-            "rope_length_m": self.rope_length_m,
-        }
+        """The normalised request: every field with defaults filled, ground as four items,
+        operations as a list. Equal requests give equal echoes: the cache key, and the
+        ``inputs`` of an answer."""
+        own = self.model_dump(mode="json", exclude={"ground", "operation"})
+        operations = [op.model_dump(mode="json") for op in self.operations_in()]
+        return {**own, "ground": self.ground.echo(), "operations": operations}
 
 
 class MaxLoadIn(CommonIn):
@@ -187,15 +180,6 @@ class MaxLoadIn(CommonIn):
             self.radius_m, self.boom_length_m, self.envelope, self.planned_load_kg
         )
         return replace(query, hoisting_class=self.hoisting_class)
-
-    def echo(self) -> dict[str, Any]:
-        place = {"radius_m": self.radius_m, "boom_length_m": self.boom_length_m}
-        plan = {
-            "envelope": self.envelope,
-            "planned_load_kg": self.planned_load_kg,
-            "hoisting_class": self.hoisting_class,
-        }
-        return {**super().echo(), **place, **plan}
 
 
 class SimulateIn(CommonIn):
@@ -234,12 +218,6 @@ class SimulateIn(CommonIn):
             initial_sway_deg=self.initial_sway_deg,
         )
 
-    def echo(self) -> dict[str, Any]:
-        own = self.model_dump(
-            include={"radius_m", "boom_length_m", "load_kg", "duration_s", "sample_interval_s"}
-        )
-        return {**super().echo(), **own, "initial_sway_deg": list(self.initial_sway_deg)}
-
 
 Distinct = AfterValidator(distinct)
 
@@ -259,7 +237,7 @@ class LoadChartIn(CommonIn):
     def cells(self) -> list[tuple[LiftQuery, dict[str, Any]]]:
         """One max-load query and its echo per cell, row-major by boom length, then radius."""
         first = self.lift_query(self.radii_m[0], self.boom_lengths_m[0], envelope=True)
-        common = super().echo()
+        common = {k: v for k, v in self.echo().items() if k not in ("radii_m", "boom_lengths_m")}
         return [
             (
                 replace(first, radius_m=r, boom_length_m=b),
@@ -268,6 +246,3 @@ class LoadChartIn(CommonIn):
             for b in self.boom_lengths_m
             for r in self.radii_m
         ]
-
-    def echo(self) -> dict[str, Any]:
-        return {**super().echo(), "radii_m": self.radii_m, "boom_lengths_m": self.boom_lengths_m}
