@@ -15,6 +15,7 @@ from model.layout import INPUTS_SHA256, SUPPORT_NAMES
 from model.validated_range import COMPRESSIBILITY_MN_PER_M3
 from model.variants import VARIANTS
 from model.version import CODE_VERSION
+from model.version import versions as model_versions
 
 CRANES: dict[str, CraneParameters] = catalogue()
 CRANE_IDS: tuple[str, ...] = tuple(CRANES)
@@ -32,15 +33,9 @@ def support_id(index: int | None) -> str | None:
 
 
 def versions(crane_id: str, variant: str) -> dict[str, str]:
-    """The ``versions`` block of an answer (crane, parameter set, variant, model, code)."""
+    """The ``versions`` block of an answer: the model's own (``model.version.versions``)."""
     crane = get_crane(crane_id)
-    return {
-        "crane_id": crane.crane_id,
-        "parameter_set_version": crane.version,
-        "model_variant": variant,
-        "model_inputs_sha256": INPUTS_SHA256,
-        "code_version": CODE_VERSION,
-    }
+    return model_versions(crane.crane_id, crane.version, variant)
 
 
 def model_identity() -> dict[str, Any]:
