@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from annotated_types import Ge, GroupedMetadata, Gt, Le
 
 from model.crane import SPEC, catalogue
+from model.emergency import STOP_RAMP_RANGE_S
 from model.operations import MAX_MOTION_S, RAMP_RANGE_S, START_RANGE_S
 from model.validated_range import (
     COMPRESSIBILITY_MN_PER_M3,
@@ -80,7 +81,7 @@ DURATION_S = Bound(*DURATION_RANGE_S, "s")
 RAMP_S = Bound(*RAMP_RANGE_S, "s")
 START_S = Bound(*START_RANGE_S, "s")
 STOP_AT_S = Bound(0.0, MAX_MOTION_S, "s")  # a brake during the longest motion simulated
-STOP_RAMP_S = Bound(0.05, 5.0, "s")  # also written in model.operations.profiles (to share)
+STOP_RAMP_S = Bound(*STOP_RAMP_RANGE_S, "s")
 
 # The ground and the reserve
 ALLOWABLE_KPA = Bound(20.0, 5000.0, "kPa")

@@ -29,6 +29,7 @@ class _Trapezoid(Protocol):
 Profile = TypeVar("Profile", bound=_Trapezoid)
 
 STOP_RAMP_DEFAULT_S = 0.2  # a spring-applied slewing or luffing brake (estimate)
+STOP_RAMP_RANGE_S = (0.05, 5.0)  # brake times the model accepts (model.bounds.STOP_RAMP_S)
 
 
 @dataclass(frozen=True)
