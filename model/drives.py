@@ -3,20 +3,25 @@ and winch, the load-ground contact (the C Drive[18] and LoadContact the simulato
 
 Speed profiles are model/operations.py's; the drive law (hold + stiffness x (reference - xi) +
 damping x (reference' - xi'), a rope that cannot push) is evaluated in native/src/simulator.c;
-linearisations use rope_stiffness_n_per_m from here.
+linearisations use rope_stiffness_n_per_m from here. A drive with drive_law "engine"
+(model/engine.py) is a servo in every model variant: before its start and on the brake after its
+release it holds like the others; in between its force is the motor characteristic minus friction.
 """
 
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 
 from model.configuration import GRAVITY_M_PER_S2, Configuration
+from model.engine import FRICTION_SPEED_FRACTION
+from model.errors import InputRangeError
 from model.evaluate import mass_forcing, points
 from model.layout import LENGTH, LUFF, ROPE, SLEW, TRAVEL, N
 from model.native.loader import FFI
-from model.operations import load_on_ground, profiles
+from model.operations import Profile, load_on_ground, profiles
 from model.statics import StaticState
 from model.types import Scenario
 from model.variants import MODE_SERVO, get_variant
@@ -45,6 +50,11 @@ def _drive_stiffness(cfg: Configuration, j: int, boom_length_m: float) -> float:
     )
 
 
+def engine_available() -> bool:
+    """Whether the compiled simulator has the engine drive law (Drive.engine)."""
+    return any(name == "engine" for name, _ in FFI.typeof("Drive").fields)
+
+
 def build_drives(scenario: Scenario, st: StaticState, p: np.ndarray) -> tuple[object, object]:
     """The C Drive[18] array and the LoadContact for this scenario."""
     cfg, c = scenario.config, scenario.config.crane
@@ -55,6 +65,16 @@ def build_drives(scenario: Scenario, st: StaticState, p: np.ndarray) -> tuple[ob
     mass, _ = mass_forcing(st.q, np.zeros(N), p)
     zeta = c["drive_damping_ratio"] if cfg.damping else 0.0
     hoist = load_on_ground(scenario.operations)
+    for j, pr in profs.items():
+        if pr.engine is not None:
+            if not engine_available():
+                raise InputRangeError(
+                    "operation.drive_law",
+                    "engine",
+                    "'profile' with this build",
+                    "the compiled simulator has no engine drive law (rebuild model/native)",
+                )
+            modes[j] = MODE_SERVO  # the characteristic drives the dynamics: never rigid
     for j in range(N):
         d = drives[j]
         d.mode = modes[j]
@@ -86,6 +106,8 @@ def build_drives(scenario: Scenario, st: StaticState, p: np.ndarray) -> tuple[ob
             d.stiffness = _drive_stiffness(cfg, j, scenario.boom_length_m)
             d.hold = st.hold[j]
             d.damping = 2 * zeta * math.sqrt(d.stiffness * mass[j, j])
+        if j in profs and profs[j].engine is not None:
+            _engine(d, profs[j], float(st.q[j]))
     contact = FFI.new("LoadContact *")
     if hoist is not None:
         m = cfg.suspended_mass_kg
@@ -96,3 +118,21 @@ def build_drives(scenario: Scenario, st: StaticState, p: np.ndarray) -> tuple[ob
         contact.friction_damping = 2 * math.sqrt(k_c * m)
         contact.z_ground = points(st.q, p)["load"][2] + m * GRAVITY_M_PER_S2 / k_c
     return drives, contact
+
+
+def _engine(d: Any, pr: Profile, q_static: float) -> None:
+    """Fill the engine-law fields of a servo drive (native/src/simulator.h, Drive.engine)."""
+    e = pr.engine
+    assert e is not None
+    d.engine = 1
+    d.stall, d.no_load_speed, d.friction = e.stall, e.no_load_speed, e.friction
+    d.friction_speed = FRICTION_SPEED_FRACTION * e.no_load_speed
+    # the force at zero motor torque and speed is the static hold (the rope: minus its tension)
+    d.base = d.hold
+    if d.rope:
+        d.base = rope_stiffness_n_per_m(d, q_static) * (d.start - q_static)
+    d.t_startup = e.startup_s
+    d.t_latest = pr.start_s + e.latest_s
+    d.late_fails = int(e.late_fails)
+    d.t_dec = e.brake_s
+    d.target = q_static + pr.travel

@@ -1,8 +1,11 @@
 """Operations an operator knows (angles, distances, speeds, ramps) and their drive profiles.
 
-Every drive follows a trapezoidal speed profile: linear acceleration over ramp_s to speed, constant
-speed, linear deceleration over ramp_s, covering the travel. Speeds and ramps default to the
-crane's data (the paper's slewing speed 0.0675 1/s).
+With drive_law "profile" (the default) a drive follows a trapezoidal speed profile: linear
+acceleration over ramp_s to speed, constant speed, linear deceleration over ramp_s, covering the
+travel. Speeds and ramps default to the crane's data (the paper's slewing speed 0.0675 1/s).
+With drive_law "engine" (slewing, luffing, hoisting, telescoping) the drive runs on its motor
+characteristic minus friction until the operator releases at the target (model/engine.py): the
+speed is then the no-load speed the lever sets and ramp_s the start-up time.
 """
 
 from __future__ import annotations
@@ -13,6 +16,14 @@ from typing import Literal
 
 from model.crane import CraneParameters
 from model.emergency import EmergencyStop, stopped
+from model.engine import (
+    ENGINE_DRIVES,
+    NOMINAL_ACCELERATION_S,
+    DriveLaw,
+    Engine,
+    engine_of,
+    parameter_names,
+)
 from model.errors import InputRangeError
 from model.layout import LENGTH, LUFF, ROPE, SLEW, TRAVEL
 
@@ -31,9 +42,14 @@ class Profile:
     ramp_s: float
     start_s: float
     stop_ramp_s: float | None = None  # deceleration ramp when it differs (emergency stop)
+    # drive_law "engine": the characteristic; travel is then the target, speed the steady speed
+    # and ramp_s an acceleration time for the emergency-stop candidates (model/engine.py)
+    engine: Engine | None = None
 
     @property
     def duration_s(self) -> float:
+        if self.engine is not None:
+            return self.engine.motion_s()
         if self.travel == 0.0:
             return 0.0
         # v / a = ramp_s: written without the acceleration, which underflows for tiny speeds
@@ -60,6 +76,7 @@ class Slewing:
     ramp_s: float | None = None
     start_s: float = 0.0
     emergency_stop: EmergencyStop | None = None  # the brake stops the slew (model/emergency.py)
+    drive_law: DriveLaw = "profile"  # "engine": motor characteristic minus friction
     type: Literal["slewing"] = "slewing"
 
 
@@ -72,6 +89,7 @@ class Luffing:
     ramp_s: float | None = None
     start_s: float = 0.0
     emergency_stop: EmergencyStop | None = None
+    drive_law: DriveLaw = "profile"  # "engine": motor characteristic minus friction
     type: Literal["luffing"] = "luffing"
 
 
@@ -89,6 +107,7 @@ class Hoisting:
     start_s: float = 0.0
     load_on_ground: bool = False
     slack_m: float = 0.05
+    drive_law: DriveLaw = "profile"  # "engine": motor characteristic minus friction
     type: Literal["hoisting"] = "hoisting"
 
 
@@ -100,6 +119,7 @@ class Telescoping:
     speed_m_per_s: float | None = None
     ramp_s: float | None = None
     start_s: float = 0.0
+    drive_law: DriveLaw = "profile"  # "engine": motor characteristic minus friction
     type: Literal["telescoping"] = "telescoping"
 
 
@@ -191,27 +211,31 @@ def profiles(operations: tuple[Operation, ...], crane: CraneParameters) -> list[
         coordinate, drive, unit = _DRIVES[op.type]
         speed_field = f"speed_{unit}"
         travel = _travel(op)
-        ramp = _ramp(f"{where}.ramp_s", op.ramp_s, crane[f"{drive}_ramp_default_s"])
-        prof = Profile(
-            coordinate,
-            travel,
-            _speed(
-                f"{where}.{speed_field}",
-                getattr(op, speed_field),
-                crane[f"{drive}_speed_default_{unit}"],
-                crane[f"{drive}_speed_max_{unit}"],
-                _min_speed(travel, ramp),
-            ),
-            ramp,
-            op.start_s,
-        )
+        if getattr(op, "drive_law", "profile") == "engine":
+            prof = _engine_profile(op, where, crane, travel)
+        else:
+            ramp = _ramp(f"{where}.ramp_s", op.ramp_s, crane[f"{drive}_ramp_default_s"])
+            prof = Profile(
+                coordinate,
+                travel,
+                _speed(
+                    f"{where}.{speed_field}",
+                    getattr(op, speed_field),
+                    crane[f"{drive}_speed_default_{unit}"],
+                    crane[f"{drive}_speed_max_{unit}"],
+                    _min_speed(travel, ramp),
+                ),
+                ramp,
+                op.start_s,
+            )
         stop = getattr(op, "emergency_stop", None)
         if stop is not None and stop.at_s is not None:
             if not 0.05 <= stop.ramp_s <= 5.0:
                 raise InputRangeError(
                     f"{where}.emergency_stop.ramp_s", stop.ramp_s, "0.05 to 5 s", "brake time"
                 )
-            prof = stopped(prof, stop)
+            if prof.engine is None:  # an engine drive is released at the stop instead
+                prof = stopped(prof, stop)
         if prof.coordinate in seen:
             raise InputRangeError(
                 "operation", op.type, "one operation per drive", "the same drive appears twice"
@@ -226,6 +250,35 @@ def profiles(operations: tuple[Operation, ...], crane: CraneParameters) -> list[
         seen.add(prof.coordinate)
         out.append(prof)
     return out
+
+
+def _engine_profile(op: Operation, where: str, crane: CraneParameters, travel: float) -> Profile:
+    """drive_law "engine": the speed field sets the no-load speed, ramp_s the start-up time."""
+    if op.type not in ENGINE_DRIVES:
+        engine_of(op.type, where, crane, travel, 0.0, 0.0, None)  # refuses the operation
+    if isinstance(op, Hoisting) and op.load_on_ground:
+        raise InputRangeError(
+            f"{where}.drive_law",
+            "engine",
+            "'profile' for a load lifted off the ground",
+            "the engine law's winch pulls on a tight rope only",
+        )
+    coordinate, drive, unit = _DRIVES[op.type]
+    names = parameter_names(op.type)
+    given = getattr(op, "ramp_s", None)
+    startup = crane[names["startup"]] if given is None else _ramp(f"{where}.ramp_s", given, 0.0)
+    no_load = _speed(
+        f"{where}.speed_{unit}",
+        getattr(op, f"speed_{unit}"),
+        crane[names["no_load_speed"]],
+        crane[f"{drive}_speed_max_{unit}"],
+        _min_speed(travel, startup),
+    )
+    stop = getattr(op, "emergency_stop", None)
+    engine = engine_of(op.type, where, crane, travel, no_load, startup, stop)
+    accel = startup + NOMINAL_ACCELERATION_S
+    start = getattr(op, "start_s", 0.0)
+    return Profile(coordinate, travel, engine.steady_speed, accel, start, engine=engine)
 
 
 def load_on_ground(operations: tuple[Operation, ...]) -> Hoisting | None:
