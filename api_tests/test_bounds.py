@@ -6,6 +6,7 @@ The document is walked, so a bound written in a schema and not in the model fail
 from __future__ import annotations
 
 from collections.abc import Iterator
+from pathlib import Path
 from typing import Any
 
 from app.main import create_app
@@ -102,6 +103,15 @@ def test_every_request_bound_is_the_models() -> None:
                 assert (number[low], number["maximum"]) == bound.range, f"{name}.{prop}"
                 seen.setdefault(name, {})[prop] = bound
     assert seen == EXPECTED  # every declared bound reaches the document
+
+
+def test_docs_table_is_generated_from_the_bounds() -> None:
+    text = (Path(__file__).resolve().parents[1] / "docs" / "architecture.md").read_text()
+    start = text.index("<!-- bounds table: python -m model.bounds -->\n") + len(
+        "<!-- bounds table: python -m model.bounds -->\n"
+    )
+    shown = text[start : text.index("\n<!-- end of bounds table -->")]
+    assert shown == bounds.table(), "regenerate the table: python -m model.bounds"
 
 
 def test_bound_texts() -> None:

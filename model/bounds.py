@@ -33,6 +33,7 @@ class Bound(GroupedMetadata):
     hi: float
     unit: str
     above: bool = False
+    source: str = "model.bounds"  # where the number is written (the model checks it there)
 
     def __iter__(self) -> Iterator[object]:
         yield Gt(self.lo) if self.above else Ge(self.lo)
@@ -60,28 +61,34 @@ class Bound(GroupedMetadata):
 def _speed(parameter: str) -> Bound:
     """Above 0, up to the highest maximum a crane's parameter set may declare."""
     unit, _, hi = SPEC[parameter]
-    return Bound(0.0, hi, unit, above=True)
+    return Bound(0.0, hi, unit, above=True, source=f"model.crane.SPEC: {parameter}")
 
 
 _CRANES = catalogue().values()
 
 # Envelopes over the shipped cranes; each crane's own range is checked by the model.
+_DATA = "the shipped cranes' data"
 BOOM_LENGTH_M = Bound(
-    min(c["boom_length_min_m"] for c in _CRANES), max(c["boom_length_max_m"] for c in _CRANES), "m"
+    min(c["boom_length_min_m"] for c in _CRANES),
+    max(c["boom_length_max_m"] for c in _CRANES),
+    "m",
+    source=_DATA,
 )
-LOAD_KG = Bound(0.0, max(c["rated_capacity_kg"] for c in _CRANES), "kg")
+LOAD_KG = Bound(0.0, max(c["rated_capacity_kg"] for c in _CRANES), "kg", source=_DATA)
 RADIUS_M = Bound(2.5, 30.0, "m")  # reachability is the model's (statics)
 ROPE_LENGTH_M = Bound(0.5, 60.0, "m")
 
 # The validated range (model/validated_range.py) and the drives (model/operations.py)
-COMPRESSIBILITY = Bound(*COMPRESSIBILITY_MN_PER_M3, "MN/m3")
-MAT_AREA = Bound(*MAT_AREA_M2, "m2")
-SLOPE = Bound(-SLOPE_DEG, SLOPE_DEG, "deg")
-DURATION_S = Bound(*DURATION_RANGE_S, "s")
-RAMP_S = Bound(*RAMP_RANGE_S, "s")
-START_S = Bound(*START_RANGE_S, "s")
-STOP_AT_S = Bound(0.0, MAX_MOTION_S, "s")  # a brake during the longest motion simulated
-STOP_RAMP_S = Bound(*STOP_RAMP_RANGE_S, "s")
+_RANGE, _OPS = "model.validated_range", "model.operations"
+COMPRESSIBILITY = Bound(*COMPRESSIBILITY_MN_PER_M3, "MN/m3", source=_RANGE)
+MAT_AREA = Bound(*MAT_AREA_M2, "m2", source=_RANGE)
+SLOPE = Bound(-SLOPE_DEG, SLOPE_DEG, "deg", source=_RANGE)
+DURATION_S = Bound(*DURATION_RANGE_S, "s", source=_RANGE)
+RAMP_S = Bound(*RAMP_RANGE_S, "s", source=_OPS)
+START_S = Bound(*START_RANGE_S, "s", source=_OPS)
+# a brake during the longest motion simulated
+STOP_AT_S = Bound(0.0, MAX_MOTION_S, "s", source=f"{_OPS}.MAX_MOTION_S")
+STOP_RAMP_S = Bound(*STOP_RAMP_RANGE_S, "s", source="model.emergency")
 
 # The ground and the reserve
 ALLOWABLE_KPA = Bound(20.0, 5000.0, "kPa")
@@ -92,8 +99,8 @@ RESERVE_FRACTION = Bound(0.0, 0.9, "")
 SLEW_ANGLE_DEG = Bound(-360.0, 360.0, "deg")  # also the slewing angle at the start
 LUFF_ANGLE_DEG = Bound(-80.0, 80.0, "deg")
 HOIST_DISTANCE_M = Bound(-30.0, 30.0, "m")
-_SPAN = BOOM_LENGTH_M.hi - BOOM_LENGTH_M.lo
-TELESCOPE_DISTANCE_M = Bound(-_SPAN, _SPAN, "m")  # the shipped cranes' boom span
+_SPAN = BOOM_LENGTH_M.hi - BOOM_LENGTH_M.lo  # the shipped cranes' boom span
+TELESCOPE_DISTANCE_M = Bound(-_SPAN, _SPAN, "m", source=_DATA)
 DRIVE_DISTANCE_M = Bound(-50.0, 50.0, "m")
 SLACK_M = Bound(0.0, 1.0, "m")
 SLEW_SPEED = _speed("slewing_speed_max_rad_per_s")
@@ -111,13 +118,13 @@ MAX_SAMPLES = 20_000  # samples (duration / interval + 1) of one simulation answ
 def table() -> str:
     """The bounds as a Markdown table (docs/architecture.md)."""
     rows = [
-        f"| `{name}` | {bound} |"
+        f"| `{name}` | {bound} | {bound.source} |"
         for name, bound in globals().items()
         if isinstance(bound, Bound) and not name.startswith("_")
     ]
-    return "\n".join(["| bound | unit, range |", "| --- | --- |", *rows])
+    head = ["| bound | unit, range | written in |", "| --- | --- | --- |"]
+    return "\n".join([*head, *rows, f"\nAt most {MAX_SAMPLES} samples per simulation answer."])
 
 
 if __name__ == "__main__":
     print(table())
-    print(f"\nAt most {MAX_SAMPLES} samples per simulation answer.")
