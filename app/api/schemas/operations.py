@@ -25,6 +25,13 @@ Ramp = Annotated[float, Bounded.of(bounds.RAMP_S)]
 StartTime = Annotated[float, Bounded.of(bounds.START_S)]
 RAMP_TEXT = f"Acceleration (= deceleration) ramp time, {bounds.RAMP_S}; null: the crane's default."
 START_TEXT = f"Time the drive starts, s after t = 0, {bounds.START_S.numbers}."
+DriveLawIn = Literal["profile", "engine"]
+DRIVE_LAW_TEXT = (
+    "'profile' (default): the drive follows a ramped speed profile. 'engine': the paper's drive "
+    "law, its motor characteristic minus friction (docs/model.md 4.1): the speed is then the "
+    "no-load speed the lever sets, ramp_s the start-up time, and the operator releases at the "
+    "target onto the brake."
+)
 
 
 class EmergencyStopIn(StrictInput):
@@ -86,6 +93,7 @@ class SlewingOp(OperationIn):
     )
     ramp_s: Ramp | None = Field(default=None, description=RAMP_TEXT)
     start_s: StartTime = Field(default=0.0, description=START_TEXT)
+    drive_law: DriveLawIn = Field(default="profile", description=DRIVE_LAW_TEXT)
     emergency_stop: EmergencyStopIn | None = Field(
         default=None, description="An emergency stop of this drive (null: none)."
     )
@@ -103,6 +111,7 @@ class LuffingOp(OperationIn):
     )
     ramp_s: Ramp | None = Field(default=None, description=RAMP_TEXT)
     start_s: StartTime = Field(default=0.0, description=START_TEXT)
+    drive_law: DriveLawIn = Field(default="profile", description=DRIVE_LAW_TEXT)
     emergency_stop: EmergencyStopIn | None = Field(
         default=None, description="An emergency stop of this drive (null: none)."
     )
@@ -120,6 +129,7 @@ class HoistingOp(OperationIn):
     )
     ramp_s: Ramp | None = Field(default=None, description=RAMP_TEXT)
     start_s: StartTime = Field(default=0.0, description=START_TEXT)
+    drive_law: DriveLawIn = Field(default="profile", description=DRIVE_LAW_TEXT)
     load_on_ground: bool = Field(
         default=False,
         strict=True,
@@ -144,6 +154,7 @@ class TelescopingOp(OperationIn):
     )
     ramp_s: Ramp | None = Field(default=None, description=RAMP_TEXT)
     start_s: StartTime = Field(default=0.0, description=START_TEXT)
+    drive_law: DriveLawIn = Field(default="profile", description=DRIVE_LAW_TEXT)
 
 
 class DrivingOp(OperationIn):
