@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import asyncio
+from typing import Any
 
 import pytest
 
@@ -163,3 +164,38 @@ def test_outcome_status_and_cancel() -> None:
         assert left.status == "interrupted"
 
     asyncio.run(run())
+
+
+def test_jobs_take_turns_a_small_job_is_not_queued_behind_a_big_one() -> None:
+    """One FIFO slot (as the pool's background workers): a big job's 20 cells, then a small
+    job's 3. Taking turns, the small job ends after about 2 x 3 cells, long before the big one
+    (first come, first served, it would end after all 23)."""
+    from app.services.charts import ChartRun
+
+    order: list[str] = []
+
+    class OneSlotPool:
+        def __init__(self) -> None:
+            self.gate = asyncio.Semaphore(1)  # FIFO, like ComputePool's background slots
+
+        async def submit(self, fn: object, query: str, **kwargs: object) -> str:
+            async with self.gate:
+                await asyncio.sleep(0.005)
+                order.append(query)
+                return query
+
+    async def run() -> None:
+        pool: Any = OneSlotPool()
+
+        def cells(name: str, n: int) -> Any:
+            run = ChartRun(pool, ResultCache(0), 5.0, background=True)
+            return run.cells([(f"{name}{i}", {name: i}) for i in range(n)])  # type: ignore[misc]
+
+        big = asyncio.create_task(cells("big", 20))
+        await asyncio.sleep(0.012)  # the big job's first cells are running
+        await asyncio.gather(big, cells("small", 3))
+
+    asyncio.run(run())
+    last_small = max(i for i, name in enumerate(order) if name.startswith("small"))
+    assert last_small < 10, order  # about 6; first come, first served: 22
+    assert len(order) == 23

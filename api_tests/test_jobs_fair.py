@@ -90,6 +90,26 @@ def test_interactive_requests_are_answered_while_six_charts_run(busy: Server) ->
             assert poll_job(client, job, 20)["status"] in ("cancelled", "done")
 
 
+def test_a_small_job_after_a_big_one_finishes_long_before_it(busy: Server) -> None:
+    """Chart jobs take turns on the one chart worker: a 5-cell job submitted after a 24-cell
+    one ends while the big one has done about 5 cells (first come, first served: all 24)."""
+    big_body = {**chart(150.0, 12), "boom_lengths_m": [12.0, 14.0]}
+    with busy.client() as client:
+        big = submit(client, big_body)
+        deadline = time.monotonic() + 30
+        while client.get(big).json()["progress"]["done"] < 1:  # its cells fill the queue
+            assert time.monotonic() < deadline
+            time.sleep(0.05)
+        small = submit(client, chart(160.0))
+        try:
+            assert poll_job(client, small, 60)["status"] == "done"
+            progress = client.get(big).json()["progress"]
+        finally:
+            client.delete(big)
+    print(f"small job done when the big one had {progress}")
+    assert progress["done"] <= progress["total"] // 2, progress
+
+
 def test_cancel_a_job(busy: Server) -> None:
     with busy.client() as client:
         job = submit(client, chart(70.0, 8))

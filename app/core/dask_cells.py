@@ -4,9 +4,9 @@ The web process submits :func:`app.core.pool_worker.run_named` with a :class:`Ta
 and name and plain inputs: the workers import the model, the web process never does. The same
 semantics as the pool's background work, as far as they apply:
 
-* Fair: every cell of every job waits in one FIFO queue here and at most as many run as the
-  cluster has worker threads (re-read every few seconds: workers may come and go), so a cell's
-  time limit counts its running time, not its wait behind other jobs.
+* Every cell waits in one FIFO queue here (``Slots``) and at most as many run as the cluster
+  has worker threads (re-read every few seconds: workers may come and go), so a cell's time
+  limit counts its running time, not its wait; the jobs take turns in that queue (``ChartRun``).
 * A cell whose worker was lost (the scheduler gives up: ``KilledWorker``), or a lost scheduler
   connection, is :class:`DaskWorkerLost` (a :class:`WorkerDied`: the chart retries it).
 * Any other failure on the cluster's side is :class:`DaskCellFailed`, with its reason: a cell
@@ -26,6 +26,7 @@ from contextlib import suppress
 from typing import Any, TypeVar, TypeVarTuple, Unpack, cast
 
 from app.core.failures import ComputeTimeout, ServiceError, WorkerDied
+from app.core.jobs import Slots
 from app.core.pool_worker import Task, run_named
 
 R = TypeVar("R")
@@ -71,8 +72,7 @@ class DaskCells:
     def __init__(self, client: Any) -> None:
         self.client = client
         self.address: str = str(client.scheduler.address)
-        self._running = 0
-        self._changed = asyncio.Condition()
+        self.slots = Slots(self.capacity, CAPACITY_REFRESH_S)
         self._capacity = 0
         self._capacity_at = -1e9
 
@@ -99,18 +99,6 @@ class DaskCells:
             self._capacity_at = now
         return self._capacity
 
-    async def _slot(self) -> None:
-        async with self._changed:
-            while self._running >= await self.capacity():  # 0 workers: wait for one
-                with suppress(TimeoutError):  # re-read the capacity: a worker may join
-                    await asyncio.wait_for(self._changed.wait(), CAPACITY_REFRESH_S)
-            self._running += 1
-
-    async def _release(self) -> None:
-        async with self._changed:
-            self._running -= 1
-            self._changed.notify()
-
     async def submit(
         self,
         fn: Callable[[Unpack[Ts]], R],
@@ -122,11 +110,8 @@ class DaskCells:
         """``fn(*args)`` on a Dask worker; ``fn`` must be a :class:`Task` (submitted by name)."""
         if not isinstance(fn, Task):
             raise TypeError("only named tasks (app.core.pool_worker.Task) run on Dask")
-        await self._slot()
-        try:
+        async with self.slots.slot():  # 0 workers: waits for one to join
             return cast(R, await self._run(fn, args, timeout_s, timeout_setting))
-        finally:
-            await asyncio.shield(self._release())
 
     async def _run(
         self, task: Task[Any], args: tuple[Any, ...], timeout_s: float, setting: str

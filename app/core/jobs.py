@@ -18,7 +18,8 @@ import logging
 import time
 import uuid
 from collections import OrderedDict
-from collections.abc import Awaitable, Callable
+from collections.abc import AsyncIterator, Awaitable, Callable
+from contextlib import asynccontextmanager, suppress
 from dataclasses import dataclass, field, replace
 from typing import Any, Literal, Protocol
 
@@ -39,6 +40,39 @@ INTERRUPTED = {
 CANCELLED = {"error": "cancelled", "detail": "cancelled by DELETE /v1/jobs/{id}"}
 
 log = logging.getLogger("app.jobs")
+
+
+class Slots:
+    """At most ``capacity()`` holders at once, granted in the order they asked (an
+    ``asyncio.Lock`` queues its waiters first come, first served). The capacity is re-read
+    every ``refresh_s`` while a holder is awaited: it may change (Dask workers join, leave).
+
+    One instance shared by all jobs is a FIFO of cells (the Dask cluster's threads); one per
+    job, sized like the shared one, makes the jobs take turns in front of it (a job has at
+    most one round of cells in the shared queue, so a later job's cells are not queued
+    behind all of an earlier job's: round-robin)."""
+
+    def __init__(self, capacity: Callable[[], Awaitable[int]], refresh_s: float = 2.0) -> None:
+        self.capacity, self.refresh_s = capacity, refresh_s
+        self.held = 0
+        self._turn = asyncio.Lock()
+        self._freed = asyncio.Event()
+
+    @asynccontextmanager
+    async def slot(self) -> AsyncIterator[None]:
+        async with self._turn:  # the first in line waits for room; the others behind it
+            while True:
+                self._freed.clear()
+                if self.held < await self.capacity():
+                    break
+                with suppress(TimeoutError):
+                    await asyncio.wait_for(self._freed.wait(), self.refresh_s)
+            self.held += 1
+        try:
+            yield
+        finally:
+            self.held -= 1
+            self._freed.set()
 
 
 @dataclass(frozen=True)

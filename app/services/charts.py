@@ -12,8 +12,10 @@ from dataclasses import dataclass
 from typing import Any
 
 from app.core.cache import ResultCache
+from app.core.compute_pool import ComputePool
+from app.core.dask_cells import DaskCells
 from app.core.failures import ComputeTimeout, ServiceError, WorkerDied
-from app.core.jobs import Progress
+from app.core.jobs import Progress, Slots
 from app.services import tasks
 from app.services.compute import Submitter, cached_compute
 from model.errors import CraneModelError
@@ -39,9 +41,14 @@ class CellError:
 
 class ChartRun:
     """Computes the cells of one chart. Background cells share the pool's background workers
-    (``ComputePool``), or the Dask cluster's (``DaskCells``), with every other job; a cell
-    whose worker dies is retried ``retries`` times; its time limit counts its running time,
-    not its wait; any other failure of the service is the cell's error, with its reason."""
+    (``ComputePool``), or the Dask cluster's (``DaskCells``), with every other job, taking
+    turns with them: the run has at most as many cells queued or running as all jobs
+    together may run (its ``share``), so a small job started after a big one is not queued
+    behind all of the big one's cells. A direct (interactive) chart has at most the
+    interactive workers' count of cells in the pool at once: it never fills the queue
+    against itself. A cell whose worker dies is retried ``retries`` times; its time limit
+    counts its running time, not its wait; any other failure of the service is the cell's
+    error, with its reason."""
 
     def __init__(
         self,
@@ -54,20 +61,30 @@ class ChartRun:
     ) -> None:
         self.pool, self.cache, self.timeout_s = pool, cache, timeout_s
         self.background, self.retries = background, retries
+        self.share = Slots(self._capacity)
+
+    async def _capacity(self) -> int:
+        if isinstance(self.pool, DaskCells):
+            return await self.pool.capacity()
+        if isinstance(self.pool, ComputePool):
+            reserved = self.pool.interactive_workers
+            return max(1, self.pool.size - reserved if self.background else reserved)
+        return 1
 
     async def cell(self, query: LiftQuery, key: dict[str, Any]) -> MaxLoadAnswer | CellError:
         """The cell's answer, or why it has none (an unreachable radius, a lost worker)."""
         for attempt in range(self.retries + 1):
             try:
-                answer, _ = await cached_compute(
-                    self.pool,
-                    self.cache,
-                    key=key,
-                    fn=tasks.MAX_LOAD,
-                    args=(query,),
-                    timeout_s=self.timeout_s,
-                    wait_for_capacity=self.background,
-                )
+                async with self.share.slot():
+                    answer, _ = await cached_compute(
+                        self.pool,
+                        self.cache,
+                        key=key,
+                        fn=tasks.MAX_LOAD,
+                        args=(query,),
+                        timeout_s=self.timeout_s,
+                        wait_for_capacity=self.background,
+                    )
             except CraneModelError as exc:
                 return CellError(str(exc))
             except ComputeTimeout as exc:
