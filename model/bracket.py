@@ -98,12 +98,17 @@ def search_case(q: LiftQuery, start_kg: float | None = None) -> MaxLoadAnswer:
             if lower.load_kg >= cap:
                 return answer_from(q, limits, sw, lower, None, probes, cap_limit, started, cap)
             tol = _tolerance(q, lower.load_kg)
+            closing = False
             if slope < 0 and lower.margin_n is not None:
                 estimate = lower.load_kg + lower.margin_n / -slope
                 x = max(estimate - 0.4 * tol, lower.load_kg + 0.6 * tol)
+                # the limit is within reach: one probe a bracket's width up closes it if it fails
+                closing = estimate <= lower.load_kg + tol
+                if closing:
+                    x = lower.load_kg + tol
             else:
                 x = lower.load_kg * 1.25 + 50.0
-            pr = run(min(cap, x), closing=x - lower.load_kg <= tol)
+            pr = run(min(cap, x), closing=closing)
             if pr.permitted:
                 lower = pr
             else:
