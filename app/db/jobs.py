@@ -89,11 +89,12 @@ class JobRecords:
         return self.db.run(mark)
 
     def prune(self, older_than: datetime) -> int:
-        """Delete finished jobs created before ``older_than`` (blocking)."""
+        """Delete jobs that finished before ``older_than`` (blocking). Never an unfinished
+        one, however old; a job just marked ``interrupted`` is counted from then."""
 
         def remove(session: Session) -> int:
             statement = delete(JobRow).where(
-                JobRow.created_at < older_than, JobRow.status.not_in(UNFINISHED)
+                JobRow.finished_at < older_than, JobRow.status.not_in(UNFINISHED)
             )
             return int(session.execute(statement).rowcount or 0)  # type: ignore[attr-defined]
 
