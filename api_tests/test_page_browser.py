@@ -171,8 +171,12 @@ def test_decimal_comma_is_sent_as_the_number_typed(
         assert body["ground"]["mat_area_m2"] == 1.44  # 1.2 m x 1.2 m
         page.wait_for_selector("#big")
         echoed = text(page, "#for")
-        assert "radius 8.5 m" in echoed and "slewing 12.5°" in echoed, echoed
-        assert "mats 1.2 m × 1.2 m (1.44 m²)" in echoed, echoed
+        if locale == "de-DE":  # the browser's language: the page answers in German
+            assert "Ausladung 8,5 m" in echoed and "Drehen 12,5°" in echoed, echoed
+            assert "Platten 1,2 m × 1,2 m (1,44 m²)" in echoed, echoed
+        else:
+            assert "radius 8.5 m" in echoed and "slewing 12.5°" in echoed, echoed
+            assert "mats 1.2 m × 1.2 m (1.44 m²)" in echoed, echoed
         assert t.off_host() == [] and t.errors == []
     finally:
         t.context.close()

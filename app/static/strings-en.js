@@ -89,7 +89,7 @@
   aroundNote: "Distance from the centre = permitted load; motion sampled every {step}° ({n} searches), read on the safe side between samples.",
   // the load chart
   chartTitle: "Load chart", chartHint: "Permitted load for every radius and boom length, on the ground and for the operation chosen above (the radius, boom length and planned load above are not used).",
-  rFrom: "Radius from (m)", rTo: "Radius to (m)", rStep: "Radius step (m)", bFrom: "Boom length from (m)", bTo: "Boom length to (m)", bStep: "Boom length step (m)",
+  rLegend: "Radius (m)", bLegend: "Boom length (m)", from: "from", to: "to", step: "step",
   chartGo: "Calculate the load chart", chartBusy: "Calculating the chart…", printChart: "Print the load chart",
   chartProgress: "{done} of {total} cells calculated", chartStale: "Out of date — the ground or operation changed: calculate the chart again",
   chartCorner: "Boom ↓ / radius →", chartCaption: "Permitted load ({unit}) by boom length (rows) and radius (columns); under each value: what limits it",

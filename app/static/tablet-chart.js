@@ -36,12 +36,12 @@ function cellHtml(c) {
 
 function showChart() {
   const d = chart.data, w = d.radii_m.length, sup = (d.inputs && d.inputs.support) || chart.req.support;
-  const head = "<tr><th scope='col'>" + esc(T("chartCorner")) + "</th>" + d.radii_m.map((r) => "<th scope='col'>" + fmt(r) + " m</th>").join("") + "</tr>";
+  const head = "<tr><th scope='col'>" + esc(T("chartCorner")).replace(" / ", "<br>") + "</th>" + d.radii_m.map((r) => "<th scope='col'>" + fmt(r) + " m</th>").join("") + "</tr>";
   const rows = d.boom_lengths_m.map((b, j) => "<tr><th scope='row'>" + fmt(b) + " m</th>" + d.cells.slice(j * w, (j + 1) * w).map(cellHtml).join("") + "</tr>").join("");
   const ground = d.inputs && d.inputs.ground ? groundWords(d.inputs.ground, sup) : "", ops = (d.inputs && d.inputs.operations) || [].concat(chart.req.operation);
   $("chart-table").innerHTML = "<p class='for' id='chart-for'><b>" + esc(T("for")) + "</b> " + esc(T("chartFor", { sup: T("on_" + sup), ground, op: ops.map(opWords).join(" + ") })) +
-    "</p><div class='scroll' role='region' tabindex='0' aria-labelledby='chart-cap'><table><caption id='chart-cap' class='lbl'>" + esc(T("chartCaption", { unit: kgUnit ? "kg" : "t" })) +
-    "</caption><thead>" + head + "</thead><tbody>" + rows + "</tbody></table></div><p class='muted'>" + esc(T("chartNote")) + "</p>";
+    "</p><p class='lbl' id='chart-cap'>" + esc(T("chartCaption", { unit: kgUnit ? "kg" : "t" })) + "</p><div class='scroll' role='region' tabindex='0' aria-labelledby='chart-cap'>" +
+    "<table aria-labelledby='chart-cap'><thead>" + head + "</thead><tbody>" + rows + "</tbody></table></div><p class='muted'>" + esc(T("chartNote")) + "</p>";
   $("chart-meta").textContent = stamp(d.versions || {}).concat(d.advice_id ? [T("pAdvice") + ": " + d.advice_id] : []).join(" · ");
   $("chart").classList.add("has-chart"); $("chart").classList.remove("stale"); $("chart-stale").hidden = true; $("chart-print").hidden = false;
 }
@@ -100,9 +100,8 @@ async function makeChart() {
 async function cancelChart() {
   const job = chartJob;
   if (!job) return;
-  chartJob = null; chartBusy(false);
+  chartJob = null; chartBusy(false); showErrors([], [T("chartCancelled")], $("chart-err"));
   if (job.id) { try { await api("jobs/" + job.id, null, undefined, "DELETE"); } catch (e) { /* it ends by itself */ } }
-  showErrors([], [T("chartCancelled")], $("chart-err"));
 }
 
 function chartStale() { // the form's ground or operation changed: the chart no longer answers it

@@ -79,6 +79,7 @@ function opLabels() { // the labels that follow the chosen motions (and the lang
     $("amount2-l").textContent = T("amt_" + t) + " (" + s[1] + ")";
     $("dir2").options[0].textContent = T("dir_" + t + "_p"); $("dir2").options[1].textContent = T("dir_" + t + "_n");
     $("dir2-l").textContent = T(t === "slewing" ? "dirSlew" : "dir");
+    $("amount2").dataset.max = t === "slewing" ? "360" : "80";
     if (t !== keep || !s2) { $("amount2").value = numIn(Math.abs(s[2])); $("dir2").value = s[2] < 0 ? "-1" : "1"; }
   }
   $("op2-fields").hidden = !$("op2-on").checked;

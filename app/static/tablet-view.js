@@ -45,7 +45,7 @@ function draw() { // front at the top; the boom's foot and the counterweight whe
     s += beam + "<circle cx='" + n3(x) + "' cy='" + n3(y) + "' r='0.45' fill='" + (hot ? "#b00020" : "#fff") + "' stroke='" + (hot ? "#b00020" : "#111") +
       "' stroke-width='0.12'/><text x='" + lx + "' y='" + n3(ly) + "' font-size='0.5' text-anchor='" + (x < 0 ? "start" : "end") + "' fill='" + (hot ? "#b00020" : "#111") +
       "' font-weight='" + (hot ? 800 : 600) + "'><tspan x='" + lx + "'>S" + i + " " + esc(posName(i)) + "</tspan>" +
-      (f ? "<tspan x='" + lx + "' dy='0.6'>" + esc(f + (hot ? " " + T("governs") : "")) + "</tspan>" : "") + "</text>";
+      (f ? "<tspan x='" + lx + "' dy='0.6'>" + esc(f) + "</tspan>" : "") + (f && hot ? "<tspan x='" + lx + "' dy='0.6'>" + esc(T("governs")) + "</tspan>" : "") + "</text>";
   });
   const back = p.boom_foot_behind_axis_m + p.counterweight_behind_foot_m, [kx, ky] = dir(th0 + 180, back), [fx, fy] = dir(th0 + 180, p.boom_foot_behind_axis_m);
   s += "<circle id='counterweight' cx='" + n3(kx) + "' cy='" + n3(ky) + "' r='0.6' fill='#555' stroke='#111' stroke-width='0.06'/>";
@@ -58,7 +58,7 @@ function draw() { // front at the top; the boom's foot and the counterweight whe
   }
   const reach = Math.min(radius || 5.3, 6.2), [bx, by] = dir(th0, reach); // to the hook's radius, cut at the frame
   s += "<line x1='" + n3(fx) + "' y1='" + n3(fy) + "' x2='" + n3(bx) + "' y2='" + n3(by) + "' stroke='#e0a100' stroke-width='0.5' stroke-linecap='round'/>" +
-    "<line id='boom' x1='" + n3(fx) + "' y1='" + n3(fy) + "' x2='" + n3(bx) + "' y2='" + n3(by) + "' stroke='#111' stroke-width='0.08'/><circle r='0.55' fill='#111'/>" +
+    "<line id='boom-line' x1='" + n3(fx) + "' y1='" + n3(fy) + "' x2='" + n3(bx) + "' y2='" + n3(by) + "' stroke='#111' stroke-width='0.08'/><circle r='0.55' fill='#111'/>" +
     "<text x='" + (bx * 1.1).toFixed(2) + "' y='" + (by * 1.1 + 0.2).toFixed(2) + "' font-size='0.5' text-anchor='middle' fill='#111' font-weight='700'>" +
     esc(T("boomWord") + (radius ? " " + fmt(radius) + " m" : "")) + "</text></svg>";
   $("view").innerHTML = "<p class='lbl'>" + esc(T("topView")) + "</p>" + s + (cur && cur.max_load_kg > 0 ? aroundText() : "");
@@ -72,7 +72,7 @@ async function loadCrane() { // the first crane of the catalogue and its paramet
       const p = {};
       for (const [k, v] of Object.entries(r.data.parameters)) p[k] = v.value;
       crane = { id: r.data.id, name: r.data.name, version: r.data.version, p };
-    }
+    } else crane = null;
   } catch (e) { crane = null; }
 }
 

@@ -9,7 +9,7 @@ function applyStrings() { // every static string of the page from the table of i
   document.querySelectorAll("[data-t]").forEach((e) => { e.textContent = T(e.dataset.t); });
   document.querySelectorAll("[data-t-ph]").forEach((e) => { e.placeholder = T(e.dataset.tPh); });
   $("lang").value = LANG; $("lang").setAttribute("aria-label", T("language"));
-  $("intro").innerHTML = T("intro", { b: "<b>" + esc(T("calculate")) + "</b>" });
+  if ($("intro")) $("intro").innerHTML = T("intro", { b: "<b>" + esc(T("calculate")) + "</b>" }); // until the first answer
   $("stale").textContent = T("stale"); $("unit").textContent = T("showKg");
   $("planned-l").textContent = T("plannedL", { u: kgUnit ? "kg" : "t" });
   if (classes.length) fillClasses();

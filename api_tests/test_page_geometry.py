@@ -1,0 +1,139 @@
+"""The tablet page's top view drawn from the crane's parameter set (GET /v1/cranes/{id}), and two
+motions at once from the "advanced" disclosure sent in the API's list-of-operations form
+(chromium through Playwright)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import httpx
+import pytest
+from playwright.sync_api import Browser, Page, Route
+
+from api_tests.conftest import Server
+from api_tests.test_page_browser import (  # noqa: F401 (browser: the module's fixture)
+    ARTEFACTS,
+    VIEWPORTS,
+    _serious,
+    browser,
+    make_tab,
+    pytestmark,
+    text,
+)
+
+CHANGED = {  # a crane with other outrigger positions than the shipped one, m
+    "outrigger_front_distance_m": 4.1,
+    "outrigger_rear_distance_m": 2.7,
+    "outrigger_front_track_m": 5.6,
+    "outrigger_rear_track_m": 5.2,
+    "outrigger_pad_diameter_m": 0.5,
+    "boom_foot_behind_axis_m": 1.3,
+}
+
+
+def _pads(page: Page) -> list[float]:
+    """x, y of S0, then S1, ... as drawn, m."""
+    return list(
+        page.eval_on_selector_all(
+            "#view circle[r='0.45']",
+            "cs => cs.flatMap(c => [+c.getAttribute('cx'), +c.getAttribute('cy')])",
+        )
+    )
+
+
+def _expected(p: dict[str, float], kind: str) -> list[float]:
+    fd, rd = p[f"{kind}_front_distance_m"], p[f"{kind}_rear_distance_m"]
+    ft, rt = p[f"{kind}_front_track_m"], p[f"{kind}_rear_track_m"]
+    return [-ft / 2, -fd, -rt / 2, rd, rt / 2, rd, ft / 2, -fd]  # S0-S3, front at the top
+
+
+def _values(crane: dict[str, Any]) -> dict[str, float]:
+    return {k: v["value"] for k, v in crane["parameters"].items()}
+
+
+def test_pads_and_boom_foot_follow_the_api(
+    browser: Browser, server: Server, client: httpx.Client
+) -> None:
+    shipped = _values(client.get("/v1/cranes/ad16-class").json())
+    t = make_tab(browser, server, VIEWPORTS["tablet"])
+    try:
+        page = t.open()
+        assert _pads(page) == pytest.approx(_expected(shipped, "outrigger"), abs=1e-3)
+        page.click("details:not(#adv) summary")  # "More"
+        page.select_option("#support", "tyres")
+        assert _pads(page) == pytest.approx(_expected(shipped, "tyre"), abs=1e-3)
+    finally:
+        t.context.close()
+
+    def changed(route: Route) -> None:
+        crane = route.fetch().json()
+        for key, value in CHANGED.items():
+            crane["parameters"][key]["value"] = value
+        route.fulfill(json=crane)
+
+    t = make_tab(browser, server, VIEWPORTS["tablet"])
+    try:
+        t.page.route("**/v1/cranes/ad16-class", changed)
+        page = t.open()
+        drawn = _pads(page)
+        assert drawn == pytest.approx(_expected({**shipped, **CHANGED}, "outrigger"), abs=1e-3)
+        assert drawn != pytest.approx(_expected(shipped, "outrigger"), abs=1e-3)
+        foot = page.eval_on_selector(
+            "#boom-line", "l => [+l.getAttribute('x1'), +l.getAttribute('y1')]")
+        assert foot == pytest.approx([0, -1.3], abs=1e-3)  # behind the axis, boom over the rear
+        weight = page.eval_on_selector(
+            "#counterweight", "c => [+c.getAttribute('cx'), +c.getAttribute('cy')]"
+        )
+        behind = CHANGED["boom_foot_behind_axis_m"] + shipped["counterweight_behind_foot_m"]
+        assert weight == pytest.approx([0, -behind], abs=1e-3)
+        assert "bare 0.5 m pads" in page.eval_on_selector("#mats-none", "o => o.textContent")
+        assert t.errors == []
+    finally:
+        t.context.close()
+
+
+def test_no_geometry_no_invented_drawing(browser: Browser, server: Server) -> None:
+    t = make_tab(browser, server, VIEWPORTS["phone"])
+    try:
+        t.page.route("**/v1/cranes/ad16-class", lambda r: r.fulfill(status=503, json={}))
+        page = t.open()
+        assert page.query_selector("#view svg") is None
+        assert "geometry could not be loaded" in text(page, "#view")
+    finally:
+        t.context.close()
+
+
+def test_two_motions_at_once_are_sent_as_a_list(browser: Browser, server: Server) -> None:
+    t = make_tab(browser, server, VIEWPORTS["phone"])
+    try:
+        page = t.open()
+        assert page.is_hidden("#op2") and page.is_hidden("#op2-on")  # out of the way
+        body = t.calculate()
+        assert body["operation"] == {"type": "slewing", "angle_deg": 120}  # one: an object
+        page.click("#adv summary")
+        page.check("#op2-on")
+        assert page.is_visible("#op2") and page.is_visible("#stale")
+        options = page.eval_on_selector_all("#op2 option", "os => os.map(o => o.value)")
+        assert "slewing" not in options and "luffing" in options  # one per drive
+        page.select_option("#op2", "luffing")
+        page.fill("#amount2", "7,5")
+        page.select_option("#dir2", "-1")
+        with page.expect_response("**/v1/max-load") as response:
+            body = t.calculate("Enter", "#amount2")
+        assert body["operation"] == [
+            {"type": "slewing", "angle_deg": 120},
+            {"type": "luffing", "angle_deg": -7.5},
+        ]
+        answer = response.value.json()
+        assert [o["type"] for o in answer["inputs"]["operations"]] == ["slewing", "luffing"]
+        page.wait_for_selector("#big")
+        assert "slewing 120° anticlockwise + luffing 7.5° lower" in text(page, "#for")
+        assert text(page, "#big").endswith(" t")
+        ARTEFACTS.mkdir(parents=True, exist_ok=True)
+        page.screenshot(path=str(ARTEFACTS / "two-motions-phone-full.png"), full_page=True)
+        assert _serious(page) == []
+        page.uncheck("#op2-on")
+        assert t.calculate()["operation"] == {"type": "slewing", "angle_deg": 120}  # one again
+        assert t.off_host() == [] and t.errors == []
+    finally:
+        t.context.close()
