@@ -17,6 +17,7 @@ import time
 import uuid
 from typing import Any
 
+from starlette.datastructures import Headers
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 request_log = logging.getLogger("app.request")
@@ -113,8 +114,5 @@ class RequestLogMiddleware:
 
 
 def _incoming_request_id(scope: Scope) -> str | None:
-    for name, value in scope.get("headers", []):
-        if name == b"x-request-id":
-            text = value.decode("latin-1")
-            return text if _REQUEST_ID_RE.match(text) else None
-    return None
+    text = Headers(scope=scope).get("x-request-id", "")
+    return text if _REQUEST_ID_RE.match(text) else None

@@ -144,15 +144,8 @@ def _position(index: int | None) -> str | None:
 
 
 def _energies(r: SimulationResult) -> dict[str, np.ndarray]:
-    return {
-        "kinetic": r.kinetic_j,
-        "potential_gravity": r.potential_gravity_j,
-        "potential_elastic": r.potential_elastic_j,
-        "dissipated": r.dissipated_j,
-        "drive_work": r.drive_work_j,
-        "contact_work": r.contact_work_j,
-        "balance": r.energy_balance_j,
-    }
+    """Each ENERGY_TERMS series, J: the result's ``<term>_j`` (the balance: energy_balance_j)."""
+    return {k: getattr(r, "energy_balance_j" if k == "balance" else f"{k}_j") for k in ENERGY_TERMS}
 
 
 def simulation_csv(job: SimulationRun) -> str:
