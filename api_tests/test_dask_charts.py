@@ -25,7 +25,9 @@ from distributed import LocalCluster
 from api_tests.conftest import PAPER_SLEWING, Server, poll_job, start_server, stop, without
 from app.core.dask_cells import DaskCellFailed, DaskCells, DaskWorkerLost
 from app.core.failures import ComputeTimeout, WorkerDied
+from app.core.cache import ResultCache
 from app.core.pool_worker import Task
+from app.services.charts import CellError, ChartRun
 
 CHART = "/v1/load-chart"
 BODY = {**without(PAPER_SLEWING, "radius_m", "boom_length_m"),
@@ -126,6 +128,45 @@ def test_dask_failures_are_service_failures_with_reasons(cluster: LocalCluster) 
             await cells.close()
 
     asyncio.run(check())
+
+
+@pytest.mark.slow
+def test_a_cell_that_kills_every_worker_is_tried_a_bounded_number_of_times(
+    cluster: LocalCluster,
+) -> None:
+    """A cell whose every run kills its worker: the scheduler runs it allowed-failures + 1
+    times, then the service retries it CRANE_CELL_RETRIES times; then it is a lost cell with
+    its reason (the chart's job would say done_with_errors), not a hang."""
+    scheduler: Any = cluster.scheduler
+    started = time.monotonic()
+
+    class Poison:  # every cell of the chart runs os._exit(1) on a Dask worker
+        def __init__(self, cells: DaskCells) -> None:
+            self.cells = cells
+
+        async def submit(self, fn: object, *args: object, timeout_s: float, **_: object) -> Any:
+            return await self.cells.submit(Task[None]("os", "_exit"), 1, timeout_s=timeout_s)
+
+    async def check() -> CellError | object:
+        cells = await DaskCells.connect(cluster.scheduler_address)
+        try:
+            run = ChartRun(Poison(cells), ResultCache(0), 60.0, background=True, retries=1)
+            return await run.cell(None, {"poison": 1})  # type: ignore[arg-type]
+        finally:
+            await cells.close()
+
+    before = dict(scheduler.task_prefixes["crane-cell"].state_counts)
+    scheduler.allowed_failures = 1  # Dask's own retry of a task whose worker died
+    try:
+        cell = asyncio.run(asyncio.wait_for(check(), 120))
+    finally:
+        scheduler.allowed_failures = 0
+    assert isinstance(cell, CellError) and cell.lost, cell
+    assert "died on each of 2 tries" in cell.message, cell.message
+    assert "on 2 different workers" in str(cell.failure)  # allowed-failures + 1 each try
+    after = scheduler.task_prefixes["crane-cell"].state_counts
+    assert after["erred"] - before.get("erred", 0) == 2  # two submissions, no third
+    print(f"poison cell reported after {time.monotonic() - started:.1f} s")
 
 
 def test_blank_scheduler_setting_means_the_local_pool() -> None:
