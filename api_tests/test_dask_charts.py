@@ -23,9 +23,9 @@ import pytest
 from distributed import LocalCluster
 
 from api_tests.conftest import PAPER_SLEWING, Server, poll_job, start_server, stop, without
+from app.core.cache import ResultCache
 from app.core.dask_cells import DaskCellFailed, DaskCells, DaskWorkerLost
 from app.core.failures import ComputeTimeout, WorkerDied
-from app.core.cache import ResultCache
 from app.core.pool_worker import Task
 from app.services.charts import CellError, ChartRun
 
