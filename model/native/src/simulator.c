@@ -9,8 +9,31 @@
 #define NQ CRANE_NQ
 #define NY CRANE_NY
 
+/* Reference of an engine drive (its servo phases): the start before the release, then the
+ * brake's reference, from where the force was continuous to rest within t_dec. */
+static inline void engine_reference(const Drive *d, double t, double *r, double *rd, double *rdd)
+{
+    *r = d->start;
+    *rd = 0.0;
+    *rdd = 0.0;
+    if (!d->released) return;
+    double s = t - d->t_release, v = d->v_release, tb = d->t_dec;
+    if (s < 0.0) s = 0.0;
+    if (s < tb) {
+        *r = d->r_release + v * s - 0.5 * v / tb * s * s;
+        *rd = v * (1.0 - s / tb);
+        *rdd = -v / tb;
+    } else {
+        *r = d->r_release + 0.5 * v * tb;
+    }
+}
+
 static inline void profile_eval(const Drive *d, double t, double *r, double *rd, double *rdd)
 {
+    if (d->engine) {
+        engine_reference(d, t, r, rd, rdd);
+        return;
+    }
     if (d->travel == 0.0) { /* a drive that holds its position: the common case */
         *r = d->start;
         *rd = 0.0;
@@ -47,6 +70,23 @@ static inline void profile_eval(const Drive *d, double t, double *r, double *rd,
 void crane_profile(const Drive *d, double t, double *r, double *rd, double *rdd)
 {
     profile_eval(d, t, r, rd, rdd);
+}
+
+/* Generalized force of a servo drive (before the rope's unilateral clip): the compliant servo
+ * law, or an engine drive's characteristic minus its friction between start and release. */
+static inline double servo_force(const Drive *d, double t, double q, double u)
+{
+    if (d->engine && !d->released && t >= d->t0) {
+        double sgn = d->travel < 0 ? -1.0 : 1.0;
+        double lam = d->t_startup > 0.0 ? fmin(1.0, (t - d->t0) / d->t_startup) : 1.0;
+        return d->base + sgn * lam * d->stall - d->stall / d->no_load_speed * u -
+               d->friction * tanh(u / d->friction_speed);
+    }
+    double r, rd, rdd;
+    profile_eval(d, t, &r, &rd, &rdd);
+    double k = d->stiffness;
+    if (d->rope) k = d->stiffness / (d->rope_falls * q + d->rope_extra_m);
+    return d->hold + k * (r - q) + d->damping * (rd - u);
 }
 
 static inline double mat(const double *m, int i, int j)
@@ -106,10 +146,7 @@ int crane_rhs(double t, const double *y, const double *p, const Drive *drives,
             free_idx[nf++] = j;
             break;
         case MODE_SERVO: {
-            profile_eval(d, t, &r, &rd, &rdd);
-            double k = d->stiffness;
-            if (d->rope) k = d->stiffness / (d->rope_falls * q[j] + d->rope_extra_m);
-            double force = d->hold + k * (r - q[j]) + d->damping * (rd - u[j]);
+            double force = servo_force(d, t, q[j], u[j]);
             if (d->unilateral && force > 0.0) force = 0.0;
             if (d->rope) rope_force = -force;
             f[j] += force;
@@ -234,11 +271,33 @@ static void write_sample(double *row, double t, const double *y, const double *p
 static double rope_tension(const Drive *d, double t, const double *y)
 {
     if (d->mode != MODE_SERVO || !d->rope) return 0.0;
-    double r, rd, rdd;
-    profile_eval(d, t, &r, &rd, &rdd);
-    double k = d->stiffness / (d->rope_falls * y[13] + d->rope_extra_m);
-    double tension = k * (y[13] - r) + d->damping * (y[NQ + 13] - rd);
+    double tension = d->hold - servo_force(d, t, y[13], y[NQ + 13]);
     return tension > 0.0 ? tension : 0.0;
+}
+
+/* The operator releases an engine drive at its target, or at t_latest (an emergency stop, or
+ * STATUS_ENGINE_LATE with late_fails); the brake takes over (engine_reference). Returns 1 if
+ * any was released, a status < 0 on failure, else 0. */
+static int release_engines(Drive *drives, double t, const double *y)
+{
+    int any = 0;
+    for (int j = 0; j < NQ; j++) {
+        Drive *d = &drives[j];
+        if (d->mode != MODE_SERVO || !d->engine || d->released || t < d->t0) continue;
+        double sgn = d->travel < 0 ? -1.0 : 1.0;
+        int reached = sgn * (y[j] - d->target) >= 0.0;
+        if (!reached && t < d->t_latest) continue;
+        if (!reached && d->late_fails) return STATUS_ENGINE_LATE;
+        double q = y[j], u = y[NQ + j], force = servo_force(d, t, q, u);
+        double k = d->stiffness;
+        if (d->rope) k = d->stiffness / (d->rope_falls * q + d->rope_extra_m);
+        d->released = reached ? 1 : 2;
+        d->t_release = t;
+        d->r_release = q + (force - d->hold) / k;
+        d->v_release = u;
+        any = 1;
+    }
+    return any;
 }
 
 /* Support forces (and the rope) between step ends: the dense-output midpoint of a step. */
@@ -313,7 +372,7 @@ static int monitor(const SimConfig *cfg, SimResult *res, const double *ct, const
     return 0;
 }
 
-int crane_simulate(const double *p, const double *y0, const Drive *drives,
+int crane_simulate(const double *p, const double *y0, Drive *drives,
                    const LoadContact *contact, const SimConfig *cfg, SimResult *res,
                    double *samples)
 {
@@ -404,6 +463,11 @@ int crane_simulate(const double *p, const double *y0, const Drive *drives,
             memcpy(w.k[0], w.k[6], sizeof(w.k[0]));
             res->n_steps++;
             if ((st = monitor(cfg, res, ct, drives, t, y))) {
+                status = st;
+                break;
+            }
+            st = release_engines(drives, t, y);
+            if (st < 0 || (st > 0 && (st = crane_rhs_cb(&ctx, t, y, w.k[0])))) {
                 status = st;
                 break;
             }

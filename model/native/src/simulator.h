@@ -27,7 +27,28 @@ typedef struct {
     double travel;  /* signed travel of the reference, m or rad */
     double v_max;   /* peak speed, > 0, m/s or rad/s */
     double t_acc;   /* acceleration ramp, s */
-    double t_dec;   /* deceleration ramp, s */
+    double t_dec;   /* deceleration ramp, s; engine: the brake's stopping time */
+    /* Drive law "engine" (docs/model.md, 4.1), when engine = 1: from t0 the generalized force is
+     * base + s lambda M_stall - (M_stall / no_load_speed) xi' - friction tanh(xi' / friction_speed)
+     * (s the sign of travel, lambda rising linearly from 0 to 1 over t_startup), until the
+     * coordinate passes start + travel or t reaches t_latest (the operator releases). Then the
+     * brake: the servo law above to a reference that starts where the force is continuous and
+     * comes to rest within t_dec. Before t0 the servo holds the start. crane_simulate sets
+     * released, t_release, r_release, v_release. */
+    int engine;
+    double stall;          /* M_stall > 0, N m or N */
+    double no_load_speed;  /* > 0, rad/s or m/s */
+    double friction;       /* Coulomb friction >= 0, N m or N */
+    double friction_speed; /* > 0: speed over which the friction builds up (regularised) */
+    double base;           /* force at zero motor torque and speed (the static hold), N m or N */
+    double t_startup;      /* s, >= 0 */
+    double target;         /* release where s (xi - target) >= 0, m or rad */
+    double t_latest;       /* s (absolute) */
+    int late_fails;        /* 1: reaching t_latest short of the target is STATUS_ENGINE_LATE */
+    int released;          /* 1: released at the target, 2: at t_latest */
+    double t_release;
+    double r_release;
+    double v_release;
 } Drive;
 
 typedef struct {
@@ -62,6 +83,7 @@ typedef struct {
 #define STATUS_OUT_OF_RANGE -4
 #define STATUS_NOT_POSITIVE_DEFINITE -5
 #define STATUS_BAD_INPUT -6
+#define STATUS_ENGINE_LATE -7 /* an engine drive had not reached its target by t_latest */
 
 typedef struct {
     int status;
@@ -89,7 +111,7 @@ typedef struct {
 int crane_rhs(double t, const double *y, const double *p, const Drive *drives,
               const LoadContact *contact, double *dy, double *extra);
 
-int crane_simulate(const double *p, const double *y0, const Drive *drives,
+int crane_simulate(const double *p, const double *y0, Drive *drives,
                    const LoadContact *contact, const SimConfig *cfg, SimResult *res,
                    double *samples);
 
