@@ -12,14 +12,13 @@ from typing import Annotated, Any, Literal
 
 from pydantic import AliasChoices, BaseModel, BeforeValidator, ConfigDict, Field, computed_field
 
-from model.types import Limit as ModelLimit
+from model.types import Limit
 
 SupportId = Literal["S0", "S1", "S2", "S3"]
 SupportPosition = Literal["front-left", "rear-left", "rear-right", "front-right"]
 POSITIONS: tuple[SupportPosition, ...] = ("front-left", "rear-left", "rear-right", "front-right")
 POSITION = "Position of the support on the carrier."
 PER_SUPPORT = "per support [S0 front-left, S1 rear-left, S2 rear-right, S3 front-right]"
-Limit = ModelLimit
 
 
 def _finite(value: Any) -> Any:
@@ -30,14 +29,7 @@ def _support(value: Any) -> Any:
     return f"S{value}" if isinstance(value, int) and not isinstance(value, bool) else value
 
 
-def _down_or_none(value: Any) -> Any:
-    return value if isinstance(value, float | int) and math.isfinite(value) else None
-
-
-Finite = Annotated[float | None, BeforeValidator(_finite)]
-# Loads as simulated: rounding them here would state a load the search did not simulate (the
-# model should search on a 0.1 kg grid; until then ``down``/``up`` are not applied to them).
-Permitted = float
+Finite = Annotated[float | None, BeforeValidator(_finite)]  # inf, NaN -> null
 Support = Annotated[SupportId | None, BeforeValidator(_support)]
 
 
@@ -136,7 +128,7 @@ class CaseOut(Answer):
         "static lift-off load lies far above the governing case's)."
     )
     static_lift_off_kg: Finite = Field(description="Static lift-off load at this case, kg.")
-    max_load_kg: Annotated[float | None, BeforeValidator(_down_or_none)] = Field(
+    max_load_kg: Finite = Field(
         default=None, description="The search's answer at this case, kg (when searched)."
     )
     limit: Limit | None = Field(default=None, description="What limits the load (when searched).")
@@ -146,7 +138,8 @@ class CaseOut(Answer):
 class MaxLoadOut(Answer):
     """The maximum permitted load and the evidence for it."""
 
-    max_load_kg: Permitted = Field(
+    # as simulated: rounding would state a load the search did not simulate
+    max_load_kg: float = Field(
         description="Maximum permitted load, kg: the largest load SIMULATED and shown to keep "
         "every support down (never interpolated). 0 when limit is 'unstable'."
     )
@@ -221,7 +214,7 @@ class MaxLoadOut(Answer):
         description=f"Allowable bearing pressure used per support, kPa, {PER_SUPPORT}: given, "
         "of the ground class, or 1000 c_p / 120 (Bowles, safety factor 3).",
     )
-    lift_off_only_max_load_kg: Annotated[float | None, BeforeValidator(_down_or_none)] = Field(
+    lift_off_only_max_load_kg: Finite = Field(
         default=None,
         description="When ground bearing governs: the answer the outriggers alone would allow, "
         "kg (null otherwise).",
@@ -237,7 +230,7 @@ class MaxLoadOut(Answer):
     probes: Annotated[list[Probe], BeforeValidator(_probes)] = Field(
         description="Every simulated load, in order."
     )
-    nominal_max_load_kg: Annotated[float | None, BeforeValidator(_down_or_none)] = Field(
+    nominal_max_load_kg: Finite = Field(
         default=None,
         description="The answer with the nominal parameter set at the governing ground, kg "
         "(null: no envelope was computed).",

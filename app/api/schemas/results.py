@@ -10,12 +10,12 @@ from app.api.schemas.answers import (
     PER_SUPPORT,
     POSITION,
     Answer,
-    Limit,
     SupportId,
     SupportPosition,
     Versions,
     position,
 )
+from model.types import Limit
 
 
 class Series(BaseModel):
