@@ -7,6 +7,7 @@ import os
 import signal
 import time
 from collections.abc import Iterator
+from contextlib import suppress
 from pathlib import Path
 from typing import Any
 
@@ -141,6 +142,28 @@ def test_a_cell_whose_worker_is_killed_is_retried(busy: Server) -> None:
     assert retries, "no cell was retried (the kill did not hit a running cell)"
 
 
+def test_a_chart_whose_workers_keep_dying_says_so_never_done_with_holes(busy: Server) -> None:
+    """Every worker killed every 0.2 s for 6 s: cells die on each try. The job ends
+    done_with_errors; every null cell says why, in the job, its error list and the CSV."""
+    with busy.client() as client:
+        job = submit(client, chart(95.0, 6))
+        deadline = time.monotonic() + 6
+        while time.monotonic() < deadline:
+            for pid in workers_of(busy):
+                with suppress(ProcessLookupError):
+                    os.kill(pid, signal.SIGKILL)
+            time.sleep(0.2)
+        view = poll_job(client, job, 90)
+        csv_text = client.get(job + "/result.csv").text
+    cells = view["result"]["cells"]
+    lost = [c for c in cells if c["max_load_kg"] is None and "not computed" in str(c["error"])]
+    assert lost, f"no cell was lost: the kills missed ({view['status']})"
+    assert view["status"] == "done_with_errors", view
+    assert all(c["max_load_kg"] is not None or c["error"] for c in cells)  # no silent hole
+    assert view["error"]["cells"] == lost
+    assert csv_text.count("not computed") == len(lost)
+
+
 def test_cell_time_limit_counts_running_time_not_the_wait(log_dir: Path) -> None:
     """One worker, a 2 s limit; six jobs of three steps (each well under the limit) make each
     step wait several seconds behind the others: every step still ends (before, the wait
@@ -165,9 +188,13 @@ def test_cell_time_limit_counts_running_time_not_the_wait(log_dir: Path) -> None
         next(servers, None)
 
 
-def test_jobs_and_advice_survive_a_restart(log_dir: Path, tmp_path: Path) -> None:
+@pytest.mark.parametrize("how", ["crash", "sigterm"])
+def test_jobs_and_advice_survive_a_restart(log_dir: Path, tmp_path: Path, how: str) -> None:
+    """A real restart of the server process (a crash: SIGKILL of its process group; or
+    SIGTERM): the advice from before reads the same, a finished job the same, a job that was
+    running ends interrupted; none vanishes."""
     env = {"CRANE_WORKERS": "2", "CRANE_DATA_DIR": str(tmp_path)}
-    first = start_server(env, log_dir, "restart-1")
+    first = start_server(env, log_dir, f"restart-{how}-1")
     try:
         with first.client() as client:
             answer = client.post("/v1/max-load", json=FAST).json()
@@ -177,9 +204,11 @@ def test_jobs_and_advice_survive_a_restart(log_dir: Path, tmp_path: Path) -> Non
             running = submit(client, chart(130.0, 8))
             time.sleep(0.5)
     finally:
-        os.killpg(first.process.pid, signal.SIGKILL)  # no graceful shutdown: a crash
-        first.process.wait(10)
-    second = start_server(env, log_dir, "restart-2")
+        if how == "crash":
+            os.killpg(first.process.pid, signal.SIGKILL)  # no graceful shutdown
+            first.process.wait(10)
+        stop(first.process)
+    second = start_server(env, log_dir, f"restart-{how}-2")
     try:
         with second.client() as client:
             assert client.get(finished).json() == done
@@ -193,3 +222,6 @@ def test_jobs_and_advice_survive_a_restart(log_dir: Path, tmp_path: Path) -> Non
             assert csv.status_code == 200 and csv.headers["X-Job-Status"] == "done"
     finally:
         stop(second.process)
+    # SIGTERM: the first process wrote 'interrupted' itself; a crash: the next start-up did
+    ready = [r for r in second.log_records() if r.get("msg") == "database ready"]
+    assert ready and ready[0]["jobs_interrupted"] == (1 if how == "crash" else 0), ready
