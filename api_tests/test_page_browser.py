@@ -173,7 +173,7 @@ def test_decimal_comma_is_sent_as_the_number_typed(
         echoed = text(page, "#for")
         if locale == "de-DE":  # the browser's language: the page answers in German
             assert "Ausladung 8,5 m" in echoed and "Drehen 12,5°" in echoed, echoed
-            assert "Platten 1,2 m × 1,2 m (1,44 m²)" in echoed, echoed
+            assert "Platten 1,2 m × 1,2 m (1,44\u00a0m²)" in echoed, echoed  # no break: m²
         else:
             assert "radius 8.5 m" in echoed and "slewing 12.5°" in echoed, echoed
             assert "mats 1.2 m × 1.2 m (1.44 m²)" in echoed, echoed

@@ -20,17 +20,19 @@ import pytest
 from playwright.sync_api import Browser, Page
 from pypdf import PdfReader
 
+from api_tests import test_page_browser
 from api_tests.conftest import Server
-from api_tests.test_page_browser import (  # noqa: F401 (browser: the module's fixture)
+from api_tests.test_page_browser import (
     ARTEFACTS,
     TARGETS_JS,
     VIEWPORTS,
     _serious,
-    browser,
     make_tab,
-    pytestmark,
     text,
 )
+
+browser = test_page_browser.browser  # its fixture: one chromium for this module
+pytestmark = test_page_browser.pytestmark  # skipped without Debian's chromium
 
 LIMIT_WORDS = {"lift-off": "lift-off", "ground-bearing": "ground", "structure": "strength",
                "capacity": "capacity", "unstable": "unstable"}  # fmt: skip
@@ -92,7 +94,7 @@ def test_progress_bar_advances_and_the_table_equals_the_api_cells(
             page.click("#chart-go")
         job = started.value.json()
         assert started.value.status == 202 and job["progress"]["total"] == 6
-        body = started.value.request.post_data_json
+        body: dict[str, Any] = started.value.request.post_data_json or {}
         assert body["radii_m"] == [5.25, 7.25, 9.25] and body["boom_lengths_m"] == [11.5, 15.5]
         assert body["ground"] == {"ground_class": "stiff clay", "mat_area_m2": 1.0}
         assert body["operation"] == {"type": "slewing", "angle_deg": 120}
@@ -200,7 +202,7 @@ def test_chart_screenshots_axe_targets_and_print(
 
 
 def _print_chart(page: Page) -> None:
-    """"Print the load chart": the chart alone on one A4 page, with job, crane and record."""
+    """The "Print the load chart" button: the chart alone on one A4 page, job, crane, record."""
     page.evaluate("window.print = () => {}")  # the browser's print dialog: not in headless
     page.click("#chart-print")
     page.emulate_media(media="print")

@@ -10,16 +10,18 @@ import httpx
 import pytest
 from playwright.sync_api import Browser, Page, Route
 
+from api_tests import test_page_browser
 from api_tests.conftest import Server
-from api_tests.test_page_browser import (  # noqa: F401 (browser: the module's fixture)
+from api_tests.test_page_browser import (
     ARTEFACTS,
     VIEWPORTS,
     _serious,
-    browser,
     make_tab,
-    pytestmark,
     text,
 )
+
+browser = test_page_browser.browser  # its fixture: one chromium for this module
+pytestmark = test_page_browser.pytestmark  # skipped without Debian's chromium
 
 CHANGED = {  # a crane with other outrigger positions than the shipped one, m
     "outrigger_front_distance_m": 4.1,
@@ -79,7 +81,8 @@ def test_pads_and_boom_foot_follow_the_api(
         assert drawn == pytest.approx(_expected({**shipped, **CHANGED}, "outrigger"), abs=1e-3)
         assert drawn != pytest.approx(_expected(shipped, "outrigger"), abs=1e-3)
         foot = page.eval_on_selector(
-            "#boom-line", "l => [+l.getAttribute('x1'), +l.getAttribute('y1')]")
+            "#boom-line", "l => [+l.getAttribute('x1'), +l.getAttribute('y1')]"
+        )
         assert foot == pytest.approx([0, -1.3], abs=1e-3)  # behind the axis, boom over the rear
         weight = page.eval_on_selector(
             "#counterweight", "c => [+c.getAttribute('cx'), +c.getAttribute('cy')]"

@@ -10,18 +10,20 @@ import re
 
 from playwright.sync_api import Browser, Page
 
+from api_tests import test_page_browser
 from api_tests.conftest import Server
-from api_tests.test_page_browser import (  # noqa: F401 (browser: the module's fixture)
+from api_tests.test_page_browser import (
     ARTEFACTS,
     TARGETS_JS,
     VIEWPORTS,
     _serious,
-    browser,
     field_error,
     make_tab,
-    pytestmark,
     text,
 )
+
+browser = test_page_browser.browser  # its fixture: one chromium for this module
+pytestmark = test_page_browser.pytestmark  # skipped without Debian's chromium
 
 GERMAN_LABELS = {
     "label[for=radius]": "Ausladung (m)",
@@ -107,9 +109,7 @@ def test_german_errors_are_german_next_to_their_field(browser: Browser, server: 
         t.context.close()
 
 
-def test_language_switch_changes_every_string_and_is_kept(
-    browser: Browser, server: Server
-) -> None:
+def test_language_switch_changes_every_string_and_is_kept(browser: Browser, server: Server) -> None:
     t = make_tab(browser, server, VIEWPORTS["phone"], "en-GB")
     try:
         page = t.open()

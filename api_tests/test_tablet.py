@@ -82,7 +82,8 @@ def test_both_string_tables_have_the_same_keys_and_placeholders() -> None:
     assert set(tables["en"]) == set(tables["de"])
     for key, english in tables["en"].items():
         german = tables["de"][key]
-        assert sorted(re.findall(r"\{\w+\}", english)) == sorted(re.findall(r"\{\w+\}", german)), key
+        fields = sorted(re.findall(r"\{\w+\}", english)), sorted(re.findall(r"\{\w+\}", german))
+        assert fields[0] == fields[1], key
     used = set()
     for f in STATIC.glob("tablet*"):
         used |= set(re.findall(r'T\("(\w+)"[,)]', f.read_text()))  # whole keys, not prefixes

@@ -94,7 +94,7 @@
   chartGo: "Traglasttabelle berechnen", chartBusy: "Tabelle wird berechnet…", printChart: "Traglasttabelle drucken",
   chartProgress: "{done} von {total} Feldern berechnet", chartStale: "Veraltet — Untergrund oder Bewegung geändert: Tabelle neu berechnen",
   chartCorner: "Ausleger ↓ / Ausladung →", chartCaption: "Zulässige Last ({unit}) nach Auslegerlänge (Zeilen) und Ausladung (Spalten); unter jedem Wert: was sie begrenzt",
-  chartFor: "auf {sup} · Boden: {ground} · {op}",
+  chartFor: "auf {sup} · Boden: {ground} · {op}{from}{s}°",
   chartNote: "Abgerundet. Abheben Sn: diese Stütze hebt zuerst ab; Boden Sn: die Bodenpressung darunter erreicht die zulässige; Festigkeit: das Tragwerk des Krans; Tragfähigkeit: die Nenntragfähigkeit; –: kein Wert.",
   cNone: "nicht erreichbar", cNoValue: "kein Wert", cLiftOff: "Abheben", cGround: "Boden", cStructure: "Festigkeit", cCapacity: "Tragfähigkeit", cHoist: "Hubwerksbeiwert",
   cRange: "validierter Bereich", cUnstable: "instabil", cOther: "sonstige",

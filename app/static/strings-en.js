@@ -93,7 +93,7 @@
   chartGo: "Calculate the load chart", chartBusy: "Calculating the chart…", printChart: "Print the load chart",
   chartProgress: "{done} of {total} cells calculated", chartStale: "Out of date — the ground or operation changed: calculate the chart again",
   chartCorner: "Boom ↓ / radius →", chartCaption: "Permitted load ({unit}) by boom length (rows) and radius (columns); under each value: what limits it",
-  chartFor: "on {sup} · ground: {ground} · {op}",
+  chartFor: "on {sup} · ground: {ground} · {op}{from}{s}°",
   chartNote: "Rounded down. lift-off Sn: that outrigger lifts off first; ground Sn: the pressure under it reaches the allowable; strength: the crane's structure; capacity: the rated capacity; –: no value.",
   cNone: "not reachable", cNoValue: "no value", cLiftOff: "lift-off", cGround: "ground", cStructure: "strength", cCapacity: "capacity", cHoist: "hoisting factor",
   cRange: "validated range", cUnstable: "unstable", cOther: "other",

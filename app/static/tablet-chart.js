@@ -39,7 +39,8 @@ function showChart() {
   const head = "<tr><th scope='col'>" + esc(T("chartCorner")).replace(" / ", "<br>") + "</th>" + d.radii_m.map((r) => "<th scope='col'>" + fmt(r) + " m</th>").join("") + "</tr>";
   const rows = d.boom_lengths_m.map((b, j) => "<tr><th scope='row'>" + fmt(b) + " m</th>" + d.cells.slice(j * w, (j + 1) * w).map(cellHtml).join("") + "</tr>").join("");
   const ground = d.inputs && d.inputs.ground ? groundWords(d.inputs.ground, sup) : "", ops = (d.inputs && d.inputs.operations) || [].concat(chart.req.operation);
-  $("chart-table").innerHTML = "<p class='for' id='chart-for'><b>" + esc(T("for")) + "</b> " + esc(T("chartFor", { sup: T("on_" + sup), ground, op: ops.map(opWords).join(" + ") })) +
+  $("chart-table").innerHTML = "<p class='for' id='chart-for'><b>" + esc(T("for")) + "</b> " + esc(T("chartFor", { sup: T("on_" + sup), ground, op: ops.map(opWords).join(" + "),
+    from: T(ops.every((o) => !OPS[o.type]) ? "boomAt" : "fromBoomAt"), s: fmt((d.inputs || chart.req).slew_start_deg ?? 0, 1) })) +
     "</p><p class='lbl' id='chart-cap'>" + esc(T("chartCaption", { unit: kgUnit ? "kg" : "t" })) + "</p><div class='scroll' role='region' tabindex='0' aria-labelledby='chart-cap'>" +
     "<table aria-labelledby='chart-cap'><thead>" + head + "</thead><tbody>" + rows + "</tbody></table></div><p class='muted'>" + esc(T("chartNote")) + "</p>";
   $("chart-meta").textContent = stamp(d.versions || {}).concat(d.advice_id ? [T("pAdvice") + ": " + d.advice_id] : []).join(" · ");

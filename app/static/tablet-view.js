@@ -56,11 +56,11 @@ function draw() { // front at the top; the boom's foot and the counterweight whe
     s += "<polyline points='" + pts.join(" ") + "' fill='none' stroke='#0b5cad' stroke-width='0.14' stroke-dasharray='0.3 0.15'/><polygon fill='#0b5cad' points='" +
       [[ex + tx, ey + ty], [ex + nx, ey + ny], [ex - nx, ey - ny]].map((q) => q.map(n3).join(",")).join(" ") + "'/>";
   }
-  const reach = Math.min(radius || 5.3, 6.2), [bx, by] = dir(th0, reach); // to the hook's radius, cut at the frame
+  const reach = Math.min(radius || 5.3, 5.3), [bx, by] = dir(th0, reach); // to the hook's radius, cut short of the labels
   s += "<line x1='" + n3(fx) + "' y1='" + n3(fy) + "' x2='" + n3(bx) + "' y2='" + n3(by) + "' stroke='#e0a100' stroke-width='0.5' stroke-linecap='round'/>" +
     "<line id='boom-line' x1='" + n3(fx) + "' y1='" + n3(fy) + "' x2='" + n3(bx) + "' y2='" + n3(by) + "' stroke='#111' stroke-width='0.08'/><circle r='0.55' fill='#111'/>" +
     "<text x='" + (bx * 1.1).toFixed(2) + "' y='" + (by * 1.1 + 0.2).toFixed(2) + "' font-size='0.5' text-anchor='middle' fill='#111' font-weight='700'>" +
-    esc(T("boomWord") + (radius ? " " + fmt(radius) + " m" : "")) + "</text></svg>";
+    esc(T("boomWord")) + "</text></svg>";
   $("view").innerHTML = "<p class='lbl'>" + esc(T("topView")) + "</p>" + s + (cur && cur.max_load_kg > 0 ? aroundText() : "");
 }
 
