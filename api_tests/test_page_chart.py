@@ -148,6 +148,7 @@ def test_cancel_deletes_the_job(browser: Browser, server: Server, client: httpx.
             assert time.monotonic() < deadline, status
             time.sleep(0.2)
         assert page.query_selector("#chart-table table") is None
+        assert _serious(page) == []
         assert t.off_host() == [] and t.errors == []
     finally:
         t.context.close()
@@ -167,6 +168,7 @@ def test_chart_inputs_are_refused_next_to_their_field(browser: Browser, server: 
         page.wait_for_selector("#b-to-err")
         assert "The end must not be below the start." in text(page, "#b-to-err")
         assert not any("/v1/load-chart" in u for u in t.requests)
+        assert _serious(page) == [] and page.evaluate(TARGETS_JS) == []
     finally:
         t.context.close()
 

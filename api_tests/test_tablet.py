@@ -20,12 +20,26 @@ class _References(HTMLParser):
         super().__init__()
         self.urls: list[str] = []
         self.tags: set[str] = set()
+        self.texts: list[str] = []  # text in the markup itself (not from a string table)
+        self._in: list[str] = []
 
     def handle_starttag(self, tag: str, attrs: list[tuple[str, str | None]]) -> None:
         self.tags.add(tag)
+        if tag not in ("meta", "link", "input", "br"):
+            self._in.append(tag)
         for name, value in attrs:
             if name in ("src", "href", "action", "poster", "data") and value:
                 self.urls.append(value)
+            if name in ("placeholder", "title", "aria-label", "alt") and value:
+                self.texts.append(value)
+
+    def handle_endtag(self, tag: str) -> None:
+        if tag in self._in:
+            del self._in[len(self._in) - 1 - self._in[::-1].index(tag)]
+
+    def handle_data(self, data: str) -> None:
+        if data.strip() and not {"script", "style"} & set(self._in):
+            self.texts.append(data.strip())
 
 
 def _page_files(client: httpx.Client) -> tuple[str, list[str], dict[str, str]]:
@@ -59,6 +73,13 @@ def test_page_loads_and_references_only_local_assets(client: httpx.Client) -> No
     assert 'name="viewport"' in page  # narrow screens
     for url in urls:
         assert len((STATIC / url.removeprefix("static/")).read_text().splitlines()) <= MAX_LINES
+
+
+def test_no_visible_string_is_written_into_the_markup(client: httpx.Client) -> None:
+    refs = _References()
+    refs.feed(client.get("/").text)
+    # the title is replaced at start; language names are written in their own language
+    assert refs.texts == ["Crane: permitted load", "English", "Deutsch"], refs.texts
 
 
 def test_page_calls_existing_endpoints(client: httpx.Client) -> None:

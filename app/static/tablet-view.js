@@ -39,7 +39,7 @@ function draw() { // front at the top; the boom's foot and the counterweight whe
     "<text x='0' y='6.9' text-anchor='middle' font-size='0.6' font-weight='700' fill='#111'>" + esc(T("rear")) + "</text>";
   if (cur) s += band();
   P.forEach(([x, y], i) => {
-    const hot = i === gov, lx = x < 0 ? -6.9 : 6.9, ly = y < 0 ? y - 1.2 : y + 0.9;
+    const hot = i === gov, lx = x < 0 ? -6.9 : 6.9, ly = y < 0 ? y - 1.2 : y + 1.1;
     const f = cur && (cur.min_support_force_n || [])[i] != null ? T("minForce", { f: kN(cur.min_support_force_n[i]) }) : "";
     const beam = sup === "tyres" ? "" : "<line x1='0' y1='" + n3(y) + "' x2='" + n3(x) + "' y2='" + n3(y) + "' stroke='#333' stroke-width='0.15'/>";
     s += beam + "<circle cx='" + n3(x) + "' cy='" + n3(y) + "' r='0.45' fill='" + (hot ? "#b00020" : "#fff") + "' stroke='" + (hot ? "#b00020" : "#111") +
