@@ -155,3 +155,11 @@ def test_database_keeps_the_key_id_never_the_key_and_refuses_updates(
     assert key_ids == {key_id(API_KEY_1)}
     for file in data_dir.glob("crane.sqlite3*"):  # the database and its write-ahead log
         assert API_KEY_1.encode() not in file.read_bytes()
+
+
+@pytest.mark.parametrize("value", ["0.5", "1797200000"])
+def test_list_times_are_iso_8601_only(client: httpx.Client, value: str) -> None:
+    """The OpenAPI says date-time; a number is not read as a Unix time (schemathesis)."""
+    response = client.get("/v1/advice", params={"until": value})
+    assert response.status_code == 422, response.text
+    assert response.json()["detail"][0]["field"] == "query.until"

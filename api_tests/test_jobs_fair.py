@@ -87,8 +87,9 @@ def test_interactive_requests_are_answered_while_six_charts_run(busy: Server) ->
         print(f"max-load solo {solo} s; under 6 chart jobs {loaded} s")
         # its normal time: one search at most waits for one search ahead of it
         assert max(loaded) < 3 * max(solo) + 2.0, (solo, loaded)
-        for job in jobs:
-            assert poll_job(client, job, 20)["status"] in ("cancelled", "done")
+        for job in jobs:  # cancelled by DELETE (410 Gone since), or done before it
+            seen = client.get(job)
+            assert (seen.status_code, seen.json()["status"]) in ((410, "cancelled"), (200, "done"))
 
 
 def test_a_small_job_after_a_big_one_finishes_long_before_it(busy: Server) -> None:
@@ -117,9 +118,13 @@ def test_cancel_a_job(busy: Server) -> None:
         response = client.delete(job)
         assert response.status_code == 200, response.text
         assert response.json()["status"] == "cancelled"
-        view = client.get(job).json()
+        gone = client.get(job)  # deleted for HTTP (410), its last state kept
+        assert gone.status_code == 410, gone.text
+        view = gone.json()
         assert view["status"] == "cancelled" and view["error"]["error"] == "cancelled"
         assert client.delete(job).status_code == 409
+        options = client.request("OPTIONS", job)  # each method at the path, not the first's
+        assert (options.status_code, options.headers["Allow"]) == (405, "DELETE, GET, HEAD")
         assert client.get(job + "/result.csv").status_code == 409
         assert client.delete("/v1/jobs/" + "0" * 32).status_code == 404
         assert client.post("/v1/max-load", json=FAST).status_code == 200  # workers still serve

@@ -1,59 +1,58 @@
-"""Schemathesis against the live server: generated invalid requests never give a 500, and every
-answer (422 bodies included) matches the documented OpenAPI response schemas.
-
-Uses schemathesis' strategies with a plain hypothesis ``@given`` (its pytest plugin loader
-``from_fixture`` does not work with pytest 9 at the pinned versions).
+"""Schemathesis ``run --checks all`` over the whole API of a live server on loopback (the
+test-only ``/v1/_test`` routes excluded): all phases (examples, coverage, fuzzing, stateful:
+links such as POST /v1/load-chart -> GET/DELETE /v1/jobs/{id} drive use_after_free and
+ensure_resource_availability), a bounded number of cases per operation
+(``api_tests/schemathesis.toml``), and zero failures. The few answers that are right for
+schema-valid input but that a check would count (a rule joining fields, a documented busy or
+timeout answer) are listed and narrowed in ``api_tests/schemathesis_hooks.py``.
 """
 
 from __future__ import annotations
 
-from typing import Any
+import os
+import re
+import subprocess
+import sys
+import time
+from collections.abc import Iterator
+from pathlib import Path
 
 import pytest
-import schemathesis
-from hypothesis import HealthCheck, given, settings
-from schemathesis import GenerationMode
 
-from api_tests.conftest import HTTP_TIMEOUT, Server
+from api_tests.conftest import ROOT, Server, _serve
 
-MAX_EXAMPLES = 25
-OPERATIONS = [
-    ("POST", "/v1/_test/compute"),
-    ("POST", "/v1/_test/job"),
-    ("GET", "/v1/jobs/{job_id}"),
-    ("GET", "/v1/jobs/{job_id}/result.csv"),
-    ("POST", "/v1/max-load"),
-    ("POST", "/v1/simulate"),
-    ("POST", "/v1/simulate/plot"),
-    ("POST", "/v1/load-chart"),
-    ("GET", "/v1/cranes"),
-    ("GET", "/v1/cranes/{crane_id}"),
-    ("GET", "/v1/ground-classes"),
-    ("GET", "/v1/models"),
-]
+RUN_LIMIT_S = 600.0  # the run takes a few minutes; a hang fails the test
+
+
+@pytest.fixture(scope="module")
+def fuzzed(log_dir: Path) -> Iterator[Server]:
+    """Its own server: a short compute limit keeps the positive cases' searches brief."""
+    yield from _serve(
+        {"CRANE_WORKERS": "2", "CRANE_MAX_QUEUE": "4", "CRANE_REQUEST_TIMEOUT_S": "5",
+         "CRANE_CHART_TIMEOUT_S": "60", "CRANE_MAX_BODY_BYTES": "65536"},
+        log_dir,
+        "fuzz",
+    )  # fmt: skip
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize(("method", "path"), OPERATIONS)
-def test_invalid_inputs_get_documented_4xx(server: Server, method: str, path: str) -> None:
-    schema = schemathesis.openapi.from_url(f"{server.base_url}/openapi.json", timeout=10)
-    schema.config.update(base_url=server.base_url, request_timeout=HTTP_TIMEOUT.read)
-    operation = schema[path][method]
-    # POST: invalid inputs only (valid ones would run simulations: seconds each, and the
-    # endpoints' own tests cover them). GET: valid inputs (cheap; unknown ids give 404).
-    mode = GenerationMode.NEGATIVE if method == "POST" else GenerationMode.POSITIVE
-
-    @settings(
-        max_examples=MAX_EXAMPLES,
-        deadline=None,
-        database=None,
-        derandomize=True,
-        suppress_health_check=list(HealthCheck),
-    )
-    @given(case=operation.as_strategy(generation_mode=mode))
-    def check(case: schemathesis.Case[Any]) -> None:
-        response = case.call(timeout=HTTP_TIMEOUT.read)
-        assert response.status_code < 500, response.text
-        case.validate_response(response)
-
-    check()
+def test_schemathesis_all_checks_find_nothing(fuzzed: Server, tmp_path: Path) -> None:
+    command = [
+        sys.executable, "-m", "schemathesis.cli",
+        "--config-file", str(ROOT / "api_tests" / "schemathesis.toml"),
+        "run", f"{fuzzed.base_url}/openapi.json",
+        "--checks", "all",
+        "--exclude-path-regex", "^/v1/_test",
+        "--no-color",
+    ]  # fmt: skip
+    env = {**os.environ, "SCHEMATHESIS_HOOKS": "api_tests.schemathesis_hooks",
+           "PYTHONPATH": str(ROOT)}  # fmt: skip
+    started = time.monotonic()
+    run = subprocess.run(command, cwd=tmp_path, env=env, capture_output=True, text=True,
+                         timeout=RUN_LIMIT_S, check=False)  # fmt: skip
+    elapsed = time.monotonic() - started
+    output = run.stdout + run.stderr
+    cases = re.search(r"(\d+) generated", output)
+    print(f"schemathesis: {cases.group(1) if cases else '?'} cases in {elapsed:.0f} s")
+    assert run.returncode == 0, output[-20000:]
+    assert cases and int(cases.group(1)) > 0, output[-3000:]

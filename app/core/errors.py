@@ -10,6 +10,7 @@ and anything unexpected (500).
 from __future__ import annotations
 
 import logging
+import re
 from collections.abc import Mapping
 from typing import Any
 
@@ -117,7 +118,19 @@ async def _http(request: Request, exc: Exception) -> JSONResponse:
         }
         return error_response(request, 422, "invalid_input", [item])
     code = _HTTP_CODES.get(exc.status_code, f"http_{exc.status_code}")
-    return error_response(request, exc.status_code, code, exc.detail, exc.headers)
+    headers = dict(exc.headers or {})
+    if exc.status_code == 405:  # Starlette's Allow names the first route at the path only
+        headers["Allow"] = _allowed(request) or headers.get("Allow", "")
+    return error_response(request, exc.status_code, code, exc.detail, headers)
+
+
+def _allowed(request: Request) -> str | None:
+    """Every method the OpenAPI documents at this path (HEAD with GET)."""
+    for template, operations in request.app.openapi().get("paths", {}).items():
+        if re.fullmatch(re.sub(r"\{[^}]+\}", "[^/]+", template), request.url.path):
+            methods = {m.upper() for m in operations}
+            return ", ".join(sorted(methods | ({"HEAD"} if "GET" in methods else set())))
+    return None
 
 
 async def _unexpected(request: Request, exc: Exception) -> JSONResponse:

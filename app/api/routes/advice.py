@@ -8,6 +8,7 @@ from typing import Annotated, Literal
 
 from fastapi import APIRouter, HTTPException, Query
 from fastapi.responses import Response
+from pydantic import BeforeValidator
 
 from app.api.deps import AdviceDep
 from app.api.schemas.advice import AdviceOut, AdvicePage, AdviceSummary
@@ -15,6 +16,16 @@ from app.api.schemas.errors import ErrorBody
 from app.services.advice import MAX_PAGE, AdviceFilter, as_utc, record_csv
 
 router = APIRouter(tags=["advice records"])
+
+
+def _iso_only(value: object) -> object:
+    """pydantic would read '0.5' as a Unix time; the OpenAPI says an ISO 8601 date-time."""
+    if isinstance(value, str) and not any(c in value for c in "-:T"):
+        raise ValueError("an ISO 8601 date-time, e.g. 2026-12-13T22:00:00Z")
+    return value
+
+
+IsoTime = Annotated[datetime, BeforeValidator(_iso_only)]
 
 
 @router.get(
@@ -60,9 +71,9 @@ async def list_advice(
         str | None, Query(pattern=r"^[0-9]{1,18}$", description="`next_cursor` of a page.")
     ] = None,
     since: Annotated[
-        datetime | None, Query(description="Given at or after (ISO 8601; no zone: UTC).")
+        IsoTime | None, Query(description="Given at or after (ISO 8601; no zone: UTC).")
     ] = None,
-    until: Annotated[datetime | None, Query(description="Given before (ISO 8601).")] = None,
+    until: Annotated[IsoTime | None, Query(description="Given before (ISO 8601).")] = None,
     crane_id: Annotated[str | None, Query(max_length=64, description="Only this crane.")] = None,
     kind: Annotated[
         Literal["max-load", "load-chart", "simulate", "simulate-plot"] | None,

@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 from fastapi import APIRouter, HTTPException, Response
+from fastapi.responses import JSONResponse
 
 from app.api.deps import JobsDep
 from app.api.schemas.errors import ErrorBody
@@ -28,13 +29,20 @@ def _missing(job_id: str) -> HTTPException:
     "/jobs/{job_id}",
     summary="Status, progress and (when done) result of a background job",
     description="Jobs are kept in the database: a job from before a restart is still here "
-    "(ended `interrupted` if it was running then).",
-    responses=NOT_FOUND,
+    "(ended `interrupted` if it was running then). A job cancelled by DELETE answers 410 "
+    "Gone, with its last state.",
+    response_model=JobView,
+    responses={
+        **NOT_FOUND,
+        410: {"model": JobView, "description": "Cancelled (DELETE): the job's last state."},
+    },
 )
-async def get_job(job_id: str, jobs: JobsDep, response: Response) -> JobView:
+async def get_job(job_id: str, jobs: JobsDep, response: Response) -> Any:
     job = await jobs.find(job_id)
     if job is None:
         raise _missing(job_id)
+    if job.status == "cancelled":  # deleted for HTTP; kept for the record
+        return JSONResponse(status_code=410, content=JobView.of(job).model_dump(mode="json"))
     if not job.finished:
         response.headers["Retry-After"] = "1"  # polling hint
     return JobView.of(job)

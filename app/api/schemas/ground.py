@@ -51,8 +51,10 @@ CompressibilityInput = Annotated[
 
 
 def _one_required(schema: dict[str, Any]) -> None:
-    """The OpenAPI rule the validator enforces: a compressibility or a class (neither null)."""
-    for prop in schema.get("properties", {}).values():
+    """The OpenAPI rule the validator enforces: a compressibility or a class (neither null;
+    the other fields keep their null)."""
+    for name in ("compressibility_mn_per_m3", "ground_class"):
+        prop = schema["properties"][name]
         branches = prop.pop("anyOf", None)
         if branches is not None:
             kept = [b for b in branches if b != {"type": "null"}]
