@@ -167,11 +167,11 @@ def simulate(
     t_end = (
         duration_s if duration_s is not None else default_duration_s(scenario, profs, st.q[ROPE])
     )
-    if not 0.1 <= t_end <= MAX_DURATION_S:
+    shortest, longest = DURATION_RANGE_S
+    if not shortest <= t_end <= longest:
         if duration_s is not None:
-            raise InputRangeError(
-                "duration_s", t_end, "0.1 to 600 s", "simulated time out of range"
-            )
+            allowed = f"{shortest:g} to {longest:g} s"
+            raise InputRangeError("duration_s", t_end, allowed, "simulated time out of range")
         raise InputRangeError(  # the operation itself is too long (max-load has no duration)
             "operation",
             round(t_end, 1),
