@@ -12,6 +12,7 @@ from typing import Annotated, Any, Literal
 
 from pydantic import AliasChoices, BaseModel, BeforeValidator, ConfigDict, Field, computed_field
 
+from app.api.schemas.ground import BOWLES_TEXT
 from model.types import Limit
 
 SupportId = Literal["S0", "S1", "S2", "S3"]
@@ -212,7 +213,7 @@ class MaxLoadOut(Answer):
     allowable_pressure_kpa: list[float] = Field(
         default_factory=list,
         description=f"Allowable bearing pressure used per support, kPa, {PER_SUPPORT}: given, "
-        "of the ground class, or 1000 c_p / 120 (Bowles, safety factor 3).",
+        f"of the ground class, or {BOWLES_TEXT}.",
     )
     lift_off_only_max_load_kg: Finite = Field(
         default=None,

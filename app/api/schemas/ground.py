@@ -10,7 +10,8 @@ from pydantic_core import PydanticCustomError
 from app.api.schemas.fields import Bounded, Items, OneOf, StrictInput, shape_tag
 from app.services.catalogue import GROUND_CLASS_NAMES
 from model.bounds import ALLOWABLE_KPA, COMPRESSIBILITY, MAT_AREA
-from model.ground import GROUND_CLASSES
+from model.crane import DEFAULT_CRANE_ID, get_crane
+from model.ground import BOWLES_KS_PER_QA, GROUND_CLASSES
 from model.types import GroundRange
 
 Compressibility = Annotated[float, Bounded.of(COMPRESSIBILITY)]
@@ -18,6 +19,8 @@ C_TEXT = f"{COMPRESSIBILITY} (the range the model was validated for)"
 Quad = tuple[float, float, float, float]
 MatArea = Annotated[float, Bounded.of(MAT_AREA)]
 Allowable = Annotated[float, Bounded.of(ALLOWABLE_KPA)]
+BOWLES_TEXT = f"1000 c_p / {BOWLES_KS_PER_QA:g} (Bowles, safety factor 3)"
+PAD_M = get_crane(DEFAULT_CRANE_ID)["outrigger_pad_diameter_m"]
 
 
 class RangeIn(StrictInput):
@@ -96,14 +99,14 @@ class GroundIn(StrictInput):
         default=None,
         description=f"Allowable bearing pressure of the ground, {ALLOWABLE_KPA} (a geotechnical "
         "figure for the site). Overrides the class's; without either it is derived from each "
-        "support's compressibility as 1000 c_p / 120 (Bowles, safety factor 3).",
+        f"support's compressibility as {BOWLES_TEXT}.",
     )
     mat_area_m2: MatAreaInput | None = Field(
         default=None,
         description=f"Area of the mat (load spreader) under each support, {MAT_AREA}: one "
         "number for all four or a list [S0..S3]. It replaces the pad area in the ground "
         "stiffness (c_t = c_p x area) and the bearing pressure. null: the bare outrigger pads "
-        "(0.4 m across) or tyres.",
+        f"({PAD_M:g} m across on {DEFAULT_CRANE_ID}) or tyres.",
     )
 
     @model_validator(mode="after")
