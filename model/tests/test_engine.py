@@ -23,7 +23,7 @@ from model.types import LiftQuery, Scenario
 
 needs_engine = pytest.mark.skipif(
     not engine_available(),
-    reason="simulator built without Drive.engine (model/engine_native.patch)",
+    reason="compiled model older than Drive.engine: rebuild model/native",
 )
 
 SLEW_ANGLE_DEG = 90.0
