@@ -11,7 +11,7 @@ from typing import Any
 
 from model.crane import DEFAULT_CRANE_ID, CraneParameters, catalogue, get_crane
 from model.ground import GROUND_CLASSES
-from model.layout import INPUTS_SHA256, SUPPORT_NAMES
+from model.layout import COORDINATES, INPUTS_SHA256, SUPPORT_NAMES
 from model.validated_range import COMPRESSIBILITY_MN_PER_M3
 from model.variants import VARIANTS
 from model.version import CODE_VERSION
@@ -23,6 +23,7 @@ DEFAULT_CRANE = DEFAULT_CRANE_ID
 GROUND_CLASS_NAMES: tuple[str, ...] = tuple(GROUND_CLASSES)
 VARIANT_NAMES: tuple[str, ...] = tuple(VARIANTS)
 SUPPORT_IDS: tuple[str, ...] = tuple(f"S{i}" for i in range(len(SUPPORT_NAMES)))
+COORDINATE_NAMES: tuple[str, ...] = tuple(name for name, _, _ in COORDINATES)  # xi_0, ...
 CACHE_VERSION = "|".join([f"inputs={INPUTS_SHA256}"] + [f"{c.crane_id}@{c.version}" for c in
                                                         CRANES.values()])  # fmt: skip
 """Changes whenever a cached answer could: compiled model inputs or any parameter set."""

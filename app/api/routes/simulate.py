@@ -13,14 +13,16 @@ from app.api.schemas.examples import SIMULATE_EXAMPLES
 from app.api.schemas.requests import SimulateIn
 from app.api.schemas.results import SimulationOut
 from app.services import tasks
-from app.services.catalogue import versions
+from app.services.catalogue import COORDINATE_NAMES, SUPPORT_IDS, versions
 from app.services.plotting import MEDIA_TYPES
 from app.services.tasks import SimulationRun
 
 router = APIRouter(tags=["simulation"])
 
-_SERIES = r"(xi_(1[0-7]|[0-9])|S[0-3])"
+_SERIES = "(" + "|".join(COORDINATE_NAMES + SUPPORT_IDS) + ")"
 SERIES_PATTERN = rf"^{_SERIES}(,{_SERIES})*$"
+COORDS = f"`{COORDINATE_NAMES[0]}`..`{COORDINATE_NAMES[-1]}`"  # xi_0..xi_17
+SUPPORTS = f"`{SUPPORT_IDS[0]}`..`{SUPPORT_IDS[-1]}`"
 BODY = Body(openapi_examples=SIMULATE_EXAMPLES)
 NOTE = (
     " The simulation starts from the static equilibrium and stops at the first lift-off of a "
@@ -44,9 +46,9 @@ def _kept(body: SimulateIn, **answer: Any) -> dict[str, Any]:
 @router.post(
     "/simulate",
     summary="Time histories of one operation with a given load",
-    description="The 18 generalized coordinates xi_0..xi_17 (with units and meaning), support "
-    "forces, energy terms and rope force, sampled every `sample_interval_s`; `?format=csv` "
-    "returns one CSV row per sample instead." + NOTE + KEPT,
+    description=f"The {len(COORDINATE_NAMES)} generalized coordinates {COORDS} (with units and "
+    "meaning), support forces, energy terms and rope force, sampled every `sample_interval_s`; "
+    "`?format=csv` returns one CSV row per sample instead." + NOTE + KEPT,
     response_model=SimulationOut,
     responses={
         200: {
@@ -86,8 +88,8 @@ async def simulate(
 @router.post(
     "/simulate/plot",
     summary="A plot (PNG or SVG) of chosen time histories",
-    description="Plots the given coordinates (`xi_0`..`xi_17`) and/or support forces "
-    "(`S0`..`S3`, in kN), one panel per unit; default: the four support forces." + NOTE + KEPT,
+    description=f"Plots the given coordinates ({COORDS}) and/or support forces ({SUPPORTS}, in "
+    "kN), one panel per unit; default: the four support forces." + NOTE + KEPT,
     response_class=Response,
     responses={
         200: {
@@ -111,10 +113,10 @@ async def simulate_plot(
         Query(
             max_length=200,
             pattern=SERIES_PATTERN,
-            description="Comma-separated series: xi_0..xi_17 (generalized coordinates) and "
-            "S0..S3 (support forces).",
+            description=f"Comma-separated series: {COORDS} (generalized coordinates) and "
+            f"{SUPPORTS} (support forces).",
         ),
-    ] = "S0,S1,S2,S3",
+    ] = ",".join(SUPPORT_IDS),
 ) -> Response:
     series = list(dict.fromkeys(coordinates.split(",")))
     image = await pool.submit(
