@@ -33,6 +33,7 @@ ENGINE_DRIVES: dict[str, tuple[str, str, str]] = {
     "luffing": ("luffing", "n_m", "rad_per_s"),
     "hoisting": ("hoisting", "n", "m_per_s"),
     "telescoping": ("telescoping", "n", "m_per_s"),
+    "driving": ("travel", "n", "m_per_s"),
 }
 FRICTION_SPEED_FRACTION = 0.01  # v_eps / omega_0: friction regularised over 1 % of the speed
 # The release is due by start-up + LATE_FACTOR x travel / steady speed + LATE_MARGIN_S: for a
@@ -93,7 +94,7 @@ def engine_of(
             f"{where}.drive_law",
             "engine",
             "'profile' for this operation ('engine': " + ", ".join(ENGINE_DRIVES) + ")",
-            "the engine drive law is modelled for slewing, luffing, hoisting and telescoping",
+            "the engine drive law is modelled for " + ", ".join(ENGINE_DRIVES),
         )
     if travel == 0.0:
         raise InputRangeError(

@@ -3,7 +3,7 @@
 With drive_law "profile" (the default) a drive follows a trapezoidal speed profile: linear
 acceleration over ramp_s to speed, constant speed, linear deceleration over ramp_s, covering the
 travel. Speeds and ramps default to the crane's data (the paper's slewing speed 0.0675 1/s).
-With drive_law "engine" (slewing, luffing, hoisting, telescoping) the drive runs on its motor
+With drive_law "engine" (every drive) the drive runs on its motor
 characteristic minus friction until the operator releases at the target (model/engine.py): the
 speed is then the no-load speed the lever sets and ramp_s the start-up time.
 """
@@ -131,6 +131,7 @@ class Driving:
     speed_m_per_s: float | None = None
     ramp_s: float | None = None
     start_s: float = 0.0
+    drive_law: DriveLaw = "profile"  # "engine": tractive characteristic minus rolling resistance
     type: Literal["driving"] = "driving"
 
 

@@ -15,7 +15,7 @@ from model.engine import FRICTION_SPEED_FRACTION
 from model.errors import InputRangeError
 from model.evaluate import mass_forcing
 from model.layout import SLEW, N
-from model.operations import Hoisting, Luffing, Operation, Slewing, Telescoping, profiles
+from model.operations import Driving, Hoisting, Luffing, Operation, Slewing, Telescoping, profiles
 from model.probe import scenario_at
 from model.search import max_load
 from model.simulation import SimulationResult, simulate
@@ -130,9 +130,13 @@ def test_engine_laws_of_the_other_drives_run_and_reach_their_targets() -> None:
         (Luffing(angle_deg=5.0, drive_law="engine"), 12, math.radians(5.0)),
         (Hoisting(distance_m=1.0, drive_law="engine"), 13, -1.0),
         (Telescoping(distance_m=1.0, drive_law="engine"), 15, 1.0),
+        (Driving(distance_m=3.0, drive_law="engine"), 16, 3.0),
     ]
     for op, j, travel in ops:
-        config = Configuration(load_kg=3000.0)
+        tyres = isinstance(op, Driving)
+        config = Configuration(
+            load_kg=1000.0 if tyres else 3000.0, support="tyres" if tyres else "outriggers"
+        )
         sc = Scenario(config=config, radius_m=9.0, elevation_deg=None, operations=(op,))
         res = simulate(sc, sample_dt_s=0.02)
         moved = res.q[-1, j] - res.q[0, j]

@@ -169,6 +169,7 @@ class DrivingOp(OperationIn):
     )
     ramp_s: Ramp | None = Field(default=None, description=RAMP_TEXT)
     start_s: StartTime = Field(default=0.0, description=START_TEXT)
+    drive_law: DriveLawIn = Field(default="profile", description=DRIVE_LAW_TEXT)
 
 
 SCHEMAS: dict[str, type[OperationIn]] = {
