@@ -15,7 +15,7 @@ from pydantic import AfterValidator, Field
 
 from app.api.schemas.fields import Bounded, Items, OneOf, StrictInput, distinct
 from app.api.schemas.ground import GroundIn
-from app.api.schemas.operations import Angle360, OperationIn, OperationInput
+from app.api.schemas.operations import TYPES_TEXT, Angle360, OperationIn, OperationInput
 from app.services.catalogue import CRANE_IDS, DEFAULT_CRANE, VARIANT_NAMES
 from model import bounds
 from model.configuration import Configuration, SupportKind
@@ -66,9 +66,8 @@ class CommonIn(StrictInput):
 
     ground: GroundIn = Field(description="The ground under the supports.")
     operation: OperationInput = Field(
-        description="The operation: one object with a `type` (static, slewing, luffing, "
-        "hoisting, telescoping, driving) and its parameters, or a list of 1 to 6 of them "
-        "performed together (at most one per drive).",
+        description=f"The operation: one object with a `type` ({TYPES_TEXT}) and its "
+        "parameters, or a list of 1 to 6 of them performed together (at most one per drive).",
     )
     crane: Annotated[str, OneOf(CRANE_IDS, "crane")] = Field(
         default=DEFAULT_CRANE, description="Crane id (GET /v1/cranes)."
