@@ -125,7 +125,9 @@ def search_case(q: LiftQuery, start_kg: float | None = None) -> MaxLoadAnswer:
             if upper.load_kg <= 0.0:
                 if upper.margin_n is None:
                     # an integration failure is never evidence of instability: an error
-                    raise IntegrationError(-4, f"at zero load, {upper.reason}", 0.0)
+                    raise IntegrationError(
+                        -4, f"with no load on the hook: {upper.reason}", upper.failed_at_s or 0.0
+                    )
                 # the ground cannot bear the crane itself, or a support lifts off unloaded
                 limit = "ground-bearing" if upper.limit == "ground-bearing" else "unstable"
                 return answer_from(q, limits, sw, None, upper, probes, limit, started)

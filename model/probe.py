@@ -28,6 +28,7 @@ class Probe:
     reason: str
     result: SimulationResult | None
     limit: str | None = None  # what stopped it: "lift-off", "ground-bearing", "integration"
+    failed_at_s: float | None = None  # simulated time at which an integration failed, s
 
 
 def scenario_at(q: LiftQuery, load_kg: float) -> Scenario:
@@ -94,7 +95,8 @@ def probe(q: LiftQuery, load_kg: float, stop_at_liftoff: bool = False) -> Probe:
             force_threshold_n=reserve_n(q, st.support_forces_n),
         )
     except IntegrationError as exc:
-        return Probe(load_kg, False, None, f"integration failed: {exc.reason}", None, "integration")
+        reason = f"integration failed at t = {exc.t_s:.2f} s: {exc.reason}"
+        return Probe(load_kg, False, None, reason, None, "integration", exc.t_s)
     if res.ended == "lift-off":
         i = res.liftoff_support if res.liftoff_support is not None else 0
         reserve_at_lift = np.array(reserve_n(q, st.support_forces_n))

@@ -11,7 +11,8 @@ import pytest
 
 from model.bracket import probe
 from model.configuration import Configuration
-from model.operations import Slewing, Static
+from model.errors import IntegrationError
+from model.operations import Luffing, Slewing, Static
 from model.search import max_load
 from model.simulation import initial_static
 from model.static_limits import slew_angles_deg, static_liftoff, sweep
@@ -84,6 +85,26 @@ def test_a_start_hint_moves_where_the_search_starts_not_the_answer(paper_answer,
     assert abs(hinted.max_load_kg - a.max_load_kg) <= max(10.0, 0.005 * a.max_load_kg)
     assert any(load == low and ok for load, ok, _ in hinted.probes)
     assert hinted.nominal_max_load_kg is None
+
+
+def test_a_motion_that_leaves_the_validated_range_at_any_load_is_an_error_with_its_time() -> None:
+    """Slewing at 0.25 rad/s with 0.3 s ramps at 12.8 m swings even the empty hook beyond the
+    validated 25 deg: no answer, an error naming the coordinate and when it left the range."""
+    q = LiftQuery(
+        config=Configuration(compressibility_mn_per_m3=(15.0, 150.0, 50.0, 150.0)),
+        radius_m=12.8,
+        boom_length_m=17.0,
+        operations=(
+            Slewing(angle_deg=90.0, speed_rad_per_s=0.25, ramp_s=0.3),
+            Luffing(angle_deg=-4.0, speed_rad_per_s=0.02, ramp_s=0.5, start_s=1.0),
+        ),
+        envelope=False,
+        bearing_limit=False,
+    )
+    with pytest.raises(IntegrationError) as failed:
+        max_load(q)
+    assert "validated range" in failed.value.reason and "xi_9" in failed.value.reason
+    assert 1.0 < failed.value.t_s < 20.0  # when the sway left the range, not t = 0
 
 
 def test_reserve_lowers_the_answer(paper_answer) -> None:  # type: ignore[no-untyped-def]
