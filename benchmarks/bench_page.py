@@ -3,7 +3,10 @@
 Starts the service on loopback (its own data directory), then, side by side in one run: the
 time from tapping Calculate in headless Debian chromium to the answer on screen, and the time of
 the same max-load request posted directly (the page's own cost is the difference). Medians of N
-taps; each tap changes the radius slightly so no answer comes from the cache.
+taps; each tap changes the radius slightly so no answer comes from the cache. Also the time from
+opening the page (its HTML, styles, scripts and string tables, in a fresh browser context: no
+HTTP cache) to the form ready with the ground classes and the top view drawn from the crane's
+parameter set.
 Run: python -m benchmarks.bench_page [--taps N]
 """
 
@@ -18,7 +21,7 @@ import time
 from pathlib import Path
 
 import httpx
-from playwright.sync_api import sync_playwright
+from playwright.sync_api import Browser, sync_playwright
 
 from benchmarks.live_service import free_port, serve
 
@@ -30,6 +33,21 @@ ARGS = [
     "--disable-component-update",
     "--no-first-run",
 ]
+
+
+def page_ready_s(browser: Browser, base: str, loads: int) -> list[float]:
+    """Seconds from navigation to the form usable (ground classes in, crane drawn)."""
+    out = []
+    for _ in range(loads):
+        context = browser.new_context(viewport={"width": 800, "height": 1280})
+        page = context.new_page()
+        start = time.perf_counter()
+        page.goto(base + "/")
+        page.wait_for_selector("#gclass option[value='stiff clay']", state="attached")
+        page.wait_for_selector("#view svg", state="attached")
+        out.append(time.perf_counter() - start)
+        context.close()
+    return out
 
 
 def main() -> None:
@@ -47,6 +65,7 @@ def main() -> None:
             page_s, api_s = [], []
             with sync_playwright() as p:
                 browser = p.chromium.launch(executable_path=chromium, args=ARGS)
+                ready_s = page_ready_s(browser, base, args.taps)
                 page = browser.new_page(viewport={"width": 800, "height": 1280})
                 page.goto(base + "/")
                 sent: list[dict[str, object]] = []
@@ -79,6 +98,7 @@ def main() -> None:
             proc.terminate()
             proc.wait(timeout=30)
     page_med, api_med = statistics.median(page_s), statistics.median(api_s)
+    print(f"page open to form ready, no cache: p50 {statistics.median(ready_s) * 1e3:.0f} ms")
     print(f"tap to answer on the page (800 x 1280), {args.taps} taps: p50 {page_med * 1e3:.0f} ms")
     print(f"the same request straight to the API: p50 {api_med * 1e3:.0f} ms")
     print(f"the page's own cost: {(page_med - api_med) * 1e3:.0f} ms ({page_med / api_med:.2f}x)")
