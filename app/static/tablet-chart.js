@@ -58,6 +58,12 @@ function chartBusy(on) {
   if (on) $("chart").setAttribute("aria-busy", "true"); else $("chart").removeAttribute("aria-busy");
 }
 
+function chartField(d) { // a refused chart request: its own ranges here, the rest at the form's fields
+  const own = /radii_m/.test(d.field) ? ["r-from", T("nRadius"), "m"] : /boom_lengths_m/.test(d.field) ? ["b-from", T("nBoom"), "m"] : null;
+  const [id, name, unit, scale] = own ? [...own, 1] : fieldFor(d.field);
+  return [id, plain(d, name, unit, scale)];
+}
+
 function chartFailed(msg) { chartBusy(false); showErrors([], [msg], $("chart-err")); }
 
 async function poll(id, mine) { // until the job ends or is cancelled here
@@ -90,7 +96,8 @@ async function makeChart() {
     if (r.status === 202) { mine.id = r.data.id; await poll(r.data.id, mine); return; }
     chartJob = null;
     if (r.ok) { progress(r.data.cells.length, r.data.cells.length); chart = { data: r.data, req: body }; chartBusy(false); showChart(); return; }
-    if (r.data && Array.isArray(r.data.detail)) { chartBusy(false); showErrors(r.data.detail.map((d) => { const [id, name, unit, scale] = fieldFor(d.field); return [id, plain(d, name, unit, scale)]; })); return; }
+    if (r.data && Array.isArray(r.data.detail)) { chartBusy(false); const list = r.data.detail.map(chartField);
+      showErrors(list, [], list.every(([id]) => id && $("chart").contains($(id))) ? $("chart-err") : undefined); return; }
     chartFailed(detailText(r) + " (HTTP " + r.status + ").");
   } catch (e) {
     if (chartJob === mine) chartJob = null;

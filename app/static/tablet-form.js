@@ -82,7 +82,8 @@ function opLabels() { // the labels that follow the chosen motions (and the lang
     $("amount2").dataset.max = t === "slewing" ? "360" : "80";
     if (t !== keep || !s2) { $("amount2").value = numIn(Math.abs(s[2])); $("dir2").value = s[2] < 0 ? "-1" : "1"; }
   }
-  $("op2-fields").hidden = !$("op2-on").checked;
+  if (!spec) $("op2-on").checked = false; // a hold has no second motion
+  $("op2-on").disabled = !spec; $("op2-fields").hidden = !$("op2-on").checked;
 }
 
 function setOp() {
