@@ -169,6 +169,13 @@ def test_chart_inputs_are_refused_next_to_their_field(browser: Browser, server: 
         assert "The end must not be below the start." in text(page, "#b-to-err")
         assert not any("/v1/load-chart" in u for u in t.requests)
         assert _serious(page) == [] and page.evaluate(TARGETS_JS) == []
+        _set_chart(page, ("4", "12", "2"), ("20", "25", "5"))  # 25 m: the API refuses it
+        with page.expect_response("**/v1/load-chart") as refused:
+            page.click("#chart-go")
+        assert refused.value.status == 422
+        page.wait_for_selector("#b-from-err")
+        assert text(page, "#b-from-err") == "Boom length must be between 8.5 and 21 m."
+        assert page.evaluate("document.activeElement.id") == "b-from"
     finally:
         t.context.close()
 
