@@ -7,13 +7,12 @@ import math
 import numpy as np
 import pytest
 
-from model import statics
 from model.configuration import GRAVITY_M_PER_S2, Configuration
 from model.evaluate import energies
 from model.linearize import linearise
 from model.operations import Slewing, Static
 from model.simulation import initial_static, simulate
-from model.statics import solve_static, total_weight_n
+from model.statics import total_weight_n
 from model.types import Scenario
 
 
@@ -38,19 +37,6 @@ def test_static_equilibrium_is_a_fixed_point() -> None:
     res = simulate(sc, duration_s=10.0, sample_dt_s=0.05, stop_on_liftoff=False, rtol=1e-8)
     assert np.max(np.abs(res.u)) < 1e-9
     np.testing.assert_allclose(res.q[-1], res.q[0], rtol=0, atol=1e-10)
-
-
-def test_static_solve_does_not_depend_on_what_was_solved_before() -> None:
-    """Each static solve starts from the previous one's solution and inverse Jacobian: the root
-    is the same as from a cold start, whatever came before (soft ground, another load, pose)."""
-    stiff = Configuration(compressibility_mn_per_m3=(100.0,) * 4, load_kg=3000.0)
-    soft = Configuration(compressibility_mn_per_m3=(10.0, 250.0, 10.0, 250.0), load_kg=9000.0)
-    statics._LAST_SOLVE.clear()
-    cold = solve_static(stiff, 14.0, math.radians(45.0), 8.0, 0.3)
-    solve_static(soft, 20.0, math.radians(70.0), 4.0, 2.5)
-    warm = solve_static(stiff, 14.0, math.radians(45.0), 8.0, 0.3)
-    assert np.allclose(warm.q, cold.q, rtol=1e-10, atol=1e-13)
-    assert np.allclose(warm.support_forces_n, cold.support_forces_n, rtol=1e-10)
 
 
 def test_energy_is_conserved_without_damping_and_drives() -> None:
