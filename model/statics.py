@@ -16,11 +16,10 @@ from model.layout import ELASTIC, LENGTH, LUFF, ROPE, SLEW, N
 _FD_STEP = 1e-7  # central-difference step on the elastic coordinates (rad or m)
 LOAD_CLEARANCE_M = 1.5  # default rope: load centre this far above the ground
 RADIUS_TOLERANCE_M = 1e-4
-# The last solve per set of unknowns: its inverse static stiffness and its solution, where the
-# next chord-Newton solve starts. The solves of one query differ only by load, slew angle or
-# elevation, so both are close, and Newton converges to the same root from any start and with
-# any Jacobian near enough (refreshed when it is not).
-_LAST_SOLVE: dict[tuple[int, ...], tuple[np.ndarray, np.ndarray]] = {}
+# The last static stiffness per set of unknowns: where the next chord-Newton solve starts. The
+# solves of one query differ only by load, slew angle or elevation, so it is close, and Newton
+# converges to the same root with any Jacobian near enough (refreshed when it is not).
+_LAST_JACOBIAN: dict[tuple[int, ...], np.ndarray] = {}
 
 
 @dataclass(frozen=True)
@@ -101,38 +100,34 @@ def solve_static(
             jac[:, k] = (residual(x + dx) - residual(x - dx)) / (2 * _FD_STEP)
         return jac
 
-    def inverse(x: np.ndarray) -> np.ndarray:
-        try:
-            return np.asarray(np.linalg.inv(jacobian(x)))
-        except np.linalg.LinAlgError as exc:
-            raise StaticEquilibriumError(f"singular static stiffness: {exc}") from exc
-
     # Chord Newton: the static problem is nearly linear, one Jacobian serves (refreshed if slow).
+    x = np.zeros(len(unknowns))
     key = tuple(unknowns)
-    kept = _LAST_SOLVE.get(key)
-    fresh = kept is None
-    if kept is None:
-        x = np.zeros(len(unknowns))
-        jac_inv = inverse(x)
-    else:
-        jac_inv, x = kept[0], kept[1].copy()
+    jac = _LAST_JACOBIAN.get(key)
+    fresh = jac is None
+    if jac is None:
+        jac = jacobian(x)
     previous = np.inf
     for _ in range(60):
-        step = -(jac_inv @ residual(x))
+        try:
+            step = np.linalg.solve(jac, -residual(x))
+        except np.linalg.LinAlgError as exc:
+            raise StaticEquilibriumError(f"singular static stiffness: {exc}") from exc
         size = float(np.max(np.abs(step)))
-        if not fresh and not size < 0.3 * previous:  # the kept solve does not serve here
+        if not fresh and not size < 0.3 * previous:  # the kept Jacobian does not serve here
             x = np.zeros(len(unknowns))
-            jac_inv, fresh, previous = inverse(x), True, np.inf
+            jac, fresh, previous = jacobian(x), True, np.inf
             continue
         x = x + step
         if size < 1e-15 + 1e-12 * np.max(np.abs(x)):
             break
         if size > 0.3 * previous:
-            jac_inv, fresh = inverse(x), True
+            jac = jacobian(x)
         previous = size
     else:
         raise StaticEquilibriumError("static equilibrium did not converge in 60 Newton steps")
-    _LAST_SOLVE[key] = (jac_inv, x.copy())
+    if fresh:
+        _LAST_JACOBIAN[key] = jac
     q[unknowns] = x
     q[LUFF] = elevation_rad + q[14]
     f_static = forcing(q, zero, p)
