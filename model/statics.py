@@ -16,10 +16,6 @@ from model.layout import ELASTIC, LENGTH, LUFF, ROPE, SLEW, N
 _FD_STEP = 1e-7  # central-difference step on the elastic coordinates (rad or m)
 LOAD_CLEARANCE_M = 1.5  # default rope: load centre this far above the ground
 RADIUS_TOLERANCE_M = 1e-4
-# The last static stiffness per set of unknowns: where the next chord-Newton solve starts. The
-# solves of one query differ only by load, slew angle or elevation, so it is close, and Newton
-# converges to the same root with any Jacobian near enough (refreshed when it is not).
-_LAST_JACOBIAN: dict[tuple[int, ...], np.ndarray] = {}
 
 
 @dataclass(frozen=True)
@@ -102,23 +98,15 @@ def solve_static(
 
     # Chord Newton: the static problem is nearly linear, one Jacobian serves (refreshed if slow).
     x = np.zeros(len(unknowns))
-    key = tuple(unknowns)
-    jac = _LAST_JACOBIAN.get(key)
-    fresh = jac is None
-    if jac is None:
-        jac = jacobian(x)
+    jac = jacobian(x)
     previous = np.inf
     for _ in range(60):
         try:
             step = np.linalg.solve(jac, -residual(x))
         except np.linalg.LinAlgError as exc:
             raise StaticEquilibriumError(f"singular static stiffness: {exc}") from exc
-        size = float(np.max(np.abs(step)))
-        if not fresh and not size < 0.3 * previous:  # the kept Jacobian does not serve here
-            x = np.zeros(len(unknowns))
-            jac, fresh, previous = jacobian(x), True, np.inf
-            continue
         x = x + step
+        size = float(np.max(np.abs(step)))
         if size < 1e-15 + 1e-12 * np.max(np.abs(x)):
             break
         if size > 0.3 * previous:
@@ -126,8 +114,6 @@ def solve_static(
         previous = size
     else:
         raise StaticEquilibriumError("static equilibrium did not converge in 60 Newton steps")
-    if fresh:
-        _LAST_JACOBIAN[key] = jac
     q[unknowns] = x
     q[LUFF] = elevation_rad + q[14]
     f_static = forcing(q, zero, p)
