@@ -19,6 +19,7 @@ CROSS_FIELD_REFUSALS = (
     "speed too low",  # the motion's distance / speed over the 300 s simulated
     "speed outside the drive's range",  # the drive limits of the chosen crane and motion
     "min must not exceed max",  # a ground range's two ends
+    "needs the crane on tyres",  # the motion x the support
     "over the time limit",  # the searches a request needs x CRANE_REQUEST_TIMEOUT_S
 )
 SERVICE_LIMITS = {503: {"busy", "jobs_busy"}, 504: {"compute_timeout"}}

@@ -112,6 +112,21 @@ def test_a_small_job_after_a_big_one_finishes_long_before_it(busy: Server) -> No
     assert progress["done"] <= progress["total"] // 2, progress
 
 
+def test_a_direct_chart_beside_a_job_does_not_refuse_itself(busy: Server) -> None:
+    """Two workers, one running a job's cells, a queue of two: a direct chart of 4 cells is
+    answered (it had all 4 in the pool at once: 1 running, 2 queued, the 4th refused, 503)."""
+    with busy.client() as client:
+        job = submit(client, chart(170.0, 10))
+        try:
+            direct = {**chart(180.0, 2), "boom_lengths_m": [12.0, 14.0]}
+            with httpx.Client(base_url=busy.base_url, timeout=90.0) as patient:  # 4 searches
+                response = patient.post("/v1/load-chart", json=direct)
+            assert response.status_code == 200, response.text
+            assert client.get(job).json()["status"] == "running"  # it was beside a job
+        finally:
+            client.delete(job)
+
+
 def test_cancel_a_job(busy: Server) -> None:
     with busy.client() as client:
         job = submit(client, chart(70.0, 8))

@@ -26,9 +26,10 @@ RUN_LIMIT_S = 600.0  # the run takes a few minutes; a hang fails the test
 
 @pytest.fixture(scope="module")
 def fuzzed(log_dir: Path) -> Iterator[Server]:
-    """Its own server: a short compute limit keeps the positive cases' searches brief."""
+    """Its own server; a 2 s compute limit keeps every answer, a direct chart's 4 cells too,
+    within schemathesis' 10 s response time (longer computations answer 504, documented)."""
     yield from _serve(
-        {"CRANE_WORKERS": "2", "CRANE_MAX_QUEUE": "4", "CRANE_REQUEST_TIMEOUT_S": "5",
+        {"CRANE_WORKERS": "2", "CRANE_MAX_QUEUE": "4", "CRANE_REQUEST_TIMEOUT_S": "2",
          "CRANE_CHART_TIMEOUT_S": "60", "CRANE_MAX_BODY_BYTES": "65536"},
         log_dir,
         "fuzz",

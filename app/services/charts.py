@@ -44,11 +44,10 @@ class ChartRun:
     (``ComputePool``), or the Dask cluster's (``DaskCells``), with every other job, taking
     turns with them: the run has at most as many cells queued or running as all jobs
     together may run (its ``share``), so a small job started after a big one is not queued
-    behind all of the big one's cells. A direct (interactive) chart has at most the
-    interactive workers' count of cells in the pool at once: it never fills the queue
-    against itself. A cell whose worker dies is retried ``retries`` times; its time limit
-    counts its running time, not its wait; any other failure of the service is the cell's
-    error, with its reason."""
+    behind all of the big one's cells. A direct (interactive) chart has at most as many
+    cells in the pool as it has workers: it does not fill the queue against itself. A cell
+    whose worker dies is retried ``retries`` times; its time limit counts its running time,
+    not its wait; any other failure of the service is the cell's error, with its reason."""
 
     def __init__(
         self,
@@ -67,8 +66,8 @@ class ChartRun:
         if isinstance(self.pool, DaskCells):
             return await self.pool.capacity()
         if isinstance(self.pool, ComputePool):
-            reserved = self.pool.interactive_workers
-            return max(1, self.pool.size - reserved if self.background else reserved)
+            reserved = self.pool.interactive_workers if self.background else 0
+            return max(1, self.pool.size - reserved)
         return 1
 
     async def cell(self, query: LiftQuery, key: dict[str, Any]) -> MaxLoadAnswer | CellError:
