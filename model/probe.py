@@ -70,12 +70,23 @@ def allowable_kpa(q: LiftQuery) -> np.ndarray:
     )
 
 
+# The integration's own error in a support force, as a fraction of the largest static support
+# force: at rtol 1e-6 the minima differ from an rtol 1e-10 run by at most 2.3 N (5e-5 of the
+# static force 50 kN; fast slew, docs/model.md 8), so 2e-4 covers it four times over.
+INTEGRATION_ALLOWANCE_FRACTION = 2e-4
+
+
+def integration_allowance_n(res: SimulationResult) -> float:
+    """How far the simulated support forces may be from the exact solution's, N (safe side)."""
+    return INTEGRATION_ALLOWANCE_FRACTION * float(np.max(np.abs(res.static.support_forces_n)))
+
+
 def peak_support_force_n(res: SimulationResult) -> np.ndarray:
     """Largest support force through the motion and any hold after it (safe side), N."""
     peak = res.max_support_force_n + res.monitoring_allowance_n
     if res.hold is not None:
         peak = np.maximum(peak, res.hold.max_support_force_n)
-    return np.asarray(peak)
+    return np.asarray(peak + integration_allowance_n(res))
 
 
 def probe(q: LiftQuery, load_kg: float, stop_at_liftoff: bool = False) -> Probe:
@@ -108,9 +119,11 @@ def probe(q: LiftQuery, load_kg: float, stop_at_liftoff: bool = False) -> Probe:
         return Probe(load_kg, False, None, reason, None, "integration")
     reserve = np.array(reserve_n(q, res.static.support_forces_n))
     # Safe side: a force may dip (or peak) between monitored states by up to the monitoring
-    # allowance; after the run-out the hold bound covers every later time.
-    during = res.min_support_force_n - res.monitoring_allowance_n - reserve
-    after = res.hold.min_support_force_n - reserve
+    # allowance, and differ from the exact solution by the integration allowance; after the
+    # run-out the hold bound covers every later time.
+    numerical = integration_allowance_n(res)
+    during = res.min_support_force_n - res.monitoring_allowance_n - numerical - reserve
+    after = res.hold.min_support_force_n - numerical - reserve
     lift = np.minimum(during, after)
     margins = [("lift-off", lift)]
     if bearing_applies(q):

@@ -47,6 +47,7 @@ _STATUS = {
     -4: "a coordinate left the model's validated range",
     -5: "the mass matrix is not positive definite (singular configuration)",
     -6: "invalid integrator settings",
+    -7: "an engine drive had not reached its target by its time limit",
 }
 
 

@@ -10,7 +10,8 @@ import pytest
 from model.configuration import Configuration
 from model.errors import IntegrationError
 from model.native.loader import FFI, LIB
-from model.operations import Hoisting, Profile, Slewing, profiles
+from model.operations import Hoisting, Luffing, Profile, Slewing, profiles
+from model.probe import integration_allowance_n
 from model.simulation import simulate
 from model.types import Scenario
 
@@ -90,3 +91,37 @@ def test_slack_rope_lifts_the_load_off_the_ground() -> None:
     # energy bookkeeping holds with contact and drives
     bal = res.energy_balance_j
     assert np.max(np.abs(bal - bal[0])) < 1e-3 * np.max(np.abs(res.drive_work_j))
+
+
+@pytest.mark.parametrize(
+    ("operation", "slew_start_deg"),
+    [
+        (Slewing(angle_deg=90.0, speed_rad_per_s=0.2, ramp_s=0.3), 0.0),
+        (Luffing(angle_deg=-8.0, speed_rad_per_s=0.05, ramp_s=0.3), 90.0),
+        (Slewing(angle_deg=120.0, speed_rad_per_s=0.0675), 0.0),
+    ],
+)
+def test_the_integration_allowance_covers_the_integration_error(
+    operation: Slewing | Luffing, slew_start_deg: float
+) -> None:
+    """The search's support-force extremes (rtol 1e-6) lie within the integration allowance of
+    a run a ten-thousand times tighter (the exact solution for this purpose)."""
+    sc = Scenario(
+        config=Configuration(compressibility_mn_per_m3=(50.0,) * 4, load_kg=3000.0),
+        boom_length_m=14.0,
+        radius_m=9.0,
+        slew_start_deg=slew_start_deg,
+        operations=(operation,),
+    )
+    search, tight = (
+        simulate(sc, sample_dt_s=0.0, stop_on_liftoff=False, rtol=rtol) for rtol in (1e-6, 1e-10)
+    )
+    assert search.hold is not None and tight.hold is not None
+    allowance = integration_allowance_n(search)
+    assert 1.0 < allowance < 100.0  # N: a few kg of load, never the answer's size
+    for a, b in (
+        (search.min_support_force_n, tight.min_support_force_n),
+        (search.max_support_force_n, tight.max_support_force_n),
+        (search.hold.min_support_force_n, tight.hold.min_support_force_n),
+    ):
+        assert np.max(np.abs(a - b)) <= allowance
