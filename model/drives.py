@@ -17,7 +17,6 @@ import numpy as np
 
 from model.configuration import GRAVITY_M_PER_S2, Configuration
 from model.engine import FRICTION_SPEED_FRACTION
-from model.errors import InputRangeError
 from model.evaluate import mass_forcing, points
 from model.layout import LENGTH, LUFF, ROPE, SLEW, TRAVEL, N
 from model.native.loader import FFI
@@ -50,11 +49,6 @@ def _drive_stiffness(cfg: Configuration, j: int, boom_length_m: float) -> float:
     )
 
 
-def engine_available() -> bool:
-    """Whether the compiled simulator has the engine drive law (Drive.engine)."""
-    return any(name == "engine" for name, _ in FFI.typeof("Drive").fields)
-
-
 def build_drives(scenario: Scenario, st: StaticState, p: np.ndarray) -> tuple[object, object]:
     """The C Drive[18] array and the LoadContact for this scenario."""
     cfg, c = scenario.config, scenario.config.crane
@@ -67,13 +61,6 @@ def build_drives(scenario: Scenario, st: StaticState, p: np.ndarray) -> tuple[ob
     hoist = load_on_ground(scenario.operations)
     for j, pr in profs.items():
         if pr.engine is not None:
-            if not engine_available():
-                raise InputRangeError(
-                    "operation.drive_law",
-                    "engine",
-                    "'profile' with this build",
-                    "the compiled simulator has no engine drive law (rebuild model/native)",
-                )
             modes[j] = MODE_SERVO  # the characteristic drives the dynamics: never rigid
     for j in range(N):
         d = drives[j]

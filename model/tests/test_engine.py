@@ -9,7 +9,6 @@ import pytest
 
 from model.configuration import Configuration
 from model.crane import get_crane
-from model.drives import engine_available
 from model.emergency import EmergencyStop
 from model.engine import FRICTION_SPEED_FRACTION
 from model.errors import InputRangeError
@@ -20,11 +19,6 @@ from model.probe import scenario_at
 from model.search import max_load
 from model.simulation import SimulationResult, simulate
 from model.types import LiftQuery, Scenario
-
-needs_engine = pytest.mark.skipif(
-    not engine_available(),
-    reason="compiled model older than Drive.engine: rebuild model/native",
-)
 
 SLEW_ANGLE_DEG = 90.0
 
@@ -49,7 +43,6 @@ def _before_release(res: SimulationResult, travel_rad: float) -> np.ndarray:
     return np.asarray(res.q[:, SLEW] - res.q[0, SLEW] < travel_rad - 1e-3)
 
 
-@needs_engine
 def test_slew_reaches_the_no_load_speed_with_the_characteristics_time_constant() -> None:
     """Rigid crane on stiff ground, no load, no friction, no start-up: J omega' = M_s (1 -
     omega / omega_0), so omega = omega_0 (1 - exp(-t / tau)) with tau = J omega_0 / M_s."""
@@ -72,7 +65,6 @@ def test_slew_reaches_the_no_load_speed_with_the_characteristics_time_constant()
     assert np.all(np.abs(u[late] / w0 - 1.0) < 0.01)
 
 
-@needs_engine
 def test_drive_work_minus_friction_is_the_change_of_energy() -> None:
     """All elastic coordinates, 3 t, with friction and start-up: over the motor-driven phase the
     motor's work minus the friction's work (and the holding torque's, zero on level ground)
@@ -106,7 +98,6 @@ def test_drive_work_minus_friction_is_the_change_of_energy() -> None:
     assert np.ptp(res.energy_balance_j) < 1e-4 * np.max(np.abs(res.drive_work_j))
 
 
-@needs_engine
 def test_the_operator_releases_at_the_target_and_the_brake_holds() -> None:
     sc = _slew({}, "full", 3000.0)
     pr = profiles(sc.operations, sc.config.crane)[0]
@@ -123,7 +114,6 @@ def test_the_operator_releases_at_the_target_and_the_brake_holds() -> None:
     assert res.hold is not None  # the hold bound applies after the brake
 
 
-@needs_engine
 def test_engine_laws_of_the_other_drives_run_and_reach_their_targets() -> None:
     ops: list[tuple[Operation, int, float]] = [
         (Luffing(angle_deg=-5.0, drive_law="engine"), 12, math.radians(-5.0)),
@@ -146,7 +136,6 @@ def test_engine_laws_of_the_other_drives_run_and_reach_their_targets() -> None:
         assert np.ptp(res.energy_balance_j) < 1e-4 * max(1.0, np.max(np.abs(res.drive_work_j)))
 
 
-@needs_engine
 def test_an_emergency_stop_releases_the_engine_drive_early() -> None:
     op = Slewing(angle_deg=SLEW_ANGLE_DEG, drive_law="engine", emergency_stop=EmergencyStop(5.0))
     sc = Scenario(config=Configuration(load_kg=3000.0), elevation_deg=45.0, operations=(op,))
@@ -168,7 +157,6 @@ def test_refusals_name_the_field() -> None:
     assert err.value.field == "operation.ramp_s"
 
 
-@needs_engine
 @pytest.mark.slow
 def test_the_engine_answer_holds_for_200_s() -> None:
     """The search with the engine law: its answer, re-simulated with a 200 s hold after the
@@ -189,11 +177,3 @@ def test_the_engine_answer_holds_for_200_s() -> None:
     res = simulate(sc, duration_s=motion + 200.0, sample_dt_s=0.0, stop_on_liftoff=False)
     assert np.all(res.min_support_force_n - res.monitoring_allowance_n >= 0.0)
     assert np.all(np.array(a.hold_min_support_force_n) >= 0.0)
-
-
-@pytest.mark.skipif(engine_available(), reason="this build has the engine drive law")
-def test_a_build_without_the_engine_law_refuses_it_by_field() -> None:
-    sc = Scenario(operations=(Slewing(drive_law="engine"),))
-    with pytest.raises(InputRangeError) as err:
-        simulate(sc)
-    assert err.value.field == "operation.drive_law"
