@@ -265,6 +265,9 @@ def test_lift_off_answer_in_plain_words_with_one_number(tab: Tab) -> None:
     page.click("#evidence summary")
     evidence = text(page, "#evidence")
     assert f"{big} kept every pad on the ground" in evidence
+    # the load that lifted is rounded up: never shown as the same number as the load that held
+    upper_t = math.ceil(answer["bracket_kg"][1] / 10) / 100
+    assert f"{upper_t:.2f} t lifted the {position} pad (S{n}) off" in evidence
     assert "Simulations" not in evidence and "iterations" not in evidence
     assert "kN" in evidence
     # the top view highlights the governing pad

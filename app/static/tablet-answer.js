@@ -36,7 +36,7 @@ function simsWords(a, sup) {
   if (a.limit === "unstable") return head + T("simsUnstable", { w });
   if (gb && !(a.max_load_kg > 0)) return head + T("simsGroundNone");
   return head + T(gb ? "simsKeptGround" : "simsKept", { kg: L(b[0]), w }) +
-    (b[1] != null ? T(gb ? "simsOverGround" : "simsLifted", { kg: L(b[1]), pad: gp }) : T("simsNoHeavier", { why }));
+    (b[1] != null ? T(gb ? "simsOverGround" : "simsLifted", { kg: Lup(b[1]), pad: gp }) : T("simsNoHeavier", { why }));
 }
 
 function evidence(a, sup) {

@@ -30,6 +30,9 @@ let kgUnit = localStorage.getItem("crane-unit") === "kg";
 const L = (kg) => kg === null || kg === undefined ? T("none") : kgUnit
   ? new Intl.NumberFormat(NUM).format(Math.floor(kg)) + " kg"
   : fmtFixed(Math.floor(kg / 10) / 100, 2) + " t"; // rounded down, one rule everywhere
+const Lup = (kg) => kgUnit // a load that broke a limit: rounded up, never shown as a load that held
+  ? new Intl.NumberFormat(NUM).format(Math.ceil(kg)) + " kg"
+  : fmtFixed(Math.ceil(kg / 10) / 100, 2) + " t";
 const kN = (n) => fmt(n / 1000, 1) + " kN";
 const mat = (n, kpa) => fmt(Math.ceil(Math.sqrt(n / (kpa * 1000)) * 10) / 10, 1); // square mat side for a pad force on the allowable pressure, m
 const POS = ["front-left", "rear-left", "rear-right", "front-right"]; // the API's support positions S0-S3
