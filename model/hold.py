@@ -47,6 +47,10 @@ class HoldBound:
     max_support_force_n: np.ndarray  # (4) upper bound for all t >= the end (pad pressure)
     rest_support_force_n: np.ndarray  # (4) at the rest state q* the motion leads to
     energy_j: float  # mechanical energy about q* at the end of the simulation
+    # A coordinate the bound lets swing beyond the validated range during the hold (e.g. the
+    # load's sway past 25 deg), in words; None: every coordinate stays inside. The bound is then
+    # no evidence (outside the range the model was built for): never counted safe.
+    leaves_range: str | None = None
 
 
 def _rest_force(
@@ -92,6 +96,7 @@ def hold_bound(
     drives: object,
     contact: object,
     ground_stiffness_n_per_m: list[float],
+    coordinate_range: tuple[np.ndarray, np.ndarray] | None = None,
 ) -> HoldBound:
     """The bound at the end of a simulation whose drive references no longer move."""
     moving = [j for j in range(N) if drives[j].mode in (MODE_FREE, MODE_SERVO)]  # type: ignore[index]
@@ -132,7 +137,35 @@ def hold_bound(
         if i not in moving:
             rest[i] = ct[i] * q_end[i]
     swing *= 1.0 + NONLINEAR_ALLOWANCE
-    return HoldBound(rest - swing, rest + swing, rest, energy)
+    leaves = None
+    if coordinate_range is not None:
+        leaves = _leaves_range(q_rest, moving, phi, amplitude2, omega, coordinate_range)
+    return HoldBound(rest - swing, rest + swing, rest, energy, leaves)
+
+
+def _leaves_range(
+    q_rest: np.ndarray,
+    moving: list[int],
+    phi: np.ndarray,
+    amplitude2: np.ndarray,
+    omega: np.ndarray,
+    coordinate_range: tuple[np.ndarray, np.ndarray],
+) -> str | None:
+    """The first coordinate whose bounded swing about q* reaches outside its validated range."""
+    lo, hi = coordinate_range
+    reach = np.zeros(len(moving))
+    for cluster in clusters(omega):
+        a = math.sqrt(float(np.sum(amplitude2[cluster])))
+        reach += np.sqrt(np.sum(phi[:, cluster] ** 2, axis=1)) * a
+    reach *= 1.0 + NONLINEAR_ALLOWANCE
+    for row, j in enumerate(moving):
+        low, high = q_rest[j] - reach[row], q_rest[j] + reach[row]
+        if low < lo[j] or high > hi[j]:
+            return (
+                f"xi_{j} may swing to [{low:.4g}, {high:.4g}] during the hold, outside its "
+                f"validated range [{lo[j]:.4g}, {hi[j]:.4g}]"
+            )
+    return None
 
 
 def clusters(omega: np.ndarray) -> list[list[int]]:

@@ -117,6 +117,9 @@ def probe(q: LiftQuery, load_kg: float, stop_at_liftoff: bool = False) -> Probe:
     if res.hold is None:  # cannot happen with a run-out after the motion; never counted safe
         reason = "the hold after the motion was not bounded"
         return Probe(load_kg, False, None, reason, None, "integration")
+    if res.hold.leaves_range is not None:  # no evidence outside the model's range
+        reason = f"integration failed: {res.hold.leaves_range}"
+        return Probe(load_kg, False, None, reason, None, "integration", res.t_final_s)
     reserve = np.array(reserve_n(q, res.static.support_forces_n))
     # Safe side: a force may dip (or peak) between monitored states by up to the monitoring
     # allowance, and differ from the exact solution by the integration allowance; after the

@@ -237,6 +237,7 @@ def simulate(
             drives,
             contact,
             cfg.ground_stiffness_n_per_m(),
+            (lo, hi),
         )
     rows = samples[: res.n_samples * SAMPLE_STRIDE].reshape(res.n_samples, SAMPLE_STRIDE)
     first = rows[0] if len(rows) else np.zeros(SAMPLE_STRIDE)

@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from model.configuration import Configuration
+from model.errors import IntegrationError
 from model.operations import Luffing, Operation, Slewing, Static, profiles
 from model.probe import scenario_at
 from model.search import max_load
@@ -97,3 +98,47 @@ def test_bound_contains_an_undamped_free_sway_and_is_not_loose() -> None:
     # energy is conserved without damping: the bound is the same an hour later
     assert long.hold is not None
     assert long.hold.energy_j == pytest.approx(short.hold.energy_j, rel=0.02)
+
+
+@pytest.mark.parametrize(("sway_deg", "leaves"), [((10.0, 10.0), False), ((18.0, 18.0), True)])
+def test_a_hold_that_may_swing_past_the_validated_range_is_no_evidence(
+    sway_deg: tuple[float, float], leaves: bool
+) -> None:
+    """A load released at 18 deg in both planes: its swing plane turns and the undamped sway can
+    reach about sqrt(18^2 + 18^2) = 25.5 deg in one plane, past the validated 25 deg; at
+    10 + 10 deg it stays within 14 deg. The bound says so, and a probe never counts it safe."""
+    cfg = Configuration(compressibility_mn_per_m3=(60.0,) * 4, damping=False)
+    sc = Scenario(
+        config=cfg.with_(load_kg=2500.0),
+        boom_length_m=14.0,
+        radius_m=8.0,
+        elevation_deg=None,
+        slew_start_deg=45.0,
+        operations=(Static(),),
+        initial_sway_deg=sway_deg,
+    )
+    res = simulate(sc, duration_s=5.0, sample_dt_s=0.0, stop_on_liftoff=False)
+    assert res.hold is not None
+    words = res.hold.leaves_range
+    assert (words is not None) == leaves
+    if words is not None:
+        assert "xi_9" in words or "xi_10" in words
+
+
+def test_an_answer_whose_hold_may_swing_past_the_range_is_an_error() -> None:
+    """Found by a randomised long-hold sweep: 347.9 kg was answered for a fast slew and luff at
+    11.8 m, and a 200 s hold then swung the load past 25 deg at t = 20 s. Now no load passes."""
+    q = LiftQuery(
+        config=Configuration(compressibility_mn_per_m3=(80.0, 15.0, 30.0, 15.0)),
+        radius_m=11.8,
+        boom_length_m=17.0,
+        operations=(
+            Slewing(angle_deg=90.0, speed_rad_per_s=0.25, ramp_s=1.0),
+            Luffing(angle_deg=-4.0, speed_rad_per_s=0.02, ramp_s=0.5, start_s=1.0),
+        ),
+        bearing_limit=False,
+        envelope=False,
+    )
+    with pytest.raises(IntegrationError) as failed:
+        max_load(q)
+    assert "during the hold" in failed.value.reason
