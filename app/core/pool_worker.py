@@ -122,10 +122,6 @@ class WorkerHandle:
         child_end.close()  # so that recv() sees EOF when the child dies
         self._conn = parent_end
 
-    @property
-    def pid(self) -> int | None:
-        return self.process.pid
-
     def is_alive(self) -> bool:
         return self.process.is_alive()
 
