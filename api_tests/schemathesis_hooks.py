@@ -20,6 +20,7 @@ CROSS_FIELD_REFUSALS = (
     "speed outside the drive's range",  # the drive limits of the chosen crane and motion
     "min must not exceed max",  # a ground range's two ends
     "needs the crane on tyres",  # the motion x the support
+    "pulls on a tight rope only",  # the hoist's drive law x slack or a load on the ground
     "over the time limit",  # the searches a request needs x CRANE_REQUEST_TIMEOUT_S
 )
 SERVICE_LIMITS = {503: {"busy", "jobs_busy"}, 504: {"compute_timeout"}}

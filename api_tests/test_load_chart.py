@@ -127,3 +127,12 @@ def test_bad_chart_inputs(client: httpx.Client, changes: dict[str, Any], field: 
     body = {**BASE, "radii_m": [6.0], "boom_lengths_m": [10.0], **changes}
     items = assert_invalid_input(client.post(CHART, json=body))
     assert field in [item["field"] for item in items], items
+
+
+@pytest.mark.parametrize("distance_m", [-2.2250738585e-313, 5e-324])
+def test_a_subnormal_hoisting_distance_is_no_500(client: httpx.Client, distance_m: float) -> None:
+    """schemathesis: the slowest allowed speed over a subnormal travel overflowed (a 500)."""
+    op = {"type": "hoisting", "distance_m": distance_m, "start_s": 0.5}
+    body = {**BASE, "radii_m": [9.0], "boom_lengths_m": [14.0], "operation": op}
+    response = client.post(CHART, json=body)
+    assert response.status_code in (200, 422), response.text

@@ -56,4 +56,6 @@ def test_schemathesis_all_checks_find_nothing(fuzzed: Server, tmp_path: Path) ->
     cases = re.search(r"(\d+) generated", output)
     print(f"schemathesis: {cases.group(1) if cases else '?'} cases in {elapsed:.0f} s")
     assert run.returncode == 0, output[-20000:]
-    assert cases and int(cases.group(1)) > 0, output[-3000:]
+    assert cases and int(cases.group(1)) > 1000, output[-3000:]
+    scenarios = re.search(r"Scenarios:\s+(\d+)", output)  # the stateful phase really ran
+    assert scenarios and int(scenarios.group(1)) > 0, output[-3000:]

@@ -144,7 +144,7 @@ MAX_MOTION_S = 300.0
 def _min_speed(travel: float, ramp_s: float) -> float:
     """The lowest speed whose motion over ``travel`` ends within MAX_MOTION_S, rounded up to
     three significant digits (so that the bound a refusal states is itself accepted)."""
-    if travel == 0.0:
+    if abs(travel) < 1e-9:  # no motion (a subnormal travel made log10 below fail: a 500)
         return 0.0
     exact = abs(travel) / (MAX_MOTION_S - ramp_s)  # trapezoid: duration = travel / v + ramp
     scale = 10.0 ** (2 - math.floor(math.log10(exact)))

@@ -54,16 +54,16 @@ CompressibilityInput = Annotated[
 
 
 def _one_required(schema: dict[str, Any]) -> None:
-    """The OpenAPI rule the validator enforces: a compressibility or a class (neither null;
-    the other fields keep their null)."""
+    """The OpenAPI rule the validator enforces: a compressibility or a class, given and not
+    null (the other may be null, as every optional field)."""
+    either = []
     for name in ("compressibility_mn_per_m3", "ground_class"):
         prop = schema["properties"][name]
-        branches = prop.pop("anyOf", None)
-        if branches is not None:
-            kept = [b for b in branches if b != {"type": "null"}]
-            prop.update(kept[0] if len(kept) == 1 else {"anyOf": kept})
         prop.pop("default", None)
-    schema["anyOf"] = [{"required": ["compressibility_mn_per_m3"]}, {"required": ["ground_class"]}]
+        kept = [b for b in prop.get("anyOf", [prop]) if b != {"type": "null"}]
+        given = kept[0] if len(kept) == 1 else {"anyOf": kept}
+        either.append({"required": [name], "properties": {name: given}})
+    schema["anyOf"] = either
 
 
 MatAreaInput = Annotated[
