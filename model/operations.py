@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from typing import Literal
 
 from model.crane import CraneParameters
-from model.emergency import EmergencyStop, stopped
+from model.emergency import STOP_RAMP_RANGE_S, EmergencyStop, stopped
 from model.engine import (
     ENGINE_DRIVES,
     NOMINAL_ACCELERATION_S,
@@ -231,10 +231,10 @@ def profiles(operations: tuple[Operation, ...], crane: CraneParameters) -> list[
             )
         stop = getattr(op, "emergency_stop", None)
         if stop is not None and stop.at_s is not None:
-            if not 0.05 <= stop.ramp_s <= 5.0:
-                raise InputRangeError(
-                    f"{where}.emergency_stop.ramp_s", stop.ramp_s, "0.05 to 5 s", "brake time"
-                )
+            lo, hi = STOP_RAMP_RANGE_S
+            if not lo <= stop.ramp_s <= hi:
+                field = f"{where}.emergency_stop.ramp_s"
+                raise InputRangeError(field, stop.ramp_s, f"{lo:g} to {hi:g} s", "brake time")
             if prof.engine is None:  # an engine drive is released at the stop instead
                 prof = stopped(prof, stop)
         if prof.coordinate in seen:
