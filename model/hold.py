@@ -27,7 +27,7 @@ import scipy.linalg
 
 from model.errors import IntegrationError
 from model.evaluate import mass_forcing
-from model.layout import NY, N
+from model.layout import NY, SWAY_ACROSS, SWAY_IN_PLANE, N
 from model.native.loader import FFI, LIB
 from model.variants import MODE_FREE, MODE_SERVO
 
@@ -39,6 +39,7 @@ _STEP = 1e-7
 # Modes this close in frequency (ratio of neighbours) may trade energy through small
 # nonlinearities (the spherical pendulum's turning swing plane): their energy is pooled.
 CLUSTER_RATIO = 1.10
+SWAY_HINT = "the load would swing too far: move more slowly, with longer ramps, or closer in"
 
 
 @dataclass(frozen=True)
@@ -161,10 +162,12 @@ def _leaves_range(
     for row, j in enumerate(moving):
         low, high = q_rest[j] - reach[row], q_rest[j] + reach[row]
         if low < lo[j] or high > hi[j]:
-            return (
+            words = (
                 f"xi_{j} may swing to [{low:.4g}, {high:.4g}] during the hold, outside its "
                 f"validated range [{lo[j]:.4g}, {hi[j]:.4g}]"
             )
+            sway = j in (SWAY_IN_PLANE, SWAY_ACROSS)
+            return words + (f"; {SWAY_HINT}" if sway else "")
     return None
 
 

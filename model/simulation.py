@@ -11,7 +11,7 @@ from model.configuration import GRAVITY_M_PER_S2
 from model.drives import build_drives
 from model.errors import InputRangeError, IntegrationError
 from model.evaluate import points
-from model.hold import HoldBound, hold_bound
+from model.hold import SWAY_HINT, HoldBound, hold_bound
 from model.layout import (
     COORDINATES,
     NY,
@@ -226,6 +226,8 @@ def simulate(
                 f": xi_{j} ({COORDINATES[j][2]}) = {res.y_final[j]:.6g} {COORDINATES[j][1]}"
                 f" outside [{lo[j]:.6g}, {hi[j]:.6g}]"
             )
+            if j in (SWAY_IN_PLANE, SWAY_ACROSS):
+                reason += f"; {SWAY_HINT}"
         raise IntegrationError(int(res.status), reason, float(res.t_final))
     motion_end = max((pr.start_s + pr.duration_s for pr in profs), default=0.0)
     hold = None
