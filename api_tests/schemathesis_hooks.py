@@ -21,6 +21,13 @@ CROSS_FIELD_REFUSALS = (
     "min must not exceed max",  # a ground range's two ends
     "needs the crane on tyres",  # the motion x the support
     "pulls on a tight rope only",  # the hoist's drive law x slack or a load on the ground
+    "engine drive law is modelled for",  # the drive law x the kind of motion
+    "lowering would put the load on the ground",  # distance x rope x boom geometry
+    "would take the boom outside its",  # luffing angle / telescoping distance x the start
+    "the same drive appears twice",  # two items of the operation list (not whole-item unique)
+    "too long to simulate",  # the motions' speeds x distances
+    "simulated time out of range",  # the duration x the motions' own length
+    "load outside the capacity",  # the load x radius and boom length
     "over the time limit",  # the searches a request needs x CRANE_REQUEST_TIMEOUT_S
 )
 SERVICE_LIMITS = {503: {"busy", "jobs_busy"}, 504: {"compute_timeout"}}
@@ -47,7 +54,7 @@ def only_documented_exceptions(ctx: Any, response: Any, case: Any) -> bool | Non
         assert case.operation.path == "/v1/advice/{advice_id}", body  # no CSV for that kind
     if status == 422:
         for item in body.get("detail") or [{}]:
-            message = str(item.get("message", item))
+            message = f"{item.get('message', item)} ({item.get('allowed')})"
             assert any(rule in message for rule in CROSS_FIELD_REFUSALS), (
                 f"schema-valid input refused by a rule the OpenAPI could carry: {item}"
             )
