@@ -198,6 +198,8 @@ def solve_for_radius(
             f"{r_small:.2f} to {r_large:.2f} m at boom_length_m={boom_length_m} with this load",
             "radius not reachable with this boom length",
         )
+    if radius_m in (r_small, r_large):  # at an elevation limit exactly: no root to bracket
+        return state(e_max if radius_m == r_small else e_min)
     e_root = scipy.optimize.brentq(
         lambda x: state(x).radius_m - radius_m, e_min, e_max, xtol=1e-9, rtol=1e-12
     )
