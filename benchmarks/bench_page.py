@@ -21,7 +21,7 @@ import time
 from pathlib import Path
 
 import httpx
-from playwright.sync_api import Browser, sync_playwright
+from playwright.sync_api import Browser, Page, sync_playwright
 
 from benchmarks.live_service import free_port, serve
 
@@ -93,6 +93,7 @@ def main() -> None:
                     r = httpx.post(base + "/v1/max-load", json=body, timeout=60)
                     api_s.append(time.perf_counter() - start)
                     assert r.status_code == 200, r.text
+                around_s = capacity_plot_s(page, base, sent[-1])
                 browser.close()
         finally:
             proc.terminate()
@@ -102,6 +103,27 @@ def main() -> None:
     print(f"tap to answer on the page (800 x 1280), {args.taps} taps: p50 {page_med * 1e3:.0f} ms")
     print(f"the same request straight to the API: p50 {api_med * 1e3:.0f} ms")
     print(f"the page's own cost: {(page_med - api_med) * 1e3:.0f} ms ({page_med / api_med:.2f}x)")
+    page_around, api_around = around_s
+    print(
+        f"capacity around the crane (envelope on), tap to polar band drawn: {page_around:.1f} s; "
+        f"the same request straight to the API: {api_around:.1f} s (target 3 s)"
+    )
+
+
+def capacity_plot_s(page: Page, base: str, body: dict[str, object]) -> tuple[float, float]:
+    """Tap 'capacity around the crane' under the last answer until the band is drawn, then the
+    same request (another radius: not cached) straight to the API, s."""
+    start = time.perf_counter()
+    with page.expect_response("**/v1/capacity-around", timeout=180_000) as response:
+        page.click("#around-btn")
+    assert response.value.status == 200, response.value.text()
+    page.wait_for_selector("#band-motion", state="attached", timeout=30_000)
+    on_page = time.perf_counter() - start
+    again = {**body, "radius_m": float(body["radius_m"]) + 0.003, "motion_step_deg": 30}  # type: ignore[arg-type]
+    start = time.perf_counter()
+    r = httpx.post(base + "/v1/capacity-around", json=again, timeout=180)
+    assert r.status_code == 200, r.text
+    return on_page, time.perf_counter() - start
 
 
 if __name__ == "__main__":
