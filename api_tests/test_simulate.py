@@ -183,3 +183,56 @@ def test_documented_examples_are_answered(client: httpx.Client) -> None:
     for name, example in media["examples"].items():
         response = client.post(SIMULATE, json=example["value"])
         assert response.status_code == 200, (name, response.text)
+
+
+MIXED = {
+    **PAPER_SLEWING,
+    "ground": {"compressibility_mn_per_m3": [30.0, 80.0, 80.0, 80.0], "mat_area_m2": 1.0},
+}
+
+
+def test_the_envelopes_governing_case_re_runs_through_simulate(client: httpx.Client) -> None:
+    """The answer with the envelope names its governing case (ground and banded parameters);
+    /v1/simulate with them reproduces the search's minimum support forces exactly, and with a
+    200 s hold after the motion no support lifts."""
+    response = client.post("/v1/max-load", json=MIXED)
+    assert response.status_code == 200, response.text
+    answer = response.json()
+    case = answer["governing_case"]
+    assert case["parameters"], "the governing case is not the nominal set"
+    rerun = {
+        **MIXED,
+        "ground": {
+            **MIXED["ground"],
+            "compressibility_mn_per_m3": case["compressibility_mn_per_m3"],
+        },
+        "parameters": case["parameters"],
+        "load_kg": answer["max_load_kg"],
+    }
+    same = client.post(SIMULATE, json=rerun)
+    assert same.status_code == 200, same.text
+    outcome = same.json()["outcome"]
+    assert outcome["min_support_force_n"] == pytest.approx(answer["min_support_force_n"], rel=1e-9)
+    nominal = client.post(SIMULATE, json={k: v for k, v in rerun.items() if k != "parameters"})
+    assert nominal.json()["outcome"]["min_support_force_n"] != outcome["min_support_force_n"]
+    held = client.post(SIMULATE, json={**rerun, "duration_s": same.json()["duration_s"] + 200.0})
+    assert held.status_code == 200, held.text
+    assert held.json()["outcome"]["lifted_off"] is False
+    assert min(held.json()["outcome"]["min_support_force_n"]) >= 0.0
+
+
+@pytest.mark.parametrize(
+    ("name", "value", "allowed"),
+    [
+        ("outrigger_pad_diameter_m", 0.5, "a banded parameter"),
+        ("no_such_parameter_m", 1.0, "a banded parameter"),
+        ("chassis_torsion_stiffness_n_m_per_rad", 9e7, "(its band)"),
+    ],
+)
+def test_parameters_outside_the_envelope_are_refused_by_name(
+    client: httpx.Client, name: str, value: float, allowed: str
+) -> None:
+    response = simulate(client, 1000.0, parameters={name: value})
+    detail = assert_invalid_input(response)
+    assert detail[0]["field"] == f"body.parameters.{name}"
+    assert allowed in detail[0]["allowed"]

@@ -14,9 +14,10 @@ from dataclasses import dataclass
 
 from annotated_types import Ge, GroupedMetadata, Gt, Le
 
-from model.crane import SPEC, catalogue
+from model.crane import catalogue
 from model.emergency import STOP_RAMP_RANGE_S
 from model.operations import MAX_MOTION_S, RAMP_RANGE_S, START_RANGE_S
+from model.parameter_spec import SPEC
 from model.validated_range import (
     COMPRESSIBILITY_MN_PER_M3,
     DURATION_RANGE_S,

@@ -14,121 +14,10 @@ from functools import cache
 from pathlib import Path
 from typing import Any
 
-from model.errors import ParameterError
+from model.errors import InputRangeError, ParameterError
+from model.parameter_spec import SPEC
 
 DATA_DIR = Path(__file__).resolve().parent / "data"
-
-# name: (unit, lower bound, upper bound). Bounds are physical plausibility, not the data.
-_POS = math.inf
-SPEC: dict[str, tuple[str, float, float]] = {
-    "outrigger_front_track_m": ("m", 1.0, 12.0),
-    "outrigger_rear_track_m": ("m", 1.0, 12.0),
-    "outrigger_front_distance_m": ("m", 0.3, 10.0),
-    "outrigger_rear_distance_m": ("m", 0.3, 10.0),
-    "outrigger_pad_diameter_m": ("m", 0.1, 2.0),
-    "outrigger_stiffness_n_per_m": ("N/m", 1e5, 1e10),
-    "outrigger_mass_kg": ("kg", 1.0, 5e3),
-    "tyre_front_track_m": ("m", 1.0, 4.0),
-    "tyre_rear_track_m": ("m", 1.0, 4.0),
-    "tyre_front_distance_m": ("m", 0.3, 10.0),
-    "tyre_rear_distance_m": ("m", 0.3, 10.0),
-    "tyre_front_stiffness_n_per_m": ("N/m", 1e4, 1e9),
-    "tyre_rear_stiffness_n_per_m": ("N/m", 1e4, 1e9),
-    "tyre_front_contact_area_m2": ("m2", 1e-3, 2.0),
-    "tyre_rear_contact_area_m2": ("m2", 1e-3, 2.0),
-    "tyre_lateral_stiffness_n_per_m": ("N/m", 1e3, 1e9),
-    "support_height_m": ("m", 0.1, 3.0),
-    "slewing_ring_height_m": ("m", 0.0, 3.0),
-    "boom_foot_behind_axis_m": ("m", -3.0, 3.0),
-    "boom_foot_height_m": ("m", 0.0, 5.0),
-    "counterweight_height_above_foot_m": ("m", -5.0, 5.0),
-    "counterweight_behind_foot_m": ("m", -5.0, 10.0),
-    "carrier_mass_kg": ("kg", 100.0, 2e5),
-    "carrier_cg_x_m": ("m", -10.0, 10.0),
-    "carrier_cg_z_m": ("m", -5.0, 5.0),
-    "carrier_inertia_roll_kg_m2": ("kg m2", 1.0, 1e8),
-    "carrier_inertia_pitch_kg_m2": ("kg m2", 1.0, 1e8),
-    "carrier_inertia_yaw_kg_m2": ("kg m2", 1.0, 1e8),
-    "front_beam_modal_mass_kg": ("kg", 1.0, 1e5),
-    "rear_beam_modal_mass_kg": ("kg", 1.0, 1e5),
-    "chassis_beam_modal_mass_kg": ("kg", 1.0, 1e5),
-    "front_beam_stiffness_n_per_m": ("N/m", 1e4, 1e11),
-    "rear_beam_stiffness_n_per_m": ("N/m", 1e4, 1e11),
-    "chassis_beam_stiffness_n_per_m": ("N/m", 1e4, 1e11),
-    "chassis_damping_s": ("s", 0.0, 1.0),
-    "chassis_torsion_stiffness_n_m_per_rad": ("N m/rad", 0.0, 1e10),
-    "levelling_twist_rad": ("rad", -0.05, 0.05),
-    "superstructure_mass_kg": ("kg", 10.0, 1e5),
-    "superstructure_cg_x_m": ("m", -10.0, 10.0),
-    "superstructure_cg_z_m": ("m", -5.0, 5.0),
-    "superstructure_inertia_x_kg_m2": ("kg m2", 1.0, 1e8),
-    "superstructure_inertia_y_kg_m2": ("kg m2", 1.0, 1e8),
-    "superstructure_inertia_z_kg_m2": ("kg m2", 1.0, 1e8),
-    "counterweight_mass_kg": ("kg", 0.0, 1e5),
-    "bearing_tilt_stiffness_n_m_per_rad": ("N m/rad", 1e5, 1e12),
-    "bearing_damping_s": ("s", 0.0, 1.0),
-    "boom_mass_kg": ("kg", 10.0, 1e5),
-    "boom_section_mass_fraction_base": ("1", 0.2, 0.7),
-    "boom_section_mass_fraction_middle": ("1", 0.1, 0.5),
-    "boom_head_mass_kg": ("kg", 0.0, 1e4),
-    "boom_bending_stiffness_vertical_n_m2": ("N m2", 1e5, 1e12),
-    "boom_bending_stiffness_horizontal_n_m2": ("N m2", 1e5, 1e12),
-    "boom_damping_s": ("s", 0.0, 1.0),
-    "boom_length_min_m": ("m", 1.0, 100.0),
-    "boom_length_max_m": ("m", 1.0, 100.0),
-    "boom_elevation_min_deg": ("deg", -10.0, 89.0),
-    "boom_elevation_max_deg": ("deg", 0.0, 89.0),
-    "rope_falls": ("1", 1.0, 16.0),
-    "rope_axial_stiffness_n": ("N", 1e4, 1e10),
-    "rope_extra_length_m": ("m", 0.0, 50.0),
-    "hook_block_mass_kg": ("kg", 0.0, 1e4),
-    "winch_line_pull_n": ("N", 1e2, 1e7),
-    "rated_capacity_kg": ("kg", 1.0, 1e6),
-    "structural_load_moment_retracted_kg_m": ("kg m", 1e3, 1e7),
-    "structural_load_moment_extended_kg_m": ("kg m", 1e3, 1e7),
-    "slewing_speed_default_rad_per_s": ("rad/s", 1e-3, 1.0),
-    "slewing_speed_max_rad_per_s": ("rad/s", 1e-3, 1.0),
-    "slewing_ramp_default_s": ("s", 0.1, 30.0),
-    "slewing_drive_stiffness_n_m_per_rad": ("N m/rad", 1e4, 1e11),
-    "slewing_engine_stall_n_m": ("N m", 1.0, 1e7),  # drive_law engine (model/engine.py)
-    "slewing_engine_no_load_speed_rad_per_s": ("rad/s", 1e-3, 1.0),
-    "slewing_engine_friction_n_m": ("N m", 0.0, 1e7),
-    "slewing_engine_startup_s": ("s", 0.0, 30.0),
-    "luffing_speed_default_rad_per_s": ("rad/s", 1e-3, 1.0),
-    "luffing_speed_max_rad_per_s": ("rad/s", 1e-3, 1.0),
-    "luffing_ramp_default_s": ("s", 0.1, 30.0),
-    "luffing_drive_stiffness_n_m_per_rad": ("N m/rad", 1e4, 1e11),
-    "luffing_engine_stall_n_m": ("N m", 1.0, 1e7),
-    "luffing_engine_no_load_speed_rad_per_s": ("rad/s", 1e-3, 1.0),
-    "luffing_engine_friction_n_m": ("N m", 0.0, 1e7),
-    "luffing_engine_startup_s": ("s", 0.0, 30.0),
-    "hoisting_speed_default_m_per_s": ("m/s", 1e-3, 3.0),
-    "hoisting_speed_max_m_per_s": ("m/s", 1e-3, 3.0),
-    "hoisting_ramp_default_s": ("s", 0.1, 30.0),
-    "hoisting_engine_stall_n": ("N", 1.0, 1e7),
-    "hoisting_engine_no_load_speed_m_per_s": ("m/s", 1e-3, 3.0),
-    "hoisting_engine_friction_n": ("N", 0.0, 1e7),
-    "hoisting_engine_startup_s": ("s", 0.0, 30.0),
-    "telescoping_speed_default_m_per_s": ("m/s", 1e-3, 3.0),
-    "telescoping_speed_max_m_per_s": ("m/s", 1e-3, 3.0),
-    "telescoping_ramp_default_s": ("s", 0.1, 30.0),
-    "telescoping_drive_stiffness_n_per_m": ("N/m", 1e4, 1e11),
-    "telescoping_engine_stall_n": ("N", 1.0, 1e7),
-    "telescoping_engine_no_load_speed_m_per_s": ("m/s", 1e-3, 3.0),
-    "telescoping_engine_friction_n": ("N", 0.0, 1e7),
-    "telescoping_engine_startup_s": ("s", 0.0, 30.0),
-    "travel_speed_default_m_per_s": ("m/s", 1e-3, 10.0),
-    "travel_speed_max_m_per_s": ("m/s", 1e-3, 10.0),
-    "travel_ramp_default_s": ("s", 0.1, 30.0),
-    "travel_drive_stiffness_n_per_m": ("N/m", 1e3, 1e10),
-    "travel_engine_stall_n": ("N", 1.0, 1e7),
-    "travel_engine_no_load_speed_m_per_s": ("m/s", 1e-3, 10.0),
-    "travel_engine_friction_n": ("N", 0.0, 1e7),
-    "travel_engine_startup_s": ("s", 0.0, 30.0),
-    "outrigger_horizontal_stiffness_n_per_m": ("N/m", 1e4, 1e11),
-    "drive_damping_ratio": ("1", 0.0, 2.0),
-    "ground_damping_ratio": ("1", 0.0, 2.0),
-}
 
 # (smaller, larger): the first must be strictly below the second.
 _ORDERED = [
@@ -168,6 +57,26 @@ class CraneParameters:
             raw["parameters"][key]["value"] = value
             raw["parameters"][key].pop("band", None)  # a what-if value is not the estimate
         return parse_parameters(raw)
+
+    def at_band_values(
+        self, values: Mapping[str, float], field: str = "parameters"
+    ) -> CraneParameters:
+        """This set with banded values moved within their documented bands: one case of the
+        uncertainty envelope, re-run (a max-load answer's governing_case.parameters). A name
+        without a band, or a value outside its band, is refused naming the field."""
+        for name, value in values.items():
+            if name not in self.bands:
+                known = ", ".join(sorted(self.bands))
+                raise InputRangeError(
+                    f"{field}.{name}", value, f"a banded parameter: {known}", "no band"
+                )
+            lo, hi, _ = self.bands[name]
+            span = 1e-9 * max(abs(lo), abs(hi))  # the answer's values, printed and read back
+            if not lo - span <= value <= hi + span:
+                raise InputRangeError(
+                    f"{field}.{name}", value, f"{lo:g} to {hi:g} (its band)", "outside its band"
+                )
+        return self.with_values(**values) if values else self
 
     def as_json(self) -> dict[str, Any]:
         return {

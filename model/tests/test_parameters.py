@@ -7,8 +7,9 @@ from typing import Any
 
 import pytest
 
-from model.crane import SPEC, get_crane, parse_parameters
+from model.crane import get_crane, parse_parameters
 from model.errors import ParameterError
+from model.parameter_spec import SPEC
 from model.parameter_table import table
 
 DOCS = Path(__file__).resolve().parents[2] / "docs" / "parameters.md"

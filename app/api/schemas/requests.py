@@ -19,7 +19,7 @@ from app.api.schemas.operations import TYPES_TEXT, Angle360, OperationIn, Operat
 from app.services.catalogue import CRANE_IDS, DEFAULT_CRANE, VARIANT_NAMES
 from model import bounds
 from model.configuration import Configuration, SupportKind
-from model.crane import get_crane
+from model.crane import catalogue, get_crane
 from model.operations import Operation, profiles
 from model.types import HoistingClass, LiftQuery, Reserve, Scenario
 from model.validated_range import check_configuration
@@ -181,6 +181,20 @@ class MaxLoadIn(CommonIn):
         return replace(query, hoisting_class=self.hoisting_class)
 
 
+def _band_schema() -> dict[str, Any]:
+    """The banded parameters of the shipped cranes with their bands, for the OpenAPI."""
+    bands: dict[str, tuple[float, float]] = {}
+    for crane in catalogue().values():
+        for name, (lo, hi, _) in crane.bands.items():
+            old = bands.get(name, (lo, hi))
+            bands[name] = (min(lo, old[0]), max(hi, old[1]))
+    properties = {
+        name: {"type": "number", "minimum": lo, "maximum": hi}
+        for name, (lo, hi) in sorted(bands.items())
+    }
+    return {"properties": properties, "additionalProperties": False}
+
+
 class SimulateIn(CommonIn):
     radius_m: Radius = Field(description=RADIUS_TEXT)
     boom_length_m: BoomLength = Field(description=BOOM_TEXT)
@@ -203,10 +217,22 @@ class SimulateIn(CommonIn):
         description=f"Output sample interval, {bounds.SAMPLE_INTERVAL_S}; at most "
         f"{bounds.MAX_SAMPLES} samples (duration / interval + 1) per answer.",
     )
+    parameters: dict[str, Annotated[float, Field(allow_inf_nan=False)]] = Field(
+        default_factory=dict,
+        description="Banded parameter values to simulate instead of the nominal ones: one case "
+        "of the uncertainty envelope, e.g. a max-load answer's `governing_case.parameters` "
+        "(with its `compressibility_mn_per_m3` as the ground) to re-run the governing "
+        "simulation. Each name must carry a band in the crane's parameter set "
+        "(GET /v1/cranes/{id}) and its value lie inside it.",
+        json_schema_extra=_band_schema(),
+    )
 
     def to_scenario(self) -> Scenario:
+        config = self.configuration(self.load_kg)
+        if self.parameters:
+            config = config.with_(crane=config.crane.at_band_values(self.parameters))
         return Scenario(
-            config=self.configuration(self.load_kg),
+            config=config,
             boom_length_m=self.boom_length_m,
             radius_m=self.radius_m,
             elevation_deg=None,
