@@ -117,7 +117,11 @@ def hold_bound(
     q_rest = q_end.copy()
     for _ in range(3):  # Newton with the fixed K: the rest state is within mm of q_end
         q_rest[moving] += solve(_rest_force(t_end_s, q_rest, p, drives, contact, moving))
-    mass, _ = mass_forcing(q_end, np.zeros(N), p)
+    # K and M about the rest state itself, not the swinging end state: the bound then does not
+    # depend on the phase at which the simulation ended (evaluated at q_end it moved by 6.6 % of
+    # the swing between end times 40 s and 240 s of one run; docs/model.md 8.1)
+    k = _stiffness(t_end_s, q_rest, p, drives, contact, moving)
+    mass, _ = mass_forcing(q_rest, np.zeros(N), p)
     m = mass[np.ix_(moving, moving)]
     omega2, phi = scipy.linalg.eigh(k, m)  # mass-normalised: phi^T M phi = I
     omega = np.sqrt(np.clip(omega2, 1e-12, None))

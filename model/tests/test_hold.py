@@ -142,3 +142,30 @@ def test_an_answer_whose_hold_may_swing_past_the_range_is_an_error() -> None:
     with pytest.raises(IntegrationError) as failed:
         max_load(q)
     assert "during the hold" in failed.value.reason
+
+
+def test_the_bound_does_not_depend_on_when_the_run_ends() -> None:
+    """Linearised about the rest state, the bound evaluated at different end times of one run
+    (different phases of the sway) moves by less than its 5 % nonlinearity allowance of the
+    swing, and never above the smallest force seen after 40 s. Evaluated about the
+    swinging end state it moved by 6.6 %."""
+    sc = Scenario(
+        config=Configuration(
+            compressibility_mn_per_m3=(30.0, 80.0, 80.0, 80.0), mat_area_m2=(1.0,) * 4
+        ).with_(load_kg=2200.0),
+        boom_length_m=14.0,
+        radius_m=9.0,
+        operations=(Slewing(angle_deg=120.0, speed_rad_per_s=0.0675),),
+    )
+    runs = [
+        simulate(sc, duration_s=d, sample_dt_s=0.0, stop_on_liftoff=False)
+        for d in (40.0, 45.0, 50.0, 60.0, 80.0, 120.0)
+    ]
+    bounds = np.array([r.hold.min_support_force_n for r in runs if r.hold is not None])
+    rest = runs[0].hold.rest_support_force_n if runs[0].hold is not None else None
+    assert rest is not None and len(bounds) == len(runs)
+    swing = rest - bounds.min(axis=0)
+    assert np.all(bounds.max(axis=0) - bounds.min(axis=0) <= 0.05 * swing)
+    sampled = simulate(sc, duration_s=120.0, sample_dt_s=0.02, stop_on_liftoff=False)
+    held = sampled.support_forces_n[sampled.time_s >= 40.0].min(axis=0)  # after the run-out
+    assert np.all(bounds.max(axis=0) <= held)
