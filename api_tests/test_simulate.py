@@ -236,3 +236,18 @@ def test_parameters_outside_the_envelope_are_refused_by_name(
     detail = assert_invalid_input(response)
     assert detail[0]["field"] == f"body.parameters.{name}"
     assert allowed in detail[0]["allowed"]
+
+
+@pytest.mark.parametrize(("sway_deg", "leaves"), [([2.0, 1.5], False), ([18.0, 18.0], True)])
+def test_simulate_says_when_the_hold_may_leave_the_validated_range(
+    client: httpx.Client, sway_deg: list[float], leaves: bool
+) -> None:
+    """A load released at 18 deg in both planes may swing past 25 deg in one plane (its swing
+    plane turns): the outcome says so beside the hold bound, which is then no evidence."""
+    body = {**PAPER_SLEWING, "operation": {"type": "static"}, "initial_sway_deg": sway_deg}
+    response = simulate(client, 2000.0, **{k: v for k, v in body.items() if k != "load_kg"})
+    assert response.status_code == 200, response.text
+    words = response.json()["outcome"]["hold_leaves_validated_range"]
+    assert (words is not None) == leaves
+    if words is not None:
+        assert "validated range" in words and "swing too far" in words

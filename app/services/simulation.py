@@ -123,6 +123,7 @@ def simulation_json(job: SimulationRun) -> dict[str, Any]:
             "hold_min_support_force_n": (
                 _finite(r.hold.min_support_force_n) if r.hold is not None else None
             ),
+            "hold_leaves_validated_range": r.hold.leaves_range if r.hold is not None else None,
             "note": LIFTOFF_NOTE,
         },
         "static": {

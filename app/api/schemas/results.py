@@ -50,6 +50,12 @@ class LiftOffOutcome(BaseModel):
         "length after the end of the simulation (modal bound, docs/model.md 8.1); null when "
         "the motion had not ended or the simulation stopped at a lift-off."
     )
+    hold_leaves_validated_range: str | None = Field(
+        default=None,
+        description="Set when the bound lets a coordinate (above all the load's sway) swing "
+        "outside the model's validated range during the hold: the hold bound is then no "
+        "evidence, and max-load never counts such a load safe; null: every coordinate stays in.",
+    )
     note: str = Field(description="Why the output ends at a lift-off.")
 
 
