@@ -107,6 +107,12 @@ def test_a_motion_that_leaves_the_validated_range_at_any_load_is_an_error_with_i
     assert 1.0 < failed.value.t_s < 20.0  # when the sway left the range, not t = 0
 
 
+@pytest.mark.parametrize("hint", [math.nan, math.inf, 0.0, -5.0])
+def test_a_hint_that_is_no_load_is_ignored(paper_answer, hint: float) -> None:  # type: ignore[no-untyped-def]
+    q, a = paper_answer
+    assert max_load(q, start_kg=hint).probes == a.probes  # the search as without a hint
+
+
 def test_reserve_lowers_the_answer(paper_answer) -> None:  # type: ignore[no-untyped-def]
     q, a = paper_answer
     with_reserve = max_load(replace(q, reserve=Reserve(force_n=5000.0)))
