@@ -724,7 +724,12 @@ def test_capacity_band_envelope_and_evidence_plot(
         with page.expect_response("**/v1/simulate/plot?format=svg*") as plot:
             page.click("#plot-btn")
         assert plot.value.ok
+        sent = json.loads(plot.value.request.post_data or "{}")  # the governing simulation
+        case = answer["governing_case"]
+        assert sent["parameters"] == case["parameters"] and sent["load_kg"] == answer["max_load_kg"]
+        assert sent["ground"]["compressibility_mn_per_m3"] == case["compressibility_mn_per_m3"]
         page.wait_for_selector("#plot svg")
+        assert "in the uncertainty case that governs" in text(page, "#plot")
         height = page.evaluate("document.querySelector('#plot svg').getBoundingClientRect().height")
         assert height > 100
         ARTEFACTS.mkdir(parents=True, exist_ok=True)

@@ -88,14 +88,17 @@ function plotButton(a) {
 }
 
 async function loadPlot() { // the governing support force at the permitted load, from /v1/simulate/plot
-  const a = answer.a, req = answer.req, sid = a.governing_support;
+  const a = answer.a, req = answer.req, sid = a.governing_support, gc = a.governing_case;
+  const inCase = !!(gc && gc.parameters && Object.keys(gc.parameters).length); // the governing simulation itself
+  const body = { ...req, planned_load_kg: undefined, load_kg: a.max_load_kg };
+  if (inCase) Object.assign(body, { ground: { ...req.ground, compressibility_mn_per_m3: gc.compressibility_mn_per_m3 }, parameters: gc.parameters });
   $("plot").textContent = T("simulating");
   try {
     const res = await fetch("v1/simulate/plot?format=svg&coordinates=" + sid, {
-      method: "POST", headers: headers(), body: JSON.stringify({ ...req, planned_load_kg: undefined, load_kg: a.max_load_kg }) });
+      method: "POST", headers: headers(), body: JSON.stringify(body) });
     if (!res.ok) { $("plot").textContent = T("noPlotHttp", { s: res.status }); return; }
     const svg = await res.text();
-    $("plot").innerHTML = svg.slice(svg.indexOf("<svg")) + "<p class='muted'>" + esc(T("plotNote", { s: sid, kg: L(a.max_load_kg) })) + "</p>";
+    $("plot").innerHTML = svg.slice(svg.indexOf("<svg")) + "<p class='muted'>" + esc(T(inCase ? "plotNoteCase" : "plotNote", { s: sid, kg: L(a.max_load_kg) })) + "</p>";
     $("plot").querySelector("svg").setAttribute("aria-label", T("plotLabel", { s: sid }));
     $("plot").querySelector("svg").setAttribute("role", "img");
   } catch (e) {
