@@ -91,8 +91,9 @@ def search_case(q: LiftQuery, start_kg: float | None = None) -> MaxLoadAnswer:
     # The margin falls with the load about as fast as the governing static support force does:
     # that slope turns the first safe margin into an estimate of the limit (fewer probes).
     slope = _static_slope(sw, limits)
-    hinted = start_kg is not None and math.isfinite(start_kg) and start_kg > 0
-    first = run(min(start_kg, cap) if hinted and start_kg is not None else 0.9 * guess)
+    if start_kg is None or not (math.isfinite(start_kg) and start_kg > 0):  # no load: no hint
+        start_kg = 0.9 * guess
+    first = run(min(start_kg, cap))
     if first.permitted:
         lower = first
         while upper is None:

@@ -21,7 +21,6 @@ time budget, else refused.
 
 from __future__ import annotations
 
-import math
 import time
 from dataclasses import replace
 
@@ -46,8 +45,8 @@ def _travel_deg(q: LiftQuery) -> float:
 def _start_hint_kg(done: list[MotionSample], angle: float, along_kg: float) -> float | None:
     """Where a sample's search starts: the nearest sample's answer scaled by the static hold
     along the two paths (a start only; every answer is its own bracketed search)."""
-    near = [m for m in done if m.max_load_kg > 0 and 0 < m.static_along_path_kg < math.inf]
-    if not near or not 0 < along_kg < math.inf:
+    near = [m for m in done if m.max_load_kg > 0 and m.static_along_path_kg > 0]
+    if not near:  # a hint that is no load (e.g. from an infinite reading) the search ignores
         return None
     m = min(near, key=lambda m: abs(norm_deg(m.slew_start_deg - angle + 180.0) - 180.0))
     return m.max_load_kg * along_kg / m.static_along_path_kg

@@ -129,40 +129,39 @@ def hold_bound(
     eta_dot = phi.T @ m @ u_end[moving]
     amplitude2 = eta**2 + (eta_dot / omega) ** 2
     energy = 0.5 * float(np.sum(omega2 * amplitude2))
+    reach = _reach(phi, amplitude2, omega) * (1.0 + NONLINEAR_ALLOWANCE)
     ct = np.asarray(ground_stiffness_n_per_m)
-    rest = ct * q_rest[:4]
-    swing = np.zeros(4)
-    for cluster in clusters(omega):
-        a = math.sqrt(float(np.sum(amplitude2[cluster])))
-        for i in range(4):
-            if i in moving:  # a frozen support (reduced models) does not move
-                gain = ct[i] * phi[moving.index(i), cluster]
-                swing[i] += math.sqrt(float(np.sum(gain**2))) * a
+    rest, swing = ct * q_rest[:4], np.zeros(4)
     for i in range(4):
-        if i not in moving:
+        if i in moving:  # F_i = c_t,i xi_i: its swing is c_t,i times the reach of xi_i
+            swing[i] = ct[i] * reach[moving.index(i)]
+        else:  # a frozen support (reduced models) does not move
             rest[i] = ct[i] * q_end[i]
-    swing *= 1.0 + NONLINEAR_ALLOWANCE
     leaves = None
     if coordinate_range is not None:
-        leaves = _leaves_range(q_rest, moving, phi, amplitude2, omega, coordinate_range)
+        leaves = _leaves_range(q_rest, moving, reach, coordinate_range)
     return HoldBound(rest - swing, rest + swing, rest, energy, leaves)
+
+
+def _reach(phi: np.ndarray, amplitude2: np.ndarray, omega: np.ndarray) -> np.ndarray:
+    """Largest deviation of each moving coordinate from q* over the hold: per cluster C of
+    modes, sqrt(sum_C phi_jk^2) sqrt(sum_C a_k^2) (the cluster's pooled energy in its worst
+    direction), summed over the clusters."""
+    reach = np.zeros(phi.shape[0])
+    for cluster in clusters(omega):
+        a = math.sqrt(float(np.sum(amplitude2[cluster])))
+        reach += np.sqrt(np.sum(phi[:, cluster] ** 2, axis=1)) * a
+    return reach
 
 
 def _leaves_range(
     q_rest: np.ndarray,
     moving: list[int],
-    phi: np.ndarray,
-    amplitude2: np.ndarray,
-    omega: np.ndarray,
+    reach: np.ndarray,
     coordinate_range: tuple[np.ndarray, np.ndarray],
 ) -> str | None:
     """The first coordinate whose bounded swing about q* reaches outside its validated range."""
     lo, hi = coordinate_range
-    reach = np.zeros(len(moving))
-    for cluster in clusters(omega):
-        a = math.sqrt(float(np.sum(amplitude2[cluster])))
-        reach += np.sqrt(np.sum(phi[:, cluster] ** 2, axis=1)) * a
-    reach *= 1.0 + NONLINEAR_ALLOWANCE
     for row, j in enumerate(moving):
         low, high = q_rest[j] - reach[row], q_rest[j] + reach[row]
         if low < lo[j] or high > hi[j]:

@@ -98,20 +98,16 @@ def probe(q: LiftQuery, load_kg: float, stop_at_liftoff: bool = False) -> Probe:
     sc = scenario_at(q, load_kg)
     try:
         st = initial_static(sc)
+        kept = reserve_n(q, st.support_forces_n)
         res = simulate(
-            sc,
-            sample_dt_s=0.0,
-            stop_on_liftoff=stop_at_liftoff,
-            static=st,
-            force_threshold_n=reserve_n(q, st.support_forces_n),
+            sc, sample_dt_s=0.0, stop_on_liftoff=stop_at_liftoff, static=st, force_threshold_n=kept
         )
     except IntegrationError as exc:
         reason = f"integration failed at t = {exc.t_s:.2f} s: {exc.reason}"
         return Probe(load_kg, False, None, reason, None, "integration", exc.t_s)
     if res.ended == "lift-off":
         i = res.liftoff_support if res.liftoff_support is not None else 0
-        reserve_at_lift = np.array(reserve_n(q, st.support_forces_n))
-        margin = float(np.min(res.min_support_force_n - reserve_at_lift))
+        margin = float(np.min(res.min_support_force_n - np.array(kept)))
         reason = f"support S{i} ({SUPPORT_NAMES[i]}) lifts off during the motion"
         return Probe(load_kg, False, min(margin, 0.0), reason, res, "lift-off")
     if res.hold is None:  # cannot happen with a run-out after the motion; never counted safe
@@ -120,7 +116,7 @@ def probe(q: LiftQuery, load_kg: float, stop_at_liftoff: bool = False) -> Probe:
     if res.hold.leaves_range is not None:  # no evidence outside the model's range
         reason = f"integration failed: {res.hold.leaves_range}"
         return Probe(load_kg, False, None, reason, None, "integration", res.t_final_s)
-    reserve = np.array(reserve_n(q, res.static.support_forces_n))
+    reserve = np.array(kept)
     # Safe side: a force may dip (or peak) between monitored states by up to the monitoring
     # allowance, and differ from the exact solution by the integration allowance; after the
     # run-out the hold bound covers every later time.

@@ -73,20 +73,25 @@ def test_worked_example_no_longer_overstates() -> None:
     assert 0.75 * 3808.0 < a.max_load_kg <= 3808.0
 
 
-def test_bound_contains_an_undamped_free_sway_and_is_not_loose() -> None:
-    """A load released at a sway in both planes, no damping: the swing plane turns and the
-    radial and tangential components beat. The bound at t = 5 s must contain every later
-    support force of a 300 s run and not exceed the largest swing seen by more than 60 %."""
-    cfg = Configuration(compressibility_mn_per_m3=(60.0, 60.0, 60.0, 60.0), damping=False)
-    sc = Scenario(
+def _free_sway(sway_deg: tuple[float, float]) -> Scenario:
+    """2.5 t held still at 8 m, released at a sway [in the luffing plane, across it], no damping."""
+    cfg = Configuration(compressibility_mn_per_m3=(60.0,) * 4, damping=False)
+    return Scenario(
         config=cfg.with_(load_kg=2500.0),
         boom_length_m=14.0,
         radius_m=8.0,
         elevation_deg=None,
         slew_start_deg=45.0,
         operations=(Static(),),
-        initial_sway_deg=(2.0, 1.5),
+        initial_sway_deg=sway_deg,
     )
+
+
+def test_bound_contains_an_undamped_free_sway_and_is_not_loose() -> None:
+    """A load released at a sway in both planes, no damping: the swing plane turns and the
+    radial and tangential components beat. The bound at t = 5 s must contain every later
+    support force of a 300 s run and not exceed the largest swing seen by more than 60 %."""
+    sc = _free_sway((2.0, 1.5))
     short = simulate(sc, duration_s=5.0, sample_dt_s=0.0, stop_on_liftoff=False)
     long = simulate(sc, duration_s=300.0, sample_dt_s=0.05, stop_on_liftoff=False)
     assert short.hold is not None
@@ -107,16 +112,7 @@ def test_a_hold_that_may_swing_past_the_validated_range_is_no_evidence(
     """A load released at 18 deg in both planes: its swing plane turns and the undamped sway can
     reach about sqrt(18^2 + 18^2) = 25.5 deg in one plane, past the validated 25 deg; at
     10 + 10 deg it stays within 14 deg. The bound says so, and a probe never counts it safe."""
-    cfg = Configuration(compressibility_mn_per_m3=(60.0,) * 4, damping=False)
-    sc = Scenario(
-        config=cfg.with_(load_kg=2500.0),
-        boom_length_m=14.0,
-        radius_m=8.0,
-        elevation_deg=None,
-        slew_start_deg=45.0,
-        operations=(Static(),),
-        initial_sway_deg=sway_deg,
-    )
+    sc = _free_sway(sway_deg)
     res = simulate(sc, duration_s=5.0, sample_dt_s=0.0, stop_on_liftoff=False)
     assert res.hold is not None
     words = res.hold.leaves_range
