@@ -32,6 +32,14 @@ def forcing(q: np.ndarray, u: np.ndarray, p: np.ndarray) -> np.ndarray:
     return out[N * N : N * N + N]
 
 
+def forcing_at_rest(qs: np.ndarray, p: np.ndarray) -> np.ndarray:
+    """f at many rest states (u = 0) in one compiled call: rows of qs (count x 18) -> rows."""
+    qs = _c(qs)
+    out = np.empty_like(qs)
+    LIB.crane_forcing_at_rest(_ptr(qs), _ptr(_c(p)), _ptr(out), qs.shape[0])
+    return out
+
+
 def energies(q: np.ndarray, u: np.ndarray, p: np.ndarray) -> dict[str, float]:
     """Kinetic, gravitational and elastic energy (J) and dissipation power (W)."""
     out = np.zeros(2)

@@ -10,7 +10,7 @@ import scipy.optimize
 
 from model.configuration import GRAVITY_M_PER_S2, Configuration
 from model.errors import InputRangeError, StaticEquilibriumError
-from model.evaluate import forcing, points
+from model.evaluate import forcing, forcing_at_rest, points
 from model.layout import ELASTIC, LENGTH, LUFF, ROPE, SLEW, N
 
 _FD_STEP = 1e-7  # central-difference step on the elastic coordinates (rad or m)
@@ -89,12 +89,17 @@ def solve_static(
         return forcing(qq, zero, p)[unknowns]
 
     def jacobian(x: np.ndarray) -> np.ndarray:
-        jac = np.empty((len(x), len(x)))
-        for k in range(len(x)):
-            dx = np.zeros_like(x)
-            dx[k] = _FD_STEP
-            jac[:, k] = (residual(x + dx) - residual(x - dx)) / (2 * _FD_STEP)
-        return jac
+        # central differences, all 2n states in one compiled call (the same numbers as 2n calls)
+        n = len(x)
+        shifted = np.tile(x, (2 * n, 1))
+        rows = np.arange(n)
+        shifted[2 * rows, rows] = x + _FD_STEP
+        shifted[2 * rows + 1, rows] = x - _FD_STEP
+        states = np.tile(q, (2 * n, 1))
+        states[:, unknowns] = shifted
+        states[:, LUFF] = elevation_rad + states[:, 14]
+        f = forcing_at_rest(states, p)[:, unknowns]
+        return ((f[0::2] - f[1::2]) / (2 * _FD_STEP)).T
 
     # Chord Newton: the static problem is nearly linear, one Jacobian serves (refreshed if slow).
     x = np.zeros(len(unknowns))

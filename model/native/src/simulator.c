@@ -127,6 +127,17 @@ static int cholesky_solve(double *a, int n, double *b)
     return 0;
 }
 
+void crane_forcing_at_rest(const double *q, const double *p, double *f_out, int count)
+{
+    const double zero[NQ] = {0.0};
+    double mf[NQ * NQ + NQ + 1];
+    for (int k = 0; k < count; ++k) {
+        crane_mass_forcing(q + (long)k * NQ, zero, p, mf);
+        for (int i = 0; i < NQ; ++i)
+            f_out[(long)k * NQ + i] = mf[NQ * NQ + i];
+    }
+}
+
 /* extra (optional, 4 values): kinetic energy J, rope force N, load contact force N, unused */
 int crane_rhs(double t, const double *y, const double *p, const Drive *drives,
               const LoadContact *contact, double *dy, double *extra)

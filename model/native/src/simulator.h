@@ -115,6 +115,10 @@ int crane_simulate(const double *p, const double *y0, Drive *drives,
                    const LoadContact *contact, const SimConfig *cfg, SimResult *res,
                    double *samples);
 
+/* f (without drive and contact forces) at `count` rest states q + k NQ (u = 0), into
+ * f_out + k NQ: the static Newton's finite-difference Jacobian in one call instead of 2n. */
+void crane_forcing_at_rest(const double *q, const double *p, double *f_out, int count);
+
 /* Reference profile (trapezoidal speed with linear ramps) of one drive at time t. */
 void crane_profile(const Drive *d, double t, double *r, double *rd, double *rdd);
 
