@@ -10,7 +10,7 @@ from pathlib import Path
 from typing import Any
 
 from app.main import create_app
-from model import bounds
+from model import bounds, inputs, range_table
 from model.bounds import Bound
 
 OPERATION = {"ramp_s": bounds.RAMP_S, "start_s": bounds.START_S}
@@ -119,3 +119,25 @@ def test_bound_texts() -> None:
     assert bounds.RADIUS_M.span == "2.5 to 30 m"
     assert str(bounds.SLEW_SPEED) == "rad/s, > 0 and at most 1"
     assert "| `RADIUS_M` | m, 2.5 to 30 |" in bounds.table()
+
+
+def _section(path: Path, start: str, end: str) -> str:
+    text = path.read_text()
+    return text[text.index(start) + len(start) : text.index(end)]
+
+
+def test_validated_range_section_is_generated() -> None:
+    """docs/model.md section 10 is ``python -m model.range_table``, from the model's numbers."""
+    doc = Path(__file__).resolve().parents[1] / "docs" / "model.md"
+    shown = _section(doc, "<!-- validated range: python -m model.range_table -->\n",
+                     "\n<!-- end of validated range -->")  # fmt: skip
+    assert shown == range_table.table(), "regenerate: python -m model.range_table"
+    assert "| ramps | 0.1 to 30 s |" in shown and "|xi_9|, |xi_10| <= 25 deg" in shown
+
+
+def test_the_default_rope_is_the_one_described() -> None:
+    """The rope default the request describes is the one the statics uses."""
+    from model import statics  # compiled model: fine in a test
+
+    assert statics.LOAD_CLEARANCE_M == bounds.LOAD_CLEARANCE_M
+    assert f"{bounds.LOAD_CLEARANCE_M:g} m above the ground" in str(inputs.ROPE_LENGTH)

@@ -78,6 +78,9 @@ BOOM_LENGTH_M = Bound(
 LOAD_KG = Bound(0.0, max(c["rated_capacity_kg"] for c in _CRANES), "kg", source=_DATA)
 RADIUS_M = Bound(2.5, 30.0, "m")  # reachability is the model's (statics)
 ROPE_LENGTH_M = Bound(0.5, 60.0, "m")
+# A rope length not given puts the load centre this far above the ground (model.statics reads
+# it from here; the request's description quotes it)
+LOAD_CLEARANCE_M = 1.5
 
 # The validated range (model/validated_range.py) and the drives (model/operations.py)
 _RANGE, _OPS = "model.validated_range", "model.operations"
