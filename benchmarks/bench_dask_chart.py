@@ -24,11 +24,10 @@ from distributed import LocalCluster
 
 from app.api.schemas.requests import LoadChartIn
 from app.core.cache import ResultCache
-from app.core.compute_pool import ComputePool
+from app.core.compute_pool import ComputePool, Submitter
 from app.core.dask_cells import DaskCells
 from app.services import tasks
 from app.services.charts import CellError, ChartRun
-from app.services.compute import Submitter
 from model.search import max_load
 
 BODY: dict[str, Any] = {

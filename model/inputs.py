@@ -112,7 +112,7 @@ SAMPLE_INTERVAL = In(
 
 # Operations: the fields of model.operations' dataclasses, by name (and by type where they differ)
 RAMP = In("Acceleration (= deceleration) ramp time, {}; null: the crane's default.", b.RAMP_S)
-START = In("Time the drive starts, s after t = 0, {}.", b.START_S)
+START = In("Time the drive starts, s after t = 0, {0.numbers}.", b.START_S)
 DRIVE_LAW = In(
     "'profile' (default): the drive follows a ramped speed profile. 'engine': the paper's drive "
     "law, its motor characteristic minus friction (docs/model.md 4.1): the speed is then the "
@@ -169,3 +169,4 @@ DRIVE_FIELDS = {
     "emergency_stop": In("An emergency stop of this drive (null: none)."),
     "type": In("Operation type."),
 }
+OPERATION_NOTES = {"driving": " Needs support 'tyres'."}

@@ -68,6 +68,20 @@ def ground_classes() -> list[dict[str, Any]]:
     ]
 
 
+def band_schema() -> dict[str, Any]:
+    """The banded parameters of the shipped cranes with their bands, for the OpenAPI."""
+    bands: dict[str, tuple[float, float]] = {}
+    for crane in CRANES.values():
+        for name, (lo, hi, _) in crane.bands.items():
+            old = bands.get(name, (lo, hi))
+            bands[name] = (min(lo, old[0]), max(hi, old[1]))
+    properties = {
+        name: {"type": "number", "minimum": lo, "maximum": hi}
+        for name, (lo, hi) in sorted(bands.items())
+    }
+    return {"properties": properties, "additionalProperties": False}
+
+
 def variant_summaries() -> list[dict[str, Any]]:
     return [
         {

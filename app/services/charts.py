@@ -12,12 +12,11 @@ from dataclasses import dataclass
 from typing import Any
 
 from app.core.cache import ResultCache
-from app.core.compute_pool import ComputePool
+from app.core.compute_pool import ComputePool, Submitter
 from app.core.dask_cells import DaskCells
 from app.core.failures import ComputeTimeout, ServiceError, WorkerDied
 from app.core.jobs import Progress, Slots
 from app.services import tasks
-from app.services.compute import Submitter, cached_compute
 from model.errors import CraneModelError
 from model.types import LiftQuery, MaxLoadAnswer
 
@@ -75,12 +74,11 @@ class ChartRun:
         for attempt in range(self.retries + 1):
             try:
                 async with self.share.slot():
-                    answer, _ = await cached_compute(
+                    answer, _ = await self.cache.computed(
                         self.pool,
-                        self.cache,
+                        tasks.MAX_LOAD,
+                        query,
                         key=key,
-                        fn=tasks.MAX_LOAD,
-                        args=(query,),
                         timeout_s=self.timeout_s,
                         wait_for_capacity=self.background,
                     )

@@ -19,8 +19,8 @@
   dir_telescoping_p: "extend", dir_telescoping_n: "retract", dir_driving_p: "forwards", dir_driving_n: "backwards",
   dir: "Direction", dirSlew: "Direction (from above)", speedL: "Speed ({unit})", speedPh: "crane default", speedHint: "Leave empty for the crane's default speed.",
   onGround: "Load starts on the ground", slew0: "Boom position at the start (°)", slew0Hint: "0 = over the rear, 90 = over the right side, 180 = over the front.",
-  advSummary: "Advanced: two motions at once", op2On: "Add a second motion, performed at the same time", op2: "Second motion",
-  op2Hint: "For example slewing while luffing. Both start together; the answer is for the combined motion.",
+  advSummary: "Advanced: drive timing, two motions at once", op2On: "Add a second motion, performed at the same time", op2: "Second motion",
+  op2Hint: "For example slewing while luffing. Both run in the same simulation (a later start staggers them); the answer is for the combined motion.",
   moreSummary: "More: support, reserve, slope, rope", support: "Standing on", outriggers: "Outriggers", tyres: "Tyres", reserve: "Reserve per pad (kN)",
   slopeL: "Slope along (°)", slopeT: "Slope across (°)", rope: "Rope length, boom tip to load (m)", ropePh: "default: load 1.5 m above ground",
   planFs: "Lift plan (printed, not calculated)", job: "Job", site: "Site", apiKey: "API key", calculate: "Calculate", calculating: "Calculating…", cancel: "Cancel",
@@ -33,7 +33,7 @@
   errNumber: "Enter a number, e.g. 12.5 or 12,5.", errAmbiguous: "“{t}” could mean {v} or {whole}: write it without a thousands separator, or with fewer decimals.",
   errClass: "Choose a ground class, or enter the compressibility (one value or per pad).", errMatSide: "Mat side must be between 0.23 and 3 m (mat area 0.05 to 9 m²).",
   errBetween: "{name} must be between {lo} and {hi}{u}.", errAbove: "{name} must be more than {lo} and at most {hi}{u}.",
-  errReach: "{name} cannot be reached with this boom and load. Reachable: {allowed}.", boomLen: "boom length {b} m", allowed: "allowed",
+  errReach: "{name} cannot be reached with this boom and load. Reachable: {lo} to {hi} m at boom length {b} m.",
   notCalculated: "Not calculated:", noAnswer: "The service did not answer", cancelled: "Calculation cancelled.",
   noService: "No answer from the service: check the connection and try again.",
   // the answer
@@ -99,4 +99,23 @@
   cRange: "validated range", cUnstable: "unstable", cOther: "other",
   errToBelow: "The end must not be below the start.", errStep: "Enter a step above 0.", errTooMany: "That makes {n} values; at most {max}: use a larger step.",
   chartFormFirst: "Correct the form above first: the chart is for its ground and operation.", jobEnded: "The chart job ended: {s}.", chartCancelled: "Chart cancelled.",
+  // drive timing and the second motion
+  timing1: "First motion: drive timing", rampL: "Ramp time, speeding up and slowing down (s)", startL: "Start after (s)",
+  rampPh: "crane default", startPh: "0 (at once)", timingHint: "Empty: the crane's default ramp for this drive, and a start at once. Ramp 0.1 to 30 s, start 0 to 120 s.",
+  nRamp: "Ramp time", nStart: "Start time", nOf2: "{name} of the second motion", rampW: "ramp {s} s", startW: "starting after {s} s",
+  // the service's own words, and refusals that name no field
+  coreWords: "Wording of the calculation core:", errRefused: "{name}: not accepted by the service.",
+  failBusy: "The service is busy: try again in a moment.", failTimeout: "The calculation took too long and was stopped: try a shorter or faster motion, or try again.",
+  failWorker: "A calculation process of the service stopped: try again.", failKey: "The service needs a valid API key: enter it below and try again.",
+  failTooLarge: "The request is too large for the service.", failInternal: "The service failed on this request (HTTP {s}).",
+  failNotFound: "The service does not know this (HTTP {s}).", failCancelled: "Cancelled.", failInterrupted: "Interrupted: the service restarted while it ran.",
+  failOther: "The service refused the request (HTTP {s}).", job_failed: "failed", job_cancelled: "cancelled", job_interrupted: "interrupted",
+  // the uncertainty case, from its ground and parameters
+  caseGround: "ground {c} MN/m³", casePads: "ground per pad {c} MN/m³", caseNominal: "nominal crane parameters",
+  caseTorsion: "frame torsion stiffness {k} MN·m/rad, levelling twist {tw} mrad", caseOthers: "{n} further crane parameters at the unfavourable end of their uncertainty band",
+  rCaseLabel: "Case as the calculation core names it", chartCoreNotes: "Cells without a value, as the calculation core words it:",
+  plotCore: "The plot is drawn by the calculation core; its lettering is in English.",
+  // the top view
+  viewData: "To scale from the crane's data: pads, tyre contact patches, slewing centre, boom foot and counterweight. The carrier's body is not in the data and is not drawn.",
+  scaleBar: "{m} m", centreWord: "slewing centre", boomTo: "boom, hook at {r} m",
 };

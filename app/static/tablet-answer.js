@@ -23,7 +23,7 @@ function limitRows(a, sup) {
   if (a.lift_off_only_max_load_kg != null) rows.push([T("rOutriggersAlone"), L(a.lift_off_only_max_load_kg)]);
   if (a.dynamic_factor_support != null) rows.push([T("rDynamic", { w }), fmt((a.dynamic_factor_support - 1) * 100, 1) + " %"]);
   if (a.hoisting_factor_simulated != null) rows.push([T("rHoistFactor"), fmt(a.hoisting_factor_simulated) + "; " + fmt(a.hoisting_factor_en13001_hc2)]);
-  if (a.governing_case) rows.push([T("rCase"), a.governing_case.label]);
+  if (a.governing_case) rows.push([T("rCase"), caseWords(a.governing_case)], [T("rCaseLabel"), { h: core(a.governing_case.label) }]);
   if (a.nominal_max_load_kg != null) rows.push([T("rNominal"), L(a.nominal_max_load_kg)]);
   return rows;
 }
@@ -41,22 +41,23 @@ function simsWords(a, sup) {
 
 function evidence(a, sup) {
   const lo = a.min_support_force_n || [], v = a.versions || {}, w = T(sup === "tyres" ? "wheel" : "padWord");
-  const meta = [v.crane_id, T("vParams", { v: v.parameter_set_version }), T("vModel", { v: v.model_variant }), T("vCode", { v: v.code_version })].join(", ") +
-    (a.cached ? ", " + T("fromCache") : "") + (a.elapsed_s != null ? ", " + T("computedIn", { s: fmt(a.elapsed_s, 1) }) : "");
+  const meta = [esc(v.crane_id), esc(T("vParams", { v: v.parameter_set_version })), esc(T("vModel", { v: "\u0000" })).replace("\u0000", "<span lang='en'>" + esc(v.model_variant) + "</span>"),
+    esc(T("vCode", { v: v.code_version }))].join(", ") + esc((a.cached ? ", " + T("fromCache") : "") + (a.elapsed_s != null ? ", " + T("computedIn", { s: fmt(a.elapsed_s, 1) }) : ""));
   return "<details><summary>" + esc(T("evidence")) + "</summary><p>" + esc(simsWords(a, sup)) + "</p>" + plotButton(a) +
     "<p class='lbl'>" + esc(T(lo.length ? "forcesHead" : "noLoadHead")) + "</p><table><tr><th scope='col'>" + esc(w) + "</th><th scope='col'>" +
     esc(T("colLowest")) + "</th><th scope='col'>" + esc(T("colHeld")) + "</th><th scope='col'>" + esc(T("colPeak")) + "</th><th scope='col'>" + esc(T("colPressure")) +
-    "</th></tr>" + padRows(a, sup) + "</table><table>" + limitRows(a, sup).map((r) => "<tr><th scope='row'>" + esc(r[0]) + "</th><td>" + esc(r[1]) + "</td></tr>").join("") +
-    "</table><p class='muted'>" + esc(meta) + "</p></details>";
+    "</th></tr>" + padRows(a, sup) + "</table><table>" + limitRows(a, sup).map((r) => "<tr><th scope='row'>" + esc(r[0]) + "</th><td>" + msgHtml(r[1]) + "</td></tr>").join("") +
+    "</table><p class='muted'>" + meta + "</p></details>";
 }
 
-function warnings(a) { // the API's warnings, with its pad-pressure lines replaced by one plain line
+function warnings(a) { // the API's warnings: its pad-pressure lines replaced by one line the page composes from the numbers, the rest as the core wrote them
   const gb = a.limit === "ground-bearing", ws = (a.warnings || []).filter((w) => !(gb && /pad pressure|^ground bearing governs/.test(w))); // the mat advice says it
   const pp = ws.filter((w) => /pad pressure/.test(w)), allow = a.ground_allowable_kpa, pk = a.pad_pressure_kpa || [];
   const over = pk.map((p, i) => i).filter((i) => allow && pk[i] > allow), worst = Math.max(...(a.peak_support_force_n || [0]));
-  const lines = pp.length && over.length ? [T("overPressure", { kpa: fmt(allow, 0), where: over.map((i) => posName(i) + " (S" + i + ")").join(", "),
-    top: fmt(Math.max(...pk), 0), side: mat(worst, allow) })] : pp;
-  return lines.concat(ws.filter((w) => !/pad pressure/.test(w))).map((w) => "<p class='warn'>⚠ " + esc(w) + "</p>").join("");
+  const mine = pp.length && over.length ? [T("overPressure", { kpa: fmt(allow, 0), where: over.map((i) => posName(i) + " (S" + i + ")").join(", "),
+    top: fmt(Math.max(...pk), 0), side: mat(worst, allow) })] : [];
+  return mine.map((w) => "<p class='warn'>⚠ " + esc(w) + "</p>").join("") +
+    ws.filter((w) => !(mine.length && pp.includes(w))).map((w) => "<p class='warn'>⚠ " + core(w) + "</p>").join("");
 }
 
 function showAnswer(a, req) {

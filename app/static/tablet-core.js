@@ -78,7 +78,17 @@ async function api(path, body, signal, method) { // { ok, status, data, headers 
   return { ok: res.ok, status: res.status, data, headers: res.headers };
 }
 
-const detailText = (r) => { // the service's reason for a refusal, as one line
-  const d = r.data && r.data.detail;
-  return typeof d === "string" ? d : Array.isArray(d) && d.length ? d[0].message : "HTTP " + r.status;
-};
+// Free text of the API (its warnings, refusal details, case labels) is English and is never
+// translated here (a safety message must not be guessed at): it is shown as the calculation core
+// wrote it, marked lang="en", and on a page in another language under a label saying so.
+const core = (text) => LANG === "en" ? "<span class='core' lang='en'>" + esc(text) + "</span>"
+  : "<span class='core'><span class='core-l'>" + esc(T("coreWords")) + "</span> <span lang='en'>" + esc(text) + "</span></span>";
+const msgHtml = (m) => (typeof m === "string" ? esc(m) : m.h); // a message: plain text, or { h: html }
+
+function failureWords(r) { // a refusal that names no field: its code in the page's words, then the service's own text
+  const d = r.data || {}, known = { busy: "failBusy", compute_timeout: "failTimeout", worker_died: "failWorker", unauthorized: "failKey",
+    forbidden: "failKey", payload_too_large: "failTooLarge", too_many_requests: "failBusy", internal_error: "failInternal",
+    not_found: "failNotFound", cancelled: "failCancelled", interrupted: "failInterrupted" }[d.error];
+  const words = T(known || "failOther", { s: r.status || "?" }), detail = typeof d.detail === "string" ? d.detail : "";
+  return { h: esc(words) + (detail ? " " + core(detail) : "") };
+}

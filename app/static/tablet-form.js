@@ -12,16 +12,16 @@ const NAMES = { radius: ["nRadius", "m"], boom: ["nBoom", "m"], c: ["nC", "MN/mÂ
   support: ["support", ""], op: ["motion", ""], onground: ["nOnGround", ""], matside: ["nMatArea", "mÂ²"], mats: ["nMats", ""] };
 let mode = "class";
 
-function operation(errs, type, amountId, dirId, speedId) { // one operation object, or null for none
+function operation(errs, type, n) { // one operation object; n: "" (the first motion) or "2" (the second); empty fields: the API's defaults
   const spec = opInfo(type), o = { type };
   if (!spec) return o;
-  const amount = need(amountId, parse(amountId, errs), errs, "amt_" + type);
-  o[spec[0]] = amount === null ? null : Math.abs(amount) * Number($(dirId).value);
-  if (speedId) {
-    const speed = parse(speedId, errs);
-    if (speed !== null) o[spec[3]] = speed;
-    if (type === "hoisting") o.load_on_ground = $("onground").checked;
-  }
+  const amount = need("amount" + n, parse("amount" + n, errs), errs, "amt_" + type);
+  o[spec[0]] = amount === null ? null : Math.abs(amount) * Number($("dir" + n).value);
+  const speed = parse("speed" + n, errs), ramp = parse("ramp" + n, errs), start = parse("start" + n, errs);
+  if (speed !== null) o[spec[3]] = speed; // the API checks the ranges (speed against the crane's drive) and names the field
+  if (ramp !== null) o.ramp_s = ramp;
+  if (start !== null) o.start_s = start;
+  if (type === "hoisting" && !n) o.load_on_ground = $("onground").checked;
   return o;
 }
 
@@ -36,8 +36,8 @@ function situation(errs) { // what the max-load and load-chart requests share: c
     if (area !== null && (area < 0.05 || area > 9)) errs.push(["matside", T("errMatSide")]);
     else if (area !== null) ground.mat_area_m2 = area;
   }
-  let op = operation(errs, $("op").value, "amount", "dir", "speed");
-  if (second()) op = [op, operation(errs, $("op2").value, "amount2", "dir2", null)]; // the API's list form: performed together
+  let op = operation(errs, $("op").value, "");
+  if (second()) op = [op, operation(errs, $("op2").value, "2")]; // the API's list form: performed together
   const body = { crane: crane ? crane.id : undefined, ground, operation: op, support: $("support").value,
     slew_start_deg: parse("slew0", errs) || 0,
     slope: { longitudinal_deg: parse("slopeL", errs) || 0, transverse_deg: parse("slopeT", errs) || 0 },
@@ -78,12 +78,12 @@ function opLabels() { // the labels that follow the chosen motions (and the lang
   if (s) {
     $("amount2-l").textContent = T("amt_" + t) + " (" + s[1] + ")";
     $("dir2").options[0].textContent = T("dir_" + t + "_p"); $("dir2").options[1].textContent = T("dir_" + t + "_n");
-    $("dir2-l").textContent = T(t === "slewing" ? "dirSlew" : "dir");
+    $("dir2-l").textContent = T(t === "slewing" ? "dirSlew" : "dir"); $("speed2-l").textContent = T("speedL", { unit: s[4] });
     $("amount2").dataset.max = t === "slewing" ? "360" : "80";
-    if (t !== keep || !s2) { $("amount2").value = numIn(Math.abs(s[2])); $("dir2").value = s[2] < 0 ? "-1" : "1"; }
+    if (t !== keep || !s2) { $("amount2").value = numIn(Math.abs(s[2])); $("dir2").value = s[2] < 0 ? "-1" : "1"; $("speed2").value = ""; }
   }
   if (!spec) $("op2-on").checked = false; // a hold has no second motion
-  $("op2-on").disabled = !spec; $("op2-fields").hidden = !$("op2-on").checked;
+  $("op2-on").disabled = !spec; $("op2-fields").hidden = !$("op2-on").checked; $("timing1").hidden = !spec;
 }
 
 function setOp() {
@@ -102,32 +102,37 @@ function matUi() {
   $("f-mats").hidden = !out; $("f-mat").hidden = !out || $("mats").value !== "square";
 }
 
-function fieldFor(path) { // API field path -> [input id, name, unit, scale]
-  const f = path.replace(/^body\./, ""), p = f.match(/^ground\.compressibility_mn_per_m3\.(\d)$/), o = f.match(/^operation(?:\.(\d))?\./);
+function fieldFor(path) { // API field path (body.operation[1].ramp_s or operation.1.ramp_s) -> [input id, name, unit, scale]
+  const f = path.replace(/^body\.?/, "").replace(/\[(\d+)\]/g, ".$1"), p = f.match(/^ground\.compressibility_mn_per_m3\.(\d)$/);
+  const o = f.match(/^operation(?:\.(\d))?\.(\w+)$/);
   let id = { radius_m: "radius", boom_length_m: "boom", "ground.ground_class": "gclass", ground: mode === "class" ? "gclass" : mode === "one" ? "c" : "c0",
     "ground.compressibility_mn_per_m3": mode === "one" ? "c" : "c0", slew_start_deg: "slew0", rope_length_m: "rope", "slope.longitudinal_deg": "slopeL",
     "slope.transverse_deg": "slopeT", "reserve.force_n": "reserve", support: "support", planned_load_kg: "planned" }[f] ||
     (p ? "c" + p[1] : /^ground\.mat_area_m2/.test(f) ? "matside" : null);
   if (id === "planned") return [id, T("nPlanned"), kgUnit ? "kg" : "t", kgUnit ? 1 : 1000];
-  const two = o && o[1] === "1" && second(), type = two ? $("op2").value : $("op").value, spec = opInfo(type);
+  const two = !!o && o[1] === "1" && second(), n = two ? "2" : "", type = two ? $("op2").value : $("op").value, spec = opInfo(type);
+  const of = (name) => (two ? T("nOf2", { name }) : name); // "Ramp time of the second motion"
   if (!id && spec && o) {
-    id = f.endsWith(spec[0]) ? (two ? "amount2" : "amount") : f.endsWith(spec[3]) && !two ? "speed" : f.endsWith("load_on_ground") ? "onground" : two ? "op2" : "op";
+    const k = o[2], part = k === spec[0] ? "amount" : k === spec[3] ? "speed" : k === "ramp_s" ? "ramp" : k === "start_s" ? "start" : null;
+    if (part) return [part + n, of(T({ amount: "amt_" + type, speed: "nSpeed", ramp: "nRamp", start: "nStart" }[part])),
+      { amount: spec[1], speed: spec[4], ramp: "s", start: "s" }[part], 1];
+    id = k === "load_on_ground" && !two ? "onground" : "op" + n;
   }
   if (!id && /^operation/.test(f)) id = "op";
-  if (id === "amount" || id === "amount2") return [id, T("amt_" + type), spec[1], 1];
-  if (id === "speed") return [id, T("nSpeed"), spec[4], 1];
   const n = NAMES[id] || [null, ""];
   return [id, n[0] ? T(n[0]) : f, n[1], n[2] || 1];
 }
 
-function plain(d, name, unit, scale) { // the API's 422 item in plain words
-  const u = unit ? " " + unit : "", r = /(-?[\d.]+(?:e[+-]?\d+)?) (<=?) \w+ <= (-?[\d.]+(?:e[+-]?\d+)?)/.exec(d.allowed || "");
+const NUMBER = "(-?\\d+(?:\\.\\d+)?(?:e[+-]?\\d+)?)";
+function plain(d, name, unit, scale) { // the API's 422 item in plain words: its range (numbers) in the page's words, other text as the core wrote it
+  const u = unit ? " " + unit : "", r = new RegExp(NUMBER + " (<=?) \\w+ <= " + NUMBER + "$").exec(d.allowed || "");
   if (r) return T(r[2] === "<" ? "errAbove" : "errBetween", { name, lo: fmt(r[1] / scale, 4), hi: fmt(r[3] / scale, 4), u });
-  if (/not reachable/.test(d.message || "")) {
-    return T("errReach", { name, allowed: String(d.allowed || "").replace(/boom_length_m=([\d.]+)/, (m, b) => T("boomLen", { b: fmt(b) })) });
-  }
-  const m = String(d.message || "not accepted").replace(/^Value error, /, "");
-  return name + ": " + m.charAt(0).toLowerCase() + m.slice(1) + (d.allowed ? " (" + T("allowed") + ": " + d.allowed + ")" : "") + ".";
+  const reach = new RegExp("^" + NUMBER + " to " + NUMBER + " m at boom_length_m=" + NUMBER + " with this load$").exec(d.allowed || "");
+  if (reach && /not reachable/.test(d.message || "")) return T("errReach", { name, lo: fmt(reach[1]), hi: fmt(reach[2]), b: fmt(reach[3]) });
+  const span = new RegExp("^" + NUMBER + " to " + NUMBER + "(?: (\\S+))?$").exec(d.allowed || ""); // "0.1 to 30 s", in the field's own unit
+  if (span && scale === 1 && (!span[3] || span[3] === unit)) return T("errBetween", { name, lo: fmt(span[1], 4), hi: fmt(span[2], 4), u });
+  const m = String(d.message || "").replace(/^Value error, /, ""), said = m + (d.allowed ? " (" + d.allowed + ")" : "");
+  return { h: esc(T("errRefused", { name })) + (said.trim() ? " " + core(said) : "") };
 }
 
 function clearErrors(scope) {
@@ -142,9 +147,9 @@ function fieldError(id, msg) { // the message right under its field, tied to it 
   if (!el || el.offsetParent === null) return false;
   if (!el.hasAttribute("aria-invalid")) el.dataset.desc = el.getAttribute("aria-describedby") || "";
   const old = $(id + "-err");
-  if (old) { old.textContent += " " + msg; return true; }
+  if (old) { old.innerHTML += " " + msgHtml(msg); return true; }
   const p = document.createElement("p");
-  p.className = "err"; p.id = id + "-err"; p.textContent = msg;
+  p.className = "err"; p.id = id + "-err"; p.innerHTML = msgHtml(msg);
   (el.closest(".check") || el).insertAdjacentElement("afterend", p);
   el.setAttribute("aria-invalid", "true"); el.setAttribute("aria-describedby", (el.dataset.desc + " " + p.id).trim());
   return true;
@@ -152,7 +157,7 @@ function fieldError(id, msg) { // the message right under its field, tied to it 
 
 function showErrors(list, general, box) { // list: [input id, message]; focus and scroll to the first
   const target = box || $("formerr"), rest = list.filter(([id, msg]) => !fieldError(id, msg)).map((e) => e[1]).concat(general || []);
-  if (rest.length) { target.innerHTML = "<b>" + esc(T("notCalculated")) + "</b> " + rest.map(esc).join(" "); target.hidden = false; }
+  if (rest.length) { target.innerHTML = "<b>" + esc(T("notCalculated")) + "</b> " + rest.map(msgHtml).join(" "); target.hidden = false; }
   const scope = target.closest("form, section") || document, first = scope.querySelector("[aria-invalid=true]") || target;
   first.scrollIntoView({ block: "center" }); first.focus({ preventScroll: true });
 }

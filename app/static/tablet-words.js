@@ -16,7 +16,7 @@ function limitWords(a, sup) {
     const w = worstMat(a);
     return T(m == null ? "limGroundSelfBare" : "limGroundSelfMats") + (w >= 0 ? T("limGroundSelfWhere", { pad: pad(w, sup), kpa: kPa(a, w) }) : "");
   }
-  if (!a.governing_support && a.limit !== "unstable") return T("limOther", { limit: a.limit });
+  if (!a.governing_support && a.limit !== "unstable") return T("limOther", { limit: T(LIMIT_KEYS[a.limit] || "cOther") });
   if (a.limit === "unstable") return T("limUnstable") + (g >= 0 ? T("limUnstableWhere", { pad: pad(g, sup) }) : "");
   return T(sup === "tyres" ? "limLiftTyre" : "limLiftPad", { pad: pad(g, sup) });
 }
@@ -43,7 +43,18 @@ function opWords(o) { // "slewing 120° anticlockwise at 0.07 rad/s"
   if (!s) return T("noMotion");
   const v = o[s[0]];
   return T("op_w_" + o.type) + " " + fmt(Math.abs(v)) + (s[1] === "°" ? "" : " ") + s[1] + " " + T("dir_" + o.type + (v < 0 ? "_n" : "_p")) +
-    (o[s[3]] ? " " + T("at") + " " + fmt(o[s[3]], 4) + " " + s[4] : "");
+    (o[s[3]] ? " " + T("at") + " " + fmt(o[s[3]], 4) + " " + s[4] : "") +
+    (o.ramp_s != null ? ", " + T("rampW", { s: fmt(o.ramp_s, 1) }) : "") + (o.start_s ? ", " + T("startW", { s: fmt(o.start_s, 1) }) : "");
+}
+
+function caseWords(c) { // the uncertainty case from its ground and parameters (its label is the core's English)
+  const cp = c.compressibility_mn_per_m3 || [], p = c.parameters || {}, k = "chassis_torsion_stiffness_n_m_per_rad", tw = "levelling_twist_rad";
+  const parts = [cp.length && cp.every((x) => x === cp[0]) ? T("caseGround", { c: fmt(cp[0], 1) }) : T("casePads", { c: cp.map((x) => fmt(x, 1)).join(" / ") })];
+  if (!Object.keys(p).length) return parts.concat(T("caseNominal")).join("; ");
+  if (k in p) parts.push(T("caseTorsion", { k: fmt(p[k] / 1e6, 1), tw: (p[tw] > 0 ? "+" : "") + fmt((p[tw] || 0) * 1000, 1) }));
+  const others = Object.keys(p).filter((n) => n !== k && n !== tw).length;
+  if (others) parts.push(T("caseOthers", { n: others }));
+  return parts.join("; ");
 }
 
 function groundWords(g, sup) {

@@ -12,14 +12,13 @@ from typing import Annotated, Any, Literal
 
 from pydantic import AliasChoices, BaseModel, BeforeValidator, ConfigDict, Field, computed_field
 
-from app.api.schemas.ground import BOWLES_TEXT
+from model.inputs import BOWLES, PER_SUPPORT
 from model.types import Limit
 
 SupportId = Literal["S0", "S1", "S2", "S3"]
 SupportPosition = Literal["front-left", "rear-left", "rear-right", "front-right"]
 POSITIONS: tuple[SupportPosition, ...] = ("front-left", "rear-left", "rear-right", "front-right")
 POSITION = "Position of the support on the carrier."
-PER_SUPPORT = "per support [S0 front-left, S1 rear-left, S2 rear-right, S3 front-right]"
 
 
 def _finite(value: Any) -> Any:
@@ -213,7 +212,7 @@ class MaxLoadOut(Answer):
     allowable_pressure_kpa: list[float] = Field(
         default_factory=list,
         description=f"Allowable bearing pressure used per support, kPa, {PER_SUPPORT}: given, "
-        f"of the ground class, or {BOWLES_TEXT}.",
+        f"of the ground class, or {BOWLES}.",
     )
     lift_off_only_max_load_kg: Finite = Field(
         default=None,

@@ -18,6 +18,7 @@ from pydantic import (
     AfterValidator,
     BaseModel,
     ConfigDict,
+    Field,
     Strict,
     ValidationError,
     ValidatorFunctionWrapHandler,
@@ -26,9 +27,10 @@ from pydantic import (
     model_validator,
 )
 from pydantic.types import AllowInfNan
-from pydantic_core import InitErrorDetails, PydanticCustomError
+from pydantic_core import InitErrorDetails, PydanticCustomError, PydanticUndefined
 
 from model.bounds import Bound
+from model.inputs import Count, In
 
 
 def _with_allowed(text: str) -> WrapValidator:
@@ -93,8 +95,13 @@ class Items(GroupedMetadata):
         yield _with_allowed(f"a list of {size} items, each {self.what}")
 
     @classmethod
-    def of(cls, lo: int, hi: int, bound: Bound) -> Items:
-        return cls(lo, hi, bound.span)
+    def of(cls, count: Count, bound: Bound) -> Items:
+        return cls(count.lo, count.hi, bound.span)
+
+
+def described(spec: In, default: Any = PydanticUndefined, **extra: Any) -> Any:
+    """A ``Field`` described by the input's declaration in the model (``model.inputs``)."""
+    return Field(default, description=str(spec), **extra)
 
 
 def distinct(values: list[float]) -> list[float]:

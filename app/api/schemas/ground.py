@@ -7,27 +7,24 @@ from typing import Annotated, Any
 from pydantic import ConfigDict, Discriminator, Field, Tag, model_validator
 from pydantic_core import PydanticCustomError
 
-from app.api.schemas.fields import Bounded, Items, OneOf, StrictInput, shape_tag
+from app.api.schemas.fields import Bounded, Items, OneOf, StrictInput, described, shape_tag
 from app.services.catalogue import GROUND_CLASS_NAMES
+from model import inputs as i
 from model.bounds import ALLOWABLE_KPA, COMPRESSIBILITY, MAT_AREA
-from model.crane import DEFAULT_CRANE_ID, get_crane
-from model.ground import BOWLES_KS_PER_QA, GROUND_CLASSES
+from model.ground import GROUND_CLASSES
 from model.types import GroundRange
 
 Compressibility = Annotated[float, Bounded.of(COMPRESSIBILITY)]
-C_TEXT = f"{COMPRESSIBILITY} (the range the model was validated for)"
 Quad = tuple[float, float, float, float]
 MatArea = Annotated[float, Bounded.of(MAT_AREA)]
-Allowable = Annotated[float, Bounded.of(ALLOWABLE_KPA)]
-BOWLES_TEXT = f"1000 c_p / {BOWLES_KS_PER_QA:g} (Bowles, safety factor 3)"
-PAD_M = get_crane(DEFAULT_CRANE_ID)["outrigger_pad_diameter_m"]
+FOUR = i.Count(4, 4)  # one item per support, S0..S3
 
 
 class RangeIn(StrictInput):
     """A compressibility known only within a range (min <= max)."""
 
-    min: Compressibility = Field(description=f"Lowest compressibility, {C_TEXT}.")
-    max: Compressibility = Field(description=f"Highest compressibility, {C_TEXT}.")
+    min: Compressibility = described(i.RANGE_MIN)
+    max: Compressibility = described(i.RANGE_MAX)
 
     @model_validator(mode="after")
     def _ordered(self) -> RangeIn:
@@ -48,7 +45,9 @@ OneSupport = Annotated[
 CompressibilityInput = Annotated[
     Annotated[Compressibility, Tag("<number>")]
     | Annotated[RangeIn, Tag("<range>")]
-    | Annotated[Annotated[list[OneSupport], Items(4, 4, "a number or a range")], Tag("<list>")],
+    | Annotated[
+        Annotated[list[OneSupport], Items(FOUR.lo, FOUR.hi, "a number or a range")], Tag("<list>")
+    ],
     Discriminator(shape_tag({list: "<list>", dict: "<range>"}, "<number>")),
 ]
 
@@ -68,10 +67,7 @@ def _one_required(schema: dict[str, Any]) -> None:
 
 MatAreaInput = Annotated[
     Annotated[MatArea, Tag("<number>")]
-    | Annotated[
-        Annotated[list[MatArea], Items.of(4, 4, MAT_AREA)],
-        Tag("<list>"),
-    ],
+    | Annotated[Annotated[list[MatArea], Items.of(FOUR, MAT_AREA)], Tag("<list>")],
     Discriminator(shape_tag({list: "<list>"}, "<number>")),
 ]
 
@@ -81,33 +77,16 @@ class GroundIn(StrictInput):
 
     model_config = ConfigDict(json_schema_extra=_one_required)
 
-    compressibility_mn_per_m3: CompressibilityInput | None = Field(
-        default=None,
-        description=f"Ground compressibility (modulus of subgrade reaction) c_p, {C_TEXT}: one "
-        "number for all four supports, a range `{min, max}` for all four, or a list of four "
-        "items (each a number or a range) in support order [S0 front-left, S1 rear-left, "
-        "S2 rear-right, S3 front-right]. A range makes the answer the minimum over it. "
-        "Overrides the class's value.",
-    )
+    compressibility_mn_per_m3: CompressibilityInput | None = described(i.COMPRESSIBILITY, None)
     ground_class: Annotated[str, OneOf(GROUND_CLASS_NAMES, "ground class")] | None = Field(
         default=None,
         description="Named ground class (GET /v1/ground-classes): sets the compressibility "
         "(unless given) and the allowable bearing pressure (kPa) for the pad-pressure warnings.",
     )
-
-    allowable_bearing_kpa: Allowable | None = Field(
-        default=None,
-        description=f"Allowable bearing pressure of the ground, {ALLOWABLE_KPA} (a geotechnical "
-        "figure for the site). Overrides the class's; without either it is derived from each "
-        f"support's compressibility as {BOWLES_TEXT}.",
+    allowable_bearing_kpa: Annotated[float, Bounded.of(ALLOWABLE_KPA)] | None = described(
+        i.ALLOWABLE, None
     )
-    mat_area_m2: MatAreaInput | None = Field(
-        default=None,
-        description=f"Area of the mat (load spreader) under each support, {MAT_AREA}: one "
-        "number for all four or a list [S0..S3]. It replaces the pad area in the ground "
-        "stiffness (c_t = c_p x area) and the bearing pressure. null: the bare outrigger pads "
-        f"({PAD_M:g} m across on {DEFAULT_CRANE_ID}) or tyres.",
-    )
+    mat_area_m2: MatAreaInput | None = described(i.MAT_AREA, None)
 
     @model_validator(mode="after")
     def _one_given(self) -> GroundIn:

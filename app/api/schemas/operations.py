@@ -1,64 +1,33 @@
-"""Operations as the client writes them; each converts itself into the model's operation."""
+"""Operations as the client writes them: one schema per model operation, built from its
+dataclass (``model.operations``: fields, types, defaults, docstring) and its inputs'
+declarations (``model.inputs``: meaning, bounds); each converts itself into the model's."""
 
 from __future__ import annotations
 
-from typing import Annotated, Any, Literal
+import dataclasses
+from typing import TYPE_CHECKING, Annotated, Any, Literal, Union, get_args, get_type_hints
 
-from pydantic import Discriminator, Field, Tag
+from pydantic import Discriminator, Field, Tag, create_model
 from typing_extensions import TypeAliasType
 
-from app.api.schemas.fields import Bounded, Items, StrictInput, shape_tag
-from model import bounds
-from model.emergency import STOP_RAMP_DEFAULT_S, EmergencyStop
-from model.operations import (
-    Driving,
-    Hoisting,
-    Luffing,
-    Operation,
-    Slewing,
-    Static,
-    Telescoping,
-)
-
-Angle360 = Annotated[float, Bounded.of(bounds.SLEW_ANGLE_DEG)]
-Ramp = Annotated[float, Bounded.of(bounds.RAMP_S)]
-StartTime = Annotated[float, Bounded.of(bounds.START_S)]
-RAMP_TEXT = f"Acceleration (= deceleration) ramp time, {bounds.RAMP_S}; null: the crane's default."
-START_TEXT = f"Time the drive starts, s after t = 0, {bounds.START_S.numbers}."
-DriveLawIn = Literal["profile", "engine"]
-DRIVE_LAW_TEXT = (
-    "'profile' (default): the drive follows a ramped speed profile. 'engine': the paper's drive "
-    "law, its motor characteristic minus friction (docs/model.md 4.1): the speed is then the "
-    "no-load speed the lever sets, ramp_s the start-up time, and the operator releases at the "
-    "target onto the brake."
-)
+from app.api.schemas.fields import Bounded, Items, StrictInput, described, shape_tag
+from model import inputs
+from model.emergency import EmergencyStop
+from model.operations import Operation
 
 
 class EmergencyStopIn(StrictInput):
     """The brake stops this drive during its motion (docs/model.md 8.3)."""
 
-    at_s: Annotated[float, Bounded.of(bounds.STOP_AT_S)] | Literal["worst"] = Field(
-        default="worst",
-        description="When the brake is applied, s after the operation starts, "
-        f"{bounds.STOP_AT_S.numbers}; "
-        "'worst': at the worst moment (the answer is then the minimum over the candidate "
-        "moments and the motion without a stop).",
+    at_s: Annotated[float, Bounded.of(inputs.STOP_AT.bound)] | Literal["worst"] = described(
+        inputs.STOP_AT, "worst"
     )
-    ramp_s: Annotated[float, Bounded.of(bounds.STOP_RAMP_S)] = Field(
-        default=STOP_RAMP_DEFAULT_S,
-        description=f"Time the brake takes to stop the drive from full speed, "
-        f"{bounds.STOP_RAMP_S}.",
+    ramp_s: Annotated[float, Bounded.of(inputs.STOP_RAMP.bound)] = described(
+        inputs.STOP_RAMP, EmergencyStop.ramp_s
     )
 
     def model(self) -> EmergencyStop:
         return EmergencyStop(None if self.at_s == "worst" else float(self.at_s), self.ramp_s)
-
-
-def _speed_text(what: str, unit: str, parameter: str) -> str:
-    return (
-        f"{what} speed, {unit}, > 0 and at most the crane's {parameter} "
-        "(GET /v1/cranes/{id}); null: the crane's default."
-    )
 
 
 class OperationIn(StrictInput):
@@ -73,121 +42,33 @@ class OperationIn(StrictInput):
         return operation
 
 
-class StaticOp(OperationIn):
-    """No motion: the crane holds the load."""
-
-    type: Literal["static"] = Field(description="Operation type.")
-
-
-class SlewingOp(OperationIn):
-    """Slew the superstructure (+: from over the rear towards the right)."""
-
-    type: Literal["slewing"] = Field(description="Operation type.")
-    angle_deg: Angle360 = Field(
-        default=120.0, description=f"Slewing angle, {bounds.SLEW_ANGLE_DEG}."
-    )
-    speed_rad_per_s: Annotated[float, Bounded.of(bounds.SLEW_SPEED)] | None = Field(
-        default=None,
-        description=_speed_text("Slewing", "rad/s", "slewing_speed_max_rad_per_s")
-        + " The paper's speed is 0.0675.",
-    )
-    ramp_s: Ramp | None = Field(default=None, description=RAMP_TEXT)
-    start_s: StartTime = Field(default=0.0, description=START_TEXT)
-    drive_law: DriveLawIn = Field(default="profile", description=DRIVE_LAW_TEXT)
-    emergency_stop: EmergencyStopIn | None = Field(
-        default=None, description="An emergency stop of this drive (null: none)."
-    )
+def _field(kind: str, name: str, hint: Any, default: Any) -> tuple[Any, Any]:
+    """A schema field for the model's field ``name`` (its type ``hint``, its ``default``)."""
+    spec = inputs.OPERATION_FIELDS.get(kind, {}).get(name) or inputs.DRIVE_FIELDS[name]
+    if name == "type":  # required: it chooses the schema
+        return hint, Field(description=str(spec))
+    if name == "emergency_stop":
+        return EmergencyStopIn | None, described(spec, None)
+    if spec.bound is not None:
+        number = Annotated[float, Bounded.of(spec.bound)]
+        return (number | None if default is None else number), described(spec, default)
+    return hint, described(spec, default, strict=True if hint is bool else None)
 
 
-class LuffingOp(OperationIn):
-    """Change the boom elevation (+: raise the boom, the radius shrinks)."""
-
-    type: Literal["luffing"] = Field(description="Operation type.")
-    angle_deg: Annotated[float, Bounded.of(bounds.LUFF_ANGLE_DEG)] = Field(
-        default=-10.0, description=f"Elevation change, {bounds.LUFF_ANGLE_DEG} (+: raise)."
-    )
-    speed_rad_per_s: Annotated[float, Bounded.of(bounds.LUFF_SPEED)] | None = Field(
-        default=None, description=_speed_text("Luffing", "rad/s", "luffing_speed_max_rad_per_s")
-    )
-    ramp_s: Ramp | None = Field(default=None, description=RAMP_TEXT)
-    start_s: StartTime = Field(default=0.0, description=START_TEXT)
-    drive_law: DriveLawIn = Field(default="profile", description=DRIVE_LAW_TEXT)
-    emergency_stop: EmergencyStopIn | None = Field(
-        default=None, description="An emergency stop of this drive (null: none)."
-    )
+def _schema(model: type[Any]) -> type[OperationIn]:
+    hints = get_type_hints(model)
+    order = sorted(dataclasses.fields(model), key=lambda f: f.name != "type")
+    fields: dict[str, Any] = {
+        f.name: _field(model.type, f.name, hints[f.name], f.default) for f in order
+    }
+    doc = " ".join((model.__doc__ or "").split()) + inputs.OPERATION_NOTES.get(model.type, "")
+    return create_model(f"{model.__name__}Op", __base__=OperationIn, __doc__=doc, **fields)
 
 
-class HoistingOp(OperationIn):
-    """Hoist (+) or lower (-) the hook; optionally lift a load resting on the ground."""
-
-    type: Literal["hoisting"] = Field(description="Operation type.")
-    distance_m: Annotated[float, Bounded.of(bounds.HOIST_DISTANCE_M)] = Field(
-        default=1.0, description=f"Hook travel, {bounds.HOIST_DISTANCE_M} (+: up)."
-    )
-    speed_m_per_s: Annotated[float, Bounded.of(bounds.HOIST_SPEED)] | None = Field(
-        default=None, description=_speed_text("Hoisting", "m/s", "hoisting_speed_max_m_per_s")
-    )
-    ramp_s: Ramp | None = Field(default=None, description=RAMP_TEXT)
-    start_s: StartTime = Field(default=0.0, description=START_TEXT)
-    drive_law: DriveLawIn = Field(default="profile", description=DRIVE_LAW_TEXT)
-    load_on_ground: bool = Field(
-        default=False,
-        strict=True,
-        description="true: the load starts on the ground with a slack rope and is lifted off; "
-        "false: it hangs on a tight rope from the start.",
-    )
-    slack_m: Annotated[float, Bounded.of(bounds.SLACK_M)] = Field(
-        default=0.05, description=f"Slack rope taken in before the load lifts, {bounds.SLACK_M}."
-    )
-
-
-class TelescopingOp(OperationIn):
-    """Extend (+) or retract (-) the telescopic boom."""
-
-    type: Literal["telescoping"] = Field(description="Operation type.")
-    distance_m: Annotated[float, Bounded.of(bounds.TELESCOPE_DISTANCE_M)] = Field(
-        default=1.0, description=f"Boom length change, {bounds.TELESCOPE_DISTANCE_M} (+: extend)."
-    )
-    speed_m_per_s: Annotated[float, Bounded.of(bounds.TELESCOPE_SPEED)] | None = Field(
-        default=None,
-        description=_speed_text("Telescoping", "m/s", "telescoping_speed_max_m_per_s"),
-    )
-    ramp_s: Ramp | None = Field(default=None, description=RAMP_TEXT)
-    start_s: StartTime = Field(default=0.0, description=START_TEXT)
-    drive_law: DriveLawIn = Field(default="profile", description=DRIVE_LAW_TEXT)
-
-
-class DrivingOp(OperationIn):
-    """Drive the carrier on its tyres (pick and carry): needs support 'tyres'."""
-
-    type: Literal["driving"] = Field(description="Operation type.")
-    distance_m: Annotated[float, Bounded.of(bounds.DRIVE_DISTANCE_M)] = Field(
-        default=5.0, description=f"Travel distance, {bounds.DRIVE_DISTANCE_M} (+: forwards)."
-    )
-    speed_m_per_s: Annotated[float, Bounded.of(bounds.TRAVEL_SPEED)] | None = Field(
-        default=None, description=_speed_text("Travel", "m/s", "travel_speed_max_m_per_s")
-    )
-    ramp_s: Ramp | None = Field(default=None, description=RAMP_TEXT)
-    start_s: StartTime = Field(default=0.0, description=START_TEXT)
-    drive_law: DriveLawIn = Field(default="profile", description=DRIVE_LAW_TEXT)
-
-
-SCHEMAS: dict[str, type[OperationIn]] = {
-    "static": StaticOp,
-    "slewing": SlewingOp,
-    "luffing": LuffingOp,
-    "hoisting": HoistingOp,
-    "telescoping": TelescopingOp,
-    "driving": DrivingOp,
-}
-MODEL_TYPES: dict[str, Any] = {
-    "static": Static,
-    "slewing": Slewing,
-    "luffing": Luffing,
-    "hoisting": Hoisting,
-    "telescoping": Telescoping,
-    "driving": Driving,
-}
+MODEL_TYPES: dict[str, type[Any]] = {op.type: op for op in get_args(Operation)}
+SCHEMAS = {kind: _schema(op) for kind, op in MODEL_TYPES.items()}
+TYPES_TEXT = ", ".join(SCHEMAS)
+_TYPE_ERROR = f"Input should be an object whose type is one of: {TYPES_TEXT}"
 
 
 def _type_tag(value: Any) -> str | None:
@@ -195,26 +76,25 @@ def _type_tag(value: Any) -> str | None:
     return f"<{kind}>" if isinstance(kind, str) and kind in SCHEMAS else None
 
 
-TYPES_TEXT = ", ".join(SCHEMAS)
-AnyOperation = TypeAliasType(
-    "AnyOperation",
-    Annotated[
-        Annotated[StaticOp, Tag("<static>")]
-        | Annotated[SlewingOp, Tag("<slewing>")]
-        | Annotated[LuffingOp, Tag("<luffing>")]
-        | Annotated[HoistingOp, Tag("<hoisting>")]
-        | Annotated[TelescopingOp, Tag("<telescoping>")]
-        | Annotated[DrivingOp, Tag("<driving>")],
-        Discriminator(
-            _type_tag,
-            custom_error_type="operation_type",
-            custom_error_message=f"Input should be an object whose type is one of: {TYPES_TEXT}",
-            custom_error_context={"field": "type", "allowed": f"type one of: {TYPES_TEXT}"},
-        ),
-    ],
-)
-OperationInput = Annotated[
-    Annotated[AnyOperation, Tag("<one>")]
-    | Annotated[Annotated[list[AnyOperation], Items(1, 6, "an operation")], Tag("<many>")],
-    Discriminator(shape_tag({list: "<many>"}, "<one>")),
-]
+if TYPE_CHECKING:
+    OperationInput = OperationIn | list[OperationIn]
+else:
+    _ONE = Union[tuple(Annotated[s, Tag(f"<{k}>")] for k, s in SCHEMAS.items())]  # noqa: UP007
+    AnyOperation = TypeAliasType(
+        "AnyOperation",
+        Annotated[
+            _ONE,
+            Discriminator(
+                _type_tag,
+                custom_error_type="operation_type",
+                custom_error_message=_TYPE_ERROR,
+                custom_error_context={"field": "type", "allowed": f"type one of: {TYPES_TEXT}"},
+            ),
+        ],
+    )
+    _MANY = Items(inputs.OPERATIONS.lo, inputs.OPERATIONS.hi, "an operation")
+    OperationInput = Annotated[
+        Annotated[AnyOperation, Tag("<one>")]
+        | Annotated[Annotated[list[AnyOperation], _MANY], Tag("<many>")],
+        Discriminator(shape_tag({list: "<many>"}, "<one>")),
+    ]

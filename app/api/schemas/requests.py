@@ -1,9 +1,10 @@
 """Request bodies of ``/v1/max-load``, ``/v1/simulate`` and ``/v1/load-chart``; each converts
-itself into the model's types (``to_query``, ``to_run``) and into its normalised echo.
+itself into the model's types (``to_query``, ``to_scenario``, ``cells``) and into its echo.
+Meanings and bounds are the model's declarations (``model.inputs``, ``model.bounds``).
 
 The checks the model can make without simulating (validated range, variant, drive speeds, ramps
-and start times against the crane's data) run in ``to_query``, in the web process, so a bad
-input is refused before anything is queued; they raise the model's ``InputRangeError``.
+and start times against the crane's data) run here, in the web process, so a bad input is
+refused before anything is queued; they raise the model's ``InputRangeError``.
 """
 
 from __future__ import annotations
@@ -13,51 +14,39 @@ from typing import Annotated, Any
 
 from pydantic import AfterValidator, Field
 
-from app.api.schemas.fields import Bounded, Items, OneOf, StrictInput, distinct
+from app.api.schemas.fields import Bounded, Items, OneOf, StrictInput, described, distinct
 from app.api.schemas.ground import GroundIn
-from app.api.schemas.operations import TYPES_TEXT, Angle360, OperationIn, OperationInput
-from app.services.catalogue import CRANE_IDS, DEFAULT_CRANE, VARIANT_NAMES
-from model import bounds
+from app.api.schemas.operations import TYPES_TEXT, OperationIn, OperationInput
+from app.services.catalogue import CRANE_IDS, DEFAULT_CRANE, VARIANT_NAMES, band_schema
+from model import bounds as b
+from model import inputs as i
 from model.configuration import Configuration, SupportKind
-from model.crane import catalogue, get_crane
+from model.crane import get_crane
 from model.operations import Operation, profiles
 from model.types import HoistingClass, LiftQuery, Reserve, Scenario
 from model.validated_range import check_configuration
 from model.variants import get_variant
 
-Radius = Annotated[float, Bounded.of(bounds.RADIUS_M)]
-BoomLength = Annotated[float, Bounded.of(bounds.BOOM_LENGTH_M)]
-Load = Annotated[float, Bounded.of(bounds.LOAD_KG)]
-SlopeAngle = Annotated[float, Bounded.of(bounds.SLOPE)]
-SwayAngle = Annotated[float, Bounded.of(bounds.SWAY_DEG)]
-RADIUS_TEXT = f"Loaded radius (slewing axis to hook), {bounds.RADIUS_M}; must be reachable."
-BOOM_TEXT = (
-    f"Telescopic boom length, {bounds.BOOM_LENGTH_M} over the shipped cranes, within the "
-    "crane's own range (GET /v1/cranes/{id})."
-)
+Radius = Annotated[float, Bounded.of(b.RADIUS_M)]
+BoomLength = Annotated[float, Bounded.of(b.BOOM_LENGTH_M)]
+Load = Annotated[float, Bounded.of(b.LOAD_KG)]
+Slope = Annotated[float, Bounded.of(b.SLOPE)]
+Sway = Annotated[float, Bounded.of(b.SWAY_DEG)]
 
 
 class SlopeIn(StrictInput):
-    longitudinal_deg: SlopeAngle = Field(
-        default=0.0,
-        description=f"Ground slope along the carrier (paper alpha_1), {bounds.SLOPE}.",
-    )
-    transverse_deg: SlopeAngle = Field(
-        default=0.0,
-        description=f"Ground slope across the carrier (paper alpha_2), {bounds.SLOPE}.",
-    )
+    longitudinal_deg: Slope = described(i.SLOPE_ALONG, 0.0)
+    transverse_deg: Slope = described(i.SLOPE_ACROSS, 0.0)
 
 
 class ReserveIn(StrictInput):
     """Minimum support force kept: max(force_n, fraction_of_static x static force)."""
 
-    force_n: Annotated[float, Bounded.of(bounds.RESERVE_FORCE_N)] = Field(
-        default=0.0, description=f"Minimum force kept on every support, {bounds.RESERVE_FORCE_N}."
+    force_n: Annotated[float, Bounded.of(b.RESERVE_FORCE_N)] = described(
+        i.RESERVE_FORCE, Reserve.force_n
     )
-    fraction_of_static: Annotated[float, Bounded.of(bounds.RESERVE_FRACTION)] = Field(
-        default=0.0,
-        description="Minimum force kept, as a fraction of each support's static force, "
-        f"{bounds.RESERVE_FRACTION}.",
+    fraction_of_static: Annotated[float, Bounded.of(b.RESERVE_FRACTION)] = described(
+        i.RESERVE_FRACTION, Reserve.fraction_of_static
     )
 
 
@@ -67,7 +56,8 @@ class CommonIn(StrictInput):
     ground: GroundIn = Field(description="The ground under the supports.")
     operation: OperationInput = Field(
         description=f"The operation: one object with a `type` ({TYPES_TEXT}) and its "
-        "parameters, or a list of 1 to 6 of them performed together (at most one per drive).",
+        f"parameters, or a list of {i.OPERATIONS} of them performed together (at most one per "
+        "drive).",
     )
     crane: Annotated[str, OneOf(CRANE_IDS, "crane")] = Field(
         default=DEFAULT_CRANE, description="Crane id (GET /v1/cranes)."
@@ -83,14 +73,9 @@ class CommonIn(StrictInput):
     reserve: ReserveIn = Field(
         default_factory=ReserveIn, description="Support force to keep in reserve, N."
     )
-    slew_start_deg: Angle360 = Field(
-        default=0.0,
-        description=f"Slewing angle at the start, {bounds.SLEW_ANGLE_DEG} (0: boom over the rear).",
-    )
-    rope_length_m: Annotated[float, Bounded.of(bounds.ROPE_LENGTH_M)] | None = Field(
-        default=None,
-        description=f"Rope length, boom tip to load centre, {bounds.ROPE_LENGTH_M}; null: the "
-        "load centre 1.5 m above the ground.",
+    slew_start_deg: Annotated[float, Bounded.of(b.SLEW_ANGLE_DEG)] = described(i.SLEW_START, 0.0)
+    rope_length_m: Annotated[float, Bounded.of(b.ROPE_LENGTH_M)] | None = described(
+        i.ROPE_LENGTH, None
     )
 
     def operations_in(self) -> list[OperationIn]:
@@ -116,13 +101,7 @@ class CommonIn(StrictInput):
         profiles(self.operations(), config.crane)
         return config
 
-    def lift_query(
-        self,
-        radius_m: float,
-        boom_length_m: float,
-        envelope: bool,
-        planned_load_kg: float | None = None,
-    ) -> LiftQuery:
+    def lift_query(self, radius_m: float, boom_length_m: float, **more: Any) -> LiftQuery:
         return LiftQuery(
             config=self.configuration(),
             radius_m=radius_m,
@@ -139,8 +118,7 @@ class CommonIn(StrictInput):
                 else self.ground.allowable_bearing_kpa
             ),
             ground_ranges=self.ground.ranges(),
-            envelope=envelope,
-            planned_load_kg=planned_load_kg,
+            **more,
         )
 
     def echo(self) -> dict[str, Any]:
@@ -153,21 +131,15 @@ class CommonIn(StrictInput):
 
 
 class MaxLoadIn(CommonIn):
-    radius_m: Radius = Field(description=RADIUS_TEXT)
-    boom_length_m: BoomLength = Field(description=BOOM_TEXT)
+    radius_m: Radius = described(i.RADIUS)
+    boom_length_m: BoomLength = described(i.BOOM_LENGTH)
     envelope: bool = Field(
         default=True,
         strict=True,
         description="true: the answer is the minimum over the documented parameter bands "
         "(docs/model.md); false: the nominal parameter set only.",
     )
-
-    planned_load_kg: Load | None = Field(
-        default=None,
-        description="The load you mean to lift, kg: when ground bearing governs, the advised "
-        "mat area (mat_area_needed_m2) is for this load. null: for the lift-off limit.",
-    )
-
+    planned_load_kg: Load | None = described(i.PLANNED_LOAD, None)
     hoisting_class: HoistingClass = Field(
         default="HC2",
         description="EN 13001-2 hoisting class for phi_2 of a lift off the ground: HC1 (1.05 + "
@@ -175,47 +147,23 @@ class MaxLoadIn(CommonIn):
     )
 
     def to_query(self) -> LiftQuery:
-        query = self.lift_query(
-            self.radius_m, self.boom_length_m, self.envelope, self.planned_load_kg
+        return self.lift_query(
+            self.radius_m,
+            self.boom_length_m,
+            envelope=self.envelope,
+            planned_load_kg=self.planned_load_kg,
+            hoisting_class=self.hoisting_class,
         )
-        return replace(query, hoisting_class=self.hoisting_class)
-
-
-def _band_schema() -> dict[str, Any]:
-    """The banded parameters of the shipped cranes with their bands, for the OpenAPI."""
-    bands: dict[str, tuple[float, float]] = {}
-    for crane in catalogue().values():
-        for name, (lo, hi, _) in crane.bands.items():
-            old = bands.get(name, (lo, hi))
-            bands[name] = (min(lo, old[0]), max(hi, old[1]))
-    properties = {
-        name: {"type": "number", "minimum": lo, "maximum": hi}
-        for name, (lo, hi) in sorted(bands.items())
-    }
-    return {"properties": properties, "additionalProperties": False}
 
 
 class SimulateIn(CommonIn):
-    radius_m: Radius = Field(description=RADIUS_TEXT)
-    boom_length_m: BoomLength = Field(description=BOOM_TEXT)
-    load_kg: Load = Field(
-        description="Payload (the model adds the hook block), kg, 0 to the crane's rated "
-        f"capacity ({bounds.LOAD_KG.hi:g} kg over the shipped cranes)."
-    )
-    duration_s: Annotated[float, Bounded.of(bounds.DURATION_S)] | None = Field(
-        default=None,
-        description=f"Simulated time, {bounds.DURATION_S}; null: the motion plus a run-out of "
-        "one load-sway period (at least 5 s), the run-out the max-load search simulates before "
-        "its hold bound.",
-    )
-    initial_sway_deg: tuple[SwayAngle, SwayAngle] = Field(
-        default=(0.0, 0.0),
-        description=f"Initial load sway [in the luffing plane, across it], {bounds.SWAY_DEG} each.",
-    )
-    sample_interval_s: Annotated[float, Bounded.of(bounds.SAMPLE_INTERVAL_S)] = Field(
-        default=0.05,
-        description=f"Output sample interval, {bounds.SAMPLE_INTERVAL_S}; at most "
-        f"{bounds.MAX_SAMPLES} samples (duration / interval + 1) per answer.",
+    radius_m: Radius = described(i.RADIUS)
+    boom_length_m: BoomLength = described(i.BOOM_LENGTH)
+    load_kg: Load = described(i.LOAD)
+    duration_s: Annotated[float, Bounded.of(b.DURATION_S)] | None = described(i.DURATION, None)
+    initial_sway_deg: tuple[Sway, Sway] = described(i.SWAY, (0.0, 0.0))
+    sample_interval_s: Annotated[float, Bounded.of(b.SAMPLE_INTERVAL_S)] = described(
+        i.SAMPLE_INTERVAL, 0.05
     )
     parameters: dict[str, Annotated[float, Field(allow_inf_nan=False)]] = Field(
         default_factory=dict,
@@ -224,7 +172,7 @@ class SimulateIn(CommonIn):
         "(with its `compressibility_mn_per_m3` as the ground) to re-run the governing "
         "simulation. Each name must carry a band in the crane's parameter set "
         "(GET /v1/cranes/{id}) and its value lie inside it.",
-        json_schema_extra=_band_schema(),
+        json_schema_extra=band_schema(),
     )
 
     def to_scenario(self) -> Scenario:
@@ -245,18 +193,19 @@ class SimulateIn(CommonIn):
 
 
 Distinct = AfterValidator(distinct)
+UNIQUE: dict[str, Any] = {"uniqueItems": True}
 
 
 class LoadChartIn(CommonIn):
-    radii_m: Annotated[Annotated[list[Radius], Items.of(1, 12, bounds.RADIUS_M)], Distinct] = Field(
-        description=f"Radii, 1 to 12 distinct values, each {bounds.RADIUS_M.span}.",
-        json_schema_extra={"uniqueItems": True},
+    radii_m: Annotated[list[Radius], Items.of(i.RADII, b.RADIUS_M), Distinct] = Field(
+        description=f"Radii, {i.RADII} distinct values, each {b.RADIUS_M.span}.",
+        json_schema_extra=UNIQUE,
     )
     boom_lengths_m: Annotated[
-        Annotated[list[BoomLength], Items.of(1, 8, bounds.BOOM_LENGTH_M)], Distinct
+        list[BoomLength], Items.of(i.BOOM_LENGTHS, b.BOOM_LENGTH_M), Distinct
     ] = Field(
-        description=f"Boom lengths, 1 to 8 distinct values, each {bounds.BOOM_LENGTH_M.span}.",
-        json_schema_extra={"uniqueItems": True},
+        description=f"Boom lengths, {i.BOOM_LENGTHS} distinct values, each {b.BOOM_LENGTH_M.span}.",
+        json_schema_extra=UNIQUE,
     )
 
     def cells(self) -> list[tuple[LiftQuery, dict[str, Any]]]:
@@ -265,9 +214,9 @@ class LoadChartIn(CommonIn):
         common = {k: v for k, v in self.echo().items() if k not in ("radii_m", "boom_lengths_m")}
         return [
             (
-                replace(first, radius_m=r, boom_length_m=b),
-                {**common, "radius_m": r, "boom_length_m": b, "envelope": True},
+                replace(first, radius_m=r, boom_length_m=bl),
+                {**common, "radius_m": r, "boom_length_m": bl, "envelope": True},
             )
-            for b in self.boom_lengths_m
+            for bl in self.boom_lengths_m
             for r in self.radii_m
         ]

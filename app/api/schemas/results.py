@@ -7,7 +7,6 @@ from typing import Any, Literal
 from pydantic import BaseModel, Field
 
 from app.api.schemas.answers import (
-    PER_SUPPORT,
     POSITION,
     Answer,
     SupportId,
@@ -15,6 +14,7 @@ from app.api.schemas.answers import (
     Versions,
     position,
 )
+from model.inputs import PER_SUPPORT
 from model.types import Limit
 
 
