@@ -5,6 +5,7 @@ The document is walked, so a bound written in a schema and not in the model fail
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
@@ -141,3 +142,28 @@ def test_the_default_rope_is_the_one_described() -> None:
 
     assert statics.LOAD_CLEARANCE_M == bounds.LOAD_CLEARANCE_M
     assert f"{bounds.LOAD_CLEARANCE_M:g} m above the ground" in str(inputs.ROPE_LENGTH)
+
+
+def test_every_answer_field_has_its_meaning_declared() -> None:
+    """Each field of the model's answer types is described once (model.meanings), and the
+    response schema's description is that text."""
+    from app.api.schemas.answers import MaxLoadOut
+    from app.api.schemas.capacity import CapacityAroundOut
+    from model import capacity_types, meanings, types
+
+    declared = {
+        types.MaxLoadAnswer: meanings.MAX_LOAD,
+        types.StaticLimits: meanings.STATIC_LIMITS,
+        types.EnvelopeCase: meanings.ENVELOPE_CASE,
+        types.CaseAnswer: meanings.CASE,
+        capacity_types.AngleLoad: meanings.ANGLE_LOAD,
+        capacity_types.MotionSample: meanings.MOTION_SAMPLE,
+        capacity_types.CapacityAround: meanings.CAPACITY_AROUND,
+    }
+    internal = {"emergency_stop_s"}  # not in the response (the case's brake time is internal)
+    for kind, texts in declared.items():
+        names = {f.name for f in dataclasses.fields(kind)} - internal
+        assert names <= set(texts), f"{kind.__name__}: no meaning for {names - set(texts)}"
+    assert MaxLoadOut.model_fields["max_load_kg"].description == meanings.MAX_LOAD["max_load_kg"]
+    motion = CapacityAroundOut.model_fields["motion"].description
+    assert motion == meanings.CAPACITY_AROUND["motion"]

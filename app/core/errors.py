@@ -12,6 +12,7 @@ from __future__ import annotations
 import logging
 import re
 from collections.abc import Mapping
+from http import HTTPStatus
 from typing import Any
 
 from fastapi import FastAPI, Request
@@ -26,19 +27,18 @@ from model.errors import CraneModelError, InputRangeError, IntegrationError
 log = logging.getLogger("app.errors")
 
 _BODY_PARSE_DETAIL = "There was an error parsing the body"
-_HTTP_CODES = {
-    400: "bad_request",
-    401: "unauthorized",
-    403: "forbidden",
-    404: "not_found",
-    405: "method_not_allowed",
-    406: "not_acceptable",
-    408: "request_timeout",
-    409: "conflict",
-    413: "payload_too_large",
-    415: "unsupported_media_type",
-    429: "too_many_requests",
-}
+# the named statuses' codes: their HTTP phrase in snake case (413: the older name)
+_NAMED = {400, 401, 403, 404, 405, 406, 408, 409, 415, 429}
+
+
+def _code(status: int) -> str:
+    if status == 413:
+        return "payload_too_large"
+    return (
+        HTTPStatus(status).phrase.lower().replace(" ", "_")
+        if status in _NAMED
+        else f"http_{status}"
+    )
 
 
 def error_response(
@@ -117,7 +117,7 @@ async def _http(request: Request, exc: Exception) -> JSONResponse:
             "allowed": "a UTF-8 encoded JSON object",
         }
         return error_response(request, 422, "invalid_input", [item])
-    code = _HTTP_CODES.get(exc.status_code, f"http_{exc.status_code}")
+    code = _code(exc.status_code)
     headers = dict(exc.headers or {})
     if exc.status_code == 405:  # Starlette's Allow names the first route at the path only
         headers["Allow"] = _allowed(request) or headers.get("Allow", "")

@@ -4,58 +4,33 @@ job outlives the process; at start-up the jobs a previous process left unfinishe
 
 from __future__ import annotations
 
+from dataclasses import fields
 from datetime import UTC, datetime
 
-from sqlalchemy import delete, select, update
+from sqlalchemy import delete, update
 from sqlalchemy.orm import Session
 
 from app.core.jobs import INTERRUPTED, UNFINISHED, Job
 from app.db.database import Database
 from app.db.tables import JobRow
 
-
-def _dt(value: float | None) -> datetime | None:
-    return None if value is None else datetime.fromtimestamp(value, tz=UTC)
-
-
-def _ts(value: datetime | None) -> float | None:
-    return None if value is None else value.timestamp()
+_TIMES = ("created_at", "started_at", "finished_at")  # Unix seconds in a Job, UTC in a row
 
 
 def to_row(job: Job) -> JobRow:
-    created = _dt(job.created_at)
-    assert created is not None
-    return JobRow(
-        id=job.id,
-        kind=job.kind,
-        status=job.status,
-        total=job.total,
-        done=job.done,
-        created_at=created,
-        started_at=_dt(job.started_at),
-        finished_at=_dt(job.finished_at),
-        api_key_id=job.api_key_id,
-        request=job.request,
-        result=job.result,
-        error=job.error,
-    )
+    values = {f.name: getattr(job, f.name) for f in fields(Job)}
+    for name in _TIMES:
+        at = values[name]
+        values[name] = None if at is None else datetime.fromtimestamp(at, tz=UTC)
+    return JobRow(**values)
 
 
 def to_job(row: JobRow) -> Job:
-    return Job(
-        id=row.id,
-        kind=row.kind,
-        total=row.total,
-        done=row.done,
-        status=row.status,  # type: ignore[arg-type]
-        result=row.result,
-        error=row.error,
-        created_at=row.created_at.timestamp(),
-        started_at=_ts(row.started_at),
-        finished_at=_ts(row.finished_at),
-        request=row.request,
-        api_key_id=row.api_key_id,
-    )
+    values = {f.name: getattr(row, f.name) for f in fields(Job)}
+    for name in _TIMES:
+        at = values[name]
+        values[name] = None if at is None else at.timestamp()
+    return Job(**values)
 
 
 class JobRecords:
@@ -99,7 +74,3 @@ class JobRecords:
             return int(session.execute(statement).rowcount or 0)  # type: ignore[attr-defined]
 
         return self.db.run(remove)
-
-
-def unfinished_ids(session: Session) -> list[str]:
-    return list(session.scalars(select(JobRow.id).where(JobRow.status.in_(UNFINISHED))))

@@ -96,7 +96,7 @@
   chartCorner: "Ausleger ↓ / Ausladung →", chartCaption: "Zulässige Last ({unit}) nach Auslegerlänge (Zeilen) und Ausladung (Spalten); unter jedem Wert: was sie begrenzt",
   chartFor: "auf {sup} · Boden: {ground} · {op}{from}{s}°",
   chartNote: "Abgerundet. Abheben Sn: diese Stütze hebt zuerst ab; Boden Sn: die Bodenpressung darunter erreicht die zulässige; Festigkeit: das Tragwerk des Krans; Tragfähigkeit: die Nenntragfähigkeit; –: kein Wert.",
-  cNone: "nicht erreichbar", cNoValue: "kein Wert", cLiftOff: "Abheben", cGround: "Boden", cStructure: "Festigkeit", cCapacity: "Tragfähigkeit", cHoist: "Hubwerksbeiwert",
+  cNoValue: "kein Wert", cLiftOff: "Abheben", cGround: "Boden", cStructure: "Festigkeit", cCapacity: "Tragfähigkeit", cHoist: "Hubwerksbeiwert",
   cRange: "validierter Bereich", cUnstable: "instabil", cOther: "sonstige",
   errToBelow: "Das Ende darf nicht unter dem Anfang liegen.", errStep: "Bitte einen Schritt größer als 0 eingeben.",
   errTooMany: "Das ergibt {n} Werte; höchstens {max}: einen größeren Schritt wählen.",

@@ -95,7 +95,7 @@
   chartCorner: "Boom ↓ / radius →", chartCaption: "Permitted load ({unit}) by boom length (rows) and radius (columns); under each value: what limits it",
   chartFor: "on {sup} · ground: {ground} · {op}{from}{s}°",
   chartNote: "Rounded down. lift-off Sn: that outrigger lifts off first; ground Sn: the pressure under it reaches the allowable; strength: the crane's structure; capacity: the rated capacity; –: no value.",
-  cNone: "not reachable", cNoValue: "no value", cLiftOff: "lift-off", cGround: "ground", cStructure: "strength", cCapacity: "capacity", cHoist: "hoisting factor",
+  cNoValue: "no value", cLiftOff: "lift-off", cGround: "ground", cStructure: "strength", cCapacity: "capacity", cHoist: "hoisting factor",
   cRange: "validated range", cUnstable: "unstable", cOther: "other",
   errToBelow: "The end must not be below the start.", errStep: "Enter a step above 0.", errTooMany: "That makes {n} values; at most {max}: use a larger step.",
   chartFormFirst: "Correct the form above first: the chart is for its ground and operation.", jobEnded: "The chart job ended: {s}.", chartCancelled: "Chart cancelled.",

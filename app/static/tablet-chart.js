@@ -28,7 +28,7 @@ function chartRequest(errs) {
 }
 
 function cellHtml(c) {
-  if (c.max_load_kg == null) return "<td class='none' title='" + esc(c.error || "") + "'><b>–</b><span>" + esc(T(/reach/.test(c.error || "") ? "cNone" : "cNoValue")) + "</span></td>";
+  if (c.max_load_kg == null) return "<td class='none'><b>–</b><span>" + esc(T("cNoValue")) + "</span></td>"; // why: under the table, in the core's words
   const sup = c.governing_support && ["lift-off", "ground-bearing", "unstable"].includes(c.limit) ? " " + c.governing_support : "";
   return "<td" + (c.limit === "ground-bearing" ? " class='gb'" : "") + " data-kg='" + c.max_load_kg + "' data-limit='" + esc(c.limit) + "'><b>" +
     esc(L(c.max_load_kg)) + "</b><span>" + esc(T(LIMIT_KEYS[c.limit] || "cOther") + sup) + "</span></td>";
@@ -42,9 +42,17 @@ function showChart() {
   $("chart-table").innerHTML = "<p class='for' id='chart-for'><b>" + esc(T("for")) + "</b> " + esc(T("chartFor", { sup: T("on_" + sup), ground, op: ops.map(opWords).join(" + "),
     from: T(ops.every((o) => !OPS[o.type]) ? "boomAt" : "fromBoomAt"), s: fmt((d.inputs || chart.req).slew_start_deg ?? 0, 1) })) +
     "</p><p class='lbl' id='chart-cap'>" + esc(T("chartCaption", { unit: kgUnit ? "kg" : "t" })) + "</p><div class='scroll' role='region' tabindex='0' aria-labelledby='chart-cap'>" +
-    "<table aria-labelledby='chart-cap'><thead>" + head + "</thead><tbody>" + rows + "</tbody></table></div><p class='muted'>" + esc(T("chartNote")) + "</p>";
+    "<table aria-labelledby='chart-cap'><thead>" + head + "</thead><tbody>" + rows + "</tbody></table></div><p class='muted'>" + esc(T("chartNote")) + "</p>" + coreNotes(d);
   $("chart-meta").textContent = stamp(d.versions || {}).concat(d.advice_id ? [T("pAdvice") + ": " + d.advice_id] : []).join(" · ");
   $("chart").classList.add("has-chart"); $("chart").classList.remove("stale"); $("chart-stale").hidden = true; $("chart-print").hidden = false;
+}
+
+function coreNotes(d) { // each reason a cell has no value, with its cells (boom / radius): the core's English, not guessed at
+  const why = new Map();
+  d.cells.filter((c) => c.max_load_kg == null && c.error).forEach((c) => why.set(c.error, (why.get(c.error) || []).concat(fmt(c.boom_length_m) + " m / " + fmt(c.radius_m) + " m")));
+  if (!why.size) return "";
+  return "<p class='lbl'>" + esc(T("chartCoreNotes")) + "</p><ul id='chart-core'>" + [...why].map(([e, at]) => "<li>" + esc(T("chartCorner").replace(/ [↓→]/g, "") + ": " + at.join(", ")) +
+    " — <span lang='en'>" + esc(e) + "</span></li>").join("") + "</ul>";
 }
 
 function progress(done, total) {
@@ -70,12 +78,15 @@ async function poll(id, mine) { // until the job ends or is cancelled here
   while (chartJob === mine) {
     const r = await api("jobs/" + id);
     if (chartJob !== mine) return;
-    if (!r.ok) { chartJob = null; chartFailed(detailText(r)); return; }
+    if (!r.ok) { chartJob = null; chartFailed(failureWords(r)); return; }
     progress(r.data.progress.done, r.data.progress.total);
     if (r.data.status === "done" || r.data.status === "done_with_errors") {
       chartJob = null; chart = { data: r.data.result, req: mine.req }; chartBusy(false); showChart(); return;
     }
-    if (!["queued", "running"].includes(r.data.status)) { chartJob = null; chartFailed(T("jobEnded", { s: r.data.status })); return; }
+    if (!["queued", "running"].includes(r.data.status)) {
+      const e = r.data.error || {}, why = typeof e.detail === "string" ? " " + core(e.detail) : "";
+      chartJob = null; chartFailed({ h: esc(T("jobEnded", { s: T("job_" + r.data.status) })) + why }); return;
+    }
     await new Promise((ok) => setTimeout(ok, POLL_MS));
   }
 }
@@ -98,7 +109,7 @@ async function makeChart() {
     if (r.ok) { progress(r.data.cells.length, r.data.cells.length); chart = { data: r.data, req: body }; chartBusy(false); showChart(); return; }
     if (r.data && Array.isArray(r.data.detail)) { chartBusy(false); const list = r.data.detail.map(chartField);
       showErrors(list, [], list.every(([id]) => id && $("chart").contains($(id))) ? $("chart-err") : undefined); return; }
-    chartFailed(detailText(r) + " (HTTP " + r.status + ").");
+    chartFailed(failureWords(r));
   } catch (e) {
     if (chartJob === mine) chartJob = null;
     chartFailed(T("noService"));

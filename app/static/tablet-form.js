@@ -119,8 +119,8 @@ function fieldFor(path) { // API field path (body.operation[1].ramp_s or operati
     id = k === "load_on_ground" && !two ? "onground" : "op" + n;
   }
   if (!id && /^operation/.test(f)) id = "op";
-  const n = NAMES[id] || [null, ""];
-  return [id, n[0] ? T(n[0]) : f, n[1], n[2] || 1];
+  const nm = NAMES[id] || [null, ""];
+  return [id, nm[0] ? T(nm[0]) : f, nm[1], nm[2] || 1];
 }
 
 const NUMBER = "(-?\\d+(?:\\.\\d+)?(?:e[+-]?\\d+)?)";

@@ -1,12 +1,13 @@
 "use strict";
-// The top view: carrier, tyres, outrigger pads, counterweight and boom drawn from the crane's
-// parameter set (GET v1/cranes/{id}), front at the top, metres as SVG units; and the capacity
-// around the crane as a polar band over it.
+// The top view drawn only from the crane's data (GET v1/cranes/{id}): outrigger pads (and the mats
+// of the form), tyre contact patches on their axles, the slewing centre, the boom foot and the
+// counterweight, front at the top, metres as SVG units, with a scale bar. The data has no body
+// outline of the carrier, so none is drawn. The capacity around the crane as a polar band over it.
 let crane; // { id, p: { name: value } } from the API; undefined while loading, null if not available
-let around = null, aroundCtrl = null;
+let around = null, aroundCtrl = null, bandR = [1, 5.6]; // bandR: the capacity band's radii in the drawing, set by draw()
 const dir = (deg, r) => [r * Math.sin(deg * Math.PI / 180), r * Math.cos(deg * Math.PI / 180)]; // slew 0 = over the rear (+y), + = anticlockwise from above
 const n3 = (v) => v.toFixed(3);
-const CAB_M = 1.7, TAIL_M = 1.3, TYRE_W_M = 0.45; // drawing only: the parameter set has axles, not the body outline
+const RING_M = 0.45; // the marker ring around each support: a drawing size (a pad of 0.4 m would be a dot), not the pad
 
 function supports(sup) { // [x, y] of S0-S3 in metres: x to the right, y towards the rear
   const p = crane.p, k = sup === "tyres" ? "tyre" : "outrigger";
@@ -14,54 +15,69 @@ function supports(sup) { // [x, y] of S0-S3 in metres: x to the right, y towards
   return [[-ft / 2, -fd], [-rt / 2, rd], [rt / 2, rd], [ft / 2, -fd]];
 }
 
-function carrier() { // body around the axles, the tyres at their tracks, the cab in front
-  const p = crane.p, half = Math.max(p.tyre_front_track_m, p.tyre_rear_track_m) / 2 + TYRE_W_M / 2;
-  const top = -p.tyre_front_distance_m - CAB_M, bottom = p.tyre_rear_distance_m + TAIL_M;
-  let s = "<rect id='carrier' x='" + n3(-half) + "' y='" + n3(top) + "' width='" + n3(2 * half) + "' height='" + n3(bottom - top) +
-    "' rx='0.3' fill='#d5dbe1' stroke='#333' stroke-width='0.06'/><rect x='" + n3(-half) + "' y='" + n3(top) + "' width='" + n3(2 * half) +
-    "' height='1.5' fill='#9fb0c0' stroke='#333' stroke-width='0.06'/>";
-  supports("tyres").forEach(([x, y]) => {
-    s += "<rect class='tyre' x='" + n3(x - TYRE_W_M / 2) + "' y='" + n3(y - 0.5) + "' width='" + TYRE_W_M + "' height='1' rx='0.1' fill='#333'/>";
+function chassis(sup, matSide) { // what the data gives: axles with their contact patches, the support base, pads with their mats
+  const p = crane.p, T4 = supports("tyres"), P = supports(sup);
+  let s = "<polygon id='support-base' points='" + P.map((q) => q.map(n3).join(",")).join(" ") + "' fill='none' stroke='#555' stroke-width='0.05' stroke-dasharray='0.2 0.12'/>";
+  [[0, 3], [1, 2]].forEach(([a, b]) => { s += "<line class='axle' x1='" + n3(T4[a][0]) + "' y1='" + n3(T4[a][1]) + "' x2='" + n3(T4[b][0]) + "' y2='" + n3(T4[b][1]) + "' stroke='#333' stroke-width='0.1'/>"; });
+  T4.forEach(([x, y], i) => { // a square of the tyre's contact area (its shape is not in the data, its area is)
+    const side = Math.sqrt(p[i === 0 || i === 3 ? "tyre_front_contact_area_m2" : "tyre_rear_contact_area_m2"] || 0);
+    if (side > 0) s += "<rect class='tyre' x='" + n3(x - side / 2) + "' y='" + n3(y - side / 2) + "' width='" + n3(side) + "' height='" + n3(side) + "' fill='#333'/>";
   });
-  return { s, top, bottom };
+  if (sup !== "tyres") P.forEach(([x, y]) => {
+    s += "<line class='beam' x1='0' y1='" + n3(y) + "' x2='" + n3(x) + "' y2='" + n3(y) + "' stroke='#333' stroke-width='0.12'/>";
+    if (matSide) s += "<rect class='mat' x='" + n3(x - matSide / 2) + "' y='" + n3(y - matSide / 2) + "' width='" + n3(matSide) + "' height='" + n3(matSide) + "' fill='#c9a66b' stroke='#6b4500' stroke-width='0.04'/>";
+    s += "<circle class='pad' cx='" + n3(x) + "' cy='" + n3(y) + "' r='" + n3(p.outrigger_pad_diameter_m / 2) + "' fill='#111'/>";
+  });
+  return s;
 }
 
-function draw() { // front at the top; the boom's foot and the counterweight where the parameter set puts them
+function scaleBar(H) { // 1, 2 or 5 m, about a fifth of the drawing's width
+  const m = [1, 2, 5].reduce((b, v) => (Math.abs(v - 0.4 * H) < Math.abs(b - 0.4 * H) ? v : b)), x0 = -H + 0.3, y = H - 0.35;
+  return "<g id='scale-bar' data-m='" + m + "'><line x1='" + n3(x0) + "' y1='" + n3(y) + "' x2='" + n3(x0 + m) + "' y2='" + n3(y) + "' stroke='#111' stroke-width='0.1'/>" +
+    [x0, x0 + m].map((x) => "<line x1='" + n3(x) + "' y1='" + n3(y - 0.2) + "' x2='" + n3(x) + "' y2='" + n3(y + 0.2) + "' stroke='#111' stroke-width='0.08'/>").join("") +
+    "<text x='" + n3(x0 + m / 2) + "' y='" + n3(y - 0.3) + "' text-anchor='middle' font-size='0.5' fill='#111'>" + esc(T("scaleBar", { m: fmt(m) })) + "</text></g>";
+}
+
+function draw() { // front at the top, the slewing centre at 0,0; the drawing fits the crane's data, not the other way round
   if (!crane) { $("view").innerHTML = crane === null ? "<p class='muted'>" + esc(T("noGeometry")) + "</p>" : ""; return; }
   const errs = [], sup = $("support").value, type = $("op").value, p = crane.p;
   const th0 = parse("slew0", errs) || 0, amt = type === "slewing" ? (parse("amount", errs) || 0) * Number($("dir").value) : 0;
   const cur = answer && !$("out").classList.contains("stale") ? answer.a : null, gov = cur && HIGHLIGHT.includes(cur.limit) ? supIndex(cur) : -1;
-  const P = supports(sup), body = carrier(), radius = parse("radius", errs);
+  const P = supports(sup), radius = parse("radius", errs), side = sup !== "tyres" && $("mats").value === "square" ? parse("matside", errs) : null;
+  const back = p.boom_foot_behind_axis_m + p.counterweight_behind_foot_m;
+  const ext = Math.max(back, ...supports("tyres").concat(supports("outriggers")).flat().map(Math.abs)), H = Math.max(ext + 2.6, 6);
+  bandR = [1.0, H - 1.2]; // the capacity band's inner and outer radius in the drawing (a load scale, not metres)
   const title = T("viewTitle", { d: fmt(th0, 0) }) + (amt ? T("viewSlewing", { d: fmt(Math.abs(amt), 0), dir: T(amt > 0 ? "dir_slewing_p" : "dir_slewing_n") }) : "") +
     (gov >= 0 ? T("viewGov", { pad: pad(gov, sup) }) : "");
-  let s = "<svg viewBox='-7 -7.2 14 14.4' role='img' aria-labelledby='view-t'><title id='view-t'>" + esc(title) + "</title>" + body.s +
-    "<text x='0' y='" + n3(Math.min(body.top - 0.5, -6.4)) + "' text-anchor='middle' font-size='0.6' font-weight='700' fill='#111'>" + esc(T("front")) + "</text>" +
-    "<text x='0' y='6.9' text-anchor='middle' font-size='0.6' font-weight='700' fill='#111'>" + esc(T("rear")) + "</text>";
+  let s = "<svg id='top-view' viewBox='" + [-H, -H - 0.2, 2 * H, 2 * H + 0.4].map(n3).join(" ") + "' role='img' aria-labelledby='view-t'><title id='view-t'>" + esc(title) + "</title>" +
+    chassis(sup, side > 0 ? side : null) + "<text x='0' y='" + n3(-H + 0.5) + "' text-anchor='middle' font-size='0.6' font-weight='700' fill='#111'>" + esc(T("front")) + "</text>" +
+    "<text x='0' y='" + n3(H + 0.05) + "' text-anchor='middle' font-size='0.6' font-weight='700' fill='#111'>" + esc(T("rear")) + "</text>" + scaleBar(H);
   if (cur) s += band();
   P.forEach(([x, y], i) => {
-    const hot = i === gov, lx = x < 0 ? -6.9 : 6.9, ly = y < 0 ? y - 1.2 : y + 1.1;
+    const hot = i === gov, lx = x < 0 ? -H + 0.1 : H - 0.1, ly = y < 0 ? y - 1.2 : y + 1.1;
     const f = cur && (cur.min_support_force_n || [])[i] != null ? T("minForce", { f: kN(cur.min_support_force_n[i]) }) : "";
-    const beam = sup === "tyres" ? "" : "<line x1='0' y1='" + n3(y) + "' x2='" + n3(x) + "' y2='" + n3(y) + "' stroke='#333' stroke-width='0.15'/>";
-    s += beam + "<circle cx='" + n3(x) + "' cy='" + n3(y) + "' r='0.45' fill='" + (hot ? "#b00020" : "#fff") + "' stroke='" + (hot ? "#b00020" : "#111") +
-      "' stroke-width='0.12'/><text x='" + lx + "' y='" + n3(ly) + "' font-size='0.5' text-anchor='" + (x < 0 ? "start" : "end") + "' fill='" + (hot ? "#b00020" : "#111") +
-      "' font-weight='" + (hot ? 800 : 600) + "'><tspan x='" + lx + "'>S" + i + " " + esc(posName(i)) + "</tspan>" +
-      (f ? "<tspan x='" + lx + "' dy='0.6'>" + esc(f) + "</tspan>" : "") + (f && hot ? "<tspan x='" + lx + "' dy='0.6'>" + esc(T("governs")) + "</tspan>" : "") + "</text>";
+    s += "<circle class='sup' cx='" + n3(x) + "' cy='" + n3(y) + "' r='" + RING_M + "' fill='none' stroke='" + (hot ? "#b00020" : "#111") + "' stroke-width='" + (hot ? 0.2 : 0.08) +
+      "'/><text x='" + n3(lx) + "' y='" + n3(ly) + "' font-size='0.5' text-anchor='" + (x < 0 ? "start" : "end") + "' fill='" + (hot ? "#b00020" : "#111") +
+      "' font-weight='" + (hot ? 800 : 600) + "'><tspan x='" + n3(lx) + "'>S" + i + " " + esc(posName(i)) + "</tspan>" +
+      (f ? "<tspan x='" + n3(lx) + "' dy='0.6'>" + esc(f) + "</tspan>" : "") + (f && hot ? "<tspan x='" + n3(lx) + "' dy='0.6'>" + esc(T("governs")) + "</tspan>" : "") + "</text>";
   });
-  const back = p.boom_foot_behind_axis_m + p.counterweight_behind_foot_m, [kx, ky] = dir(th0 + 180, back), [fx, fy] = dir(th0 + 180, p.boom_foot_behind_axis_m);
-  s += "<circle id='counterweight' cx='" + n3(kx) + "' cy='" + n3(ky) + "' r='0.6' fill='#555' stroke='#111' stroke-width='0.06'/>";
-  const R = 3.6, n = Math.max(2, Math.ceil(Math.abs(amt) / 5)), pts = [];
+  const [kx, ky] = dir(th0 + 180, back), [fx, fy] = dir(th0 + 180, p.boom_foot_behind_axis_m);
+  s += "<circle id='counterweight' cx='" + n3(kx) + "' cy='" + n3(ky) + "' r='0.3' fill='#555' stroke='#111' stroke-width='0.06'/>";
+  const R = Math.min(3.6, H - 2), n = Math.max(2, Math.ceil(Math.abs(amt) / 5)), pts = [];
   for (let k = 0; k <= n; k++) pts.push(dir(th0 + amt * k / n, R).map(n3).join(","));
   if (amt) {
     const [ex, ey] = dir(th0 + amt, R), [tx, ty] = dir(th0 + amt + 90 * Math.sign(amt), 0.6), [nx, ny] = dir(th0 + amt, 0.35);
     s += "<polyline points='" + pts.join(" ") + "' fill='none' stroke='#0b5cad' stroke-width='0.14' stroke-dasharray='0.3 0.15'/><polygon fill='#0b5cad' points='" +
       [[ex + tx, ey + ty], [ex + nx, ey + ny], [ex - nx, ey - ny]].map((q) => q.map(n3).join(",")).join(" ") + "'/>";
   }
-  const reach = Math.min(radius || 5.3, 5.3), [bx, by] = dir(th0, reach); // to the hook's radius, cut short of the labels
+  const edge = H - 1.3, r = radius > 0 ? radius : null, reach = Math.min(r || edge, edge), [bx, by] = dir(th0, reach); // to the hook, or to the drawing's edge
   s += "<line x1='" + n3(fx) + "' y1='" + n3(fy) + "' x2='" + n3(bx) + "' y2='" + n3(by) + "' stroke='#e0a100' stroke-width='0.5' stroke-linecap='round'/>" +
-    "<line id='boom-line' x1='" + n3(fx) + "' y1='" + n3(fy) + "' x2='" + n3(bx) + "' y2='" + n3(by) + "' stroke='#111' stroke-width='0.08'/><circle r='0.55' fill='#111'/>" +
-    "<text x='" + (bx * 1.1).toFixed(2) + "' y='" + (by * 1.1 + 0.2).toFixed(2) + "' font-size='0.5' text-anchor='middle' fill='#111' font-weight='700'>" +
-    esc(T("boomWord")) + "</text></svg>";
-  $("view").innerHTML = "<p class='lbl'>" + esc(T("topView")) + "</p>" + s + (cur && cur.max_load_kg > 0 ? aroundText() : "");
+    "<line id='boom-line' x1='" + n3(fx) + "' y1='" + n3(fy) + "' x2='" + n3(bx) + "' y2='" + n3(by) + "' stroke='#111' stroke-width='0.08'/>" +
+    (r && r <= edge ? "<circle id='hook' cx='" + n3(bx) + "' cy='" + n3(by) + "' r='0.2' fill='#111'/>" : "") +
+    "<path id='centre' d='M-0.35 0H0.35M0 -0.35V0.35' stroke='#111' stroke-width='0.1'/><circle r='0.15' fill='none' stroke='#111' stroke-width='0.06'/>" +
+    "<text x='" + n3(bx * (1 + 0.7 / reach)) + "' y='" + n3(by * (1 + 0.7 / reach) + 0.2) + "' font-size='0.5' text-anchor='middle' fill='#111' font-weight='700'>" +
+    esc(r ? T("boomTo", { r: fmt(r) }) : T("boomWord")) + "</text></svg>";
+  $("view").innerHTML = "<p class='lbl'>" + esc(T("topView")) + "</p>" + s + "<p class='muted' id='view-note'>" + esc(T("viewData")) + "</p>" + (cur && cur.max_load_kg > 0 ? aroundText() : "");
 }
 
 async function loadCrane() { // the first crane of the catalogue and its parameter set
@@ -82,7 +98,8 @@ async function loadAround(body) {
   aroundCtrl = mine; around = { pending: true }; draw();
   try {
     const r = await api("capacity-around", { ...body, motion_step_deg: 30 }, mine.signal);
-    around = r.ok ? r.data : { error: detailText(r) };
+    around = r.ok ? r.data : { error: r.data && Array.isArray(r.data.detail) && r.data.detail.length
+      ? msgHtml(plain(r.data.detail[0], ...fieldFor(r.data.detail[0].field).slice(1))) : msgHtml(failureWords(r)) }; // html
   } catch (e) {
     around = e.name === "AbortError" ? null : { error: T("noService") };
   }
@@ -90,15 +107,16 @@ async function loadAround(body) {
   draw();
 }
 
-function polar(points, top) { // capacity as the distance from the slewing axis: 1.2 (none) to 5.6 (top)
-  return points.map((q) => dir(q.slew_deg, 1.2 + 4.4 * Math.min(q.max_load_kg, top) / top).map(n3).join(",")).join(" ");
+function polar(points, top) { // capacity as the distance from the slewing axis: bandR[0] (none) to bandR[1] (top)
+  return points.map((q) => dir(q.slew_deg, polarR(q.max_load_kg, top)).map(n3).join(",")).join(" ");
 }
+const polarR = (kg, top) => bandR[0] + (bandR[1] - bandR[0]) * Math.min(kg, top) / top;
 
 function band() {
   if (!around || !around.motion_band) return "";
   const top = Math.max(...around.static_hold.map((q) => Math.min(q.max_load_kg, around.capacity_kg)), 1);
   const low = around.motion_band.reduce((m, q) => (q.max_load_kg < m.max_load_kg ? q : m));
-  const [mx, my] = dir(low.slew_deg, 1.2 + 4.4 * low.max_load_kg / top);
+  const [mx, my] = dir(low.slew_deg, polarR(low.max_load_kg, top));
   return "<polygon id='band-static' points='" + polar(around.static_hold, top) + "' fill='none' stroke='#555' stroke-width='0.06' stroke-dasharray='0.25 0.15'/>" +
     "<polygon id='band-motion' points='" + polar(around.motion_band, top) + "' fill='#0b5cad' fill-opacity='0.2' stroke='#0b5cad' stroke-width='0.1'/>" +
     "<polygon id='band-min' fill='#b00020' points='" + [[0, -0.3], [0.3, 0], [0, 0.3], [-0.3, 0]].map(([x, y]) => n3(mx + x) + "," + n3(my + y)).join(" ") + "'/>";
@@ -107,12 +125,12 @@ function band() {
 function aroundText() { // on request: a search per sampled angle, seconds of computation
   if (!around) return "<button type='button' id='around-btn' class='tog'>" + esc(T("aroundBtn")) + "</button>";
   if (around.pending) return "<p class='muted' id='around'>" + esc(T("aroundBusy")) + "</p>";
-  if (around.error) return "<p class='muted' id='around'>" + esc(T("aroundNone", { why: around.error })) + "</p>";
+  if (around.error) return "<p class='muted' id='around'>" + esc(T("aroundNone", { why: "\u0000" })).replace("\u0000", around.error) + "</p>";
   const at = (deg) => around.motion_band.find((q) => Math.abs(q.slew_deg - deg) < 1e-6);
   const low = around.motion_band.reduce((m, q) => (q.max_load_kg < m.max_load_kg ? q : m)), smin = around.static_minimum;
   const sides = [[0, "sideRear"], [90, "sideRight"], [180, "sideFront"], [270, "sideLeft"]].filter(([d]) => at(d)).map(([d, k]) => T(k) + " " + L(at(d).max_load_kg)).join(", ");
   return "<p class='lbl' id='around-h'>" + esc(T("aroundH")) + "</p><p id='around'><span class='key'></span>" +
     T("aroundMotion", { kg: "<b>" + esc(L(low.max_load_kg)) + "</b>", where: esc(T(around.angle_is_slew_start ? "whereStart" : "whereBoom")), d: fmt(low.slew_deg, 0) }) +
     esc(sides) + ".<br><span class='key static'></span>" + esc(T("aroundStatic", { kg: L(smin.max_load_kg), d: fmt(smin.slew_deg, 0) })) + "</p><p class='muted'>" +
-    esc(T("aroundNote", { step: fmt(around.motion_step_deg, 0), n: around.motion.length })) + (around.warnings || []).map((w) => " " + esc(w)).join("") + "</p>";
+    esc(T("aroundNote", { step: fmt(around.motion_step_deg, 0), n: around.motion.length })) + (around.warnings || []).map((w) => " " + core(w)).join("") + "</p>";
 }

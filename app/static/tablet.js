@@ -50,7 +50,7 @@ async function calc(ev) {
       showAnswer(r.data, body); $("out").scrollIntoView({ block: "start" }); $("out-h").focus({ preventScroll: true });
     } else if (r.data && Array.isArray(r.data.detail)) {
       showErrors(r.data.detail.map((d) => { const [id, name, unit, scale] = fieldFor(d.field); return [id, plain(d, name, unit, scale)]; }));
-    } else showErrors([], [(r.data && typeof r.data.detail === "string" ? r.data.detail : T("noAnswer")) + " (HTTP " + r.status + ")."]);
+    } else showErrors([], [r.data ? failureWords(r) : T("noAnswer") + " (HTTP " + r.status + ")."]);
   } catch (e) {
     showErrors([], [T(e.name === "AbortError" ? "cancelled" : "noService")]);
   } finally {
@@ -71,7 +71,7 @@ function setUnit(kg) {
 
 function fillClasses() {
   const keep = $("gclass").value;
-  $("gclass").innerHTML = "<option value=''>" + esc(T("noClassOption")) + "</option>" + classes.map((g) => "<option value='" + esc(g.name) + "'>" +
+  $("gclass").innerHTML = "<option value=''>" + esc(T("noClassOption")) + "</option>" + classes.map((g) => "<option value='" + esc(g.name) + "'" + (LANG !== "en" && !STR["gc_" + g.name] ? " lang='en'" : "") + ">" + // a name not in the table: the API's English
     esc(gcName(g.name)) + " — " + fmt(g.allowable_kpa, 0) + " kPa, " + fmt(g.compressibility_mn_per_m3, 1) + " MN/m³</option>").join("");
   $("gclass").value = keep;
 }

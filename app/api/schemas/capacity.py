@@ -7,18 +7,15 @@ slewing operation the angle of the motion curve is where the slew STARTS.
 
 from __future__ import annotations
 
-from typing import Annotated, Any, Literal
+from typing import Any, Literal
 
-from pydantic import BeforeValidator, Field
+from pydantic import Field
 
-from app.api.schemas.answers import Answer, Finite, Support, Versions, _bracket
+from app.api.schemas.answers import Answer, Bracket, Finite, Support, Versions, meant
 from app.api.schemas.requests import MaxLoadIn
+from model import meanings
 
 MotionStep = Literal[30, 45, 60, 90]
-READING = (
-    "Between two samples read the LOWER neighbour (static hold: every trough is a sample, so "
-    "the curve is monotone between samples); motion_band gives the motion's safe reading."
-)
 
 
 class CapacityAroundIn(MaxLoadIn):
@@ -31,65 +28,47 @@ class CapacityAroundIn(MaxLoadIn):
     )
 
 
+@meant(meanings.ANGLE_LOAD)
 class AngleLoadOut(Answer):
-    slew_deg: float = Field(description="Slew position, deg (0 rear, 90 right, 180 front).")
-    max_load_kg: float = Field(description="Permitted load there, kg.")
-    limit: str = Field(description="What limits it ('lift-off', 'capacity', 'unstable', ...).")
-    governing_support: Support = Field(description="The support that governs (null: none).")
-    source: str = Field(description="'sample', 'trough (refined)' or 'read between samples'.")
+    slew_deg: float
+    max_load_kg: float
+    limit: str
+    governing_support: Support
+    source: str
 
 
+@meant(meanings.MOTION_SAMPLE)
 class MotionSampleOut(Answer):
-    slew_start_deg: float = Field(description="Where the motion starts, deg.")
-    source: str = Field(
-        description="Why sampled: 'grid', 'asked', 'static minimum', 'slew ends at the static "
-        "minimum'."
-    )
-    max_load_kg: float = Field(description="max-load's answer with the motion starting here, kg.")
-    limit: str = Field(description="What limits it (as in /v1/max-load).")
-    governing_support: Support = Field(description="The support that governs.")
-    bracket_kg: Annotated[tuple[float, float | None], BeforeValidator(_bracket)] = Field(
-        description="[safe, lifting] loads of that search, kg."
-    )
-    nominal_max_load_kg: Finite = Field(
-        default=None, description="With nominal parameters at the governing ground, kg."
-    )
-    governing_case_label: str | None = Field(
-        default=None, description="The envelope case that governs there."
-    )
-    static_along_path_kg: float = Field(
-        description="The static hold capacity along the motion's path, kg."
-    )
-    simulations: int = Field(description="Simulations of that search.")
-    elapsed_s: float = Field(description="Time of that search, s.")
+    slew_start_deg: float
+    source: str
+    max_load_kg: float
+    limit: str
+    governing_support: Support
+    bracket_kg: Bracket
+    nominal_max_load_kg: Finite = None
+    governing_case_label: str | None = None
+    static_along_path_kg: float
+    simulations: int
+    elapsed_s: float
 
 
+@meant(meanings.CAPACITY_AROUND)
 class CapacityAroundOut(Answer):
     """The permitted load as a function of the slew position."""
 
-    static_hold: list[AngleLoadOut] = Field(
-        description=f"Static hold (no motion), every static_step_deg plus its troughs. {READING}"
-    )
-    static_minimum: AngleLoadOut = Field(description="The static hold's minimum over 360 deg.")
-    motion: list[MotionSampleOut] = Field(
-        description="The planned motion: one max-load search per sampled start angle."
-    )
-    motion_band: list[AngleLoadOut] = Field(
-        description="The planned motion read safely at every static_hold angle: a sample, or "
-        "the lower of the lower neighbour and the static capacity along the path times the "
-        "neighbours' lower dynamic ratio."
-    )
-    angle_is_slew_start: bool = Field(
-        description="True (a slewing operation): the motion curve's angle is where it starts."
-    )
-    slew_travel_deg: float = Field(description="Slewing travel of the operation, deg (signed).")
-    static_step_deg: float = Field(description="Step of the static samples, deg.")
-    motion_step_deg: float = Field(description="Step of the motion samples used, deg.")
-    capacity_kg: float = Field(description="Structural capacity, kg.")
-    simulations: int = Field(description="Simulations run in all.")
-    elapsed_s: float = Field(description="Computation time, s.")
-    warnings: list[str] = Field(description="E.g. the motion step was coarsened.")
-    versions: Versions = Field(description="What the answer was computed with.")
+    static_hold: list[AngleLoadOut]
+    static_minimum: AngleLoadOut
+    motion: list[MotionSampleOut]
+    motion_band: list[AngleLoadOut]
+    angle_is_slew_start: bool
+    slew_travel_deg: float
+    static_step_deg: float
+    motion_step_deg: float
+    capacity_kg: float
+    simulations: int
+    elapsed_s: float
+    warnings: list[str]
+    versions: Versions
     inputs: dict[str, Any] = Field(default_factory=dict, description="The normalised request.")
     cached: bool = Field(default=False, description="True: served from the result cache.")
 
