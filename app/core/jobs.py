@@ -163,29 +163,23 @@ class JobStore:
             job = await self.sink.load(job_id)
         return job
 
-    def set_progress(self, job_id: str, done: int) -> None:
-        job = self._jobs[job_id]
-        job.done = max(0, min(done, job.total))
-        self._save(job)
-
-    def mark_running(self, job_id: str) -> None:
-        job = self._jobs[job_id]
-        job.status, job.started_at = "running", time.time()
-        self._save(job)
-
     def finish(self, job_id: str, result: Any, status: JobStatus = "done",
                error: dict[str, Any] | None = None) -> None:  # fmt: skip
-        job = self._jobs[job_id]
-        job.status, job.result, job.error, job.done = status, result, error, job.total
-        job.finished_at = time.time()
-        self._save(job)
-        self._evict()
+        total = self._jobs[job_id].total
+        self._set(job_id, status=status, result=result, error=error, done=total,
+                  finished_at=time.time())  # fmt: skip
 
     def fail(self, job_id: str, error: dict[str, Any], status: JobStatus = "failed") -> None:
+        self._set(job_id, status=status, error=error, finished_at=time.time())
+
+    def _set(self, job_id: str, **changes: Any) -> None:
+        """Change the job's state and keep it (every change reaches the sink, in order)."""
         job = self._jobs[job_id]
-        job.status, job.error, job.finished_at = status, error, time.time()
+        for name, value in changes.items():
+            setattr(job, name, value)
         self._save(job)
-        self._evict()
+        if job.finished:
+            self._evict()
 
     def start(self, job: Job, work: JobWork, on_error: ErrorMapper = default_error) -> None:
         """Run ``work(progress)`` as a background task; its return value becomes the result.
@@ -220,9 +214,10 @@ class JobStore:
         await asyncio.gather(*tasks, return_exceptions=True)
 
     async def _run(self, job_id: str, work: JobWork, on_error: ErrorMapper) -> None:
-        self.mark_running(job_id)
+        self._set(job_id, status="running", started_at=time.time())
+        total = self._jobs[job_id].total
         try:
-            result = await work(lambda done: self.set_progress(job_id, done))
+            result = await work(lambda done: self._set(job_id, done=max(0, min(done, total))))
         except asyncio.CancelledError:
             if job_id in self._cancelled:
                 self.fail(job_id, CANCELLED, "cancelled")
