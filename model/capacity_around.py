@@ -13,10 +13,12 @@ Two curves, each read on the safe side between its samples (docs/capacity_around
   static curve between dynamic samples are followed, not skipped.
 
 Reuse between angles: one static scan serves every angle (the troughs, where to put dynamic
-samples, the shape between them). model.search.max_load has no warm start in its public API, so
-each dynamic sample is its own search (with the envelope as asked); the cost is measured after
-the first two searches and the dynamic step coarsened (30, 45, 60, 90 deg) to stay within the
-time budget, else refused.
+samples, the shape between them). Each dynamic sample is its own search (with the envelope as
+asked), started from its nearest done neighbour's answer scaled by the static hold along the two
+paths (a start only, never evidence). The samples run as two chains side by side, one each way
+round from the angle asked (model/parallel.py), so a sample's start does not depend on timing.
+The cost is measured after the first two searches and the dynamic step coarsened (30, 45, 60,
+90 deg) to stay within the time budget, else refused.
 """
 
 from __future__ import annotations
@@ -29,6 +31,7 @@ import numpy as np
 from model.capacity_types import AngleLoad, CapacityAround, MotionSample
 from model.errors import InputRangeError
 from model.operations import Slewing
+from model.parallel import map_in_threads, model_threads
 from model.search import max_load
 from model.static_hold import STATIC_STEP_DEG, norm_deg, static_along_path, static_hold
 from model.static_limits import capacity_kg
@@ -81,6 +84,21 @@ def _sample(
         elapsed_s=a.elapsed_s,
     )
     return sample, a.versions
+
+
+def _two_ways_round(
+    todo: list[tuple[float, str]], asked_deg: float
+) -> list[list[tuple[float, str]]]:
+    """The samples to do as two chains, anticlockwise and clockwise from the angle asked, each
+    nearest first: the chains run side by side (model/parallel.py) and every sample's start
+    hint comes from its own chain or the first samples, so the answers do not depend on timing."""
+
+    def offset(item: tuple[float, str]) -> float:
+        return norm_deg(item[0] - asked_deg + 180.0) - 180.0
+
+    ahead = sorted((t for t in todo if offset(t) >= 0.0), key=offset)
+    behind = sorted((t for t in todo if offset(t) < 0.0), key=lambda t: -offset(t))
+    return [chain for chain in (ahead, behind) if chain]
 
 
 def _grid(step: float) -> list[float]:
@@ -149,11 +167,11 @@ def capacity_around(
         first[0] = (first[0][0], "asked; static minimum")
     if travel and _is_new(norm_deg(minimum.slew_deg - travel), [a for a, _ in first]):
         first.append((norm_deg(minimum.slew_deg - travel), "slew ends at the static minimum"))
-    motion: list[MotionSample] = []
-    versions: dict[str, str] = {}
-    for angle, source in first[:2]:
-        sample, versions = _sample(q, angle, source, curve, travel, motion)
-        motion.append(sample)
+    # the first samples side by side (neither has a neighbour to start from)
+    runs = map_in_threads(lambda a: _sample(q, a[0], a[1], curve, travel, []), first[:2])
+    motion = [sample for sample, _ in runs]
+    versions = runs[0][1]
+    threads = min(model_threads(), 2)
     per_s = sum(m.elapsed_s for m in motion) / len(motion)
     rest_first = first[2:]
     warnings: list[str] = []
@@ -162,7 +180,10 @@ def capacity_around(
     for step in steps:
         taken = [m.slew_start_deg for m in motion] + [a for a, _ in rest_first]
         todo = len(rest_first) + sum(1 for g in _grid(step) if _is_new(g, taken))
-        if budget_s is None or time.perf_counter() - started + 1.2 * per_s * todo <= budget_s:
+        if (
+            budget_s is None
+            or time.perf_counter() - started + 1.2 * per_s * todo / threads <= budget_s
+        ):
             chosen = step
             break
     if chosen is None:
@@ -177,11 +198,18 @@ def capacity_around(
     for g in _grid(chosen):
         if _is_new(g, [m.slew_start_deg for m in motion] + [a for a, _ in todo_list]):
             todo_list.append((g, "grid"))
-    for angle, source in todo_list:
-        if budget_s is not None and time.perf_counter() - started > budget_s:
-            raise _over_budget(q, len(todo_list) + 2, per_s, budget_s)
-        sample, _ = _sample(q, angle, source, curve, travel, motion)
-        motion.append(sample)
+
+    def chain(todo: list[tuple[float, str]]) -> list[MotionSample]:
+        """One way round from the angle asked: each sample starts from its nearest done one."""
+        done = list(motion)
+        for angle, source in todo:
+            if budget_s is not None and time.perf_counter() - started > budget_s:
+                raise _over_budget(q, len(todo_list) + 2, per_s, budget_s)
+            done.append(_sample(q, angle, source, curve, travel, done)[0])
+        return done[len(motion) :]
+
+    for more in map_in_threads(chain, _two_ways_round(todo_list, asked)):
+        motion.extend(more)
     motion.sort(key=lambda m: m.slew_start_deg)
     return CapacityAround(
         static_hold=curve,

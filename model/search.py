@@ -7,7 +7,11 @@
 3. The answer is simulated at every other case; a case where a support lifts is searched in turn
    and the lower answer kept. No case is skipped on statics alone: the dynamic share of the
    limit differs between cases by up to 40 points for fast motions (docs/model.md, 8.2).
-4. The nominal parameter set is searched at the governing ground for comparison.
+4. The nominal parameter set is searched at the governing ground for comparison (on a point
+   ground, beside steps 1-3 from the start, since the governing ground is known then).
+
+Independent simulations run side by side in threads (model/parallel.py); the answer does not
+depend on how many.
 """
 
 from __future__ import annotations
@@ -15,13 +19,16 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import replace
+from functools import partial
 
 import numpy as np
 
-from model.bracket import probe, search_case
+from model.bracket import Probe, probe, search_case
 from model.emergency import stop_candidates_s
 from model.envelope import case_query, cases, nominal_case, worst_stop_asked
+from model.errors import IntegrationError
 from model.operations import Slewing, profiles
+from model.parallel import map_in_threads, start_beside
 from model.probe import allowable_kpa, peak_support_force_n
 from model.static_limits import static_limits_of
 from model.types import CaseAnswer, EnvelopeCase, LiftQuery, MaxLoadAnswer, StaticLimits
@@ -48,37 +55,20 @@ def max_load(
     started = time.perf_counter()
     box = _with_stop_moments(q, cases(q))  # geometry errors surface here, or in search_case
     queries = [case_query(q, c) for c in box]
+    early_nominal = None
+    if with_nominal and q.envelope and len({c.compressibility_mn_per_m3 for c in box}) == 1:
+        # one ground: the nominal comparison is known before the envelope and runs beside it
+        nominal_q = case_query(q, nominal_case(q, box[0].compressibility_mn_per_m3))
+        early_nominal = start_beside(partial(search_case, nominal_q, start_kg))
     if len(box) == 1:  # nothing to rank: the search's own static limits stand for the screen
         best = search_case(queries[0], start_kg=start_kg)
         screens = [_limit_of(best.static_limits)]
         order = [0]
     else:
-        screens = [_screen_kg(cq) for cq in queries]
+        screens = map_in_threads(_screen_kg, queries)
         order = sorted(range(len(box)), key=lambda k: screens[k])
         best = search_case(queries[order[0]], start_kg=start_kg)
-    first = best_k = order[0]
-    simulations = best.simulations
-    done: dict[int, CaseAnswer] = {
-        first: CaseAnswer(
-            box[first], "searched", screens[first], best.max_load_kg, best.limit, best.simulations
-        )
-    }
-    for k in order[1:]:
-        if best.max_load_kg <= 0.0:  # "unstable" already: nothing can lower it
-            done[k] = CaseAnswer(box[k], "not needed: the answer is already zero", screens[k])
-            continue
-        check = probe(queries[k], best.max_load_kg, stop_at_liftoff=True)
-        simulations += 1
-        if check.permitted:
-            done[k] = CaseAnswer(box[k], "kept down at the answer", screens[k], simulations=1)
-            continue
-        other = search_case(queries[k])
-        simulations += other.simulations
-        done[k] = CaseAnswer(
-            box[k], "searched", screens[k], other.max_load_kg, other.limit, other.simulations + 1
-        )
-        if other.max_load_kg < best.max_load_kg:
-            best, best_k = other, k
+    best, best_k, simulations, table = _cover_box(box, queries, screens, order, best)
     governing = box[best_k]
     if best.limit == "ground-bearing":
         best, more = _with_mat_advice(best, queries[best_k])
@@ -86,6 +76,9 @@ def max_load(
     nominal: MaxLoadAnswer | None = best
     if not with_nominal:
         nominal = None
+    elif early_nominal is not None:
+        nominal = early_nominal()
+        simulations += nominal.simulations
     elif governing.parameters:
         nominal_q = case_query(q, nominal_case(q, governing.compressibility_mn_per_m3))
         # start where the governing answer scaled by the static limits points (a hint only)
@@ -93,9 +86,86 @@ def max_load(
         hint = best.max_load_kg * scale if math.isfinite(scale) and best.max_load_kg > 0 else None
         nominal = search_case(nominal_q, start_kg=hint)
         simulations += nominal.simulations
-    return _with_envelope(
-        best, governing, nominal, [done[k] for k in range(len(box))], simulations, started
-    )
+    return _with_envelope(best, governing, nominal, table, simulations, started)
+
+
+def _check(queries: list[LiftQuery], load_kg: float, k: int) -> Probe:
+    return probe(queries[k], load_kg, stop_at_liftoff=True)
+
+
+def _cover_box(
+    box: list[EnvelopeCase],
+    queries: list[LiftQuery],
+    screens: list[float],
+    order: list[int],
+    best: MaxLoadAnswer,
+) -> tuple[MaxLoadAnswer, int, int, list[CaseAnswer]]:
+    """Simulate the answer at every case of the box (side by side, model/parallel.py); search
+    each case where a support lifts and keep the lowest answer, until the final answer has been
+    simulated at every case and kept every support down (a case shown safe only at a higher
+    load is simulated again at the lower answer: the margin is not assumed monotone in the load).
+
+    Returns the answer, its case's index, the simulations run and the table of cases."""
+    best_k = order[0]
+    simulations = best.simulations
+    done = {
+        best_k: CaseAnswer(
+            box[best_k], "searched", screens[best_k], best.max_load_kg, best.limit, best.simulations
+        )
+    }
+    shown_kg = {best_k: best.max_load_kg}  # the load each case was simulated at and kept down
+    for _ in range(len(box) + 1):  # a round that does not finish lowers the answer
+        if best.max_load_kg <= 0.0:  # "unstable" already: nothing can lower it
+            for k in order:
+                if k not in done:
+                    done[k] = CaseAnswer(
+                        box[k], "not needed: the answer is already zero", screens[k]
+                    )
+            break
+        answer_kg = best.max_load_kg
+        todo = [k for k in order if shown_kg.get(k) != answer_kg]
+        checks = map_in_threads(partial(_check, queries, answer_kg), todo)
+        simulations += len(todo)
+        failed = []
+        for k, check in zip(todo, checks, strict=True):
+            prior = done.get(k)
+            if not check.permitted:
+                failed.append(k)
+            elif prior is None:
+                done[k] = CaseAnswer(box[k], "kept down at the answer", screens[k], simulations=1)
+            else:
+                done[k] = replace(prior, simulations=prior.simulations + 1)
+            if check.permitted:
+                shown_kg[k] = answer_kg
+        if not failed:
+            return best, best_k, simulations, [done[k] for k in range(len(box))]
+        for k, other in zip(
+            failed, map_in_threads(lambda k: search_case(queries[k]), failed), strict=True
+        ):
+            simulations += other.simulations
+            before = done[k].simulations if k in done else 0
+            done[k] = CaseAnswer(
+                box[k],
+                "searched",
+                screens[k],
+                other.max_load_kg,
+                other.limit,
+                before + 1 + other.simulations,
+            )
+            shown_kg[k] = other.max_load_kg
+            if other.max_load_kg >= answer_kg:  # it lifted at the answer, its search held more
+                raise IntegrationError(
+                    -2,
+                    f"the support margin is not monotone in the load at {box[k].label}: a "
+                    f"support lifts at {answer_kg:.1f} kg, but {other.max_load_kg:.1f} kg was "
+                    "kept down; no answer is given",
+                    0.0,
+                )
+            if other.max_load_kg < best.max_load_kg:
+                best, best_k = other, k
+    if best.max_load_kg <= 0.0:
+        return best, best_k, simulations, [done[k] for k in range(len(box))]
+    raise IntegrationError(-2, "the envelope did not settle on an answer", 0.0)
 
 
 def _with_stop_moments(q: LiftQuery, box: list[EnvelopeCase]) -> list[EnvelopeCase]:

@@ -99,7 +99,8 @@ def solve_static(
         states[:, unknowns] = shifted
         states[:, LUFF] = elevation_rad + states[:, 14]
         f = forcing_at_rest(states, p)[:, unknowns]
-        return ((f[0::2] - f[1::2]) / (2 * _FD_STEP)).T
+        jac: np.ndarray = ((f[0::2] - f[1::2]) / (2 * _FD_STEP)).T
+        return jac
 
     # Chord Newton: the static problem is nearly linear, one Jacobian serves (refreshed if slow).
     x = np.zeros(len(unknowns))

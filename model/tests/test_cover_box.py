@@ -1,0 +1,59 @@
+"""The envelope's final answer is simulated at every case (model/search.py, _cover_box).
+
+The orchestration alone, with stand-in probes and searches whose limits are known: which loads
+were simulated at which case. The physics of the same loop is tested in test_envelope.py."""
+
+from __future__ import annotations
+
+from types import SimpleNamespace
+
+import pytest
+
+import model.search as search
+from model.errors import IntegrationError
+from model.types import EnvelopeCase
+
+LIMIT_KG = {0: 1000.0, 1: 1200.0, 2: 800.0, 3: 1100.0}  # case 2 governs; 0 is searched first
+
+
+def _answer(load_kg: float) -> SimpleNamespace:
+    return SimpleNamespace(max_load_kg=load_kg, limit="lift-off", simulations=3)
+
+
+@pytest.fixture
+def record(monkeypatch: pytest.MonkeyPatch) -> list[tuple[int, float]]:
+    simulated: list[tuple[int, float]] = []
+
+    def fake_probe(k: int, load_kg: float, stop_at_liftoff: bool = False) -> SimpleNamespace:
+        simulated.append((k, load_kg))
+        return SimpleNamespace(permitted=load_kg <= LIMIT_KG[k])
+
+    def fake_search(k: int) -> SimpleNamespace:
+        simulated.append((k, LIMIT_KG[k]))
+        return _answer(LIMIT_KG[k])
+
+    monkeypatch.setattr(search, "probe", fake_probe)
+    monkeypatch.setattr(search, "search_case", fake_search)
+    return simulated
+
+
+def _cover(searched_first: SimpleNamespace) -> tuple[object, int, int, list[object]]:
+    box = [EnvelopeCase(f"case {k}", (50.0, 50.0, 50.0, 50.0)) for k in range(4)]
+    queries = list(range(4))
+    return search._cover_box(box, queries, [0.0] * 4, [0, 1, 2, 3], searched_first)  # type: ignore[arg-type, return-value]
+
+
+def test_a_lower_answer_found_later_is_simulated_again_at_every_case(record) -> None:  # type: ignore[no-untyped-def]
+    best, best_k, _, table = _cover(_answer(1000.0))
+    assert (best.max_load_kg, best_k) == (800.0, 2)  # type: ignore[attr-defined]
+    for k in range(4):  # cases 0, 1 and 3 were first shown safe at 1000 kg only
+        assert (k, 800.0) in record, f"case {k} never simulated at the final answer"
+    statuses = [row.status for row in table]  # type: ignore[attr-defined]
+    kept = "kept down at the answer"
+    assert statuses == ["searched", kept, "searched", kept]
+
+
+def test_a_margin_not_monotone_in_the_load_is_an_error(monkeypatch, record) -> None:  # type: ignore[no-untyped-def]
+    monkeypatch.setattr(search, "search_case", lambda k: _answer(1050.0))  # lifts at 1000 kg
+    with pytest.raises(IntegrationError, match="not monotone"):
+        _cover(_answer(1000.0))
