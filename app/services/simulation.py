@@ -26,6 +26,9 @@ LIFTOFF_NOTE = (
     "The simulation stops at the first lift-off of a support: after it the support model "
     "(linear ground springs) is no longer valid, so no later motion is reported."
 )
+# the result's own values, as they are (infinities as null)
+OUTCOME = ("ended", "lifted_off", "liftoff_time_s", "t_final_s", "min_support_force_n",
+           "min_support_force_time_s", "max_support_force_n", "max_rope_force_n")  # fmt: skip
 ENERGY_TERMS = {
     "kinetic": "kinetic energy E_k",
     "potential_gravity": "gravitational potential energy, relative to the static state",
@@ -110,16 +113,9 @@ def simulation_json(job: SimulationRun) -> dict[str, Any]:
             r.load_contact_force_n, "N", "ground reaction on a load resting on the ground"
         ),
         "outcome": {
-            "ended": r.ended,
-            "lifted_off": r.lifted_off,
+            **{name: _finite(getattr(r, name)) for name in OUTCOME},
             "liftoff_support": support_id(r.liftoff_support),
             "liftoff_support_position": _position(r.liftoff_support),
-            "liftoff_time_s": r.liftoff_time_s,
-            "t_final_s": r.t_final_s,
-            "min_support_force_n": _finite(r.min_support_force_n),
-            "min_support_force_time_s": _finite(r.min_support_force_time_s),
-            "max_support_force_n": _finite(r.max_support_force_n),
-            "max_rope_force_n": r.max_rope_force_n,
             "hold_min_support_force_n": (
                 _finite(r.hold.min_support_force_n) if r.hold is not None else None
             ),

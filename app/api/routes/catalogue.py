@@ -13,10 +13,7 @@ router = APIRouter(tags=["catalogue"])
 
 @router.get("/cranes", summary="The crane catalogue")
 async def list_cranes() -> list[CraneSummary]:
-    return [
-        CraneSummary(id=c.crane_id, name=c.name, version=c.version, description=c.description)
-        for c in CRANES.values()
-    ]
+    return [CraneSummary.model_validate(c.as_json()) for c in CRANES.values()]
 
 
 @router.get(
