@@ -35,8 +35,8 @@ Sway = Annotated[float, Bounded.of(b.SWAY_DEG)]
 
 
 class SlopeIn(StrictInput):
-    longitudinal_deg: Slope = described(i.SLOPE_ALONG, 0.0)
-    transverse_deg: Slope = described(i.SLOPE_ACROSS, 0.0)
+    longitudinal_deg: Slope = described(i.SLOPE_ALONG, Configuration.slope_longitudinal_deg)
+    transverse_deg: Slope = described(i.SLOPE_ACROSS, Configuration.slope_transverse_deg)
 
 
 class ReserveIn(StrictInput):
@@ -63,17 +63,19 @@ class CommonIn(StrictInput):
         default=DEFAULT_CRANE, description="Crane id (GET /v1/cranes)."
     )
     model: Annotated[str, OneOf(VARIANT_NAMES, "model variant")] = Field(
-        default="full",
+        default=LiftQuery.variant,
         description="Model variant (GET /v1/models): 'full' or a reduced model of the paper.",
     )
     support: SupportKind = Field(
-        default="outriggers", description="What the crane stands on: outriggers or tyres."
+        default=Configuration.support, description="What the crane stands on: outriggers or tyres."
     )
     slope: SlopeIn = Field(default_factory=SlopeIn, description="Ground slope, deg.")
     reserve: ReserveIn = Field(
         default_factory=ReserveIn, description="Support force to keep in reserve, N."
     )
-    slew_start_deg: Annotated[float, Bounded.of(b.SLEW_ANGLE_DEG)] = described(i.SLEW_START, 0.0)
+    slew_start_deg: Annotated[float, Bounded.of(b.SLEW_ANGLE_DEG)] = described(
+        i.SLEW_START, LiftQuery.slew_start_deg
+    )
     rope_length_m: Annotated[float, Bounded.of(b.ROPE_LENGTH_M)] | None = described(
         i.ROPE_LENGTH, None
     )
@@ -134,14 +136,14 @@ class MaxLoadIn(CommonIn):
     radius_m: Radius = described(i.RADIUS)
     boom_length_m: BoomLength = described(i.BOOM_LENGTH)
     envelope: bool = Field(
-        default=True,
+        default=LiftQuery.envelope,
         strict=True,
         description="true: the answer is the minimum over the documented parameter bands "
         "(docs/model.md); false: the nominal parameter set only.",
     )
     planned_load_kg: Load | None = described(i.PLANNED_LOAD, None)
     hoisting_class: HoistingClass = Field(
-        default="HC2",
+        default=LiftQuery.hoisting_class,
         description="EN 13001-2 hoisting class for phi_2 of a lift off the ground: HC1 (1.05 + "
         "0.17 v) to HC4 (1.20 + 0.68 v); mobile cranes are usually HC1-HC2.",
     )
@@ -161,7 +163,7 @@ class SimulateIn(CommonIn):
     boom_length_m: BoomLength = described(i.BOOM_LENGTH)
     load_kg: Load = described(i.LOAD)
     duration_s: Annotated[float, Bounded.of(b.DURATION_S)] | None = described(i.DURATION, None)
-    initial_sway_deg: tuple[Sway, Sway] = described(i.SWAY, (0.0, 0.0))
+    initial_sway_deg: tuple[Sway, Sway] = described(i.SWAY, Scenario.initial_sway_deg)
     sample_interval_s: Annotated[float, Bounded.of(b.SAMPLE_INTERVAL_S)] = described(
         i.SAMPLE_INTERVAL, 0.05
     )
