@@ -91,6 +91,26 @@ def test_envelope_answer_is_below_nominal_and_names_its_case(ranged) -> None:  #
     assert {c.status for c in a.cases} <= {"searched", "kept down at the answer"}
 
 
+def test_the_answer_does_not_depend_on_how_many_threads_run_it(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """model/parallel.py: cases run side by side, yet every number is the one-thread number."""
+    q = _query(GroundRange(30.0, 45.0))
+    monkeypatch.setenv("CRANE_MODEL_THREADS", "2")
+    two = max_load(q)
+    monkeypatch.setenv("CRANE_MODEL_THREADS", "1")
+    one = max_load(q)
+    assert (one.max_load_kg, one.nominal_max_load_kg, one.simulations) == (
+        two.max_load_kg,
+        two.nominal_max_load_kg,
+        two.simulations,
+    )
+    assert one.min_support_force_n == two.min_support_force_n
+    assert [(c.status, c.simulations) for c in one.cases] == [
+        (c.status, c.simulations) for c in two.cases
+    ]
+
+
 def test_envelope_covers_each_torsion_stiffness_of_the_band() -> None:
     """Issue 7: on mixed ground the answer swings with k_tor in both directions; the envelope
     answer lies at or below the nominal-parameter answer at each k_tor of the band."""
