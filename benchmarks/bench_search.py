@@ -2,8 +2,9 @@
 
 Side by side in one run: the nominal search (no envelope), the README example with the
 parameter envelope (point ground) and with ground ranges too, and the naive cost estimate (one
-naive simulation times the number of simulations our search needed). Prints medians and the
-chart time on both cores, with the envelope.
+naive simulation times the number of simulations our search needed). Prints medians (the
+envelope queries on one model thread and on two, model/parallel.py) and the chart time on both
+cores, with the envelope.
 Run: python -m benchmarks.bench_search [--queries N] [--skip-naive]
 """
 
@@ -46,14 +47,19 @@ README_RANGES = replace(
 )
 
 
-def _median_s(q: LiftQuery, n: int) -> tuple[float, int, float]:
-    times, sims, answer = [], 0, 0.0
+def _medians_s(q: LiftQuery, n: int) -> tuple[dict[str, float], int, float]:
+    """p50 (s) on one model thread and on two (CRANE_MODEL_THREADS), interleaved."""
+    times: dict[str, list[float]] = {"1": [], "2": []}
+    sims, answer = 0, 0.0
     for _ in range(n):
-        start = time.perf_counter()
-        a = max_load(q)
-        times.append(time.perf_counter() - start)
-        sims, answer = a.simulations, a.max_load_kg
-    return statistics.median(times), sims, answer
+        for threads, out in times.items():
+            os.environ["CRANE_MODEL_THREADS"] = threads
+            start = time.perf_counter()
+            a = max_load(q)
+            out.append(time.perf_counter() - start)
+            sims, answer = a.simulations, a.max_load_kg
+    os.environ.pop("CRANE_MODEL_THREADS")
+    return {k: statistics.median(v) for k, v in times.items()}, sims, answer
 
 
 def main() -> None:
@@ -82,9 +88,10 @@ def main() -> None:
         ("README example, parameter envelope", README, max(3, args.queries // 4)),
         ("README example, envelope + ground ranges x/1.5", README_RANGES, 3),
     ):
-        med, n_sims, kg = _median_s(q, n)
+        med, n_sims, kg = _medians_s(q, n)
         print(
-            f"{label}: p50 {med * 1e3:.0f} ms ({med / p50:.1f}x the nominal search), "
+            f"{label}: p50 {med['1'] * 1e3:.0f} ms on one core ({med['1'] / p50:.1f}x the "
+            f"nominal search), {med['2'] * 1e3:.0f} ms on two ({med['1'] / med['2']:.2f}x), "
             f"{n_sims} simulations, answer {kg:.0f} kg"
         )
     if not args.skip_naive:
