@@ -122,6 +122,11 @@ def text(page: Page, selector: str) -> str:
     return page.inner_text(selector).strip()
 
 
+def ring_colours(page: Page) -> list[str]:
+    """The stroke of the marker ring of S0, S1, ... in the top view (#b00020: it governs)."""
+    return list(page.eval_on_selector_all("#view circle.sup", "cs => cs.map(c => c.getAttribute('stroke'))"))
+
+
 def field_error(page: Page, field: str) -> str:
     """The error message tied to ``field`` by aria-describedby, which must sit right after it."""
     info = page.evaluate(
@@ -271,8 +276,8 @@ def test_lift_off_answer_in_plain_words_with_one_number(tab: Tab) -> None:
     assert "Simulations" not in evidence and "iterations" not in evidence
     assert "kN" in evidence
     # the top view highlights the governing pad
-    fill = page.get_attribute(f"#view circle:nth-of-type({n + 1})", "fill")
-    assert fill == "#b00020", fill
+    rings = ring_colours(page)
+    assert rings[n] == "#b00020" and rings.count("#b00020") == 1, rings
     page.click("#unit")
     assert text(page, "#big") == f"{int(answer['max_load_kg']):,} kg"
     assert f"{int(answer['max_load_kg']):,} kg kept every pad" in text(page, "#evidence")
@@ -294,7 +299,7 @@ def test_capacity_answer_names_no_support(tab: Tab) -> None:
     assert "- -" not in whole and "– –" not in whole
     page.click("#evidence summary")
     assert "no heavier load was tried" in page.inner_text("#evidence")
-    assert page.query_selector("#view circle[fill='#b00020']") is None
+    assert "#b00020" not in ring_colours(page)
 
 
 def test_structure_answer_says_the_strength_limits_it(tab: Tab) -> None:
@@ -316,7 +321,7 @@ def test_structure_answer_says_the_strength_limits_it(tab: Tab) -> None:
         float(big[:-2]) <= answer["static_limits"]["structural_kg"] / 1000 < float(big[:-2]) + 0.01
     )
     assert page.query_selector(".nolift") is None and page.query_selector("#mats-advice") is None
-    assert page.query_selector("#view circle[fill='#b00020']") is None  # no pad governs
+    assert "#b00020" not in ring_colours(page)  # no pad governs
     page.click("#evidence summary")
     evidence = text(page, "#evidence")
     assert f"Crane strength at this radius and boom\t{big}" in evidence, evidence
@@ -384,7 +389,7 @@ def test_per_pad_values_keep_the_ground_class_for_the_bearing_check(tab: Tab) ->
     )
     assert "Use mats of at least" in text(page, "#mats-advice")
     assert page.query_selector(".nolift") is None  # a load is permitted: no banner
-    assert page.get_attribute(f"#view circle:nth-of-type({n + 1})", "fill") == "#b00020"
+    assert ring_colours(page)[n] == "#b00020"
     assert "soft clay (allowable 98 kPa), 30 / 80 / 80 / 80 MN/m³, mats 1 m × 1 m" in text(
         page, "#for"
     )
@@ -548,7 +553,7 @@ def test_top_view_labels_the_pads_and_draws_the_boom_at_the_start_angle(tab: Tab
     for n, position in enumerate(["front-left", "rear-left", "rear-right", "front-right"]):
         assert f"S{n} {position}" in labels
     pads = page.eval_on_selector_all(
-        "#view circle[r='0.45']",
+        "#view circle.sup",
         "cs => cs.map(c => [+c.getAttribute('cx'), +c.getAttribute('cy')])",
     )
     assert pads[0][0] < 0 and pads[0][1] < 0  # S0 front-left: left, towards the front (top)
@@ -556,7 +561,7 @@ def test_top_view_labels_the_pads_and_draws_the_boom_at_the_start_angle(tab: Tab
 
     def boom_end() -> tuple[float, float]:
         end = page.eval_on_selector(
-            "#view line:last-of-type", "l => [+l.getAttribute('x2'), +l.getAttribute('y2')]"
+            "#boom-line", "l => [+l.getAttribute('x2'), +l.getAttribute('y2')]"
         )
         return float(end[0]), float(end[1])
 
@@ -701,8 +706,10 @@ def test_capacity_band_envelope_and_evidence_plot(
         radii = [_radius(p) for p in points]
         loads = [p["max_load_kg"] for p in band]
         top = max(min(p["max_load_kg"], around["capacity_kg"]) for p in around["static_hold"])
+        r0, r1 = (float(page.get_attribute("#band-motion", f"data-r{i}") or "nan") for i in (0, 1))
+        assert 0 < r0 < r1
         for r, kg in zip(radii, loads, strict=True):  # distance from the centre = permitted load
-            assert (r - 1.2) / 4.4 * top == pytest.approx(min(kg, top), abs=0.002 * top)
+            assert (r - r0) / (r1 - r0) * top == pytest.approx(min(kg, top), abs=0.002 * top)
         static = (page.get_attribute("#band-static", "points") or "").split()
         assert len(static) == len(around["static_hold"])
         lowest = min(band, key=lambda p: p["max_load_kg"])
@@ -711,7 +718,7 @@ def test_capacity_band_envelope_and_evidence_plot(
         assert f"Planned motion: lowest {low_t:.2f} t" in words
         assert "over the rear" in words and "front" in words and "Static hold: lowest" in words
         gov = int(answer["governing_support"][1])
-        assert page.get_attribute(f"#view circle:nth-of-type({gov + 1})", "fill") == "#b00020"
+        assert ring_colours(page)[gov] == "#b00020"
         # the envelope beside the answer, and in the evidence
         nominal = answer["nominal_max_load_kg"]
         assert nominal is not None and "Nominal parameters: " in text(page, "#env")
@@ -730,8 +737,12 @@ def test_capacity_band_envelope_and_evidence_plot(
         assert sent["ground"]["compressibility_mn_per_m3"] == case["compressibility_mn_per_m3"]
         page.wait_for_selector("#plot svg")
         assert "in the uncertainty case that governs" in text(page, "#plot")
-        height = page.evaluate("document.querySelector('#plot svg').getBoundingClientRect().height")
-        assert height > 100
+        box = page.evaluate("""() => { const s = document.querySelector('#plot svg'),
+            r = s.getBoundingClientRect(), v = s.viewBox.baseVal;
+            return [r.width, r.height, v.width, v.height, s.getAttribute('lang')]; }""")
+        assert box[1] > 100 and box[4] == "en"  # its lettering is the core's English
+        # as high as its content at the width it gets: no empty band above or below it
+        assert box[1] / box[0] == pytest.approx(box[3] / box[2], rel=0.02), box
         ARTEFACTS.mkdir(parents=True, exist_ok=True)
         page.screenshot(path=str(ARTEFACTS / f"around-{name}-full.png"), full_page=True)
         assert _serious(page) == []

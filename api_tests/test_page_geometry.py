@@ -37,7 +37,7 @@ def _pads(page: Page) -> list[float]:
     """x, y of S0, then S1, ... as drawn, m."""
     return list(
         page.eval_on_selector_all(
-            "#view circle[r='0.45']",
+            "#view circle.sup",
             "cs => cs.flatMap(c => [+c.getAttribute('cx'), +c.getAttribute('cy')])",
         )
     )

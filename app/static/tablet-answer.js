@@ -44,9 +44,9 @@ function evidence(a, sup) {
   const meta = [esc(v.crane_id), esc(T("vParams", { v: v.parameter_set_version })), esc(T("vModel", { v: "\u0000" })).replace("\u0000", "<span lang='en'>" + esc(v.model_variant) + "</span>"),
     esc(T("vCode", { v: v.code_version }))].join(", ") + esc((a.cached ? ", " + T("fromCache") : "") + (a.elapsed_s != null ? ", " + T("computedIn", { s: fmt(a.elapsed_s, 1) }) : ""));
   return "<details><summary>" + esc(T("evidence")) + "</summary><p>" + esc(simsWords(a, sup)) + "</p>" + plotButton(a) +
-    "<p class='lbl'>" + esc(T(lo.length ? "forcesHead" : "noLoadHead")) + "</p><table><tr><th scope='col'>" + esc(w) + "</th><th scope='col'>" +
+    "<p class='lbl' id='pads-h'>" + esc(T(lo.length ? "forcesHead" : "noLoadHead")) + "</p><div class='scroll' role='region' tabindex='0' aria-labelledby='pads-h'><table id='pads'><tr><th scope='col'>" + esc(w) + "</th><th scope='col'>" +
     esc(T("colLowest")) + "</th><th scope='col'>" + esc(T("colHeld")) + "</th><th scope='col'>" + esc(T("colPeak")) + "</th><th scope='col'>" + esc(T("colPressure")) +
-    "</th></tr>" + padRows(a, sup) + "</table><table>" + limitRows(a, sup).map((r) => "<tr><th scope='row'>" + esc(r[0]) + "</th><td>" + msgHtml(r[1]) + "</td></tr>").join("") +
+    "</th></tr>" + padRows(a, sup) + "</table></div><table class='limits'>" + limitRows(a, sup).map((r) => "<tr><th scope='row'>" + esc(r[0]) + "</th><td>" + msgHtml(r[1]) + "</td></tr>").join("") +
     "</table><p class='muted'>" + meta + "</p></details>";
 }
 

@@ -17,7 +17,7 @@ function supports(sup) { // [x, y] of S0-S3 in metres: x to the right, y towards
 
 function chassis(sup, matSide) { // what the data gives: axles with their contact patches, the support base, pads with their mats
   const p = crane.p, T4 = supports("tyres"), P = supports(sup);
-  let s = "<polygon id='support-base' points='" + P.map((q) => q.map(n3).join(",")).join(" ") + "' fill='none' stroke='#555' stroke-width='0.05' stroke-dasharray='0.2 0.12'/>";
+  let s = "<polygon id='support-base' points='" + P.map((q) => q.map(n3).join(",")).join(" ") + "' fill='none' stroke='#777' stroke-width='0.05'/>"; // the tipping lines
   [[0, 3], [1, 2]].forEach(([a, b]) => { s += "<line class='axle' x1='" + n3(T4[a][0]) + "' y1='" + n3(T4[a][1]) + "' x2='" + n3(T4[b][0]) + "' y2='" + n3(T4[b][1]) + "' stroke='#333' stroke-width='0.1'/>"; });
   T4.forEach(([x, y], i) => { // a square of the tyre's contact area (its shape is not in the data, its area is)
     const side = Math.sqrt(p[i === 0 || i === 3 ? "tyre_front_contact_area_m2" : "tyre_rear_contact_area_m2"] || 0);
@@ -73,9 +73,10 @@ function draw() { // front at the top, the slewing centre at 0,0; the drawing fi
   const edge = H - 1.3, r = radius > 0 ? radius : null, reach = Math.min(r || edge, edge), [bx, by] = dir(th0, reach); // to the hook, or to the drawing's edge
   s += "<line x1='" + n3(fx) + "' y1='" + n3(fy) + "' x2='" + n3(bx) + "' y2='" + n3(by) + "' stroke='#e0a100' stroke-width='0.5' stroke-linecap='round'/>" +
     "<line id='boom-line' x1='" + n3(fx) + "' y1='" + n3(fy) + "' x2='" + n3(bx) + "' y2='" + n3(by) + "' stroke='#111' stroke-width='0.08'/>" +
-    (r && r <= edge ? "<circle id='hook' cx='" + n3(bx) + "' cy='" + n3(by) + "' r='0.2' fill='#111'/>" : "") +
+    (r && r <= edge ? "<circle id='hook' cx='" + n3(bx) + "' cy='" + n3(by) + "' r='0.2' fill='#111'/>" // the hook to scale, or an arrow: it lies beyond the drawing
+      : "<polygon fill='#111' points='" + [dir(th0, reach + 0.5), dir(th0 + 90, 0.35).map((v, k) => v + [bx, by][k]), dir(th0 - 90, 0.35).map((v, k) => v + [bx, by][k])].map((q) => q.map(n3).join(",")).join(" ") + "'/>") +
     "<path id='centre' d='M-0.35 0H0.35M0 -0.35V0.35' stroke='#111' stroke-width='0.1'/><circle r='0.15' fill='none' stroke='#111' stroke-width='0.06'/>" +
-    "<text x='" + n3(bx * (1 + 0.7 / reach)) + "' y='" + n3(by * (1 + 0.7 / reach) + 0.2) + "' font-size='0.5' text-anchor='middle' fill='#111' font-weight='700'>" +
+    "<text x='" + n3(bx + (bx >= 0 ? 0.45 : -0.45)) + "' y='" + n3(by + (by >= 0 ? -0.3 : 0.6)) + "' font-size='0.5' text-anchor='" + (bx >= 0 ? "start" : "end") + "' fill='#111' font-weight='700'>" +
     esc(r ? T("boomTo", { r: fmt(r) }) : T("boomWord")) + "</text></svg>";
   $("view").innerHTML = "<p class='lbl'>" + esc(T("topView")) + "</p>" + s + "<p class='muted' id='view-note'>" + esc(T("viewData")) + "</p>" + (cur && cur.max_load_kg > 0 ? aroundText() : "");
 }
@@ -118,7 +119,7 @@ function band() {
   const low = around.motion_band.reduce((m, q) => (q.max_load_kg < m.max_load_kg ? q : m));
   const [mx, my] = dir(low.slew_deg, polarR(low.max_load_kg, top));
   return "<polygon id='band-static' points='" + polar(around.static_hold, top) + "' fill='none' stroke='#555' stroke-width='0.06' stroke-dasharray='0.25 0.15'/>" +
-    "<polygon id='band-motion' points='" + polar(around.motion_band, top) + "' fill='#0b5cad' fill-opacity='0.2' stroke='#0b5cad' stroke-width='0.1'/>" +
+    "<polygon id='band-motion' data-r0='" + n3(bandR[0]) + "' data-r1='" + n3(bandR[1]) + "' points='" + polar(around.motion_band, top) + "' fill='#0b5cad' fill-opacity='0.2' stroke='#0b5cad' stroke-width='0.1'/>" +
     "<polygon id='band-min' fill='#b00020' points='" + [[0, -0.3], [0.3, 0], [0, 0.3], [-0.3, 0]].map(([x, y]) => n3(mx + x) + "," + n3(my + y)).join(" ") + "'/>";
 }
 
