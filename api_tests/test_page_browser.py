@@ -124,7 +124,9 @@ def text(page: Page, selector: str) -> str:
 
 def ring_colours(page: Page) -> list[str]:
     """The stroke of the marker ring of S0, S1, ... in the top view (#b00020: it governs)."""
-    return list(page.eval_on_selector_all("#view circle.sup", "cs => cs.map(c => c.getAttribute('stroke'))"))
+    return list(
+        page.eval_on_selector_all("#view circle.sup", "cs => cs.map(c => c.getAttribute('stroke'))")
+    )
 
 
 def field_error(page: Page, field: str) -> str:
@@ -274,7 +276,7 @@ def test_lift_off_answer_in_plain_words_with_one_number(tab: Tab) -> None:
     upper_t = math.ceil(answer["bracket_kg"][1] / 10) / 100
     assert f"{upper_t:.2f} t lifted the {position} pad (S{n}) off" in evidence
     assert "Simulations" not in evidence and "iterations" not in evidence
-    assert "kN" in evidence
+    assert "kN" in (page.get_attribute("#pads td", "data-l") or "")  # above each figure on a phone
     # the top view highlights the governing pad
     rings = ring_colours(page)
     assert rings[n] == "#b00020" and rings.count("#b00020") == 1, rings
@@ -726,7 +728,8 @@ def test_capacity_band_envelope_and_evidence_plot(
         assert (f"costs {cost:.1f} %" if cost > 0.05 else "costs nothing") in text(page, "#env")
         page.click("#evidence summary")
         evidence = text(page, "#evidence")
-        assert answer["governing_case"]["label"] in evidence and "held (bound)" in evidence
+        assert answer["governing_case"]["label"] in evidence
+        assert "held (bound, kN)" in (page.text_content("#pads") or "")  # its column's name
         # the time history, one tap away, from this host
         with page.expect_response("**/v1/simulate/plot?format=svg*") as plot:
             page.click("#plot-btn")

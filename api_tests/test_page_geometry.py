@@ -140,3 +140,61 @@ def test_two_motions_at_once_are_sent_as_a_list(browser: Browser, server: Server
         assert t.off_host() == [] and t.errors == []
     finally:
         t.context.close()
+
+
+SCALE_JS = """() => {  // the drawing measured on screen: px per m from the scale bar, points in px
+  const box = (e) => e.getBoundingClientRect();
+  const c = (e) => { const r = box(e); return [r.x + r.width / 2, r.y + r.height / 2]; };
+  const bar = document.querySelector('#scale-bar line').getBoundingClientRect();
+  return { m: +document.querySelector('#scale-bar').dataset.m, px: bar.width,
+           centre: c(document.querySelector('#centre')),
+           rings: [...document.querySelectorAll('#view circle.sup')].map(c),
+           pads: [...document.querySelectorAll('#view circle.pad')].map((e) => box(e).width),
+           tyres: [...document.querySelectorAll('#view rect.tyre')].map((e) => {
+             const r = e.getBoundingClientRect(); return r.width * r.height; }) };
+}"""
+
+
+def _measured(page: Page) -> tuple[list[float], float, dict[str, Any]]:
+    """Support positions as drawn, in metres (x right, y to the rear), from the screen."""
+    d = page.evaluate(SCALE_JS)
+    per_m = d["px"] / d["m"]
+    cx, cy = d["centre"]
+    return [v for x, y in d["rings"] for v in ((x - cx) / per_m, (y - cy) / per_m)], per_m, d
+
+
+def test_drawing_is_to_the_scale_of_the_api_numbers(
+    browser: Browser, server: Server, client: httpx.Client
+) -> None:
+    shipped = _values(client.get("/v1/cranes/ad16-class").json())
+    for size in ("tablet", "phone"):
+        t = make_tab(browser, server, VIEWPORTS[size])
+        try:
+            t.page.route("**/v1/cranes/ad16-class", _changed)
+            page = t.open()
+            p = {**shipped, **CHANGED}
+            at, per_m, d = _measured(page)
+            assert per_m > 10  # px per m: a drawing, not a dot
+            assert at == pytest.approx(_expected(p, "outrigger"), abs=0.05)  # on screen, m
+            # pads to scale (their diameter), tyre patches of their contact area
+            assert d["pads"] == pytest.approx([p["outrigger_pad_diameter_m"] * per_m] * 4, abs=1)
+            front, rear = p["tyre_front_contact_area_m2"], p["tyre_rear_contact_area_m2"]
+            areas = [a / per_m**2 for a in d["tyres"]]
+            assert areas == pytest.approx([front, rear, rear, front], rel=0.1)
+            # nothing the data does not give: no carrier body outline
+            assert page.query_selector("#carrier") is None
+            assert "not in the data" in text(page, "#view-note")
+            page.click("details:not(#adv) summary")  # "More"
+            page.select_option("#support", "tyres")
+            at, per_m, _ = _measured(page)
+            assert at == pytest.approx(_expected(p, "tyre"), abs=0.05)
+            assert t.errors == []
+        finally:
+            t.context.close()
+
+
+def _changed(route: Route) -> None:
+    crane = route.fetch().json()
+    for key, value in CHANGED.items():
+        crane["parameters"][key]["value"] = value
+    route.fulfill(json=crane)

@@ -65,7 +65,7 @@
   utilNone: "Geplant {kg}: hier ist keine Last zulässig", util: "Geplant {kg}: {pc} % der zulässigen Last", utilOver: "Diese Last NICHT HEBEN: über der zulässigen Last",
   evidence: "Nachweis", forcesHead: "Stützkräfte während der Bewegung bei der zulässigen Last; Bodenpressung gegenüber der zulässigen",
   noLoadHead: "Keine Last zulässig: zulässige Bodenpressung und nötige Platte je Stütze",
-  colLowest: "kleinste", colHeld: "gehalten (Schranke)", colPeak: "größte", colPressure: "Pressung / zulässig", atTime: "bei {s} s", matAtLeast: "Platte ≥ {v}",
+  colLowest: "kleinste (kN)", colHeld: "gehalten (Schranke, kN)", colPeak: "größte (kN)", colPressure: "Pressung / zulässig", atTime: "bei {s} s", matAtLeast: "Platte ≥ {v}",
   rLiftOff: "Statisches Abheben (ohne Bewegung)", noneAtAnyLoad: "bei keiner Last", boomAtDeg: "Ausleger bei {d}°", rTipping: "Statisches Kippen",
   rAsme: "Traglast nach ASME B30.5 ({pc} % der Kipplast)", rCapacity: "Tragfähigkeit des Krans", rStrength: "Festigkeit bei dieser Ausladung und Auslegerlänge",
   rOutriggersAlone: "Die Abstützung allein (ohne Bodengrenze)", rDynamic: "Die Bewegung erhöht die größte Kraft je {w} um",
@@ -118,5 +118,5 @@
   rCaseLabel: "Fall, wie der Rechenkern ihn benennt", chartCoreNotes: "Felder ohne Wert, im Wortlaut des Rechenkerns:",
   plotCore: "Das Diagramm zeichnet der Rechenkern; seine Beschriftung ist englisch.",
   viewData: "Maßstäblich nach den Daten des Krans: Abstützteller, Reifenaufstandsflächen, Drehmitte, Auslegerfuß und Gegengewicht. Der Aufbau des Unterwagens steht nicht in den Daten und wird nicht gezeichnet.",
-  scaleBar: "{m} m", centreWord: "Drehmitte", boomTo: "Ausleger, Haken bei {r} m",
+  scaleBar: "{m} m", boomTo: "Haken bei {r} m",
 };

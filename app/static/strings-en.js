@@ -63,7 +63,7 @@
   // the evidence
   evidence: "Evidence", forcesHead: "Forces during the operation at the permitted load; pad pressure against the allowable",
   noLoadHead: "No load was permitted: the allowable pressure and the mat needed under each pad",
-  colLowest: "lowest", colHeld: "held (bound)", colPeak: "peak", colPressure: "pressure / allowable", atTime: "at {s} s", matAtLeast: "mat ≥ {v}",
+  colLowest: "lowest (kN)", colHeld: "held (bound, kN)", colPeak: "peak (kN)", colPressure: "pressure / allowable", atTime: "at {s} s", matAtLeast: "mat ≥ {v}",
   rLiftOff: "Static lift-off (no motion)", noneAtAnyLoad: "none at any load", boomAtDeg: "boom at {d}°", rTipping: "Static tipping",
   rAsme: "ASME B30.5 rating ({pc} % of tipping)", rCapacity: "Crane capacity", rStrength: "Crane strength at this radius and boom",
   rOutriggersAlone: "The outriggers alone (without the ground limit)", rDynamic: "Motion raises the peak {w} force by",
@@ -117,5 +117,5 @@
   plotCore: "The plot is drawn by the calculation core; its lettering is in English.",
   // the top view
   viewData: "To scale from the crane's data: pads, tyre contact patches, slewing centre, boom foot and counterweight. The carrier's body is not in the data and is not drawn.",
-  scaleBar: "{m} m", centreWord: "slewing centre", boomTo: "boom, hook at {r} m",
+  scaleBar: "{m} m", boomTo: "hook at {r} m",
 };

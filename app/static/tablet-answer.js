@@ -6,12 +6,13 @@ function padRows(a, sup) {
   const allow = a.ground_allowable_kpa, pk = a.peak_support_force_n || [], pr = a.pad_pressure_kpa || [], hold = a.hold_min_support_force_n || [];
   const t = a.min_support_force_time_s || [], ang = a.min_support_force_slew_deg || [], lo = a.min_support_force_n || [], al = a.allowable_pressure_kpa || [];
   const need = a.limit === "ground-bearing" ? a.mat_area_needed_m2 || [] : [];
-  return POS.map((p, i) => "<tr><th scope='row'>S" + i + " " + esc(posName(i)) + "</th><td>" + (lo[i] != null ? kN(lo[i]) : "–") +
-    (t[i] != null ? "<br>" + esc(T("atTime", { s: fmt(t[i], 1) })) : "") + (ang[i] != null ? ", " + fmt(ang[i], 0) + "°" : "") + "</td><td>" +
-    (hold[i] != null ? kN(hold[i]) : "–") + "</td><td>" + (pk[i] != null ? kN(pk[i]) : "–") + "</td><td>" +
-    (pr[i] != null ? fmt(pr[i], 0) : "–") + (al[i] != null ? " / " + fmt(al[i], 0) : "") + " kPa" +
+  const cell = (key, html) => "<td role='cell' data-l='" + esc(T(key)) + "'>" + html + "</td>"; // data-l: its column, shown above it on a phone
+  return POS.map((p, i) => "<tr role='row'><th scope='row' role='rowheader'>S" + i + " " + esc(posName(i)) + "</th>" +
+    cell("colLowest", (lo[i] != null ? fmt(lo[i] / 1000, 1) : "–") + (t[i] != null ? "<br>" + esc(T("atTime", { s: fmt(t[i], 1) })) : "") + (ang[i] != null ? ", " + fmt(ang[i], 0) + "°" : "")) +
+    cell("colHeld", hold[i] != null ? fmt(hold[i] / 1000, 1) : "–") + cell("colPeak", pk[i] != null ? fmt(pk[i] / 1000, 1) : "–") +
+    cell("colPressure", (pr[i] != null ? fmt(pr[i], 0) : "–") + (al[i] != null ? " / " + fmt(al[i], 0) : "") + " kPa" +
     (need[i] != null ? "<br><b>" + esc(T("matAtLeast", { v: fmtFixed(Math.ceil(need[i] * 100) / 100, 2) + " m²" })) + "</b>"
-      : allow && pr[i] > allow ? "<br><b>" + esc(T("matAtLeast", { v: mat(pk[i], allow) + " m" })) + "</b>" : "") + "</td></tr>").join("");
+      : allow && pr[i] > allow ? "<br><b>" + esc(T("matAtLeast", { v: mat(pk[i], allow) + " m" })) + "</b>" : "")) + "</tr>").join("");
 }
 
 function limitRows(a, sup) {
@@ -44,9 +45,8 @@ function evidence(a, sup) {
   const meta = [esc(v.crane_id), esc(T("vParams", { v: v.parameter_set_version })), esc(T("vModel", { v: "\u0000" })).replace("\u0000", "<span lang='en'>" + esc(v.model_variant) + "</span>"),
     esc(T("vCode", { v: v.code_version }))].join(", ") + esc((a.cached ? ", " + T("fromCache") : "") + (a.elapsed_s != null ? ", " + T("computedIn", { s: fmt(a.elapsed_s, 1) }) : ""));
   return "<details><summary>" + esc(T("evidence")) + "</summary><p>" + esc(simsWords(a, sup)) + "</p>" + plotButton(a) +
-    "<p class='lbl' id='pads-h'>" + esc(T(lo.length ? "forcesHead" : "noLoadHead")) + "</p><div class='scroll' role='region' tabindex='0' aria-labelledby='pads-h'><table id='pads'><tr><th scope='col'>" + esc(w) + "</th><th scope='col'>" +
-    esc(T("colLowest")) + "</th><th scope='col'>" + esc(T("colHeld")) + "</th><th scope='col'>" + esc(T("colPeak")) + "</th><th scope='col'>" + esc(T("colPressure")) +
-    "</th></tr>" + padRows(a, sup) + "</table></div><table class='limits'>" + limitRows(a, sup).map((r) => "<tr><th scope='row'>" + esc(r[0]) + "</th><td>" + msgHtml(r[1]) + "</td></tr>").join("") +
+    "<p class='lbl' id='pads-h'>" + esc(T(lo.length ? "forcesHead" : "noLoadHead")) + "</p><table id='pads' role='table' aria-labelledby='pads-h'><tr role='row'>" + [w, T("colLowest"), T("colHeld"), T("colPeak"), T("colPressure")]
+    .map((h) => "<th scope='col' role='columnheader'>" + esc(h) + "</th>").join("") + "</tr>" + padRows(a, sup) + "</table><table class='limits'>" + limitRows(a, sup).map((r) => "<tr><th scope='row'>" + esc(r[0]) + "</th><td>" + msgHtml(r[1]) + "</td></tr>").join("") +
     "</table><p class='muted'>" + meta + "</p></details>";
 }
 

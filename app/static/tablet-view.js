@@ -31,6 +31,14 @@ function chassis(sup, matSide) { // what the data gives: axles with their contac
   return s;
 }
 
+function boomLabel(bx, by, r) { // two short lines beside the boom's end, inside the drawing whichever way it points
+  const side = Math.abs(bx) > Math.abs(by), anchor = side ? (bx > 0 ? "end" : "start") : bx < -0.5 ? "end" : "start";
+  const x = side ? bx : bx + (anchor === "end" ? -0.45 : 0.45), y = side ? by - 1.3 : by - 0.3;
+  const lines = r ? [T("boomWord"), T("boomTo", { r: fmt(r) })] : [T("boomWord")];
+  return "<text id='boom-label' x='" + n3(x) + "' y='" + n3(y) + "' font-size='0.5' text-anchor='" + anchor + "' fill='#111' font-weight='700'>" +
+    lines.map((l, k) => "<tspan x='" + n3(x) + "'" + (k ? " dy='0.6'" : "") + ">" + esc(l) + "</tspan>").join("") + "</text>";
+}
+
 function scaleBar(H) { // 1, 2 or 5 m, about a fifth of the drawing's width
   const m = [1, 2, 5].reduce((b, v) => (Math.abs(v - 0.4 * H) < Math.abs(b - 0.4 * H) ? v : b)), x0 = -H + 0.3, y = H - 0.35;
   return "<g id='scale-bar' data-m='" + m + "'><line x1='" + n3(x0) + "' y1='" + n3(y) + "' x2='" + n3(x0 + m) + "' y2='" + n3(y) + "' stroke='#111' stroke-width='0.1'/>" +
@@ -76,8 +84,7 @@ function draw() { // front at the top, the slewing centre at 0,0; the drawing fi
     (r && r <= edge ? "<circle id='hook' cx='" + n3(bx) + "' cy='" + n3(by) + "' r='0.2' fill='#111'/>" // the hook to scale, or an arrow: it lies beyond the drawing
       : "<polygon fill='#111' points='" + [dir(th0, reach + 0.5), dir(th0 + 90, 0.35).map((v, k) => v + [bx, by][k]), dir(th0 - 90, 0.35).map((v, k) => v + [bx, by][k])].map((q) => q.map(n3).join(",")).join(" ") + "'/>") +
     "<path id='centre' d='M-0.35 0H0.35M0 -0.35V0.35' stroke='#111' stroke-width='0.1'/><circle r='0.15' fill='none' stroke='#111' stroke-width='0.06'/>" +
-    "<text x='" + n3(bx + (bx >= 0 ? 0.45 : -0.45)) + "' y='" + n3(by + (by >= 0 ? -0.3 : 0.6)) + "' font-size='0.5' text-anchor='" + (bx >= 0 ? "start" : "end") + "' fill='#111' font-weight='700'>" +
-    esc(r ? T("boomTo", { r: fmt(r) }) : T("boomWord")) + "</text></svg>";
+    boomLabel(bx, by, r) + "</svg>";
   $("view").innerHTML = "<p class='lbl'>" + esc(T("topView")) + "</p>" + s + "<p class='muted' id='view-note'>" + esc(T("viewData")) + "</p>" + (cur && cur.max_load_kg > 0 ? aroundText() : "");
 }
 
