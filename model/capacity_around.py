@@ -89,16 +89,13 @@ def _sample(
 def _two_ways_round(
     todo: list[tuple[float, str]], asked_deg: float
 ) -> list[list[tuple[float, str]]]:
-    """The samples to do as two chains, anticlockwise and clockwise from the angle asked, each
-    nearest first: the chains run side by side (model/parallel.py) and every sample's start
-    hint comes from its own chain or the first samples, so the answers do not depend on timing."""
-
-    def offset(item: tuple[float, str]) -> float:
-        return norm_deg(item[0] - asked_deg + 180.0) - 180.0
-
-    ahead = sorted((t for t in todo if offset(t) >= 0.0), key=offset)
-    behind = sorted((t for t in todo if offset(t) < 0.0), key=lambda t: -offset(t))
-    return [chain for chain in (ahead, behind) if chain]
+    """The samples to do as two chains of equal length, one going on from the angle asked and
+    one going back, each nearest first: the chains run side by side (model/parallel.py) and
+    every sample's start hint comes from its own chain or the first samples, so the answers do
+    not depend on timing."""
+    ahead = sorted(todo, key=lambda t: norm_deg(t[0] - asked_deg))
+    half = (len(ahead) + 1) // 2
+    return [chain for chain in (ahead[:half], ahead[half:][::-1]) if chain]
 
 
 def _grid(step: float) -> list[float]:
