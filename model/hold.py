@@ -27,7 +27,7 @@ import scipy.linalg
 
 from model.errors import IntegrationError
 from model.evaluate import mass_forcing
-from model.layout import NY, SWAY_ACROSS, SWAY_IN_PLANE, N
+from model.layout import SWAY_ACROSS, SWAY_IN_PLANE, N
 from model.native.loader import FFI, LIB
 from model.variants import MODE_FREE, MODE_SERVO
 
@@ -54,40 +54,41 @@ class HoldBound:
     leaves_range: str | None = None
 
 
-def _rest_force(
-    t: float, q: np.ndarray, p: np.ndarray, drives: object, contact: object, moving: list[int]
+def _rest_forces(
+    t: float, qs: np.ndarray, p: np.ndarray, drives: object, contact: object, moving: list[int]
 ) -> np.ndarray:
-    """Generalized force at rest (u = 0) on the moving coordinates, drives and contact included."""
-    y = np.zeros(NY)
-    y[:N] = q
-    dy = np.zeros(NY)
-    status = LIB.crane_rhs(
+    """Generalized force at rest (u = 0) on the moving coordinates, drives and contact included,
+    at each row of qs (states x 18): one compiled call for all of them."""
+    qs = np.ascontiguousarray(np.atleast_2d(qs), dtype=np.float64)
+    used = np.zeros(N, dtype=np.intc)
+    used[moving] = 1
+    out = np.empty_like(qs)
+    status = LIB.crane_rest_forces(
         t,
-        FFI.cast("double *", FFI.from_buffer(y)),
+        FFI.cast("double *", FFI.from_buffer(qs)),
         FFI.cast("double *", FFI.from_buffer(p)),
         drives,
         contact,
-        FFI.cast("double *", FFI.from_buffer(dy)),
-        FFI.NULL,
+        FFI.cast("int *", FFI.from_buffer(used)),
+        FFI.cast("double *", FFI.from_buffer(out)),
+        qs.shape[0],
     )
     if status != 0:
         raise IntegrationError(int(status), "the rest state after the motion is singular", t)
-    mass, _ = mass_forcing(q, np.zeros(N), p)
-    idx = np.ix_(moving, moving)
-    return np.asarray(mass[idx] @ dy[N : 2 * N][moving])
+    return out[:, moving]
 
 
 def _stiffness(
     t: float, q: np.ndarray, p: np.ndarray, drives: object, contact: object, moving: list[int]
 ) -> np.ndarray:
-    k = np.empty((len(moving), len(moving)))
-    for col, j in enumerate(moving):
-        dq = np.zeros(N)
-        dq[j] = _STEP
-        plus = _rest_force(t, q + dq, p, drives, contact, moving)
-        minus = _rest_force(t, q - dq, p, drives, contact, moving)
-        k[:, col] = -(plus - minus) / (2 * _STEP)
-    return 0.5 * (k + k.T)  # the conservative part
+    n = len(moving)
+    states = np.tile(q, (2 * n, 1))
+    rows = np.arange(n)
+    states[2 * rows, moving] += _STEP
+    states[2 * rows + 1, moving] -= _STEP
+    f = _rest_forces(t, states, p, drives, contact, moving)
+    k = -(f[0::2] - f[1::2]).T / (2 * _STEP)  # central differences, column j: d/dq_moving[j]
+    return np.asarray(0.5 * (k + k.T))  # the conservative part
 
 
 def hold_bound(
@@ -116,7 +117,7 @@ def hold_bound(
 
     q_rest = q_end.copy()
     for _ in range(3):  # Newton with the fixed K: the rest state is within mm of q_end
-        q_rest[moving] += solve(_rest_force(t_end_s, q_rest, p, drives, contact, moving))
+        q_rest[moving] += solve(_rest_forces(t_end_s, q_rest, p, drives, contact, moving)[0])
     # K and M about the rest state itself, not the swinging end state: the bound then does not
     # depend on the phase at which the simulation ended (evaluated at q_end it moved by 6.6 % of
     # the swing between end times 40 s and 240 s of one run; docs/model.md 8.1)

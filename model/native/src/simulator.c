@@ -251,6 +251,30 @@ typedef struct {
     long n_rhs;
 } CraneCtx;
 
+int crane_rest_forces(double t, const double *q, const double *p, const Drive *drives,
+                      const LoadContact *contact, const int *used, double *out, int count)
+{
+    const double zero[NQ] = {0.0};
+    double y[NY], dy[NY], mf[NQ * NQ + NQ + 1];
+    for (int k = 0; k < count; ++k) {
+        const double *qk = q + (long)k * NQ;
+        memset(y, 0, sizeof y);
+        memcpy(y, qk, NQ * sizeof(double));
+        int status = crane_rhs(t, y, p, drives, contact, dy, NULL);
+        if (status != 0)
+            return status;
+        crane_mass_forcing(qk, zero, p, mf);
+        for (int i = 0; i < NQ; ++i) {
+            double s = 0.0;
+            for (int j = 0; j < NQ; ++j)
+                if (used[j])
+                    s += mat(mf, i, j) * dy[NQ + j];
+            out[(long)k * NQ + i] = s;
+        }
+    }
+    return 0;
+}
+
 static int crane_rhs_cb(void *ctx, double t, const double *y, double *dy)
 {
     CraneCtx *c = (CraneCtx *)ctx;

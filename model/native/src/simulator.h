@@ -119,6 +119,13 @@ int crane_simulate(const double *p, const double *y0, Drive *drives,
  * f_out + k NQ: the static Newton's finite-difference Jacobian in one call instead of 2n. */
 void crane_forcing_at_rest(const double *q, const double *p, double *f_out, int count);
 
+/* The generalized force at rest M (q) a (q, u = 0) on the coordinates with used[j] != 0 (drives
+ * and contact included; a from crane_rhs), summed over those coordinates only, at `count`
+ * states q + k NQ, into out + k NQ (the hold bound's finite-difference stiffness in one call).
+ * Returns the first nonzero crane_rhs status, else 0. */
+int crane_rest_forces(double t, const double *q, const double *p, const Drive *drives,
+                      const LoadContact *contact, const int *used, double *out, int count);
+
 /* Reference profile (trapezoidal speed with linear ramps) of one drive at time t. */
 void crane_profile(const Drive *d, double t, double *r, double *rd, double *rdd);
 
