@@ -100,9 +100,9 @@
   errToBelow: "The end must not be below the start.", errStep: "Enter a step above 0.", errTooMany: "That makes {n} values; at most {max}: use a larger step.",
   chartFormFirst: "Correct the form above first: the chart is for its ground and operation.", jobEnded: "The chart job ended: {s}.", chartCancelled: "Chart cancelled.",
   // drive timing and the second motion
-  timing1: "First motion: drive timing", rampL: "Ramp time, speeding up and slowing down (s)", startL: "Start after (s)",
-  rampPh: "crane default", startPh: "0 (at once)", timingHint: "Empty: the crane's default ramp for this drive, and a start at once. Ramp 0.1 to 30 s, start 0 to 120 s.",
-  nRamp: "Ramp time", nStart: "Start time", nOf2: "{name} of the second motion", rampW: "ramp {s} s", startW: "starting after {s} s",
+  timing1: "First motion: drive timing", rampL: "Ramp time (s)", startL: "Start after (s)",
+  rampPh: "default", startPh: "0 (at once)", timingHint: "Ramp: the time to speed up and to slow down, 0.1 to 30 s; empty: the crane's default for this drive. Start: seconds after the beginning, 0 to 120; empty: at once.",
+  nInput: "An input", nRamp: "Ramp time", nStart: "Start time", nOf2: "{name} of the second motion", rampW: "ramp {s} s", startW: "starting after {s} s",
   // the service's own words, and refusals that name no field
   coreWords: "Wording of the calculation core:", errRefused: "{name}: not accepted by the service.",
   failBusy: "The service is busy: try again in a moment.", failTimeout: "The calculation took too long and was stopped: try a shorter or faster motion, or try again.",
@@ -117,5 +117,5 @@
   plotCore: "The plot is drawn by the calculation core; its lettering is in English.",
   // the top view
   viewData: "To scale from the crane's data: pads, tyre contact patches, slewing centre, boom foot and counterweight. The carrier's body is not in the data and is not drawn.",
-  scaleBar: "{m} m", boomTo: "hook at {r} m",
+  cwWord: "counterweight", scaleBar: "{m} m", boomTo: "hook at {r} m",
 };

@@ -100,7 +100,7 @@ async function loadPlot() { // the governing support force at the permitted load
     if (!res.ok) { $("plot").textContent = T("noPlotHttp", { s: res.status }); return; }
     const svg = await res.text();
     $("plot").innerHTML = svg.slice(svg.indexOf("<svg")) + "<p class='muted'>" + esc(T(inCase ? "plotNoteCase" : "plotNote", { s: sid, kg: L(a.max_load_kg) })) +
-      " " + esc(T("plotCore")) + "</p>";
+      (LANG === "en" ? "" : " " + esc(T("plotCore"))) + "</p>";
     const pic = $("plot").querySelector("svg"), vb = pic.viewBox.baseVal;
     pic.removeAttribute("width"); pic.removeAttribute("height"); // sized by its viewBox: as high as its content at the width it gets
     if (vb && vb.width) pic.style.aspectRatio = vb.width + " / " + vb.height;

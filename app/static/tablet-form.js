@@ -120,7 +120,7 @@ function fieldFor(path) { // API field path (body.operation[1].ramp_s or operati
   }
   if (!id && /^operation/.test(f)) id = "op";
   const nm = NAMES[id] || [null, ""];
-  return [id, nm[0] ? T(nm[0]) : f, nm[1], nm[2] || 1];
+  return [id, nm[0] ? T(nm[0]) : T("nInput"), nm[1], nm[2] || 1]; // a field the page has no name for: its path in the core's words (plain)
 }
 
 const NUMBER = "(-?\\d+(?:\\.\\d+)?(?:e[+-]?\\d+)?)";
@@ -131,7 +131,8 @@ function plain(d, name, unit, scale) { // the API's 422 item in plain words: its
   if (reach && /not reachable/.test(d.message || "")) return T("errReach", { name, lo: fmt(reach[1]), hi: fmt(reach[2]), b: fmt(reach[3]) });
   const span = new RegExp("^" + NUMBER + " to " + NUMBER + "(?: (\\S+))?$").exec(d.allowed || ""); // "0.1 to 30 s", in the field's own unit
   if (span && scale === 1 && (!span[3] || span[3] === unit)) return T("errBetween", { name, lo: fmt(span[1], 4), hi: fmt(span[2], 4), u });
-  const m = String(d.message || "").replace(/^Value error, /, ""), said = m + (d.allowed ? " (" + d.allowed + ")" : "");
+  const m = String(d.message || "").replace(/^Value error, /, ""), at = name === T("nInput") && d.field ? d.field + ": " : "";
+  const said = at + m + (d.allowed ? " (" + d.allowed + ")" : "");
   return { h: esc(T("errRefused", { name })) + (said.trim() ? " " + core(said) : "") };
 }
 

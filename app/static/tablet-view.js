@@ -70,7 +70,9 @@ function draw() { // front at the top, the slewing centre at 0,0; the drawing fi
       (f ? "<tspan x='" + n3(lx) + "' dy='0.6'>" + esc(f) + "</tspan>" : "") + (f && hot ? "<tspan x='" + n3(lx) + "' dy='0.6'>" + esc(T("governs")) + "</tspan>" : "") + "</text>";
   });
   const [kx, ky] = dir(th0 + 180, back), [fx, fy] = dir(th0 + 180, p.boom_foot_behind_axis_m);
-  s += "<circle id='counterweight' cx='" + n3(kx) + "' cy='" + n3(ky) + "' r='0.3' fill='#555' stroke='#111' stroke-width='0.06'/>";
+  const [wx, wy] = dir(th0 + 180, back + 0.75);
+  s += "<circle id='counterweight' cx='" + n3(kx) + "' cy='" + n3(ky) + "' r='0.3' fill='#555' stroke='#111' stroke-width='0.06'/><text x='" + n3(wx) + "' y='" + n3(wy + 0.15) +
+    "' font-size='0.42' text-anchor='middle' fill='#111'>" + esc(T("cwWord")) + "</text>";
   const R = Math.min(3.6, H - 2), n = Math.max(2, Math.ceil(Math.abs(amt) / 5)), pts = [];
   for (let k = 0; k <= n; k++) pts.push(dir(th0 + amt * k / n, R).map(n3).join(","));
   if (amt) {
