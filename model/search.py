@@ -114,14 +114,16 @@ def _cover_box(
         )
     }
     shown_kg = {best_k: best.max_load_kg}  # the load each case was simulated at and kept down
-    for _ in range(len(box) + 1):  # a round that does not finish lowers the answer
+    # a round that does not finish lowers the answer to a case searched in it: at most one
+    # round per case
+    for _ in range(len(box) + 1):
         if best.max_load_kg <= 0.0:  # "unstable" already: nothing can lower it
             for k in order:
                 if k not in done:
                     done[k] = CaseAnswer(
                         box[k], "not needed: the answer is already zero", screens[k]
                     )
-            break
+            return best, best_k, simulations, [done[k] for k in range(len(box))]
         answer_kg = best.max_load_kg
         todo = [k for k in order if shown_kg.get(k) != answer_kg]
         checks = map_in_threads(partial(_check, queries, answer_kg), todo)
@@ -131,12 +133,12 @@ def _cover_box(
             prior = done.get(k)
             if not check.permitted:
                 failed.append(k)
-            elif prior is None:
+                continue
+            shown_kg[k] = answer_kg
+            if prior is None:
                 done[k] = CaseAnswer(box[k], "kept down at the answer", screens[k], simulations=1)
             else:
                 done[k] = replace(prior, simulations=prior.simulations + 1)
-            if check.permitted:
-                shown_kg[k] = answer_kg
         if not failed:
             return best, best_k, simulations, [done[k] for k in range(len(box))]
         for k, other in zip(
@@ -163,8 +165,6 @@ def _cover_box(
                 )
             if other.max_load_kg < best.max_load_kg:
                 best, best_k = other, k
-    if best.max_load_kg <= 0.0:
-        return best, best_k, simulations, [done[k] for k in range(len(box))]
     raise IntegrationError(-2, "the envelope did not settle on an answer", 0.0)
 
 
