@@ -20,9 +20,9 @@ import pytest
 from playwright.sync_api import Browser, Page
 from pypdf import PdfReader
 
-from api_tests import test_page_browser
+from api_tests import test_page_harness
 from api_tests.conftest import Server
-from api_tests.test_page_browser import (
+from api_tests.test_page_harness import (
     ARTEFACTS,
     TARGETS_JS,
     VIEWPORTS,
@@ -31,8 +31,8 @@ from api_tests.test_page_browser import (
     text,
 )
 
-browser = test_page_browser.browser  # its fixture: one chromium for this module
-pytestmark = test_page_browser.pytestmark  # skipped without Debian's chromium
+browser = test_page_harness.browser  # its fixture: one chromium for this module
+pytestmark = test_page_harness.pytestmark  # skipped without Debian's chromium
 
 LIMIT_WORDS = {"lift-off": "lift-off", "ground-bearing": "ground", "structure": "strength",
                "capacity": "capacity", "unstable": "unstable"}  # fmt: skip

@@ -10,9 +10,9 @@ import httpx
 import pytest
 from playwright.sync_api import Browser, Page, Route
 
-from api_tests import test_page_browser
+from api_tests import test_page_harness
 from api_tests.conftest import Server
-from api_tests.test_page_browser import (
+from api_tests.test_page_harness import (
     ARTEFACTS,
     VIEWPORTS,
     _serious,
@@ -20,8 +20,8 @@ from api_tests.test_page_browser import (
     text,
 )
 
-browser = test_page_browser.browser  # its fixture: one chromium for this module
-pytestmark = test_page_browser.pytestmark  # skipped without Debian's chromium
+browser = test_page_harness.browser  # its fixture: one chromium for this module
+pytestmark = test_page_harness.pytestmark  # skipped without Debian's chromium
 
 CHANGED = {  # a crane with other outrigger positions than the shipped one, m
     "outrigger_front_distance_m": 4.1,

@@ -17,9 +17,9 @@ from typing import Any
 
 from playwright.sync_api import Browser, Page, Route
 
-from api_tests import test_page_browser
+from api_tests import test_page_harness
 from api_tests.conftest import Server
-from api_tests.test_page_browser import (
+from api_tests.test_page_harness import (
     ARTEFACTS,
     VIEWPORTS,
     Tab,
@@ -30,8 +30,8 @@ from api_tests.test_page_browser import (
     text,
 )
 
-browser = test_page_browser.browser  # its fixture: one chromium for this module
-pytestmark = test_page_browser.pytestmark  # skipped without Debian's chromium
+browser = test_page_harness.browser  # its fixture: one chromium for this module
+pytestmark = test_page_harness.pytestmark  # skipped without Debian's chromium
 
 WORD = re.compile(r"[A-Za-zÄÖÜäöüß]{3,}")
 WARNING = (

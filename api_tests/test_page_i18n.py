@@ -10,9 +10,9 @@ import re
 
 from playwright.sync_api import Browser, Page
 
-from api_tests import test_page_browser
+from api_tests import test_page_harness
 from api_tests.conftest import Server
-from api_tests.test_page_browser import (
+from api_tests.test_page_harness import (
     ARTEFACTS,
     TARGETS_JS,
     VIEWPORTS,
@@ -22,8 +22,8 @@ from api_tests.test_page_browser import (
     text,
 )
 
-browser = test_page_browser.browser  # its fixture: one chromium for this module
-pytestmark = test_page_browser.pytestmark  # skipped without Debian's chromium
+browser = test_page_harness.browser  # its fixture: one chromium for this module
+pytestmark = test_page_harness.pytestmark  # skipped without Debian's chromium
 
 GERMAN_LABELS = {
     "label[for=radius]": "Ausladung (m)",
