@@ -40,7 +40,10 @@ def map_in_threads(task: Callable[[T], R], items: Sequence[T]) -> list[R]:
 
 def start_beside(task: Callable[[], R]) -> Callable[[], R]:
     """Start task in a thread of its own (with more than one thread allowed) and return what
-    waits for its result and re-raises its error; with one thread, task itself (run on call)."""
+    waits for its result and re-raises its error; with one thread, task itself (run on call).
+
+    If the caller fails before it asks for the result, the task still runs to its end (a
+    search is bounded by its simulation budget) and its result is dropped."""
     if model_threads() <= 1:
         return task
     pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="crane-model")
