@@ -24,7 +24,7 @@ function limitRows(a, sup) {
   if (a.lift_off_only_max_load_kg != null) rows.push([T("rOutriggersAlone"), L(a.lift_off_only_max_load_kg)]);
   if (a.dynamic_factor_support != null) rows.push([T("rDynamic", { w }), fmt((a.dynamic_factor_support - 1) * 100, 1) + " %"]);
   if (a.hoisting_factor_simulated != null) rows.push([T("rHoistFactor"), fmt(a.hoisting_factor_simulated) + "; " + fmt(a.hoisting_factor_en13001_hc2)]);
-  if (a.governing_case) rows.push([T("rCase"), caseWords(a.governing_case)], [T("rCaseLabel"), { h: core(a.governing_case.label) }]);
+  if (a.governing_case) rows.push([T("rCase"), caseWords(a.governing_case)], [T("rCaseLabel"), { h: core(a.governing_case.label, true) }]);
   if (a.nominal_max_load_kg != null) rows.push([T("rNominal"), L(a.nominal_max_load_kg)]);
   return rows;
 }

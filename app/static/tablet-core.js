@@ -81,7 +81,7 @@ async function api(path, body, signal, method) { // { ok, status, data, headers 
 // Free text of the API (its warnings, refusal details, case labels) is English and is never
 // translated here (a safety message must not be guessed at): it is shown as the calculation core
 // wrote it, marked lang="en", and on a page in another language under a label saying so.
-const core = (text) => LANG === "en" ? "<span class='core' lang='en'>" + esc(text) + "</span>"
+const core = (text, named) => LANG === "en" || named ? "<span class='core' lang='en'>" + esc(text) + "</span>" // named: its label already says whose words
   : "<span class='core'><span class='core-l'>" + esc(T("coreWords")) + "</span> <span lang='en'>" + esc(text) + "</span></span>";
 const msgHtml = (m) => (typeof m === "string" ? esc(m) : m.h); // a message: plain text, or { h: html }
 
