@@ -167,3 +167,14 @@ def test_every_answer_field_has_its_meaning_declared() -> None:
     assert MaxLoadOut.model_fields["max_load_kg"].description == meanings.MAX_LOAD["max_load_kg"]
     motion = CapacityAroundOut.model_fields["motion"].description
     assert motion == meanings.CAPACITY_AROUND["motion"]
+
+
+def test_an_operation_given_by_its_type_alone_is_the_models_default() -> None:
+    """The operation schemas are the model's dataclasses: their defaults are the model's."""
+    from typing import get_args
+
+    from app.api.schemas.operations import SCHEMAS
+    from model.operations import Operation
+
+    for op in get_args(Operation):
+        assert SCHEMAS[op.type].model_validate({"type": op.type}).model() == op()

@@ -44,7 +44,11 @@ class OperationIn(StrictInput):
 
 def _field(kind: str, name: str, hint: Any, default: Any) -> tuple[Any, Any]:
     """A schema field for the model's field ``name`` (its type ``hint``, its ``default``)."""
-    spec = inputs.OPERATION_FIELDS.get(kind, {}).get(name) or inputs.DRIVE_FIELDS[name]
+    spec = inputs.OPERATION_FIELDS.get(kind, {}).get(name) or inputs.DRIVE_FIELDS.get(name)
+    if spec is None or (spec.bound is None and float in (hint, *get_args(hint))):
+        raise TypeError(
+            f"{kind}.{name}: declare its meaning (and a number's bound) in model.inputs"
+        )
     if name == "type":  # required: it chooses the schema
         return hint, Field(description=str(spec))
     if name == "emergency_stop":
