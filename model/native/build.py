@@ -37,15 +37,18 @@ def _cdef() -> str:
     return text.replace("CRANE_NY", str(NY)).replace("CRANE_NQ", str(N)) + "\n" + signatures
 
 
-DEFAULT_EXTRA_FLAGS = "-march=native -funroll-loops"
+DEFAULT_EXTRA_FLAGS = "-march=native -funroll-loops -ffp-contract=fast"
 
 
 def extra_flags() -> list[str]:
     """Extra compiler flags: CRANE_NATIVE_CFLAGS if set, else tuned for the building machine.
 
     A local build (`make serve`, `make test`) runs where it was compiled, so it uses the
-    machine's instruction set (15 % faster, measured). Images and wheels that travel set
-    CRANE_NATIVE_CFLAGS=-funroll-loops (portable x86-64), as the Dockerfile does.
+    machine's instruction set (15 % faster, measured), with fused multiply-adds where it has
+    them (-std=c99 turns contraction off by default; on: another 10 %, medians of 4 x 9
+    simulations interleaved, 73.6 -> 66.2 ms; one rounding instead of two, the support forces
+    move by 5e-7 relative). Images and wheels that travel set CRANE_NATIVE_CFLAGS=-funroll-loops
+    (portable x86-64), as the Dockerfile does.
     """
     return os.environ.get("CRANE_NATIVE_CFLAGS", DEFAULT_EXTRA_FLAGS).split()
 
