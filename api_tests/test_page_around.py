@@ -87,6 +87,13 @@ def test_capacity_band_envelope_and_evidence_plot(
         assert box[1] > 100 and box[4] == "en"  # its lettering is the core's English
         # as high as its content at the width it gets: no empty band above or below it
         assert box[1] / box[0] == pytest.approx(box[3] / box[2], rel=0.02), box
+        page.click("#plot-zoom")  # the core's lettering at about its own size, scrolled sideways
+        assert page.get_attribute("#plot-zoom", "aria-pressed") == "true"
+        big = page.evaluate("""() => { const s = document.querySelector('#plot svg'),
+            r = s.getBoundingClientRect(), b = document.querySelector('#plot-box');
+            return [r.width, r.height, b.scrollWidth > b.clientWidth]; }""")
+        assert big[0] >= 700 and big[1] / big[0] == pytest.approx(box[3] / box[2], rel=0.02)
+        assert big[2] == (VIEWPORTS[name][0] < 1000)  # wider than its box: it scrolls
         ARTEFACTS.mkdir(parents=True, exist_ok=True)
         page.screenshot(path=str(ARTEFACTS / f"around-{name}-full.png"), full_page=True)
         assert _serious(page) == []

@@ -79,7 +79,7 @@
   simsNoHeavier: "; eine schwerere Last wurde nicht versucht, denn das ist {why}.",
   vParams: "Parameter {v}", vModel: "Modell {v}", vCode: "Code {v}", fromCache: "aus dem Zwischenspeicher", computedIn: "berechnet in {s} s",
   plotBtn: "Kraft an {s} über der Zeit zeigen", simulating: "Simulation läuft…", noPlotHttp: "Kein Diagramm (HTTP {s}).", plotNote: "{s} bei {kg}, nominale Parameter.", plotNoteCase: "{s} bei {kg}, im maßgebenden Unsicherheitsfall (die Simulation, auf der die Antwort beruht).",
-  plotLabel: "Stützkraft {s} über der Zeit", noPlot: "Kein Diagramm: der Dienst hat nicht geantwortet.",
+  plotZoom: "Diagramm vergrößern (dann seitlich scrollen)", plotLabel: "Stützkraft {s} über der Zeit", noPlot: "Kein Diagramm: der Dienst hat nicht geantwortet.",
   pJob: "Auftrag", pSite: "Baustelle", pDate: "Datum", pCrane: "Kran", pAdvice: "Nachweis-Datensatz",
   topView: "Draufsicht (vorne oben)", viewTitle: "Draufsicht, vorne oben: Ausleger bei {d}°", viewSlewing: ", Drehen um {d}° {dir}", viewGov: "; maßgebend: {pad}",
   front: "VORNE (Fahrerhaus)", rear: "HINTEN", minForce: "min. {f}", governs: "(maßgebend)", boomWord: "Ausleger",

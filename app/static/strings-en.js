@@ -76,7 +76,7 @@
   simsLifted: "; {kg} lifted the {pad} off.", simsNoHeavier: "; no heavier load was tried, as that is {why}.",
   vParams: "parameters {v}", vModel: "model {v}", vCode: "code {v}", fromCache: "from the cache", computedIn: "computed in {s} s",
   plotBtn: "Show the {s} force over time", simulating: "Simulating…", noPlotHttp: "No plot (HTTP {s}).", plotNote: "{s} at {kg}, nominal parameters.", plotNoteCase: "{s} at {kg}, in the uncertainty case that governs (the simulation the answer rests on).",
-  plotLabel: "{s} support force over time", noPlot: "No plot: the service did not answer.",
+  plotZoom: "Enlarge the plot (then scroll it sideways)", plotLabel: "{s} support force over time", noPlot: "No plot: the service did not answer.",
   pJob: "Job", pSite: "Site", pDate: "Date", pCrane: "Crane", pAdvice: "Advice record",
   // the top view and the capacity around the crane
   topView: "Top view (front at the top)", viewTitle: "Top view, front at the top: boom at {d}°", viewSlewing: ", slewing {d}° {dir}", viewGov: "; governing: {pad}",

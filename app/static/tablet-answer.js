@@ -99,7 +99,8 @@ async function loadPlot() { // the governing support force at the permitted load
       method: "POST", headers: headers(), body: JSON.stringify(body) });
     if (!res.ok) { $("plot").textContent = T("noPlotHttp", { s: res.status }); return; }
     const svg = await res.text();
-    $("plot").innerHTML = svg.slice(svg.indexOf("<svg")) + "<p class='muted'>" + esc(T(inCase ? "plotNoteCase" : "plotNote", { s: sid, kg: L(a.max_load_kg) })) +
+    $("plot").innerHTML = "<div class='scroll' id='plot-box' role='region' tabindex='0' aria-label='" + esc(T("plotLabel", { s: sid })) + "'>" + svg.slice(svg.indexOf("<svg")) +
+      "</div><button type='button' id='plot-zoom' class='tog' aria-pressed='false'>" + esc(T("plotZoom")) + "</button><p class='muted'>" + esc(T(inCase ? "plotNoteCase" : "plotNote", { s: sid, kg: L(a.max_load_kg) })) +
       (LANG === "en" ? "" : " " + esc(T("plotCore"))) + "</p>";
     const pic = $("plot").querySelector("svg"), vb = pic.viewBox.baseVal;
     pic.removeAttribute("width"); pic.removeAttribute("height"); // sized by its viewBox: as high as its content at the width it gets

@@ -98,7 +98,10 @@ async function init() {
       if (id !== "radius" && id !== "boom") chartStale(); // the chart has its own radii and boom lengths
     }
   };
-  $("evidence").addEventListener("click", (e) => { if (e.target.id === "plot-btn") loadPlot(); });
+  $("evidence").addEventListener("click", (e) => {
+    if (e.target.id === "plot-btn") loadPlot();
+    if (e.target.id === "plot-zoom") { const on = $("plot-box").classList.toggle("zoom"); e.target.setAttribute("aria-pressed", String(on)); } // the core's lettering legible, sideways scroll
+  });
   $("print").addEventListener("click", () => printing("print-plan"));
   $("chart-print").addEventListener("click", () => printing("print-chart"));
   window.addEventListener("afterprint", () => document.body.classList.remove("print-plan", "print-chart"));
