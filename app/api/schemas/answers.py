@@ -41,10 +41,6 @@ Support = Annotated[SupportId | None, BeforeValidator(_support)]
 Bracket = Annotated[tuple[float, float | None], BeforeValidator(_bracket)]
 
 
-def position(support: str | None) -> SupportPosition | None:
-    return None if support is None else POSITIONS[int(support[1:])]
-
-
 def meant(declared: Mapping[str, str]) -> Callable[[type[M]], type[M]]:
     """Every field without a description gets the model's (``declared``, by field name); a
     field neither describes is an error, so no answer field goes undocumented."""

@@ -4,15 +4,15 @@ from __future__ import annotations
 
 from typing import Any, Literal
 
-from pydantic import BaseModel, Field
+from pydantic import AliasChoices, BaseModel, Field
 
 from app.api.schemas.answers import (
     POSITION,
     Answer,
+    Support,
     SupportId,
     SupportPosition,
     Versions,
-    position,
 )
 from model.inputs import PER_SUPPORT
 from model.types import Limit
@@ -98,33 +98,29 @@ class ChartCellOut(Answer):
     limit: Limit | None = Field(
         description="What limits the load (as in /v1/max-load); null: error."
     )
-    governing_support: SupportId | None = Field(description="The support that governs.")
-    governing_support_position: SupportPosition | None = Field(description=POSITION)
+    governing_support: Support = Field(description="The support that governs.")
+    governing_support_position: SupportPosition | None = Field(
+        validation_alias=AliasChoices("governing_support_position", "governing_support_name"),
+        description=POSITION,
+    )
     error: str | None = Field(description="Why the cell has no value (e.g. radius unreachable).")
 
     @classmethod
     def of(cls, radius_m: float, boom_length_m: float, answer: Any) -> ChartCellOut:
-        """The cell from a max-load answer (``max_load_kg``, ``limit``, governing support)."""
-        support = answer.governing_support
-        sid = None if support is None else f"S{support}"
-        return cls(
-            radius_m=radius_m,
-            boom_length_m=boom_length_m,
-            max_load_kg=answer.max_load_kg,
-            limit=answer.limit,
-            governing_support=sid,  # type: ignore[arg-type]
-            governing_support_position=position(sid),
-            error=None,
-        )
+        """The cell from a max-load answer: its own fields, by name."""
+        cell = {name: getattr(answer, name) for name in _FROM_ANSWER}
+        return cls.model_validate({**cell, "radius_m": radius_m, "boom_length_m": boom_length_m,
+                                   "error": None})  # fmt: skip
 
     @classmethod
     def failed(cls, radius_m: float, boom_length_m: float, error: str) -> ChartCellOut:
         """A cell without a value: every answer field null, and why."""
-        empty = dict.fromkeys(_ANSWER_FIELDS)
-        return cls(radius_m=radius_m, boom_length_m=boom_length_m, error=error, **empty)
+        empty = dict.fromkeys(_FROM_ANSWER)
+        return cls.model_validate({**empty, "radius_m": radius_m, "boom_length_m": boom_length_m,
+                                   "error": error})  # fmt: skip
 
 
-_ANSWER_FIELDS = ("max_load_kg", "limit", "governing_support", "governing_support_position")
+_FROM_ANSWER = ("max_load_kg", "limit", "governing_support", "governing_support_name")
 
 
 class LoadChartOut(BaseModel):
