@@ -3,8 +3,8 @@
 Side by side in one run: the nominal search (no envelope), the README example with the
 parameter envelope (point ground) and with ground ranges too, and the naive cost estimate (one
 naive simulation times the number of simulations our search needed). Prints medians (the
-envelope queries on one model thread and on two, model/parallel.py) and the chart time on both
-cores, with the envelope.
+envelope queries and capacity around the crane on one model thread and on two,
+model/parallel.py) and the chart time on both cores, with the envelope.
 Run: python -m benchmarks.bench_search [--queries N] [--skip-naive]
 """
 
@@ -18,6 +18,7 @@ from dataclasses import replace
 
 import numpy as np
 
+from model.capacity_around import capacity_around
 from model.chart import load_chart
 from model.configuration import Configuration
 from model.operations import Slewing
@@ -94,6 +95,19 @@ def main() -> None:
             f"nominal search), {med['2'] * 1e3:.0f} ms on two ({med['1'] / med['2']:.2f}x), "
             f"{n_sims} simulations, answer {kg:.0f} kg"
         )
+    around = {}
+    for threads in ("1", "2"):
+        os.environ["CRANE_MODEL_THREADS"] = threads
+        start = time.perf_counter()
+        curve = capacity_around(README)
+        around[threads] = time.perf_counter() - start
+    os.environ.pop("CRANE_MODEL_THREADS")
+    print(
+        f"capacity around the crane, README example with the envelope: {around['1']:.1f} s on "
+        f"one core, {around['2']:.1f} s on two ({around['1'] / around['2']:.2f}x), "
+        f"{curve.simulations} simulations, {len(curve.motion)} motion samples every "
+        f"{curve.motion_step_deg:g} deg"
+    )
     if not args.skip_naive:
         from benchmarks.bench_simulation import CASE
         from benchmarks.naive_baseline import lambdified, simulate_naive
