@@ -117,6 +117,6 @@
   caseTorsion: "Torsionssteifigkeit des Rahmens {k} MN·m/rad, Verwindung beim Nivellieren {tw} mrad", caseOthers: "{n} weitere Kranparameter am ungünstigen Ende ihres Unsicherheitsbereichs",
   rCaseLabel: "Fall, wie der Rechenkern ihn benennt", chartCoreNotes: "Felder ohne Wert, im Wortlaut des Rechenkerns:",
   plotCore: "Das Diagramm zeichnet der Rechenkern; seine Beschriftung ist englisch.",
-  viewData: "Maßstäblich nach den Daten des Krans: Abstützteller, Reifenaufstandsflächen, Drehmitte, Auslegerfuß und Gegengewicht. Der Aufbau des Unterwagens steht nicht in den Daten und wird nicht gezeichnet.",
+  viewData: "Maßstäblich nach den Daten des Krans: Abstützteller, Reifenaufstandsflächen auf ihren Achsen, Drehmitte, Auslegerfuß und Gegengewicht; die Abstützträger als Linien (schematisch). Der Aufbau des Unterwagens steht nicht in den Daten und wird nicht gezeichnet.",
   cwWord: "Gegengewicht", scaleBar: "{m} m", boomTo: "Haken bei {r} m",
 };

@@ -116,6 +116,6 @@
   rCaseLabel: "Case as the calculation core names it", chartCoreNotes: "Cells without a value, as the calculation core words it:",
   plotCore: "The plot is drawn by the calculation core; its lettering is in English.",
   // the top view
-  viewData: "To scale from the crane's data: pads, tyre contact patches, slewing centre, boom foot and counterweight. The carrier's body is not in the data and is not drawn.",
+  viewData: "To scale from the crane's data: pads, tyre contact patches on their axles, slewing centre, boom foot and counterweight; the outrigger beams as lines (schematic). The carrier's body is not in the data and is not drawn.",
   cwWord: "counterweight", scaleBar: "{m} m", boomTo: "hook at {r} m",
 };

@@ -107,7 +107,7 @@ async function makeChart() {
     if (r.status === 202) { mine.id = r.data.id; await poll(r.data.id, mine); return; }
     chartJob = null;
     if (r.ok) { progress(r.data.cells.length, r.data.cells.length); chart = { data: r.data, req: body }; chartBusy(false); showChart(); return; }
-    if (r.data && Array.isArray(r.data.detail)) { chartBusy(false); const list = r.data.detail.map(chartField);
+    if (r.data && Array.isArray(r.data.detail) && r.data.detail.length) { chartBusy(false); const list = r.data.detail.map(chartField);
       showErrors(list, [], list.every(([id]) => id && $("chart").contains($(id))) ? $("chart-err") : undefined); return; }
     chartFailed(failureWords(r));
   } catch (e) {

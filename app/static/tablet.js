@@ -48,7 +48,7 @@ async function calc(ev) {
     const r = await api("max-load", body, ctrl.signal);
     if (r.ok) {
       showAnswer(r.data, body); $("out").scrollIntoView({ block: "start" }); $("out-h").focus({ preventScroll: true });
-    } else if (r.data && Array.isArray(r.data.detail)) {
+    } else if (r.data && Array.isArray(r.data.detail) && r.data.detail.length) {
       showErrors(r.data.detail.map((d) => { const [id, name, unit, scale] = fieldFor(d.field); return [id, plain(d, name, unit, scale)]; }));
     } else showErrors([], [r.data ? failureWords(r) : T("noAnswer") + " (HTTP " + r.status + ")."]);
   } catch (e) {
