@@ -44,6 +44,11 @@ def _body(response: Any) -> dict[str, Any]:
 @schemathesis.check
 def only_documented_exceptions(ctx: Any, response: Any, case: Any) -> bool | None:
     status, body = response.status_code, _body(response)
+    if status == 503 and case.operation.path == "/readyz":
+        # the readiness probe's documented answer while a worker has not answered in time (a
+        # fresh worker starting on a loaded machine): right, not a fault
+        assert body.get("status") == "not_ready", body
+        return None
     if status in SERVICE_LIMITS:
         assert body.get("error") in SERVICE_LIMITS[status], f"{status}: {body}"
         return None

@@ -14,6 +14,7 @@ from model.evaluate import points
 from model.hold import SWAY_HINT, HoldBound, hold_bound
 from model.layout import (
     COORDINATES,
+    LENGTH,
     NY,
     ROPE,
     SAMPLE_STRIDE,
@@ -160,7 +161,10 @@ def simulate(
 ) -> SimulationResult:
     """Simulate the scenario from static equilibrium. Failure raises IntegrationError."""
     st = static or initial_static(scenario)
-    check_operation_range(scenario, st, float(points(st.q, st.p)["load"][2]))
+    load_height_m = float(points(st.q, st.p)["load"][2])
+    check_operation_range(
+        scenario, st.elevation_rad, float(st.q[LENGTH]), float(st.q[ROPE]), load_height_m
+    )
     cfg, c = scenario.config, scenario.config.crane
     p = cfg.parameter_vector(suspended=True, boom_length_m=scenario.boom_length_m)
     drives, contact = build_drives(scenario, st, p)

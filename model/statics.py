@@ -8,13 +8,13 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.optimize
 
+from model.bounds import LOAD_CLEARANCE_M  # the default rope: load centre this far up
 from model.configuration import GRAVITY_M_PER_S2, Configuration
 from model.errors import InputRangeError, StaticEquilibriumError
 from model.evaluate import forcing, forcing_at_rest, points
 from model.layout import ELASTIC, LENGTH, LUFF, ROPE, SLEW, N
 
 _FD_STEP = 1e-7  # central-difference step on the elastic coordinates (rad or m)
-LOAD_CLEARANCE_M = 1.5  # default rope: load centre this far above the ground
 RADIUS_TOLERANCE_M = 1e-4
 
 

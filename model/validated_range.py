@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -11,9 +10,6 @@ from model.configuration import Configuration
 from model.errors import InputRangeError
 from model.layout import N
 from model.types import Scenario
-
-if TYPE_CHECKING:
-    from model.statics import StaticState
 
 COMPRESSIBILITY_MN_PER_M3 = (10.0, 250.0)  # paper: 30-100; Bowles' table: 5-128
 MAT_AREA_M2 = (0.05, 9.0)  # a single pad to a 3 m x 3 m mat
@@ -78,15 +74,16 @@ def coordinate_bounds(cfg: Configuration, boom_length_m: float) -> tuple[np.ndar
     return lo, hi
 
 
-def check_operation_range(scenario: Scenario, static: StaticState, load_height_m: float) -> None:
-    """Refuse operations whose end lies outside the crane's range (before simulating)."""
+def check_operation_range(
+    scenario: Scenario, elevation_rad: float, length: float, rope: float, load_height_m: float
+) -> None:
+    """Refuse operations whose end lies outside the crane's range (before simulating), from the
+    static start: boom elevation (rad), boom length (m), rope tip-to-load (m), load height (m)."""
     from model.operations import Driving, Hoisting, Luffing, Telescoping
 
     c = scenario.config.crane
-    e0 = math.degrees(static.elevation_rad)
+    e0 = math.degrees(elevation_rad)
     e_lo, e_hi = c["boom_elevation_min_deg"], c["boom_elevation_max_deg"]
-    length = float(static.q[15])
-    rope = float(static.q[13])
     for k, op in enumerate(scenario.operations):
         where = f"operation[{k}]" if len(scenario.operations) > 1 else "operation"
         if isinstance(op, Luffing) and not e_lo <= e0 + op.angle_deg <= e_hi:
