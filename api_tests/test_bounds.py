@@ -138,9 +138,14 @@ def test_validated_range_section_is_generated() -> None:
 
 def test_the_default_rope_is_the_one_described() -> None:
     """The rope default the request describes is the one the statics uses."""
-    from model import statics  # compiled model: fine in a test
+    from model.configuration import Configuration  # compiled model: fine in a test
+    from model.evaluate import points
+    from model.statics import solve_for_radius
 
-    assert statics.LOAD_CLEARANCE_M == bounds.LOAD_CLEARANCE_M
+    for radius_m in (5.0, 9.0, 12.0):  # the load hangs there, less the crane's elastic sag
+        st = solve_for_radius(Configuration().with_(load_kg=1000.0), radius_m, 14.0)
+        height_m = float(points(st.q, st.p)["load"][2])
+        assert bounds.LOAD_CLEARANCE_M - 0.3 < height_m <= bounds.LOAD_CLEARANCE_M + 0.01
     assert f"{bounds.LOAD_CLEARANCE_M:g} m above the ground" in str(inputs.ROPE_LENGTH)
 
 
