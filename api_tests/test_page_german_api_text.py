@@ -163,7 +163,9 @@ def test_german_page_has_no_english_of_its_own(browser: Browser, server: Server)
         page.fill("#b-step", "10")
         with page.expect_response("**/v1/load-chart") as charted:
             page.click("#chart-go")
-        cells = charted.value.json()["cells"]
+        chart = charted.value.json()
+        cells = chart["cells"]
+        ids.append(chart.get("advice_id") or crane)  # a random hex name: "fd", "bad"... no words
         page.wait_for_selector("#chart-table table")
         reasons = {c["error"] for c in cells if c["max_load_kg"] is None}
         assert reasons, cells  # 30 m is out of reach of the 10 m boom
