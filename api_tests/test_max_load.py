@@ -300,6 +300,24 @@ def test_an_emergency_stop_at_the_worst_moment_never_allows_more(client: httpx.C
     assert braked.json()["max_load_kg"] <= plain.json()["max_load_kg"]
     labels = [c["case"]["label"] for c in braked.json()["cases"]]
     assert any("emergency stop at" in label for label in labels)
+    for row in braked.json()["cases"]:  # the moment is a field, not only words in the label
+        at_s = row["case"]["emergency_stop_s"]
+        assert (at_s is None) == ("emergency stop at" not in row["case"]["label"])
+        assert at_s is None or f"emergency stop at {at_s:g} s" in row["case"]["label"]
+    # a braked case re-runs from its fields alone, and at the answer keeps every support down
+    answer = braked.json()
+    case = next(c["case"] for c in answer["cases"] if c["case"]["emergency_stop_s"] is not None)
+    stop = {"at_s": case["emergency_stop_s"], "ramp_s": 0.2}
+    rerun = {k: v for k, v in body.items() if k != "envelope"}  # /v1/simulate: one point
+    rerun["operation"] = {**body["operation"], "emergency_stop": stop}
+    rerun["ground"] = {
+        **body["ground"],
+        "compressibility_mn_per_m3": case["compressibility_mn_per_m3"],
+    }
+    same = client.post("/v1/simulate", json={**rerun, "load_kg": answer["max_load_kg"]})
+    assert same.status_code == 200, same.text
+    assert same.json()["outcome"]["lifted_off"] is False
+    assert min(same.json()["outcome"]["min_support_force_n"]) > 0.0
     bad = {**body, "operation": {**body["operation"], "emergency_stop": {"ramp_s": 9}}}
     refused = client.post(MAX_LOAD, json=bad)
     assert refused.status_code == 422

@@ -221,3 +221,19 @@ def test_planned_load_utilisation(tab: Tab) -> None:
     page.click("#unit")
     page.fill("#planned", "1200")
     assert tab.calculate()["planned_load_kg"] == 1200
+
+
+def test_a_braked_governing_case_says_when_it_brakes(tab: Tab) -> None:
+    """The case's emergency-stop moment is a field of the answer: the page words it."""
+
+    def braked(route: Route) -> None:
+        answer = route.fetch().json()
+        answer["governing_case"] = {**answer["governing_case"], "emergency_stop_s": 3.5}
+        route.fulfill(json=answer)
+
+    page = tab.open()
+    page.route("**/v1/max-load", braked)
+    tab.calculate()
+    page.wait_for_selector("#big")
+    page.click("#evidence summary")
+    assert "emergency stop 3.5 s after the start" in text(page, "#evidence")

@@ -116,6 +116,11 @@ ENVELOPE_CASE: dict[str, str] = {
         "Crane parameters changed from the parameter set (name: value used); empty: the "
         "nominal set."
     ),
+    "emergency_stop_s": (
+        "When this case's emergency stop brakes, s after its operation starts (the stop was "
+        "asked 'worst': each candidate moment is a case); re-run it with /v1/simulate and "
+        "emergency_stop.at_s set to this. null: the motion without a stop."
+    ),
 }
 
 # CaseAnswer

@@ -113,7 +113,7 @@
   failTooLarge: "Die Anfrage ist für den Dienst zu groß.", failInternal: "Der Dienst ist bei dieser Anfrage gescheitert (HTTP {s}).",
   failNotFound: "Das kennt der Dienst nicht (HTTP {s}).", failCancelled: "Abgebrochen.", failInterrupted: "Unterbrochen: der Dienst wurde währenddessen neu gestartet.",
   failOther: "Der Dienst hat die Anfrage abgelehnt (HTTP {s}).", job_failed: "fehlgeschlagen", job_cancelled: "abgebrochen", job_interrupted: "unterbrochen",
-  caseGround: "Boden {c} MN/m³", casePads: "Boden je Stütze {c} MN/m³", caseNominal: "nominale Kranparameter",
+  caseStop: "Notstopp {s} s nach dem Start", caseGround: "Boden {c} MN/m³", casePads: "Boden je Stütze {c} MN/m³", caseNominal: "nominale Kranparameter",
   caseTorsion: "Torsionssteifigkeit des Rahmens {k} MN·m/rad, Verwindung beim Nivellieren {tw} mrad", caseOthers: "{n} weitere Kranparameter am ungünstigen Ende ihres Unsicherheitsbereichs",
   rCaseLabel: "Fall, wie der Rechenkern ihn benennt", chartCoreNotes: "Felder ohne Wert, im Wortlaut des Rechenkerns:",
   plotCore: "Das Diagramm zeichnet der Rechenkern; seine Beschriftung ist englisch.",

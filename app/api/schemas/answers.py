@@ -113,6 +113,7 @@ class EnvelopeCaseOut(Answer):
     label: str
     compressibility_mn_per_m3: list[float]
     parameters: dict[str, float]
+    emergency_stop_s: Finite = None
 
 
 @meant(meanings.CASE)
