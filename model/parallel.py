@@ -6,8 +6,8 @@ another process (measured: 4 simulations in 294 ms one after the other, 159 ms o
 The results do not depend on the threads: every task is a pure function of its inputs, and the
 results come back in the order of the inputs.
 
-CRANE_MODEL_THREADS sets how many threads one search may use (default: the machine's cores, at
-most 2; 1 runs everything in the calling thread).
+CRANE_MODEL_THREADS sets how many threads one search may use (default: the cores this process
+may run on, at most 2; 1 runs everything in the calling thread).
 """
 
 from __future__ import annotations
@@ -26,7 +26,15 @@ def model_threads() -> int:
     raw = os.environ.get("CRANE_MODEL_THREADS", "")
     if raw.strip().isdigit() and int(raw) >= 1:
         return int(raw)
-    return max(1, min(DEFAULT_MAX_THREADS, os.cpu_count() or 1))
+    return max(1, min(DEFAULT_MAX_THREADS, _usable_cores()))
+
+
+def _usable_cores() -> int:
+    """The cores this process may run on (a container's cpuset), else the machine's."""
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # not on Linux
+        return os.cpu_count() or 1
 
 
 def map_in_threads(task: Callable[[T], R], items: Sequence[T]) -> list[R]:
