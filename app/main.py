@@ -2,20 +2,29 @@
 
 from __future__ import annotations
 
-from fastapi import APIRouter, FastAPI
+from fastapi import APIRouter, FastAPI, Security
 from fastapi.middleware.cors import CORSMiddleware
 from fastapi.staticfiles import StaticFiles
 from starlette.middleware.gzip import GZipMiddleware
 
-from app.api.router import build_v1_router
-from app.api.routes import advice, docs, health
-from app.core.body_limit import BodyLimitMiddleware
+from app.api.routes import (
+    advice,
+    capacity,
+    catalogue,
+    docs,
+    health,
+    jobs,
+    load_chart,
+    max_load,
+    simulate,
+)
+from app.api.schemas.errors import COMMON_ERROR_RESPONSES
 from app.core.config import Settings, get_settings
 from app.core.errors import install_error_handlers
 from app.core.http_rules import HttpRulesMiddleware
 from app.core.lifespan import lifespan_with
 from app.core.logging import RequestLogMiddleware, setup_logging
-from app.core.security import ApiKeyMiddleware
+from app.core.security import ApiKeyMiddleware, api_key_scheme
 from app.services.catalogue import CACHE_VERSION
 from app.services.storage import storage
 from app.services.tasks import PRELOAD
@@ -49,15 +58,22 @@ def create_app(
     install_error_handlers(app)
     app.include_router(health.router)
     app.include_router(docs.router)
-    app.include_router(build_v1_router(settings, advice.router, *extra_routers))
+    v1 = APIRouter(
+        prefix="/v1",
+        # The key is enforced by ApiKeyMiddleware; this only documents it in OpenAPI.
+        dependencies=[Security(api_key_scheme)] if settings.auth_enabled else [],
+        responses=COMMON_ERROR_RESPONSES,
+    )
+    for router in (max_load.router, capacity.router, simulate.router, load_chart.router,
+                   jobs.router, catalogue.router, advice.router, *extra_routers):  # fmt: skip
+        v1.include_router(router)
+    app.include_router(v1)
     app.mount("/static", StaticFiles(directory=docs.STATIC_DIR), name="static")
     # Middleware: the last added is the outermost. Order: log -> gzip -> CORS -> key -> HTTP
-    # rules -> size.
+    # rules (415, a busy pool's 503, body size and time; HEAD as GET without a body).
     app.add_middleware(
-        BodyLimitMiddleware, max_bytes=settings.max_body_bytes, timeout_s=settings.body_timeout_s
+        HttpRulesMiddleware, max_bytes=settings.max_body_bytes, timeout_s=settings.body_timeout_s
     )
-    # HEAD as GET without a body; 415 and a busy pool's 503 before the body is parsed
-    app.add_middleware(HttpRulesMiddleware)
     app.add_middleware(ApiKeyMiddleware, api_keys=settings.api_keys)
     if settings.cors_origins:
         app.add_middleware(
