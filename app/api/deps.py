@@ -1,7 +1,9 @@
-"""Typed dependency aliases for route signatures."""
+"""Typed dependency aliases for route signatures: the shared resources the lifespan put on
+``app.state``, the settings, and the id of the request's API key."""
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Annotated, TypeVar
 
 from fastapi import Depends, Request
@@ -15,33 +17,20 @@ from app.services.advice import AdviceLog
 T = TypeVar("T")
 
 
-def _state(request: Request, name: str, kind: type[T]) -> T:
-    value = getattr(request.app.state, name, None)
-    if isinstance(value, kind):
-        return value
-    raise RuntimeError(f"app.state.{name} is not set: the app's lifespan did not run")
+def _state(name: str, kind: type[T]) -> Callable[[Request], T]:
+    def get(request: Request) -> T:
+        value = getattr(request.app.state, name, None)
+        if isinstance(value, kind):
+            return value
+        raise RuntimeError(f"app.state.{name} is not set: the app's lifespan did not run")
 
-
-def get_pool(request: Request) -> ComputePool:
-    return _state(request, "pool", ComputePool)
+    return get
 
 
 def get_chart_cells(request: Request) -> Submitter:
     """Where chart jobs' cells run: the Dask cluster (CRANE_DASK_SCHEDULER) or the pool."""
     cells = getattr(request.app.state, "chart_cells", None)
-    return cells if cells is not None else get_pool(request)
-
-
-def get_cache(request: Request) -> ResultCache:
-    return _state(request, "cache", ResultCache)
-
-
-def get_jobs(request: Request) -> JobStore:
-    return _state(request, "jobs", JobStore)
-
-
-def get_advice(request: Request) -> AdviceLog:
-    return _state(request, "advice", AdviceLog)
+    return cells if cells is not None else _state("pool", ComputePool)(request)
 
 
 def get_api_key_id(request: Request) -> str | None:
@@ -51,9 +40,9 @@ def get_api_key_id(request: Request) -> str | None:
 
 
 SettingsDep = Annotated[Settings, Depends(get_settings)]
-PoolDep = Annotated[ComputePool, Depends(get_pool)]
+PoolDep = Annotated[ComputePool, Depends(_state("pool", ComputePool))]
 ChartCellsDep = Annotated[Submitter, Depends(get_chart_cells)]
-CacheDep = Annotated[ResultCache, Depends(get_cache)]
-JobsDep = Annotated[JobStore, Depends(get_jobs)]
-AdviceDep = Annotated[AdviceLog, Depends(get_advice)]
+CacheDep = Annotated[ResultCache, Depends(_state("cache", ResultCache))]
+JobsDep = Annotated[JobStore, Depends(_state("jobs", JobStore))]
+AdviceDep = Annotated[AdviceLog, Depends(_state("advice", AdviceLog))]
 KeyIdDep = Annotated[str | None, Depends(get_api_key_id)]

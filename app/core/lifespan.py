@@ -19,7 +19,6 @@ log = logging.getLogger("app.lifespan")
 
 STARTUP_WARM_UP_S = 60.0
 
-
 Lifespan = Callable[[FastAPI], AbstractAsyncContextManager[None]]
 
 
@@ -32,53 +31,38 @@ def lifespan_with(
 
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
-        async with resources(app, tuple(preload), cache_version), AsyncExitStack() as stack:
+        settings: Settings = app.state.settings
+        pool = ComputePool(
+            settings.workers,
+            settings.max_queue,
+            preload=tuple(preload),
+            interactive_workers=settings.interactive_workers,
+        )
+        async with AsyncExitStack() as stack:  # closed in reverse order
+            await pool.start()
+            stack.callback(log.info, "compute pool stopped")
+            stack.push_async_callback(pool.shutdown)
+            healthy = await pool.warm_up(timeout_s=STARTUP_WARM_UP_S)
+            log.info(
+                "compute pool started",
+                extra={
+                    "workers": settings.workers,
+                    "healthy": healthy,
+                    "max_queue": settings.max_queue,
+                    "interactive_workers": pool.interactive_workers,
+                },
+            )
+            dask: DaskCells | None = None
+            if settings.dask_scheduler:
+                dask = await DaskCells.connect(settings.dask_scheduler)
+                stack.push_async_callback(dask.close)
+            app.state.pool = pool
+            app.state.chart_cells = dask or pool  # where chart jobs' cells run
+            app.state.cache = ResultCache(settings.cache_size, cache_version)
+            app.state.jobs = jobs = JobStore(settings.jobs_max_finished, settings.jobs_max_active)
+            stack.push_async_callback(jobs.cancel_all)
             for hook in hooks:
                 await stack.enter_async_context(hook(app))
             yield
 
     return lifespan
-
-
-@asynccontextmanager
-async def resources(
-    app: FastAPI, preload: tuple[str, ...], cache_version: str
-) -> AsyncIterator[None]:
-    settings: Settings = app.state.settings
-    pool = ComputePool(
-        settings.workers,
-        settings.max_queue,
-        preload=preload,
-        interactive_workers=settings.interactive_workers,
-    )
-    await pool.start()
-    healthy = await pool.warm_up(timeout_s=STARTUP_WARM_UP_S)
-    log.info(
-        "compute pool started",
-        extra={
-            "workers": settings.workers,
-            "healthy": healthy,
-            "max_queue": settings.max_queue,
-            "interactive_workers": pool.interactive_workers,
-        },
-    )
-    jobs = JobStore(settings.jobs_max_finished, settings.jobs_max_active)
-    dask: DaskCells | None = None
-    if settings.dask_scheduler:
-        try:
-            dask = await DaskCells.connect(settings.dask_scheduler)
-        except BaseException:
-            await pool.shutdown()
-            raise
-    app.state.pool = pool
-    app.state.chart_cells = dask or pool  # where chart jobs' cells run
-    app.state.cache = ResultCache(settings.cache_size, cache_version)
-    app.state.jobs = jobs
-    try:
-        yield
-    finally:
-        await jobs.cancel_all()
-        if dask is not None:
-            await dask.close()
-        await pool.shutdown()
-        log.info("compute pool stopped")

@@ -13,9 +13,9 @@ from fastapi import FastAPI
 
 from app.core.config import Settings
 from app.core.jobs import JobStore
+from app.db.advice import AdviceLog
 from app.db.database import Database
 from app.db.jobs import JobRecords
-from app.services.advice import AdviceLog
 
 log = logging.getLogger("app.storage")
 PRUNE_EVERY_S = 3600.0
@@ -26,7 +26,7 @@ def prune(settings: Settings, advice: AdviceLog, jobs: JobRecords) -> None:
     if settings.retention_days is None:
         return
     cutoff = datetime.now(UTC) - timedelta(days=settings.retention_days)
-    removed = advice.prune(settings.retention_days), jobs.prune(cutoff)
+    removed = advice.prune(cutoff), jobs.prune(cutoff)
     log.info("retention", extra={"advice_deleted": removed[0], "jobs_deleted": removed[1]})
 
 
