@@ -7,17 +7,7 @@ from fastapi.middleware.cors import CORSMiddleware
 from fastapi.staticfiles import StaticFiles
 from starlette.middleware.gzip import GZipMiddleware
 
-from app.api.routes import (
-    advice,
-    capacity,
-    catalogue,
-    docs,
-    health,
-    jobs,
-    load_chart,
-    max_load,
-    simulate,
-)
+from app.api.routes import advice, catalogue, docs, health, jobs, load_chart, max_load, simulate
 from app.api.schemas.errors import COMMON_ERROR_RESPONSES
 from app.core.config import Settings, get_settings
 from app.core.errors import install_error_handlers
@@ -64,7 +54,7 @@ def create_app(
         dependencies=[Security(api_key_scheme)] if settings.auth_enabled else [],
         responses=COMMON_ERROR_RESPONSES,
     )
-    for router in (max_load.router, capacity.router, simulate.router, load_chart.router,
+    for router in (max_load.router, simulate.router, load_chart.router,
                    jobs.router, catalogue.router, advice.router, *extra_routers):  # fmt: skip
         v1.include_router(router)
     app.include_router(v1)

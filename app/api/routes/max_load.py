@@ -1,4 +1,5 @@
-"""``POST /v1/max-load``: the maximum permitted load without support lift-off."""
+"""``POST /v1/max-load``: the maximum permitted load without support lift-off, and
+``POST /v1/capacity-around``: the same at every slew position, static hold and motion."""
 
 from __future__ import annotations
 
@@ -8,11 +9,13 @@ from fastapi import APIRouter, Body, Request
 
 from app.api.deps import AdviceDep, CacheDep, KeyIdDep, PoolDep, SettingsDep
 from app.api.schemas.answers import MaxLoadOut
+from app.api.schemas.capacity import CapacityAroundIn, CapacityAroundOut
 from app.api.schemas.examples import MAX_LOAD_EXAMPLES
 from app.api.schemas.requests import MaxLoadIn
 from app.services import tasks
 
 router = APIRouter(tags=["maximum load"])
+BUDGET_FRACTION = 0.8  # of the request time limit: the worker stops itself before the pool does
 
 
 @router.post(
@@ -53,5 +56,44 @@ async def max_load(
         "governing_support": out.governing_support,
         "cached": cached,
         "advice_id": out.advice_id,
+    }
+    return out
+
+
+@router.post(
+    "/capacity-around",
+    summary="Permitted load around the crane (0-360 deg): static hold and the planned motion",
+    description=(
+        "The max-load request, answered at every slew position: the static hold capacity every "
+        "10 deg plus its refined troughs (cheap), and the planned motion simulated by a max-load "
+        "search per start angle, every `motion_step_deg` plus the angle asked, the static "
+        "minimum and, for a slew, the start whose slew ends there. Read between samples on the "
+        "safe side (`motion_band`). The motion step is coarsened to fit the time limit "
+        "(`warnings`); a request that cannot fit is refused with 422."
+    ),
+)
+async def capacity_around(
+    body: Annotated[CapacityAroundIn, Body(openapi_examples=MAX_LOAD_EXAMPLES)],
+    pool: PoolDep,
+    cache: CacheDep,
+    settings: SettingsDep,
+    request: Request,
+) -> CapacityAroundOut:
+    query, inputs = body.to_query(), body.echo()
+    budget_s = BUDGET_FRACTION * settings.request_timeout_s
+    answer, cached = await cache.computed(
+        pool,
+        tasks.CAPACITY_AROUND,
+        query,
+        float(body.motion_step_deg),
+        budget_s,
+        key={"kind": "capacity-around", **inputs},
+        timeout_s=settings.request_timeout_s,
+    )
+    out = CapacityAroundOut.of(answer, inputs, cached)
+    request.state.log_summary = {
+        "static_minimum_kg": out.static_minimum.max_load_kg,
+        "motion_samples": len(out.motion),
+        "cached": cached,
     }
     return out
