@@ -18,8 +18,6 @@ from collections import OrderedDict
 from collections.abc import Awaitable, Callable, Mapping
 from typing import Any, TypeVar, TypeVarTuple, Unpack, cast
 
-from pydantic import BaseModel
-
 from app.core.compute_pool import DEFAULT_TIMEOUT_SETTING, Submitter
 
 T = TypeVar("T")
@@ -31,21 +29,14 @@ _MISSING = object()
 
 def canonical_json(payload: Any) -> str:
     """Deterministic JSON: sorted keys, no whitespace, UTF-8, NaN/Infinity refused."""
-    if isinstance(payload, BaseModel):
-        payload = payload.model_dump(mode="json")
     return json.dumps(
-        payload,
-        sort_keys=True,
-        separators=(",", ":"),
-        ensure_ascii=False,
-        allow_nan=False,
+        payload, sort_keys=True, separators=(",", ":"), ensure_ascii=False, allow_nan=False
     )
 
 
-def cache_key(version: str, request: BaseModel | Mapping[str, Any]) -> str:
+def cache_key(version: str, request: Mapping[str, Any]) -> str:
     """sha256 (hex) of the canonical JSON of the normalised request plus the version."""
-    body = request.model_dump(mode="json") if isinstance(request, BaseModel) else dict(request)
-    document = canonical_json({"request": body, "version": version})
+    document = canonical_json({"request": dict(request), "version": version})
     return hashlib.sha256(document.encode("utf-8")).hexdigest()
 
 

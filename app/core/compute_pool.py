@@ -174,8 +174,9 @@ class ComputePool:
             await self._replace(worker, None)
 
     async def _acquire(self, deadline: float, limit_s: float, setting: str) -> WorkerHandle:
-        if self._idle.empty() and self._waiting >= self.max_queue:
-            raise PoolBusy(self._retry_after(), self._waiting, self.max_queue)
+        refusal = self.busy()
+        if refusal is not None:
+            raise refusal
         self._waiting += 1
         try:
             while True:
@@ -229,7 +230,14 @@ class ComputePool:
         error.__cause__ = RemoteTraceback(tb or "")
         raise error
 
-    async def _retire(self, worker: WorkerHandle, call: asyncio.Future[Any] | None) -> None:
+    async def _replace(self, worker: WorkerHandle, call: asyncio.Future[Any] | None) -> None:
+        """Kill ``worker`` and put a fresh one in the idle queue; completes even if the caller
+        is cancelled meanwhile (so no worker slot is ever lost)."""
+        await asyncio.shield(self._in_background(self._retire_and_respawn(worker, call)))
+
+    async def _retire_and_respawn(
+        self, worker: WorkerHandle, call: asyncio.Future[Any] | None
+    ) -> None:
         if self._closed:  # shutdown() already killed it and is releasing the threads
             worker.kill()
         else:
@@ -239,16 +247,6 @@ class ComputePool:
                 await call  # the blocked thread sees EOF and ends
         worker.close()
         self._workers.discard(worker)
-
-    async def _replace(self, worker: WorkerHandle, call: asyncio.Future[Any] | None) -> None:
-        """Kill ``worker`` and put a fresh one in the idle queue; completes even if the caller
-        is cancelled meanwhile (so no worker slot is ever lost)."""
-        await asyncio.shield(self._in_background(self._retire_and_respawn(worker, call)))
-
-    async def _retire_and_respawn(
-        self, worker: WorkerHandle, call: asyncio.Future[Any] | None
-    ) -> None:
-        await self._retire(worker, call)
         if not self._closed:
             self._idle.put_nowait(await self._spawn())
 

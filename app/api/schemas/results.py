@@ -14,6 +14,7 @@ from app.api.schemas.answers import (
     SupportPosition,
     Versions,
 )
+from app.services.charts import CellError
 from model.inputs import PER_SUPPORT
 from model.types import Limit
 
@@ -107,17 +108,13 @@ class ChartCellOut(Answer):
 
     @classmethod
     def of(cls, radius_m: float, boom_length_m: float, answer: Any) -> ChartCellOut:
-        """The cell from a max-load answer: its own fields, by name."""
-        cell = {name: getattr(answer, name) for name in _FROM_ANSWER}
-        return cls.model_validate({**cell, "radius_m": radius_m, "boom_length_m": boom_length_m,
-                                   "error": None})  # fmt: skip
-
-    @classmethod
-    def failed(cls, radius_m: float, boom_length_m: float, error: str) -> ChartCellOut:
-        """A cell without a value: every answer field null, and why."""
-        empty = dict.fromkeys(_FROM_ANSWER)
-        return cls.model_validate({**empty, "radius_m": radius_m, "boom_length_m": boom_length_m,
-                                   "error": error})  # fmt: skip
+        """The cell from a max-load answer (its own fields, by name), or from why it has none
+        (a ``CellError``: every answer field null)."""
+        failed = isinstance(answer, CellError)
+        cell = {name: None if failed else getattr(answer, name) for name in _FROM_ANSWER}
+        error = answer.message if failed else None
+        place = {"radius_m": radius_m, "boom_length_m": boom_length_m, "error": error}
+        return cls.model_validate({**cell, **place})
 
 
 _FROM_ANSWER = ("max_load_kg", "limit", "governing_support", "governing_support_name")
