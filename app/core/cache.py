@@ -1,11 +1,7 @@
-"""Bounded LRU cache of computation results, keyed by a hash of the normalised request.
-
-The key is the sha256 of a canonical JSON document ``{"request": ..., "version": ...}``; the
-cache is given the version string (compiled model inputs + parameter sets, ...) so that a new
-model or parameter set never serves stale answers. Concurrent identical requests share one
-computation (single flight). ``computed`` is the one pattern every computing route uses: the
-cached answer, else the computation run in the pool. Meant for one event loop; the lock only
-guards the dictionary against threads.
+"""Bounded LRU cache of computation results: the key is the sha256 of the canonical JSON of
+the normalised request and the version (compiled model inputs, parameter sets: a new model
+never serves stale answers). Concurrent identical requests share one computation (single
+flight). Meant for one event loop; the lock only guards the dictionary against threads.
 """
 
 from __future__ import annotations

@@ -1,18 +1,11 @@
-"""Chart cells on a Dask distributed cluster (``CRANE_DASK_SCHEDULER``), instead of the pool.
-
-The web process submits :func:`app.core.pool_worker.run_named` with a :class:`Task`'s module
-and name and plain inputs: the workers import the model, the web process never does. The same
-semantics as the pool's background work, as far as they apply:
-
-* Every cell waits in one FIFO queue here (``Slots``) and at most as many run as the cluster
-  has worker threads (re-read every few seconds: workers may come and go), so a cell's time
-  limit counts its running time, not its wait; the jobs take turns in that queue (``ChartRun``).
-* A cell whose worker was lost (the scheduler gives up: ``KilledWorker``), or a lost scheduler
-  connection, is :class:`DaskWorkerLost` (a :class:`WorkerDied`: the chart retries it).
-* Any other failure on the cluster's side is :class:`DaskCellFailed`, with its reason: a cell
-  error, never a silent hole. The model's own refusals come back as themselves.
-* Timeout or cancellation: the future is released (a task not yet started never runs; a Dask
-  worker cannot stop a running thread, so one already running finishes and is thrown away).
+"""Chart cells on a Dask distributed cluster (``CRANE_DASK_SCHEDULER``), instead of the pool,
+with the semantics of the pool's background work as far as they apply (docs/architecture.md,
+"Charts beyond one machine"): submitted by name (:func:`app.core.pool_worker.run_named`), so
+the web process never imports the model; one FIFO of cells here, at most as many running as
+the cluster has threads (a cell's time limit counts its running time); a lost worker or
+scheduler is :class:`DaskWorkerLost` (retried as a dead worker), any other failure
+:class:`DaskCellFailed` (a cell error, never a silent hole); the model's refusals pass as they
+are. Timeout or cancellation releases the future (a running one finishes, thrown away).
 """
 
 from __future__ import annotations

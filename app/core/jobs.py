@@ -1,14 +1,8 @@
-"""Store of long-running jobs (load charts), polled via ``GET /v1/jobs/{id}``.
-
-A route creates a job, starts its work with :meth:`JobStore.start` and answers ``202`` with
-``Location: /v1/jobs/{id}``. The work coroutine reports progress through the callback it gets
-and returns the result (or a :class:`Outcome` when the job ended with failed cells). The store
-keeps every unfinished job and at most ``max_finished`` finished ones in memory; a ``sink``
-(the database, ``app.db.jobs``) keeps every state change, so a job outlives the process.
-
-Statuses: queued, running, then one of: done (every cell has a value or an input reason),
-done_with_errors (some cells could not be computed: see ``error``), failed, cancelled
-(``DELETE /v1/jobs/{id}``), interrupted (the service stopped or restarted while it ran).
+"""Store of long-running jobs (load charts), polled via ``GET /v1/jobs/{id}`` (statuses: the
+``JobView`` schema). A route creates a job and starts its work (:meth:`JobStore.start`); the
+work reports progress through its callback and returns the result, or an :class:`Outcome`
+when cells failed. Memory keeps every unfinished job and ``max_finished`` finished ones; the
+``sink`` (the database, ``app.db.jobs``) keeps every state change: a job outlives the process.
 """
 
 from __future__ import annotations

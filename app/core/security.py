@@ -1,11 +1,8 @@
-"""Optional API-key protection of every ``/v1/*`` path.
-
-With ``CRANE_API_KEYS`` empty, authentication is off. Otherwise a request to ``/v1`` or below
-must carry ``X-API-Key`` equal to one of the keys (constant-time comparison). Everything else
-(``/``, ``/healthz``, ``/readyz``, ``/docs``, ``/openapi.json``, ``/static/*``) stays open.
-Enforcement is an ASGI middleware so that no route can forget it, including unknown ``/v1``
-paths (which answer 401, not 404, to an anonymous caller). CORS preflights pass (the CORS
-middleware sits outside this one and answers them).
+"""Optional API-key protection of every ``/v1/*`` path (``CRANE_API_KEYS`` empty: off): the
+request must carry ``X-API-Key`` equal to one of the keys (constant-time comparison); the rest
+(``/``, ``/healthz``, ``/readyz``, ``/docs``, ``/openapi.json``, ``/static/*``) stays open. An
+ASGI middleware, so no route can forget it, unknown ``/v1`` paths included (401, not 404);
+CORS preflights are answered by the CORS middleware outside this one.
 """
 
 from __future__ import annotations
@@ -45,7 +42,12 @@ def key_id(key: bytes) -> str:
     return "key-" + hashlib.sha256(key).hexdigest()[:16]
 
 
-def is_protected(path: str) -> bool:
+def is_protected(scope: Scope) -> bool:
+    """``/v1`` or below, the proxy's ``root_path`` prefix removed (Starlette keeps it in
+    ``path``)."""
+    path: str = scope["path"]
+    root: str = scope.get("root_path", "")
+    path = path[len(root) :] if root and path.startswith(root) else path
     return path == PROTECTED_PREFIX or path.startswith(PROTECTED_PREFIX + "/")
 
 
@@ -55,7 +57,7 @@ class ApiKeyMiddleware:
         self._keys = [key.encode("utf-8") for key in api_keys]
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
-        if scope["type"] != "http" or not self._keys or not is_protected(_route_path(scope)):
+        if scope["type"] != "http" or not self._keys or not is_protected(scope):
             await self.app(scope, receive, send)
             return
         supplied = [v for k, v in scope.get("headers", []) if k == b"x-api-key"]
@@ -65,17 +67,6 @@ class ApiKeyMiddleware:
             await self.app(scope, receive, send)
             return
         detail = f"missing {API_KEY_HEADER} header" if not supplied else f"invalid {API_KEY_HEADER}"
-        await _send_unauthorized(scope, receive, send, detail)
-
-
-def _route_path(scope: Scope) -> str:
-    """The path without the proxy's ``root_path`` prefix (Starlette keeps it in ``path``)."""
-    path: str = scope["path"]
-    root: str = scope.get("root_path", "")
-    return path[len(root) :] if root and path.startswith(root) else path
-
-
-async def _send_unauthorized(scope: Scope, receive: Receive, send: Send, detail: str) -> None:
-    headers = {"WWW-Authenticate": API_KEY_HEADER}
-    response = error_response(Request(scope), 401, "unauthorized", detail, headers)
-    await response(scope, receive, send)
+        headers = {"WWW-Authenticate": API_KEY_HEADER}
+        response = error_response(Request(scope), 401, "unauthorized", detail, headers)
+        await response(scope, receive, send)

@@ -1,5 +1,2 @@
-"""The database of advice records and jobs (SQLAlchemy 2, Alembic migrations).
-
-Between the services and the core: the services use it (``app.services.advice``,
-``app.services.storage``); the API layer never imports it.
-"""
+"""The database of advice records and jobs (SQLAlchemy 2, Alembic migrations), used by the
+services only (the API layer never imports it)."""

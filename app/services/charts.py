@@ -39,14 +39,10 @@ class CellError:
 
 
 class ChartRun:
-    """Computes the cells of one chart. Background cells share the pool's background workers
-    (``ComputePool``), or the Dask cluster's (``DaskCells``), with every other job, taking
-    turns with them: the run has at most as many cells queued or running as all jobs
-    together may run (its ``share``), so a small job started after a big one is not queued
-    behind all of the big one's cells. A direct (interactive) chart has at most as many
-    cells in the pool as it has workers: it does not fill the queue against itself. A cell
-    whose worker dies is retried ``retries`` times; its time limit counts its running time,
-    not its wait; any other failure of the service is the cell's error, with its reason."""
+    """Computes the cells of one chart (docs/architecture.md, "Fair chart jobs"): at most as
+    many cells queued or running as all jobs together may run (its ``share``: jobs take
+    turns; a direct chart does not fill the queue against itself); a cell whose worker dies
+    is retried ``retries`` times; any other failure of the service is the cell's error."""
 
     def __init__(
         self,

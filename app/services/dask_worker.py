@@ -1,14 +1,6 @@
-"""Preload of a Dask worker that computes chart cells (``CRANE_DASK_SCHEDULER``).
-
-The service's image is the worker image::
-
-    dask worker tcp://scheduler:8786 --nworkers 4 --nthreads 1 \\
-        --preload app.services.dask_worker
-
-Every worker process imports what the compute pool's workers import (``tasks.PRELOAD``: the
-compiled model) before its first cell; cells arrive as ``run_named("model.search",
-"max_load", query)`` (``app.core.dask_cells``).
-"""
+"""Preload of a Dask worker that computes chart cells (``dask worker ... --preload
+app.services.dask_worker``, docs/architecture.md): it imports what the pool's workers import
+(``tasks.PRELOAD``: the compiled model) before its first cell."""
 
 from __future__ import annotations
 

@@ -1,10 +1,5 @@
-"""``POST /v1/load-chart``: radius x boom length, directly (small) or as a background job.
-
-Background cells run on the pool's background workers, shared by every job; the pool keeps
-``CRANE_INTERACTIVE_WORKERS`` workers for interactive requests however many jobs run. With
-``CRANE_DASK_SCHEDULER`` a job's cells run on the Dask cluster instead (a direct chart, being
-interactive, stays on the pool).
-"""
+"""``POST /v1/load-chart``: radius x boom length, directly (small, on the pool) or as a
+background job (on the pool's background workers, or the Dask cluster: ``ChartRun``)."""
 
 from __future__ import annotations
 
