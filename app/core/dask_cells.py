@@ -64,7 +64,6 @@ class DaskCells:
 
     def __init__(self, client: Any) -> None:
         self.client = client
-        self.address: str = str(client.scheduler.address)
         self.slots = Slots(self.capacity, CAPACITY_REFRESH_S)
         self._capacity = 0
         self._capacity_at = -1e9

@@ -126,9 +126,6 @@ class JobStore:
         self._tasks: dict[str, asyncio.Task[None]] = {}
         self._cancelled: set[str] = set()
 
-    def __len__(self) -> int:
-        return len(self._jobs)
-
     def create(
         self,
         kind: str,

@@ -101,9 +101,11 @@ def simulation_json(job: SimulationRun) -> dict[str, Any]:
         "support_forces": {
             sid: {
                 "position": SUPPORT_NAMES[i],
-                "unit": "N",
-                "description": f"ground reaction c_t,{i} xi_{i} under support {sid}",
-                "values": _finite(r.support_forces_n[:, i]),
+                **_series(
+                    r.support_forces_n[:, i],
+                    "N",
+                    f"ground reaction c_t,{i} xi_{i} under support {sid}",
+                ),
             }
             for i, sid in enumerate(SUPPORT_IDS)
         },
