@@ -14,7 +14,7 @@ from collections import OrderedDict
 from collections.abc import Awaitable, Callable, Mapping
 from typing import Any, TypeVar, TypeVarTuple, Unpack, cast
 
-from app.core.compute_pool import DEFAULT_TIMEOUT_SETTING, Submitter
+from app.core.compute_pool import Submitter
 
 T = TypeVar("T")
 R = TypeVar("R")
@@ -104,24 +104,15 @@ class ResultCache:
         *args: *Ts,
         key: Mapping[str, Any],
         timeout_s: float,
-        timeout_setting: str = DEFAULT_TIMEOUT_SETTING,
         wait_for_capacity: bool = False,
     ) -> tuple[R, bool]:
         """``(result, from_cache)`` for ``fn(*args)`` run in a worker of ``pool``, cached under
-        ``key`` and the cache's version.
-
-        ``key`` must be the *normalised* request (a schema's ``echo()``), so that equivalent
-        requests share one entry. ``wait_for_capacity``: see :meth:`ComputePool.submit`
-        (background jobs only).
-        """
+        ``key`` (the *normalised* request, a schema's ``echo()``: equivalent requests share one
+        entry) and the cache's version. ``wait_for_capacity``: :meth:`ComputePool.submit`."""
 
         async def run() -> R:
             return await pool.submit(
-                fn,
-                *args,
-                timeout_s=timeout_s,
-                timeout_setting=timeout_setting,
-                wait_for_capacity=wait_for_capacity,
+                fn, *args, timeout_s=timeout_s, wait_for_capacity=wait_for_capacity
             )
 
         return await self.get_or_compute(cache_key(self.version, key), run)

@@ -1,18 +1,15 @@
-"""A bounded pool of compute worker processes, driven from the asyncio event loop.
+"""A bounded pool of compute worker processes, driven from the asyncio event loop (the
+blocking pipe I/O runs in a small thread pool, so ``submit`` never blocks the loop).
 
-* ``submit`` never blocks the loop: the blocking pipe I/O runs in a small thread pool and is
-  awaited with ``loop.run_in_executor``.
-* Admission control: at most ``workers`` jobs run and at most ``max_queue`` interactive ones
-  wait; one more gets :class:`PoolBusy` (HTTP 503 + Retry-After).
-* Background work (chart cells, ``wait_for_capacity=True``) has its own unbounded queue (the
-  job store bounds it), never counts against ``max_queue``, and all of it together runs on at
-  most ``workers - interactive_workers`` workers: the rest stay for interactive requests
-  however many jobs run.
-* ``timeout_s`` bounds queueing plus running of an interactive request, and the running time
-  only of background work (its wait behind other jobs does not count). A job still running at
-  the deadline has its worker killed and replaced (:class:`ComputeTimeout`).
-* A worker that dies mid-job (crash, a hard exit, OOM kill) is replaced and the caller gets
-  :class:`WorkerDied`; the next job runs on the fresh worker.
+* At most ``workers`` jobs run and ``max_queue`` interactive ones wait; one more gets
+  :class:`PoolBusy` (HTTP 503 + Retry-After).
+* Background work (chart cells, ``wait_for_capacity=True``) has its own queue (bounded by the
+  job store), not counted in ``max_queue``, and runs on at most ``workers -
+  interactive_workers`` workers, however many jobs run: the rest stay for interactive requests.
+* ``timeout_s`` bounds queueing plus running of an interactive request, the running time only
+  of background work; at the deadline the worker is killed and replaced (:class:`ComputeTimeout`).
+* A worker that dies mid-job (crash, hard exit, OOM kill) is replaced; the caller gets
+  :class:`WorkerDied`.
 """
 
 from __future__ import annotations

@@ -1,9 +1,6 @@
-"""What the web process knows about the model without loading it: the shipped cranes, ground
-classes and variants, and the identity of the model (the request bounds: ``model.bounds``).
-
-Imports the light model modules only (parameter sets, ground classes, variants, layout); the
-compiled model is never loaded here (import contract in pyproject.toml).
-"""
+"""What the web process knows about the model without loading it (light model modules only,
+never the compiled model: import contract in pyproject.toml): the shipped cranes, ground
+classes and variants, and the identity of the model."""
 
 from __future__ import annotations
 
