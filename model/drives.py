@@ -2,7 +2,7 @@
 and winch, the load-ground contact (the C Drive[18] and LoadContact the simulator reads).
 
 Speed profiles are model/operations.py's; the drive law (hold + stiffness x (reference - xi) +
-damping x (reference' - xi'), a rope that cannot push) is evaluated in native/src/simulator.c;
+damping x (reference' - xi'), a rope that cannot push) is evaluated in native/src/drives.c;
 linearisations use rope_stiffness_n_per_m from here. A drive with drive_law "engine"
 (model/engine.py) is a servo in every model variant: before its start and on the brake after its
 release it holds like the others; in between its force is the motor characteristic minus friction.

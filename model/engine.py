@@ -11,7 +11,7 @@ omega_0 (regularised). The operator releases where the coordinate passes the tar
 then stops the drive within the brake time and holds it (the servo law to a reference that starts
 where the force is continuous), so the hold bound (model/hold.py) applies as after a profile.
 
-The law is evaluated in native/src/simulator.c (``Drive.engine``, filled by model/drives.py); this
+The law is evaluated in native/src/drives.c (``Drive.engine``, filled by model/drives.py); this
 module (light: no compiled code) holds its parameters, their validation and the time limit.
 """
 

@@ -16,7 +16,7 @@ NY = 2 * N + 3  # q, u, dissipated energy, drive work, contact work
 
 
 class Sample:
-    """Columns of one output sample row (write_sample in native/src/simulator.c)."""
+    """Columns of one output sample row (crane_write_sample in native/src/monitor.c)."""
 
     TIME = 0
     Q = slice(1, 1 + N)

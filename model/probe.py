@@ -9,6 +9,7 @@ aim with it.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -16,7 +17,13 @@ import numpy as np
 from model.errors import IntegrationError
 from model.ground import allowable_from_compressibility_kpa
 from model.layout import SUPPORT_NAMES
-from model.simulation import SimulationResult, initial_static, simulate
+from model.simulation import (
+    PreparedRun,
+    SimulationResult,
+    initial_static,
+    prepare,
+    simulate_many,
+)
 from model.types import LiftQuery, Scenario
 
 
@@ -95,16 +102,53 @@ def probe(q: LiftQuery, load_kg: float, stop_at_liftoff: bool = False) -> Probe:
     stop_at_liftoff: end the simulation when a support force first falls below its reserve
     (a probe whose margin nobody needs, only whether it holds); its margin is then the smallest
     force reached before the stop, an upper bound of the full run's."""
-    sc = scenario_at(q, load_kg)
-    try:
-        st = initial_static(sc)
-        kept = reserve_n(q, st.support_forces_n)
-        res = simulate(
-            sc, sample_dt_s=0.0, stop_on_liftoff=stop_at_liftoff, static=st, force_threshold_n=kept
-        )
-    except IntegrationError as exc:
-        reason = f"integration failed at t = {exc.t_s:.2f} s: {exc.reason}"
-        return Probe(load_kg, False, None, reason, None, "integration", exc.t_s)
+    return probe_many([(q, load_kg)], stop_at_liftoff)[0]
+
+
+def probe_many(
+    items: Sequence[tuple[LiftQuery, float]], stop_at_liftoff: bool = False
+) -> list[Probe]:
+    """probe(q, load_kg) for every item, the simulations in one batch of the compiled
+    integrator (model/native_job.py); each Probe equals the one probe() gives."""
+    runs: list[PreparedRun | Probe] = []
+    for q, load_kg in items:
+        sc = scenario_at(q, load_kg)
+        try:
+            st = initial_static(sc)
+            kept = reserve_n(q, st.support_forces_n)
+            runs.append(
+                prepare(
+                    sc,
+                    sample_dt_s=0.0,
+                    stop_on_liftoff=stop_at_liftoff,
+                    static=st,
+                    force_threshold_n=kept,
+                )
+            )
+        except IntegrationError as exc:
+            runs.append(_failed(load_kg, exc))
+    prepared = [r for r in runs if isinstance(r, PreparedRun)]
+    results = iter(simulate_many(prepared))
+    probes = []
+    for (q, load_kg), run in zip(items, runs, strict=True):
+        if isinstance(run, Probe):
+            probes.append(run)
+            continue
+        res = next(results)
+        if isinstance(res, IntegrationError):
+            probes.append(_failed(load_kg, res))
+        else:
+            probes.append(_judged(q, load_kg, res, run.force_threshold_n))
+    return probes
+
+
+def _failed(load_kg: float, exc: IntegrationError) -> Probe:
+    reason = f"integration failed at t = {exc.t_s:.2f} s: {exc.reason}"
+    return Probe(load_kg, False, None, reason, None, "integration", exc.t_s)
+
+
+def _judged(q: LiftQuery, load_kg: float, res: SimulationResult, kept: tuple[float, ...]) -> Probe:
+    """The probe's verdict on a finished simulation against every limit (safe side)."""
     if res.ended == "lift-off":
         i = res.liftoff_support if res.liftoff_support is not None else 0
         margin = float(np.min(res.min_support_force_n - np.array(kept)))

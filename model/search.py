@@ -28,8 +28,8 @@ from model.emergency import stop_candidates_s
 from model.envelope import case_query, cases, nominal_case, worst_stop_asked
 from model.errors import IntegrationError
 from model.operations import Slewing, profiles
-from model.parallel import map_in_threads, start_beside
-from model.probe import allowable_kpa, peak_support_force_n
+from model.parallel import map_in_threads, model_threads, start_beside
+from model.probe import allowable_kpa, peak_support_force_n, probe_many
 from model.static_limits import static_limits_of
 from model.types import CaseAnswer, EnvelopeCase, LiftQuery, MaxLoadAnswer, StaticLimits
 
@@ -89,8 +89,19 @@ def max_load(
     return _with_envelope(best, governing, nominal, table, simulations, started)
 
 
-def _check(queries: list[LiftQuery], load_kg: float, k: int) -> Probe:
-    return probe(queries[k], load_kg, stop_at_liftoff=True)
+def _checks(queries: list[LiftQuery], load_kg: float, todo: list[int]) -> list[Probe]:
+    """The load simulated at each case of todo (stopping at a lift-off): one batch of the
+    compiled integrator per thread (model/native_job.py), the same probes as one by one."""
+    if not todo:
+        return []
+    threads = min(model_threads(), len(todo))
+    share = -(-len(todo) // threads)
+    parts = [todo[i : i + share] for i in range(0, len(todo), share)]
+    done = map_in_threads(
+        lambda part: probe_many([(queries[k], load_kg) for k in part], stop_at_liftoff=True),
+        parts,
+    )
+    return [p for part in done for p in part]
 
 
 def _cover_box(
@@ -126,7 +137,7 @@ def _cover_box(
             return best, best_k, simulations, [done[k] for k in range(len(box))]
         answer_kg = best.max_load_kg
         todo = [k for k in order if shown_kg.get(k) != answer_kg]
-        checks = map_in_threads(partial(_check, queries, answer_kg), todo)
+        checks = _checks(queries, answer_kg, todo)
         simulations += len(todo)
         failed = []
         for k, check in zip(todo, checks, strict=True):

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -11,9 +12,9 @@ from model.configuration import GRAVITY_M_PER_S2
 from model.drives import build_drives
 from model.errors import InputRangeError, IntegrationError
 from model.evaluate import points
-from model.hold import SWAY_HINT, HoldBound, hold_bound
+from model.hold import HoldBound, hold_bound
+from model.initial_state import initial_static as initial_static  # re-exported
 from model.layout import (
-    COORDINATES,
     LENGTH,
     NY,
     ROPE,
@@ -23,33 +24,18 @@ from model.layout import (
     N,
     Sample,
 )
-from model.native.loader import FFI, LIB
-from model.operations import Profile, load_on_ground, profiles
+from model.native_job import NativeJob, native_job, run_jobs
+from model.operations import Profile, profiles
 from model.statics import (
     StaticState,
-    check_boom_length,
-    default_rope_length_m,
-    solve_for_radius,
-    solve_static,
 )
 from model.types import Scenario
 from model.validated_range import (
     DURATION_RANGE_S,
-    check_configuration,
     check_operation_range,
     coordinate_bounds,
 )
 from model.variants import MODE_PRESCRIBED
-
-_STATUS = {
-    -1: "the step size fell below its minimum (stiff or singular dynamics)",
-    -2: "too many integration steps",
-    -3: "the state became non-finite (diverged)",
-    -4: "a coordinate left the model's validated range",
-    -5: "the mass matrix is not positive definite (singular configuration)",
-    -6: "invalid integrator settings",
-    -7: "an engine drive had not reached its target by its time limit",
-}
 
 
 @dataclass(frozen=True)
@@ -107,24 +93,6 @@ class SimulationResult:
         )
 
 
-def initial_static(scenario: Scenario) -> StaticState:
-    cfg = scenario.config
-    check_configuration(cfg)
-    ops = scenario.operations
-    on_ground = load_on_ground(ops) is not None
-    slew = math.radians(scenario.slew_start_deg)
-    if scenario.radius_m is not None:
-        return solve_for_radius(
-            cfg, scenario.radius_m, scenario.boom_length_m, slew, scenario.rope_length_m, on_ground
-        )
-    if scenario.elevation_deg is None:
-        raise InputRangeError("radius_m", None, "a radius or an elevation", "give one of them")
-    check_boom_length(cfg, scenario.boom_length_m)
-    e = math.radians(scenario.elevation_deg)
-    rope = scenario.rope_length_m or default_rope_length_m(cfg, scenario.boom_length_m, e)
-    return solve_static(cfg, scenario.boom_length_m, e, rope, slew, on_ground)
-
-
 # Simulated after the motion ends before the hold bound takes over (model/hold.py): the drive
 # and chassis transients decay (at the damping of the parameter set in use); the bound covers
 # every later time whatever the run-out. The search and /v1/simulate use the same run-out, so
@@ -141,15 +109,18 @@ def default_duration_s(scenario: Scenario, profs: list[Profile], rope_m: float) 
     return motion + max(RUN_OUT_MIN_S, RUN_OUT_SWAY_PERIODS * sway_period)
 
 
-def _tolerances(rtol: float) -> np.ndarray:
-    atol = np.empty(NY)
-    atol[:N] = 1e-3 * rtol  # m or rad: deflections are ~1e-3..1e-2
-    atol[N : 2 * N] = 1e-2 * rtol
-    atol[2 * N :] = 1.0 * rtol * 1e3  # J
-    return atol
+@dataclass
+class PreparedRun:
+    """A simulation ready to run (model/native_job.py) and what its result is built from."""
+
+    scenario: Scenario
+    static: StaticState
+    job: NativeJob
+    motion_end_s: float
+    force_threshold_n: tuple[float, float, float, float]
 
 
-def simulate(
+def prepare(
     scenario: Scenario,
     duration_s: float | None = None,
     sample_dt_s: float = 0.02,
@@ -158,8 +129,8 @@ def simulate(
     rtol: float = 1e-6,
     h_max_s: float = 0.02,
     static: StaticState | None = None,
-) -> SimulationResult:
-    """Simulate the scenario from static equilibrium. Failure raises IntegrationError."""
+) -> PreparedRun:
+    """Statics, drives and integrator settings of one simulation; input errors raise here."""
     st = static or initial_static(scenario)
     load_height_m = float(points(st.q, st.p)["load"][2])
     check_operation_range(
@@ -192,50 +163,74 @@ def simulate(
     y0[SWAY_ACROSS] += math.radians(scenario.initial_sway_deg[1])
     for j, offset in scenario.initial_offset:
         y0[j] += offset
-    cfg_c = FFI.new("SimConfig *")
-    cfg_c.t_end = t_end
-    cfg_c.rtol = rtol
-    for i, a in enumerate(_tolerances(rtol)):
-        cfg_c.atol[i] = a
-    cfg_c.h_init = 1e-3
-    cfg_c.h_max = h_max_s
-    cfg_c.h_min = 1e-10
-    cfg_c.max_steps = 2_000_000
-    n_max = int(t_end / sample_dt_s) + 2 if sample_dt_s > 0 else 0
-    cfg_c.sample_dt = sample_dt_s
-    cfg_c.max_samples = n_max
-    cfg_c.stop_on_liftoff = int(stop_on_liftoff)
-    for i in range(4):
-        cfg_c.force_threshold[i] = force_threshold_n[i]
-    lo, hi = coordinate_bounds(cfg, scenario.boom_length_m)
-    for j in range(N):
-        cfg_c.q_min[j], cfg_c.q_max[j] = lo[j], hi[j]
-    samples = np.zeros(max(n_max, 1) * SAMPLE_STRIDE)
-    res = FFI.new("SimResult *")
-    y0c = np.ascontiguousarray(y0)
-    LIB.crane_simulate(
-        FFI.cast("double *", FFI.from_buffer(p)),
-        FFI.cast("double *", FFI.from_buffer(y0c)),
+    bounds = coordinate_bounds(cfg, scenario.boom_length_m)
+    job = native_job(
+        p,
+        y0,
         drives,
         contact,
-        cfg_c,
-        res,
-        FFI.cast("double *", FFI.from_buffer(samples)),
+        t_end,
+        rtol,
+        h_max_s,
+        sample_dt_s,
+        stop_on_liftoff,
+        force_threshold_n,
+        bounds,
     )
-    if res.status < 0:
-        reason = _STATUS.get(res.status, f"status {res.status}")
-        if res.status == -4:
-            j = res.detail
-            reason += (
-                f": xi_{j} ({COORDINATES[j][2]}) = {res.y_final[j]:.6g} {COORDINATES[j][1]}"
-                f" outside [{lo[j]:.6g}, {hi[j]:.6g}]"
-            )
-            if j in (SWAY_IN_PLANE, SWAY_ACROSS):
-                reason += f"; {SWAY_HINT}"
-        raise IntegrationError(int(res.status), reason, float(res.t_final))
     motion_end = max((pr.start_s + pr.duration_s for pr in profs), default=0.0)
+    return PreparedRun(scenario, st, job, motion_end, force_threshold_n)
+
+
+def simulate(
+    scenario: Scenario,
+    duration_s: float | None = None,
+    sample_dt_s: float = 0.02,
+    stop_on_liftoff: bool = True,
+    force_threshold_n: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0),
+    rtol: float = 1e-6,
+    h_max_s: float = 0.02,
+    static: StaticState | None = None,
+) -> SimulationResult:
+    """Simulate the scenario from static equilibrium. Failure raises IntegrationError."""
+    run = prepare(
+        scenario,
+        duration_s,
+        sample_dt_s,
+        stop_on_liftoff,
+        force_threshold_n,
+        rtol,
+        h_max_s,
+        static,
+    )
+    run_jobs([run.job])
+    return result_of(run)
+
+
+def simulate_many(runs: Sequence[PreparedRun]) -> list[SimulationResult | IntegrationError]:
+    """Run prepared simulations in one batch of the compiled integrator (CRANE_LANES side by
+    side); each result, or the IntegrationError of a failed run, equals that of `simulate`
+    on the same inputs bit for bit."""
+    run_jobs([r.job for r in runs])
+    out: list[SimulationResult | IntegrationError] = []
+    for r in runs:
+        try:
+            out.append(result_of(r))
+        except IntegrationError as exc:
+            out.append(exc)
+    return out
+
+
+def result_of(run: PreparedRun) -> SimulationResult:
+    """The labelled result of a run that has been run; a failed one raises IntegrationError."""
+    job, res, st = run.job, run.job.res, run.static
+    failure = job.failure()
+    if failure is not None:
+        raise IntegrationError(int(res.status), failure, float(res.t_final))
+    p, drives, contact = job.p, job.drives, job.contact
+    cfg = run.scenario.config
+    force_threshold_n = run.force_threshold_n
     hold = None
-    if res.status == 0 and res.t_final >= motion_end:
+    if res.status == 0 and res.t_final >= run.motion_end_s:
         hold = hold_bound(
             float(res.t_final),
             np.array(list(res.y_final)),
@@ -243,9 +238,9 @@ def simulate(
             drives,
             contact,
             cfg.ground_stiffness_n_per_m(),
-            (lo, hi),
+            job.bounds,
         )
-    rows = samples[: res.n_samples * SAMPLE_STRIDE].reshape(res.n_samples, SAMPLE_STRIDE)
+    rows = job.sample_rows()
     first = rows[0] if len(rows) else np.zeros(SAMPLE_STRIDE)
     lifted = res.status == 1 or bool(
         np.any(np.array(list(res.min_force)) < np.array(force_threshold_n))
@@ -257,7 +252,7 @@ def simulate(
         support = int(res.detail) if res.status == 1 else int(np.argmin(mins))
         t_lift = float(res.t_final) if res.status == 1 else float(res.t_min_force[support])
     return SimulationResult(
-        scenario=scenario,
+        scenario=run.scenario,
         static=st,
         time_s=rows[:, Sample.TIME].copy(),
         q=rows[:, Sample.Q].copy(),

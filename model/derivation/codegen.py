@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import re
 from pathlib import Path
 
 import sympy as sp
@@ -17,7 +18,7 @@ from sympy.printing.c import C99CodePrinter
 from model.derivation.equations import Equations, derive
 from model.derivation.symbols import N_COORDINATES, PARAMETER_NAMES, PARAMETERS, P, q, u
 
-GENERATOR_VERSION = "1"
+GENERATOR_VERSION = "2"
 DERIVATION_DIR = Path(__file__).resolve().parent
 OUTPUT_DIR = DERIVATION_DIR.parent / "native" / "generated"
 C_FILE = OUTPUT_DIR / "crane_model.c"
@@ -46,15 +47,41 @@ class _Printer(C99CodePrinter):  # type: ignore[misc]
         return str(super()._print_Pow(expr))
 
 
+class _LanePrinter(_Printer):
+    """Prints for `crane_vd` vectors (one simulation per lane, model/native/src/lanes.h): no
+    pow (a reciprocal of a small power instead), sin and cos lane by lane."""
+
+    def _print_Pow(self, expr: sp.Pow) -> str:
+        base, exp = expr.as_base_exp()
+        if exp.is_Integer and -4 <= int(exp) <= -2:
+            b = self.parenthesize(base, 100)
+            return "(1.0/(" + "*".join([b] * -int(exp)) + "))"
+        return str(super()._print_Pow(expr))
+
+    def _print_sin(self, expr: sp.sin) -> str:
+        return f"crane_vsin({self.doprint(expr.args[0])})"
+
+    def _print_cos(self, expr: sp.cos) -> str:
+        return f"crane_vcos({self.doprint(expr.args[0])})"
+
+    def doprint(self, expr: sp.Expr, assign_to: str | None = None) -> str:
+        text = str(super().doprint(expr, assign_to))
+        called = set(re.findall(r"([A-Za-z_]\w*)\(", text)) - {"crane_vsin", "crane_vcos"}
+        if called:
+            raise ValueError(f"no lane-wise {sorted(called)} in lanes.h")
+        return text
+
+
 _PRINTER = _Printer()
+_LANE_PRINTER = _LanePrinter()
 
 
-def _unpack(used: set[sp.Symbol]) -> list[str]:
+def _unpack(used: set[sp.Symbol], ctype: str) -> list[str]:
     """Local names for the inputs a function uses (no unused variables in the C)."""
-    lines = [f"    const double xi{i} = q[{i}];" for i in range(N) if q[i] in used]
-    lines += [f"    const double u{i} = u[{i}];" for i in range(N) if u[i] in used]
+    lines = [f"    const {ctype} xi{i} = q[{i}];" for i in range(N) if q[i] in used]
+    lines += [f"    const {ctype} u{i} = u[{i}];" for i in range(N) if u[i] in used]
     lines += [
-        f"    const double {name} = p[{i}];"
+        f"    const {ctype} {name} = p[{i}];"
         for i, name in enumerate(PARAMETER_NAMES)
         if P[name] in used
     ]
@@ -64,22 +91,33 @@ def _unpack(used: set[sp.Symbol]) -> list[str]:
 _ALLOWED = set(q) | set(u) | set(P.values())
 
 
-def _function(name: str, doc: str, outputs: list[tuple[str, sp.Expr]]) -> str:
+def _function(name: str, doc: str, outputs: list[tuple[str, sp.Expr]], lanes: bool = False) -> str:
+    """One C function of q, u, p; with lanes, of `crane_vd` vectors (CRANE_LANES simulations
+    at once, each lane computed exactly as the scalar function would with the same printer)."""
+    ctype = "crane_vd" if lanes else "double"
+    printer = _LANE_PRINTER if lanes else _PRINTER
+
+    def value(expr: sp.Expr) -> str:
+        text = printer.doprint(expr)
+        if lanes and not sp.sympify(expr).free_symbols:  # a constant: to every lane
+            return f"CRANE_SPLAT({text})"
+        return str(text)
+
     exprs = [e for _, e in outputs]
     free = set().union(*(sp.sympify(e).free_symbols for e in exprs))
     unknown = free - _ALLOWED
     if unknown:
         raise ValueError(f"{name}: unbound symbols {sorted(map(str, unknown))}")
     replacements, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("t"), order="none")
-    body = [f"/* {doc} */", f"void {name}(const double *q, const double *u, const double *p,"]
-    body.append("        double *out)")
+    body = [f"/* {doc} */", f"void {name}(const {ctype} *q, const {ctype} *u, const {ctype} *p,"]
+    body.append(f"        {ctype} *out)")
     body.append("{")
     body += ["    (void)q; (void)u; (void)p;"]
-    body += _unpack(free)
+    body += _unpack(free, ctype)
     for sym, expr in replacements:
-        body.append(f"    const double {sym} = {_PRINTER.doprint(expr)};")
+        body.append(f"    const {ctype} {sym} = {value(expr)};")
     for (target, _), expr in zip(outputs, reduced, strict=True):
-        body.append(f"    {target} = {_PRINTER.doprint(expr)};")
+        body.append(f"    {target} = {value(expr)};")
     body.append("}")
     return "\n".join(body)
 
@@ -109,13 +147,18 @@ def generate(eqs: Equations | None = None) -> tuple[str, str]:
         for c in range(N):
             points.append((f"out[{offset}]", kin.load.jac[r, c]))
             offset += 1
+    mf_doc = (
+        "out[0:324]: M row-major, lower triangle only (j <= i); out[324:342]: f; "
+        "out[342]: dissipation power 2 Phi (W)"
+    )
     source = "\n\n".join(
         [
+            _function("crane_mass_forcing", mf_doc, mf),
             _function(
-                "crane_mass_forcing",
-                "out[0:324]: M row-major, lower triangle only (j <= i); out[324:342]: f; "
-                "out[342]: dissipation power 2 Phi (W)",
+                "crane_mass_forcing_lanes",
+                f"{mf_doc}; one simulation per lane (what the integrator evaluates)",
                 mf,
+                lanes=True,
             ),
             _function(
                 "crane_energy",

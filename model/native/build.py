@@ -20,6 +20,9 @@ SRC = HERE / "src"
 GENERATED = HERE / "generated"
 
 CDEF = (SRC / "simulator.h").read_text()
+# hand-written C beside the generated model: drive laws, the lane-wise right-hand side,
+# monitoring, the batched integration loop, the Dormand-Prince step
+C_SOURCES = ("drives", "simulator", "monitor", "integrate", "dopri5")
 
 
 def _cdef() -> str:
@@ -59,7 +62,10 @@ def builder() -> FFI:
     ffi.set_source(
         "model.native._crane",
         '#include "simulator.h"\n#include "crane_model.h"\n',
-        sources=[str(GENERATED / "crane_model.c"), str(SRC / "simulator.c"), str(SRC / "dopri5.c")],
+        sources=[
+            str(GENERATED / "crane_model.c"),
+            *(str(SRC / f"{name}.c") for name in C_SOURCES),
+        ],
         include_dirs=[str(SRC), str(GENERATED)],
         extra_compile_args=["-O3", "-std=c99", "-fno-math-errno", *extra_flags()],
         libraries=["m"],

@@ -24,15 +24,17 @@ def _answer(load_kg: float) -> SimpleNamespace:
 def record(monkeypatch: pytest.MonkeyPatch) -> list[tuple[int, float]]:
     simulated: list[tuple[int, float]] = []
 
-    def fake_probe(k: int, load_kg: float, stop_at_liftoff: bool = False) -> SimpleNamespace:
-        simulated.append((k, load_kg))
-        return SimpleNamespace(permitted=load_kg <= LIMIT_KG[k])
+    def fake_probes(
+        items: list[tuple[int, float]], stop_at_liftoff: bool = False
+    ) -> list[SimpleNamespace]:
+        simulated.extend(items)
+        return [SimpleNamespace(permitted=load_kg <= LIMIT_KG[k]) for k, load_kg in items]
 
     def fake_search(k: int) -> SimpleNamespace:
         simulated.append((k, LIMIT_KG[k]))
         return _answer(LIMIT_KG[k])
 
-    monkeypatch.setattr(search, "probe", fake_probe)
+    monkeypatch.setattr(search, "probe_many", fake_probes)
     monkeypatch.setattr(search, "search_case", fake_search)
     return simulated
 

@@ -18,31 +18,55 @@ static const double D1 = -12715105075.0 / 11282082432.0, D3 = 87487479700.0 / 32
                     D4 = -10690763975.0 / 1880347072.0, D5 = 701980252875.0 / 199316789632.0,
                     D6 = -1453857185.0 / 822651844.0, D7 = 69997945.0 / 29380423.0;
 
-int dopri5_attempt(rhs_fn f, void *ctx, DopriWork *w, double t, const double *y, double h,
-                   double rtol, const double *atol, double *err)
+void dopri5_stage_state(DopriWork *w, const double *y, double h, int s, double *ys)
 {
     const int n = w->n;
-    double ys[DOPRI_MAX_N] = {0};
     double (*k)[DOPRI_MAX_N] = w->k;
-    int st;
-    for (int i = 0; i < n; i++) ys[i] = y[i] + h * A21 * k[0][i];
-    if ((st = f(ctx, t + C2 * h, ys, k[1]))) return st;
-    for (int i = 0; i < n; i++) ys[i] = y[i] + h * (A31 * k[0][i] + A32 * k[1][i]);
-    if ((st = f(ctx, t + C3 * h, ys, k[2]))) return st;
-    for (int i = 0; i < n; i++)
-        ys[i] = y[i] + h * (A41 * k[0][i] + A42 * k[1][i] + A43 * k[2][i]);
-    if ((st = f(ctx, t + C4 * h, ys, k[3]))) return st;
-    for (int i = 0; i < n; i++)
-        ys[i] = y[i] + h * (A51 * k[0][i] + A52 * k[1][i] + A53 * k[2][i] + A54 * k[3][i]);
-    if ((st = f(ctx, t + C5 * h, ys, k[4]))) return st;
-    for (int i = 0; i < n; i++)
-        ys[i] = y[i] + h * (A61 * k[0][i] + A62 * k[1][i] + A63 * k[2][i] + A64 * k[3][i] +
-                            A65 * k[4][i]);
-    if ((st = f(ctx, t + h, ys, k[5]))) return st;
-    for (int i = 0; i < n; i++)
-        w->y_new[i] = y[i] + h * (A71 * k[0][i] + A73 * k[2][i] + A74 * k[3][i] +
-                                  A75 * k[4][i] + A76 * k[5][i]);
-    if ((st = f(ctx, t + h, w->y_new, k[6]))) return st;
+    switch (s) {
+    case 1:
+        for (int i = 0; i < n; i++) ys[i] = y[i] + h * A21 * k[0][i];
+        break;
+    case 2:
+        for (int i = 0; i < n; i++) ys[i] = y[i] + h * (A31 * k[0][i] + A32 * k[1][i]);
+        break;
+    case 3:
+        for (int i = 0; i < n; i++)
+            ys[i] = y[i] + h * (A41 * k[0][i] + A42 * k[1][i] + A43 * k[2][i]);
+        break;
+    case 4:
+        for (int i = 0; i < n; i++)
+            ys[i] = y[i] + h * (A51 * k[0][i] + A52 * k[1][i] + A53 * k[2][i] + A54 * k[3][i]);
+        break;
+    case 5:
+        for (int i = 0; i < n; i++)
+            ys[i] = y[i] + h * (A61 * k[0][i] + A62 * k[1][i] + A63 * k[2][i] + A64 * k[3][i] +
+                                A65 * k[4][i]);
+        break;
+    default:
+        for (int i = 0; i < n; i++)
+            w->y_new[i] = y[i] + h * (A71 * k[0][i] + A73 * k[2][i] + A74 * k[3][i] +
+                                      A75 * k[4][i] + A76 * k[5][i]);
+        for (int i = 0; i < n; i++) ys[i] = w->y_new[i];
+        break;
+    }
+}
+
+double dopri5_stage_time(double t, double h, int s)
+{
+    switch (s) {
+    case 1: return t + C2 * h;
+    case 2: return t + C3 * h;
+    case 3: return t + C4 * h;
+    case 4: return t + C5 * h;
+    default: return t + h;
+    }
+}
+
+double dopri5_error(const DopriWork *w, const double *y, double h, double rtol,
+                    const double *atol)
+{
+    const int n = w->n;
+    const double (*k)[DOPRI_MAX_N] = w->k;
     double sum = 0.0;
     for (int i = 0; i < n; i++) {
         double e = h * (E1 * k[0][i] + E3 * k[2][i] + E4 * k[3][i] + E5 * k[4][i] +
@@ -50,7 +74,19 @@ int dopri5_attempt(rhs_fn f, void *ctx, DopriWork *w, double t, const double *y,
         double scale = atol[i] + rtol * fmax(fabs(y[i]), fabs(w->y_new[i]));
         sum += (e / scale) * (e / scale);
     }
-    *err = sqrt(sum / n);
+    return sqrt(sum / n);
+}
+
+int dopri5_attempt(rhs_fn f, void *ctx, DopriWork *w, double t, const double *y, double h,
+                   double rtol, const double *atol, double *err)
+{
+    double ys[DOPRI_MAX_N] = {0};
+    int st;
+    for (int s = 1; s <= 6; s++) {
+        dopri5_stage_state(w, y, h, s, ys);
+        if ((st = f(ctx, dopri5_stage_time(t, h, s), ys, w->k[s]))) return st;
+    }
+    *err = dopri5_error(w, y, h, rtol, atol);
     return 0;
 }
 

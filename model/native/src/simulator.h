@@ -107,13 +107,32 @@ typedef struct {
     double y_final[CRANE_NY];
 } SimResult;
 
+/* One simulation of a batch: its inputs and where its outputs go. */
+typedef struct {
+    const double *p;            /* the runtime parameters (generated/layout.json) */
+    const double *y0;           /* initial augmented state, CRANE_NY values */
+    Drive *drives;              /* CRANE_NQ drives; engine releases are written back */
+    const LoadContact *contact; /* NULL: no load contact */
+    const SimConfig *cfg;
+    SimResult *res;
+    double *samples; /* cfg->max_samples rows of CRANE_SAMPLE_STRIDE (used if sample_dt > 0) */
+} SimJob;
+
 /* Derivative of the augmented state; returns a status (0 ok). */
 int crane_rhs(double t, const double *y, const double *p, const Drive *drives,
               const LoadContact *contact, double *dy, double *extra);
 
+/* One simulation: a batch of one. Returns res->status. */
 int crane_simulate(const double *p, const double *y0, Drive *drives,
                    const LoadContact *contact, const SimConfig *cfg, SimResult *res,
                    double *samples);
+
+/* `count` independent simulations, CRANE_LANES at a time (integrate.c); each job's result is
+ * the one crane_simulate gives for it alone, bit for bit. Returns 0. */
+int crane_simulate_batch(SimJob *jobs, int count);
+
+/* The number of runtime parameters the compiled model reads (CRANE_NP). */
+int crane_parameter_count(void);
 
 /* f (without drive and contact forces) at `count` rest states q + k NQ (u = 0), into
  * f_out + k NQ: the static Newton's finite-difference Jacobian in one call instead of 2n. */
