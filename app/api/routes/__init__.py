@@ -1,2 +1,2 @@
-"""One module per group of routes. Real routes (/v1/max-load, ...) are registered in
-``app/api/router.py``."""
+"""One module per group of routes, mounted by ``app.main.create_app`` (``/v1/...`` under one
+router with the API key's documentation and the common error bodies)."""
