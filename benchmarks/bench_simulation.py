@@ -1,7 +1,9 @@
 """Speed of one 40 s simulation of the paper's slewing case, full model, side by side.
 
 Rows: the naive baseline (sympy lambdify + solve_ivp, rtol 1e-6), the compiled right-hand side
-called from solve_ivp, and ours (everything compiled, one call). Prints medians and ratios.
+called from solve_ivp, ours (everything compiled, one call), and ours with 8 simulations (loads
+2-3.4 t) in one batch (CRANE_LANES side by side) against the same 8 one by one, interleaved.
+Prints medians and ratios.
 Run: python -m benchmarks.bench_simulation [--repeat N] [--skip-naive]
 """
 
@@ -10,6 +12,7 @@ from __future__ import annotations
 import argparse
 import statistics
 import time
+from dataclasses import replace
 
 import numpy as np
 from scipy.integrate import solve_ivp
@@ -21,7 +24,7 @@ from model.layout import NY
 from model.linearize import linearise
 from model.native.loader import FFI, LIB
 from model.operations import Slewing
-from model.simulation import initial_static, simulate
+from model.simulation import PreparedRun, initial_static, prepare, simulate, simulate_many
 from model.types import Scenario
 
 T_END_S = 40.0
@@ -55,6 +58,34 @@ def compiled_rhs_under_solve_ivp() -> tuple[float, int]:
     start = time.perf_counter()
     solve_ivp(rhs, (0.0, T_END_S), y0, rtol=1e-6, atol=1e-9, max_step=0.02)
     return time.perf_counter() - start, count[0]
+
+
+BATCH_LOADS_KG = [2000.0 + 200.0 * k for k in range(8)]
+
+
+def batch_against_one_by_one(repeat: int) -> tuple[float, float]:
+    """Median seconds per simulation: 8 in one batch, and the same 8 one by one."""
+    cases = [replace(CASE, config=CASE.config.with_(load_kg=m)) for m in BATCH_LOADS_KG]
+    statics = [initial_static(c) for c in cases]
+    batched, alone = [], []
+
+    def runs() -> list[PreparedRun]:
+        return [
+            prepare(c, duration_s=T_END_S, sample_dt_s=0.0, stop_on_liftoff=False, static=st)
+            for c, st in zip(cases, statics, strict=True)
+        ]
+
+    for _ in range(repeat):
+        todo = runs()
+        start = time.perf_counter()
+        simulate_many(todo)
+        batched.append((time.perf_counter() - start) / len(cases))
+        todo = runs()
+        start = time.perf_counter()
+        for run in todo:
+            simulate_many([run])
+        alone.append((time.perf_counter() - start) / len(cases))
+    return statistics.median(batched), statistics.median(alone)
 
 
 def main() -> None:
@@ -98,6 +129,11 @@ def main() -> None:
             f"speed-up ours vs naive: {naive_s / ours_s:.0f}x; "
             f"vs compiled RHS under solve_ivp: {mid_s / ours_s:.1f}x"
         )
+    batch_s, alone_s = batch_against_one_by_one(max(3, args.repeat // 3))
+    print(
+        f"8 simulations in one batch: {batch_s * 1e3:.1f} ms each; one by one "
+        f"{alone_s * 1e3:.1f} ms each; batch {alone_s / batch_s:.2f}x"
+    )
     spread = (min(ours) * 1e3, max(ours) * 1e3)
     print(f"ours over {args.repeat} runs: min {spread[0]:.1f} ms, max {spread[1]:.1f} ms")
 

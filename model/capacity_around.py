@@ -15,8 +15,9 @@ Two curves, each read on the safe side between its samples (docs/capacity_around
 Reuse between angles: one static scan serves every angle (the troughs, where to put dynamic
 samples, the shape between them). Each dynamic sample is its own search (with the envelope as
 asked), started from its nearest done neighbour's answer scaled by the static hold along the two
-paths (a start only, never evidence). The samples run as two chains side by side, one each way
-round from the angle asked (model/parallel.py), so a sample's start does not depend on timing.
+paths (a start only, never evidence). The samples run as CHAINS chains at once, arcs of the circle
+from the angle asked, whose simulations share the compiled integrator's lanes (a batch pool,
+model/parallel.py); a sample's start depends on its chain only, never on timing or threads.
 The cost is measured after the first two searches and the dynamic step coarsened (30, 45, 60,
 90 deg) to stay within the time budget, else refused.
 """
@@ -30,14 +31,16 @@ import numpy as np
 
 from model.capacity_types import AngleLoad, CapacityAround, MotionSample
 from model.errors import InputRangeError
+from model.native_job import LANES, run_jobs_now
 from model.operations import Slewing
-from model.parallel import map_in_threads, model_threads
+from model.parallel import BatchPool, model_threads
 from model.search import max_load
 from model.static_hold import STATIC_STEP_DEG, norm_deg, static_along_path, static_hold
 from model.static_limits import capacity_kg
 from model.types import LiftQuery, MaxLoadAnswer
 
 MOTION_STEPS_DEG = (30.0, 45.0, 60.0, 90.0)  # dynamic samples: the finest that fits the budget
+CHAINS = 8  # searches at once: two cores' worth of CRANE_LANES
 SAME_ANGLE_DEG = 0.5
 
 
@@ -86,16 +89,13 @@ def _sample(
     return sample, a.versions
 
 
-def _two_ways_round(
-    todo: list[tuple[float, str]], asked_deg: float
-) -> list[list[tuple[float, str]]]:
-    """The samples to do as two chains of equal length, one going on from the angle asked and
-    one going back, each nearest first: the chains run side by side (model/parallel.py) and
-    every sample's start hint comes from its own chain or the first samples, so the answers do
-    not depend on timing."""
+def _chains(todo: list[tuple[float, str]], asked_deg: float) -> list[list[tuple[float, str]]]:
+    """The samples to do as CHAINS arcs of near-equal length round the circle from the angle
+    asked, each done from its end nearest the angle asked (the first samples' side)."""
     ahead = sorted(todo, key=lambda t: norm_deg(t[0] - asked_deg))
-    half = (len(ahead) + 1) // 2
-    return [chain for chain in (ahead[:half], ahead[half:][::-1]) if chain]
+    n = len(ahead)
+    arcs = [ahead[i * n // CHAINS : (i + 1) * n // CHAINS] for i in range(CHAINS)]
+    return [arc if 2 * i < CHAINS else arc[::-1] for i, arc in enumerate(arcs) if arc]
 
 
 def _grid(step: float) -> list[float]:
@@ -164,8 +164,9 @@ def capacity_around(
         first[0] = (first[0][0], "asked; static minimum")
     if travel and _is_new(norm_deg(minimum.slew_deg - travel), [a for a, _ in first]):
         first.append((norm_deg(minimum.slew_deg - travel), "slew ends at the static minimum"))
+    pool = BatchPool(run_jobs_now, model_threads(), LANES)
     # the first samples side by side (neither has a neighbour to start from)
-    runs = map_in_threads(lambda a: _sample(q, a[0], a[1], curve, travel, []), first[:2])
+    runs = pool.map(lambda a: _sample(q, a[0], a[1], curve, travel, []), first[:2])
     motion = [sample for sample, _ in runs]
     versions = runs[0][1]
     threads = min(model_threads(), 2)
@@ -205,7 +206,7 @@ def capacity_around(
             done.append(_sample(q, angle, source, curve, travel, done)[0])
         return done[len(motion) :]
 
-    for more in map_in_threads(chain, _two_ways_round(todo_list, asked)):
+    for more in pool.map(chain, _chains(todo_list, asked)):
         motion.extend(more)
     motion.sort(key=lambda m: m.slew_start_deg)
     return CapacityAround(

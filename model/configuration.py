@@ -13,6 +13,9 @@ from model.crane import CraneParameters, get_crane
 from model.layout import PARAMETER_INDEX, PARAMETER_NAMES
 
 GRAVITY_M_PER_S2 = 9.80665
+_B_T = [PARAMETER_INDEX[f"b_t{i}"] for i in range(4)]
+_M_LOAD = PARAMETER_INDEX["m_load"]
+_KEPT_VECTORS = 512  # configurations whose load-independent p is kept, per crane parameter set
 SupportKind = Literal["outriggers", "tyres"]
 
 
@@ -108,21 +111,48 @@ class Configuration:
         """The generated code's p. suspended=False: the load rests on the ground (no mass).
 
         boom_length_m: sets the boom's mass distribution from its sections' extension
-        (model/boom.py); None: that of the retracted boom (checks of the generated code)."""
+        (model/boom.py); None: that of the retracted boom (checks of the generated code).
+        The values that do not depend on the load are kept per crane parameter set and
+        configuration (the searches ask for thousands of loads); the rest is computed here."""
+        key = (
+            self.support,
+            self.compressibility_mn_per_m3,
+            self.slope_longitudinal_deg,
+            self.slope_transverse_deg,
+            self.mat_area_m2,
+            self.damping,
+            boom_length_m,
+        )
+        kept: dict[object, np.ndarray] = self.crane.__dict__.setdefault("_vectors", {})
+        base = kept.get(key)
+        if base is None:
+            if len(kept) >= _KEPT_VECTORS:
+                kept.clear()
+            base = kept[key] = self._vector(boom_length_m)
+        p = base.copy()
+        ct = self.ground_stiffness_n_per_m()
+        ch = self.support_stiffness_n_per_m()
+        zeta_g = self.crane["ground_damping_ratio"] if self.damping else 0.0
+        share = self.total_mass_kg() / 4
+        for i in range(4):
+            k = 1 + ct[i] / ch[i]
+            c_eff = ct[i] * ch[i] / (ct[i] + ch[i])
+            # damper on xi_i: 2 zeta k^2 sqrt(c_eff m), m = a quarter of the crane.
+            p[_B_T[i]] = 2 * zeta_g * k * k * math.sqrt(c_eff * share)
+        p[_M_LOAD] = self.suspended_mass_kg if suspended else 0.0
+        return p
+
+    def _vector(self, boom_length_m: float | None) -> np.ndarray:
+        """p without its load-dependent values (the ground dampers, m_load)."""
         c = self.crane
         g2 = self.rotation_02().T @ np.array([0.0, 0.0, -GRAVITY_M_PER_S2])
         ct = self.ground_stiffness_n_per_m()
         ch = self.support_stiffness_n_per_m()
-        zeta_g = c["ground_damping_ratio"] if self.damping else 0.0
-        share = self.total_mass_kg() / 4
         values: dict[str, float] = {"g_x2": g2[0], "g_y2": g2[1], "g_z2": g2[2]}
         for i in range(4):
-            k = 1 + ct[i] / ch[i]
-            c_eff = ct[i] * ch[i] / (ct[i] + ch[i])
             values[f"c_t{i}"] = ct[i]
             values[f"c_h{i}"] = ch[i]
-            # damper on xi_i: 2 zeta k^2 sqrt(c_eff m), m = a quarter of the crane.
-            values[f"b_t{i}"] = 2 * zeta_g * k * k * math.sqrt(c_eff * share)
+            values[f"b_t{i}"] = math.nan  # load-dependent: parameter_vector
         values.update(self.support_geometry())
         beta_ch = c["chassis_damping_s"] if self.damping else 0.0
         values.update(
@@ -169,7 +199,7 @@ class Configuration:
             EI_v=c["boom_bending_stiffness_vertical_n_m2"],
             EI_h=c["boom_bending_stiffness_horizontal_n_m2"],
             beta_boom=c["boom_damping_s"] if self.damping else 0.0,
-            m_load=self.suspended_mass_kg if suspended else 0.0,
+            m_load=math.nan,  # load-dependent: parameter_vector
         )
         missing = set(PARAMETER_NAMES) - set(values)
         if missing:  # a derivation parameter this mapping does not know: refuse, never default

@@ -48,6 +48,12 @@ class CraneParameters:
     def __getitem__(self, name: str) -> float:
         return self.values[name]
 
+    def __getstate__(self) -> dict[str, Any]:
+        """Pickled without the parameter vectors kept for it (Configuration.parameter_vector)."""
+        state = dict(self.__dict__)
+        state.pop("_vectors", None)
+        return state
+
     def with_values(self, **changes: float) -> CraneParameters:
         """A modified, re-validated copy (e.g. for tests or what-if studies)."""
         raw = self.as_json()

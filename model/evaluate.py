@@ -32,12 +32,34 @@ def forcing(q: np.ndarray, u: np.ndarray, p: np.ndarray) -> np.ndarray:
     return out[N * N : N * N + N]
 
 
-def forcing_at_rest(qs: np.ndarray, p: np.ndarray) -> np.ndarray:
-    """f at many rest states (u = 0) in one compiled call: rows of qs (count x 18) -> rows."""
-    qs = _c(qs)
-    out = np.empty_like(qs)
-    LIB.crane_forcing_at_rest(_ptr(qs), _ptr(_c(p)), _ptr(out), qs.shape[0])
-    return out
+def static_newton(
+    q0: np.ndarray,
+    p: np.ndarray,
+    unknowns: list[int],
+    luff: int,
+    bearing: int,
+    elevation_rad: float,
+    fd_step: float,
+    max_iterations: int,
+) -> tuple[int, np.ndarray]:
+    """Chord Newton for f(q, 0) = 0 on the unknowns (native/src/statics.c): (status, q).
+
+    status 0: solved; -1: singular static stiffness; -2: no convergence in max_iterations."""
+    out = np.zeros(N)
+    idx = np.ascontiguousarray(unknowns, dtype=np.intc)
+    status = LIB.crane_solve_static(
+        _ptr(_c(q0)),
+        _ptr(_c(p)),
+        FFI.cast("int *", FFI.from_buffer(idx)),
+        len(idx),
+        luff,
+        bearing,
+        elevation_rad,
+        fd_step,
+        max_iterations,
+        _ptr(out),
+    )
+    return int(status), out
 
 
 def energies(q: np.ndarray, u: np.ndarray, p: np.ndarray) -> dict[str, float]:

@@ -13,6 +13,7 @@ import numpy as np
 from model.hold import SWAY_HINT
 from model.layout import COORDINATES, NY, SAMPLE_STRIDE, SWAY_ACROSS, SWAY_IN_PLANE, N
 from model.native.loader import FFI, LIB
+from model.parallel import current_pool
 
 _STATUS = {
     -1: "the step size fell below its minimum (stiff or singular dynamics)",
@@ -23,6 +24,9 @@ _STATUS = {
     -6: "invalid integrator settings",
     -7: "an engine drive had not reached its target by its time limit",
 }
+
+
+LANES: int = LIB.crane_lane_count()  # simulations the compiled integrator runs side by side
 
 
 def tolerances(rtol: float) -> np.ndarray:
@@ -116,6 +120,16 @@ def native_job(
 
 
 def run_jobs(jobs: Sequence[NativeJob]) -> None:
+    """Run every job: in one compiled call, or, from a search that is a client of a batch pool
+    (model/parallel.py), in a batch with the other searches' jobs. The numbers are the same."""
+    pool = current_pool()
+    if pool is not None:
+        pool.submit(list(jobs))
+    else:
+        run_jobs_now(jobs)
+
+
+def run_jobs_now(jobs: Sequence[NativeJob]) -> None:
     """Run every job in one compiled call (the GIL is released for all of it)."""
     if not jobs:
         return

@@ -13,9 +13,11 @@ may run on, at most 2; 1 runs everything in the calling thread).
 from __future__ import annotations
 
 import os
+import threading
+import time
 from collections.abc import Callable, Sequence
 from concurrent.futures import ThreadPoolExecutor
-from typing import TypeVar
+from typing import Any, TypeVar
 
 T = TypeVar("T")
 R = TypeVar("R")
@@ -23,6 +25,8 @@ DEFAULT_MAX_THREADS = 2
 
 
 def model_threads() -> int:
+    if current_pool() is not None:  # a search inside a batch pool: the pool is the parallelism
+        return 1
     raw = os.environ.get("CRANE_MODEL_THREADS", "")
     if raw.strip().isdigit() and int(raw) >= 1:
         return int(raw)
@@ -58,3 +62,114 @@ def start_beside(task: Callable[[], R]) -> Callable[[], R]:
     future = pool.submit(task)
     pool.shutdown(wait=False)  # the thread ends with the task
     return future.result
+
+
+# How long a waiting search gives the others to join a batch before it runs what is waiting:
+# the grouping changes only the speed, never a number (every job is independent of its batch).
+BATCH_WAIT_S = 0.02
+
+_local = threading.local()
+
+
+class _Ticket:
+    def __init__(self, jobs: list[Any], since_s: float) -> None:
+        self.jobs = jobs
+        self.since_s = since_s
+        self.done = False
+        self.error: BaseException | None = None
+
+
+class BatchPool:
+    """Runs the jobs of several searches (threads, its clients) together in batches.
+
+    A client's call of run_jobs (model/native_job.py) hands its jobs to the pool and waits; a
+    batch runs when every live client is waiting, or when the oldest has waited BATCH_WAIT_S,
+    split over model threads (each at least a full set of lanes). The compiled integrator runs
+    CRANE_LANES jobs side by side, so searches that each run one simulation at a time share
+    the lanes."""
+
+    def __init__(self, run: Callable[[list[Any]], None], threads: int, lanes: int) -> None:
+        self._run = run
+        self._threads = threads
+        self._lanes = lanes
+        self._cond = threading.Condition()
+        self._live = 0
+        self._waiting: list[_Ticket] = []
+        self._running = False
+
+    @property
+    def live_clients(self) -> int:
+        """Clients running now (each counted from its start to its end, failed or not)."""
+        with self._cond:
+            return self._live
+
+    def client(self, task: Callable[[T], R]) -> Callable[[T], R]:
+        """task wrapped to run as a client of this pool (in its own thread)."""
+
+        def wrapped(x: T) -> R:
+            with self._cond:
+                self._live += 1
+            _local.pool = self
+            try:
+                return task(x)
+            finally:
+                _local.pool = None
+                with self._cond:
+                    self._live -= 1
+                    self._cond.notify_all()
+
+        return wrapped
+
+    def map(self, task: Callable[[T], R], items: Sequence[T]) -> list[R]:
+        """[task(x) for x in items], each in a client thread of this pool."""
+        if not items:
+            return []
+        with ThreadPoolExecutor(len(items), thread_name_prefix="crane-search") as pool:
+            return list(pool.map(self.client(task), items))
+
+    def submit(self, jobs: list[Any]) -> None:
+        """Run jobs in a batch with the other clients' (blocks until they have run)."""
+        ticket = _Ticket(jobs, time.perf_counter())
+        with self._cond:
+            self._waiting.append(ticket)
+            while not ticket.done:
+                if self._should_run():
+                    self._run_waiting()
+                else:
+                    self._cond.wait(BATCH_WAIT_S)
+        if ticket.error is not None:
+            raise ticket.error
+
+    def _should_run(self) -> bool:
+        if self._running or not self._waiting:
+            return False
+        waited = time.perf_counter() - self._waiting[0].since_s
+        return len(self._waiting) >= self._live or waited >= BATCH_WAIT_S
+
+    def _run_waiting(self) -> None:
+        """With the lock held: run every waiting ticket's jobs (the lock released meanwhile)."""
+        batch, self._waiting, self._running = self._waiting, [], True
+        jobs = [job for t in batch for job in t.jobs]
+        error: BaseException | None = None
+        self._cond.release()
+        try:
+            # a thread per full set of lanes at most: a part of one job costs a full set
+            threads = max(1, min(self._threads, len(jobs) // self._lanes))
+            share = -(-len(jobs) // threads)
+            parts = [jobs[i : i + share] for i in range(0, len(jobs), share)]
+            with ThreadPoolExecutor(len(parts), thread_name_prefix="crane-batch") as pool:
+                list(pool.map(self._run, parts))
+        except BaseException as exc:  # every client of the batch sees it
+            error = exc
+        finally:
+            self._cond.acquire()
+            for t in batch:
+                t.done, t.error = True, error
+            self._running = False
+            self._cond.notify_all()
+
+
+def current_pool() -> BatchPool | None:
+    """The batch pool this thread is a client of, if any."""
+    pool: BatchPool | None = getattr(_local, "pool", None)
+    return pool

@@ -11,8 +11,8 @@ import scipy.optimize
 from model.bounds import LOAD_CLEARANCE_M  # the default rope: load centre this far up
 from model.configuration import GRAVITY_M_PER_S2, Configuration
 from model.errors import InputRangeError, StaticEquilibriumError
-from model.evaluate import forcing, forcing_at_rest, points
-from model.layout import ELASTIC, LENGTH, LUFF, ROPE, SLEW, N
+from model.evaluate import forcing, points, static_newton
+from model.layout import BEARING, ELASTIC, LENGTH, LUFF, ROPE, SLEW, N
 
 _FD_STEP = 1e-7  # central-difference step on the elastic coordinates (rad or m)
 RADIUS_TOLERANCE_M = 1e-4
@@ -81,47 +81,13 @@ def solve_static(
     q[SLEW], q[LUFF], q[ROPE], q[LENGTH] = slew_rad, elevation_rad, rope_length_m, boom_length_m
     unknowns = [i for i in ELASTIC if not (load_on_ground and i in (9, 10))]
     zero = np.zeros(N)
-
-    def residual(x: np.ndarray) -> np.ndarray:
-        qq = q.copy()
-        qq[unknowns] = x
-        qq[LUFF] = elevation_rad + qq[14]
-        return forcing(qq, zero, p)[unknowns]
-
-    def jacobian(x: np.ndarray) -> np.ndarray:
-        # central differences, all 2n states in one compiled call (the same numbers as 2n calls)
-        n = len(x)
-        shifted = np.tile(x, (2 * n, 1))
-        rows = np.arange(n)
-        shifted[2 * rows, rows] = x + _FD_STEP
-        shifted[2 * rows + 1, rows] = x - _FD_STEP
-        states = np.tile(q, (2 * n, 1))
-        states[:, unknowns] = shifted
-        states[:, LUFF] = elevation_rad + states[:, 14]
-        f = forcing_at_rest(states, p)[:, unknowns]
-        jac: np.ndarray = ((f[0::2] - f[1::2]) / (2 * _FD_STEP)).T
-        return jac
-
-    # Chord Newton: the static problem is nearly linear, one Jacobian serves (refreshed if slow).
-    x = np.zeros(len(unknowns))
-    jac = jacobian(x)
-    previous = np.inf
-    for _ in range(60):
-        try:
-            step = np.linalg.solve(jac, -residual(x))
-        except np.linalg.LinAlgError as exc:
-            raise StaticEquilibriumError(f"singular static stiffness: {exc}") from exc
-        x = x + step
-        size = float(np.max(np.abs(step)))
-        if size < 1e-15 + 1e-12 * np.max(np.abs(x)):
-            break
-        if size > 0.3 * previous:
-            jac = jacobian(x)
-        previous = size
-    else:
+    # chord Newton in compiled code (native/src/statics.c): a central-difference Jacobian kept
+    # while the steps shrink fast (by 0.3 or more), converged at |step| < 1e-15 + 1e-12 |x|
+    status, q = static_newton(q, p, unknowns, LUFF, BEARING, elevation_rad, _FD_STEP, 60)
+    if status == -1:
+        raise StaticEquilibriumError("singular static stiffness: change the configuration")
+    if status != 0:
         raise StaticEquilibriumError("static equilibrium did not converge in 60 Newton steps")
-    q[unknowns] = x
-    q[LUFF] = elevation_rad + q[14]
     f_static = forcing(q, zero, p)
     hold = np.zeros(N)
     for j in (SLEW, LUFF, LENGTH, 16, 17):

@@ -1,29 +1,74 @@
-"""The batched compiled evaluations (statics' and the hold bound's finite differences) give the
-numbers that one call per state gives: the same C functions, only the loop moved into C."""
+"""The compiled loops that replace Python ones: the static Newton (native/src/statics.c) against
+the same algorithm in numpy, and the hold bound's batched rest forces against one call each."""
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
+import pytest
 
 from model.configuration import Configuration
-from model.evaluate import forcing, forcing_at_rest, mass_forcing
-from model.layout import NY, N
+from model.evaluate import forcing, mass_forcing, static_newton
+from model.layout import BEARING, ELASTIC, LENGTH, LUFF, NY, ROPE, SLEW, N
 from model.native.loader import FFI, LIB
-from model.statics import solve_for_radius
 
 
-def _states(count: int) -> tuple[np.ndarray, np.ndarray]:
-    st = solve_for_radius(Configuration().with_(load_kg=2000.0), 9.0, 14.0, 0.6)
-    rng = np.random.default_rng(3)
-    qs = st.q + 1e-3 * rng.standard_normal((count, N)) * (np.abs(st.q) + 1e-2)
-    return qs, st.p
+def _numpy_newton(
+    q0: np.ndarray, p: np.ndarray, unknowns: list[int], elevation: float
+) -> np.ndarray:
+    """The chord Newton of model/statics.py written in numpy with one evaluation per state."""
+    zero, h = np.zeros(N), 1e-7
+
+    def state(x: np.ndarray) -> np.ndarray:
+        q = q0.copy()
+        q[unknowns] = x
+        q[LUFF] = elevation + q[BEARING]
+        return q
+
+    def jac(x: np.ndarray) -> np.ndarray:
+        cols = []
+        for j in range(len(x)):
+            up, down = x.copy(), x.copy()
+            up[j] += h
+            down[j] -= h
+            cols.append((forcing(state(up), zero, p) - forcing(state(down), zero, p))[unknowns])
+        return np.array(cols).T / (2 * h)
+
+    x = np.zeros(len(unknowns))
+    j, previous = jac(x), np.inf
+    for _ in range(60):
+        step = np.linalg.solve(j, -forcing(state(x), zero, p)[unknowns])
+        x = x + step
+        size = float(np.max(np.abs(step)))
+        if size < 1e-15 + 1e-12 * np.max(np.abs(x)):
+            return state(x)
+        if size > 0.3 * previous:
+            j = jac(x)
+        previous = size
+    raise AssertionError("the reference Newton did not converge")
 
 
-def test_forcing_at_rest_is_forcing_row_by_row() -> None:
-    qs, p = _states(7)
-    batched = forcing_at_rest(qs, p)
-    for row, q in zip(batched, qs, strict=True):
-        assert np.array_equal(row, forcing(q, np.zeros(N), p))
+@pytest.mark.parametrize(
+    ("load_kg", "slew_deg", "ground"), [(0.0, 0.0, 50.0), (3000.0, 130.0, 20.0)]
+)
+def test_the_compiled_static_newton_is_the_numpy_one(
+    load_kg: float, slew_deg: float, ground: float
+) -> None:
+    cfg = Configuration(load_kg=load_kg, compressibility_mn_per_m3=(ground, 80.0, ground, 60.0))
+    p = cfg.parameter_vector(suspended=True, boom_length_m=14.0)
+    q0 = np.zeros(N)
+    elevation = 0.8
+    q0[SLEW], q0[LUFF], q0[ROPE], q0[LENGTH] = math.radians(slew_deg), elevation, 8.0, 14.0
+    unknowns = list(ELASTIC)
+    status, compiled = static_newton(q0, p, unknowns, LUFF, BEARING, elevation, 1e-7, 60)
+    assert status == 0
+    reference = _numpy_newton(q0, p, unknowns, elevation)
+    scale = np.abs(reference[unknowns]).max()
+    np.testing.assert_allclose(compiled[unknowns], reference[unknowns], rtol=0, atol=1e-9 * scale)
+    residual = forcing(compiled, np.zeros(N), p)[unknowns]
+    weight = cfg.total_mass_kg(True) * 9.80665
+    assert np.max(np.abs(residual)) < 1e-6 * weight  # N or N m: in equilibrium
 
 
 def _ptr(a: np.ndarray) -> object:

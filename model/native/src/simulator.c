@@ -228,17 +228,6 @@ int crane_rhs(double t, const double *y, const double *p, const Drive *drives,
     return lanes[0].status;
 }
 
-void crane_forcing_at_rest(const double *q, const double *p, double *f_out, int count)
-{
-    const double zero[NQ] = {0.0};
-    double mf[CRANE_MF_SIZE];
-    for (int k = 0; k < count; ++k) {
-        crane_mass_forcing(q + (long)k * NQ, zero, p, mf);
-        for (int i = 0; i < NQ; ++i)
-            f_out[(long)k * NQ + i] = mf[NQ * NQ + i];
-    }
-}
-
 int crane_rest_forces(double t, const double *q, const double *p, const Drive *drives,
                       const LoadContact *contact, const int *used, double *out, int count)
 {
@@ -261,6 +250,11 @@ int crane_rest_forces(double t, const double *q, const double *p, const Drive *d
         }
     }
     return 0;
+}
+
+int crane_lane_count(void)
+{
+    return CRANE_LANES;
 }
 
 int crane_parameter_count(void)

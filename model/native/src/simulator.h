@@ -131,12 +131,21 @@ int crane_simulate(const double *p, const double *y0, Drive *drives,
  * the one crane_simulate gives for it alone, bit for bit. Returns 0. */
 int crane_simulate_batch(SimJob *jobs, int count);
 
+#define STATIC_SINGULAR -1       /* crane_solve_static: a zero pivot in the static stiffness */
+#define STATIC_NOT_CONVERGED -2  /* crane_solve_static: no convergence in max_iterations */
+
+/* Chord Newton for f(q, 0) = 0 on the n coordinates `unknowns` from q0 (the others as in q0;
+ * with luff >= 0, q[luff] = elevation + q[bearing]); the result into q_out. Returns 0, a
+ * STATIC_ status, or STATUS_BAD_INPUT. statics.c */
+int crane_solve_static(const double *q0, const double *p, const int *unknowns, int n, int luff,
+                       int bearing, double elevation, double fd_step, int max_iterations,
+                       double *q_out);
+
+/* How many simulations a batch runs side by side (CRANE_LANES). */
+int crane_lane_count(void);
+
 /* The number of runtime parameters the compiled model reads (CRANE_NP). */
 int crane_parameter_count(void);
-
-/* f (without drive and contact forces) at `count` rest states q + k NQ (u = 0), into
- * f_out + k NQ: the static Newton's finite-difference Jacobian in one call instead of 2n. */
-void crane_forcing_at_rest(const double *q, const double *p, double *f_out, int count);
 
 /* The generalized force at rest M (q) a (q, u = 0) on the coordinates with used[j] != 0 (drives
  * and contact included; a from crane_rhs), summed over those coordinates only, at `count`
