@@ -6,6 +6,10 @@ it, and an upper end that was simulated and broke one (or failed to integrate: n
 safe). The answer is the lower end, never an interpolated value. Steps use regula falsi with the
 Illinois modification on the continuous margin, falling back to bisection when it stalls; the
 search stops when upper - lower <= max(10 kg, 0.5 %). Loads are probed on a 0.1 kg grid.
+
+Each round probes its load together with the one a bracket's width above it (or, aiming at
+the limit, both sides of the estimate): the compiled integrator runs them side by side in its
+lanes for about the price of one, and a good estimate closes the bracket in that round.
 """
 
 from __future__ import annotations
@@ -18,7 +22,7 @@ import numpy as np
 from model.errors import IntegrationError
 from model.evidence import answer_from
 from model.operations import load_on_ground
-from model.probe import Probe, allowable_kpa, bearing_applies, probe
+from model.probe import Probe, allowable_kpa, bearing_applies, probe, probe_many
 from model.static_limits import StaticSweep, hoisting_factor_en13001, static_limits_of
 from model.statics import solve_for_radius
 from model.types import LiftQuery, MaxLoadAnswer, StaticLimits
@@ -71,76 +75,73 @@ def search_case(q: LiftQuery, start_kg: float | None = None) -> MaxLoadAnswer:
     cap = math.floor(cap * 10.0) / 10.0
     probes: list[Probe] = []
 
-    def run(load: float, closing: bool = False) -> Probe:
-        """closing: the probe only closes the bracket (its margin is not needed): a lift-off
-        ends its simulation early."""
-        if len(probes) >= MAX_SIMULATIONS:
+    def run(*asked: tuple[float, bool]) -> list[Probe]:
+        """Probe (load, closing) pairs in one batch (model/probe.probe_many: side by side in
+        the integrator's lanes). closing: the probe only closes the bracket (its margin is not
+        needed): a lift-off ends its simulation early."""
+        # loads on a 0.1 kg grid, rounded down: the answer is stated to 0.1 kg exactly
+        todo: dict[float, bool] = {}
+        for x, closing in asked:
+            todo.setdefault(math.floor(min(cap, max(0.0, x)) * 10.0) / 10.0, closing)
+        if len(probes) + len(todo) > MAX_SIMULATIONS:
             raise IntegrationError(
                 -2, "the search did not converge within its simulation budget", 0
             )
-        # loads on a 0.1 kg grid, rounded down: the answer is stated to 0.1 kg exactly
-        pr = probe(q, math.floor(min(cap, max(0.0, load)) * 10.0) / 10.0, closing)
-        probes.append(pr)
-        return pr
+        done = probe_many([(q, x) for x in todo], list(todo.values()))
+        probes.extend(done)
+        return done
 
     guess = min(cap, limits.lift_off_kg) if math.isfinite(limits.lift_off_kg) else cap
     if bearing_applies(q):
         guess = min(guess, _static_bearing_kg(q, sw))
-    lower: Probe | None = None
-    upper: Probe | None = None
     # The margin falls with the load about as fast as the governing static support force does:
-    # that slope turns the first safe margin into an estimate of the limit (fewer probes).
+    # that slope turns a safe margin into an estimate of the limit (fewer rounds).
     slope = _static_slope(sw, limits)
     if start_kg is None or not (math.isfinite(start_kg) and start_kg > 0):  # no load: no hint
         start_kg = 0.9 * guess
-    first = run(min(start_kg, cap))
-    if first.permitted:
-        lower = first
-        while upper is None:
-            if lower.load_kg >= cap:
-                return answer_from(q, limits, sw, lower, None, probes, cap_limit, started, cap)
-            tol = _tolerance(q, lower.load_kg)
-            closing = False
-            if slope < 0 and lower.margin_n is not None:
-                estimate = lower.load_kg + lower.margin_n / -slope
-                x = max(estimate - 0.4 * tol, lower.load_kg + 0.6 * tol)
-                # the limit is within reach: one probe a bracket's width up closes it if it fails
-                closing = estimate <= lower.load_kg + tol
-                if closing:
-                    x = lower.load_kg + tol
-            else:
-                x = lower.load_kg * 1.25 + 50.0
-            pr = run(min(cap, x), closing=closing)
-            if pr.permitted:
-                lower = pr
-            else:
-                upper = pr
-    else:
-        upper = first
-        lo_try = 0.7 * first.load_kg
-        if slope < 0 and first.margin_n is not None and first.load_kg > 0:
-            # the margin's static slope points below the failed probe: aim just under it
-            tol = _tolerance(q, first.load_kg)
-            estimate = first.load_kg + first.margin_n / -slope - 0.4 * tol
-            lo_try = min(max(estimate, 0.5 * first.load_kg), first.load_kg - tol)
-        while lower is None:
-            if upper.load_kg <= 0.0:
-                if upper.margin_n is None:
-                    # an integration failure is never evidence of instability: an error
-                    raise IntegrationError(
-                        -4, f"with no load on the hook: {upper.reason}", upper.failed_at_s or 0.0
-                    )
-                # the ground cannot bear the crane itself, or a support lifts off unloaded
-                limit = "ground-bearing" if upper.limit == "ground-bearing" else "unstable"
-                return answer_from(q, limits, sw, None, upper, probes, limit, started)
-            pr = run(lo_try)
-            if pr.permitted:
-                lower = pr
-            else:
-                upper = pr
-                lo_try = 0.0 if pr.load_kg < 50.0 else 0.6 * pr.load_kg
+    first = run((min(start_kg, cap), False))[0]
+    lower, upper = _bracket(probes)
+    while upper is None:  # only safe loads so far: aim above the highest
+        assert lower is not None
+        if lower.load_kg >= cap:
+            return answer_from(q, limits, sw, lower, None, probes, cap_limit, started, cap)
+        tol = _tolerance(q, lower.load_kg)
+        if slope < 0 and lower.margin_n is not None:
+            # both sides of the estimated limit in one round: a bracket if the estimate holds
+            estimate = lower.load_kg + lower.margin_n / -slope
+            x = max(estimate - 0.4 * tol, lower.load_kg + 0.6 * tol)
+            run((min(cap, x), False), (min(cap, x + tol), True))
+        else:
+            run((min(cap, lower.load_kg * 1.25 + 50.0), False))
+        lower, upper = _bracket(probes)
+    lo_try = 0.7 * first.load_kg
+    if lower is None and slope < 0 and first.margin_n is not None and first.load_kg > 0:
+        # the margin's static slope points below the failed probe: aim just under it
+        tol = _tolerance(q, first.load_kg)
+        estimate = first.load_kg + first.margin_n / -slope - 0.4 * tol
+        lo_try = min(max(estimate, 0.5 * first.load_kg), first.load_kg - tol)
+    while lower is None:  # only failed loads so far: aim below the lowest
+        assert upper is not None
+        if upper.load_kg <= 0.0:
+            if upper.margin_n is None:
+                # an integration failure is never evidence of instability: an error
+                raise IntegrationError(
+                    -4, f"with no load on the hook: {upper.reason}", upper.failed_at_s or 0.0
+                )
+            # the ground cannot bear the crane itself, or a support lifts off unloaded
+            limit = "ground-bearing" if upper.limit == "ground-bearing" else "unstable"
+            return answer_from(q, limits, sw, None, upper, probes, limit, started)
+        tol = _tolerance(q, lo_try)
+        if lo_try + tol < upper.load_kg:  # the try and a bracket's width above it
+            run((lo_try, False), (lo_try + tol, True))
+        else:
+            run((lo_try, False))
+        lower, upper = _bracket(probes)
+        assert upper is not None
+        lo_try = 0.0 if upper.load_kg < 50.0 else 0.6 * upper.load_kg
+    assert lower is not None and upper is not None
     iterations = 0
-    side = 0  # Illinois: which end was kept twice in a row
+    moved = ""  # Illinois: which end moved alone in the last round
     m_lo = lower.margin_n or 0.0
     m_hi = upper.margin_n
     while upper.load_kg - lower.load_kg > _tolerance(q, lower.load_kg):
@@ -149,32 +150,39 @@ def search_case(q: LiftQuery, start_kg: float | None = None) -> MaxLoadAnswer:
         tol = _tolerance(q, lower.load_kg)
         if m_hi is not None and m_lo > m_hi and width > 3 * tol:
             x = lower.load_kg + width * m_lo / (m_lo - m_hi)
-            # finish in two probes when the estimate is good: aim just inside the safe side
+            # finish in one round when the estimate is good: aim just inside the safe side
             x = min(max(x - 0.4 * tol, lower.load_kg + 0.05 * width), upper.load_kg - 0.05 * width)
         else:
             x = 0.5 * (lower.load_kg + upper.load_kg)
-        pr = run(x)
-        if pr.permitted:
-            lower, m_lo = pr, pr.margin_n or 0.0
-            if side == -1 and m_hi is not None:
-                m_hi *= 0.5
-            side = -1
-            if upper.load_kg - lower.load_kg > _tolerance(q, lower.load_kg):
-                nxt = run(
-                    min(upper.load_kg - 0.1, lower.load_kg + 0.8 * _tolerance(q, lower.load_kg)),
-                    closing=True,
-                )
-                if nxt.permitted:
-                    lower, m_lo = nxt, nxt.margin_n or 0.0
-                else:
-                    upper, m_hi = nxt, nxt.margin_n
+        closer = min(upper.load_kg - 0.1, x + 0.8 * _tolerance(q, x))
+        if closer > x:  # with it: if x holds, the bracket closes above it in the same round
+            run((x, False), (closer, True))
         else:
-            upper, m_hi = pr, pr.margin_n
-            if side == 1:
-                m_lo *= 0.5
-            side = 1
+            run((x, False))
+        was = (lower, upper)
+        new_lower, new_upper = _bracket(probes)
+        assert new_lower is not None and new_upper is not None  # ends only move inwards
+        lower, upper = new_lower, new_upper
+        now = ("lower" if lower is not was[0] else "") + ("upper" if upper is not was[1] else "")
+        m_lo, m_hi = lower.margin_n or 0.0, upper.margin_n
+        if now == moved == "lower" and m_hi is not None:
+            m_hi *= 0.5
+        elif now == moved == "upper":
+            m_lo *= 0.5
+        moved = now
     limit = {"integration": "validated-range"}.get(upper.limit or "", upper.limit or "lift-off")
     return answer_from(q, limits, sw, lower, upper, probes, limit, started, cap, iterations)
+
+
+def _bracket(probes: list[Probe]) -> tuple[Probe | None, Probe | None]:
+    """(lower, upper): the lowest load that broke a limit (or failed to integrate) and the
+    highest load below it that was shown safe. A safe load above a failed one is never the
+    lower end (the answer stays below every failure)."""
+    failed = [p for p in probes if not p.permitted]
+    upper = min(failed, key=lambda p: p.load_kg, default=None)
+    safe = [p for p in probes if p.permitted and (upper is None or p.load_kg < upper.load_kg)]
+    lower = max(safe, key=lambda p: p.load_kg, default=None)
+    return lower, upper
 
 
 __all__ = ["Probe", "probe", "search_case"]

@@ -18,8 +18,8 @@ asked), started from its nearest done neighbour's answer scaled by the static ho
 paths (a start only, never evidence). The samples run as CHAINS chains at once, arcs of the circle
 from the angle asked, whose simulations share the compiled integrator's lanes (a batch pool,
 model/parallel.py); a sample's start depends on its chain only, never on timing or threads.
-The cost is measured after the first two searches and the dynamic step coarsened (30, 45, 60,
-90 deg) to stay within the time budget, else refused.
+The first searches (the static minimum, the angle asked and the 90 deg grid) run first; their cost
+sets the dynamic step (30, 45, 60, 90 deg) that stays within the time budget, else refused.
 """
 
 from __future__ import annotations
@@ -31,7 +31,7 @@ import numpy as np
 
 from model.capacity_types import AngleLoad, CapacityAround, MotionSample
 from model.errors import InputRangeError
-from model.native_job import LANES, run_jobs_now
+from model.native_job import run_jobs_now
 from model.operations import Slewing
 from model.parallel import BatchPool, model_threads
 from model.search import max_load
@@ -40,7 +40,7 @@ from model.static_limits import capacity_kg
 from model.types import LiftQuery, MaxLoadAnswer
 
 MOTION_STEPS_DEG = (30.0, 45.0, 60.0, 90.0)  # dynamic samples: the finest that fits the budget
-CHAINS = 8  # searches at once: two cores' worth of CRANE_LANES
+CHAINS = 16  # searches at once: two cores' worth of CRANE_LANES
 SAME_ANGLE_DEG = 0.5
 
 
@@ -164,13 +164,18 @@ def capacity_around(
         first[0] = (first[0][0], "asked; static minimum")
     if travel and _is_new(norm_deg(minimum.slew_deg - travel), [a for a, _ in first]):
         first.append((norm_deg(minimum.slew_deg - travel), "slew ends at the static minimum"))
-    pool = BatchPool(run_jobs_now, model_threads(), LANES)
-    # the first samples side by side (neither has a neighbour to start from)
-    runs = pool.map(lambda a: _sample(q, a[0], a[1], curve, travel, []), first[:2])
+    pool = BatchPool(run_jobs_now, model_threads())
+    # The first samples at once, with the 90 deg grid (samples at any resolution chosen: more
+    # samples only add to the reading); none has a done neighbour to start from.
+    opening = list(first[:2])
+    for g in _grid(MOTION_STEPS_DEG[-1]):
+        if _is_new(g, [a for a, _ in first + opening]):
+            opening.append((g, "grid"))
+    runs = pool.map(lambda a: _sample(q, a[0], a[1], curve, travel, []), opening)
     motion = [sample for sample, _ in runs]
     versions = runs[0][1]
-    threads = min(model_threads(), 2)
-    per_s = sum(m.elapsed_s for m in motion) / len(motion)
+    # what one search costs when its simulations share the lanes with the others'
+    per_s = (time.perf_counter() - started) / len(motion)
     rest_first = first[2:]
     warnings: list[str] = []
     steps = [s for s in MOTION_STEPS_DEG if s >= motion_step_deg]
@@ -178,10 +183,7 @@ def capacity_around(
     for step in steps:
         taken = [m.slew_start_deg for m in motion] + [a for a, _ in rest_first]
         todo = len(rest_first) + sum(1 for g in _grid(step) if _is_new(g, taken))
-        if (
-            budget_s is None
-            or time.perf_counter() - started + 1.2 * per_s * todo / threads <= budget_s
-        ):
+        if budget_s is None or time.perf_counter() - started + 1.2 * per_s * todo <= budget_s:
             chosen = step
             break
     if chosen is None:
@@ -202,7 +204,7 @@ def capacity_around(
         done = list(motion)
         for angle, source in todo:
             if budget_s is not None and time.perf_counter() - started > budget_s:
-                raise _over_budget(q, len(todo_list) + 2, per_s, budget_s)
+                raise _over_budget(q, len(todo_list) + len(opening), per_s, budget_s)
             done.append(_sample(q, angle, source, curve, travel, done)[0])
         return done[len(motion) :]
 

@@ -82,20 +82,21 @@ class _Ticket:
 class BatchPool:
     """Runs the jobs of several searches (threads, its clients) together in batches.
 
-    A client's call of run_jobs (model/native_job.py) hands its jobs to the pool and waits; a
-    batch runs when every live client is waiting, or when the oldest has waited BATCH_WAIT_S,
-    split over model threads (each at least a full set of lanes). The compiled integrator runs
-    CRANE_LANES jobs side by side, so searches that each run one simulation at a time share
-    the lanes."""
+    A client's call of run_jobs (model/native_job.py) hands its jobs to the pool and waits. A
+    waiting client runs everything waiting as one batch, in its own thread, when a runner slot
+    is free (one per model thread) and every other live client is waiting or in a batch, or
+    when the oldest has waited BATCH_WAIT_S. The compiled integrator runs CRANE_LANES jobs side
+    by side, so searches that each run one simulation at a time share the lanes, and with two
+    slots one batch runs while the next gathers."""
 
-    def __init__(self, run: Callable[[list[Any]], None], threads: int, lanes: int) -> None:
+    def __init__(self, run: Callable[[list[Any]], None], threads: int) -> None:
         self._run = run
-        self._threads = threads
-        self._lanes = lanes
+        self._slots = max(1, threads)
         self._cond = threading.Condition()
         self._live = 0
         self._waiting: list[_Ticket] = []
-        self._running = False
+        self._busy = 0  # batches running
+        self._in_batches = 0  # tickets in running batches
 
     @property
     def live_clients(self) -> int:
@@ -103,12 +104,19 @@ class BatchPool:
         with self._cond:
             return self._live
 
-    def client(self, task: Callable[[T], R]) -> Callable[[T], R]:
-        """task wrapped to run as a client of this pool (in its own thread)."""
+    def map(self, task: Callable[[T], R], items: Sequence[T]) -> list[R]:
+        """[task(x) for x in items], each in a client thread of this pool. Every client counts
+        as live from the start, so no batch runs before the others could join it."""
+        if not items:
+            return []
+        started = 0
+        with self._cond:
+            self._live += len(items)
 
-        def wrapped(x: T) -> R:
+        def client(x: T) -> R:
+            nonlocal started
             with self._cond:
-                self._live += 1
+                started += 1
             _local.pool = self
             try:
                 return task(x)
@@ -118,14 +126,13 @@ class BatchPool:
                     self._live -= 1
                     self._cond.notify_all()
 
-        return wrapped
-
-    def map(self, task: Callable[[T], R], items: Sequence[T]) -> list[R]:
-        """[task(x) for x in items], each in a client thread of this pool."""
-        if not items:
-            return []
-        with ThreadPoolExecutor(len(items), thread_name_prefix="crane-search") as pool:
-            return list(pool.map(self.client(task), items))
+        try:
+            with ThreadPoolExecutor(len(items), thread_name_prefix="crane-search") as pool:
+                return list(pool.map(client, items))
+        finally:  # clients cancelled before they started (another one failed) are gone too
+            with self._cond:
+                self._live -= len(items) - started
+                self._cond.notify_all()
 
     def submit(self, jobs: list[Any]) -> None:
         """Run jobs in a batch with the other clients' (blocks until they have run)."""
@@ -141,31 +148,28 @@ class BatchPool:
             raise ticket.error
 
     def _should_run(self) -> bool:
-        if self._running or not self._waiting:
+        if self._busy >= self._slots or not self._waiting:
             return False
-        waited = time.perf_counter() - self._waiting[0].since_s
-        return len(self._waiting) >= self._live or waited >= BATCH_WAIT_S
+        everyone = len(self._waiting) + self._in_batches >= self._live
+        return everyone or time.perf_counter() - self._waiting[0].since_s >= BATCH_WAIT_S
 
     def _run_waiting(self) -> None:
         """With the lock held: run every waiting ticket's jobs (the lock released meanwhile)."""
-        batch, self._waiting, self._running = self._waiting, [], True
-        jobs = [job for t in batch for job in t.jobs]
+        batch, self._waiting = self._waiting, []
+        self._busy += 1
+        self._in_batches += len(batch)
         error: BaseException | None = None
         self._cond.release()
         try:
-            # a thread per full set of lanes at most: a part of one job costs a full set
-            threads = max(1, min(self._threads, len(jobs) // self._lanes))
-            share = -(-len(jobs) // threads)
-            parts = [jobs[i : i + share] for i in range(0, len(jobs), share)]
-            with ThreadPoolExecutor(len(parts), thread_name_prefix="crane-batch") as pool:
-                list(pool.map(self._run, parts))
+            self._run([job for t in batch for job in t.jobs])
         except BaseException as exc:  # every client of the batch sees it
             error = exc
         finally:
             self._cond.acquire()
             for t in batch:
                 t.done, t.error = True, error
-            self._running = False
+            self._busy -= 1
+            self._in_batches -= len(batch)
             self._cond.notify_all()
 
 

@@ -106,12 +106,14 @@ def probe(q: LiftQuery, load_kg: float, stop_at_liftoff: bool = False) -> Probe:
 
 
 def probe_many(
-    items: Sequence[tuple[LiftQuery, float]], stop_at_liftoff: bool = False
+    items: Sequence[tuple[LiftQuery, float]], stop_at_liftoff: bool | Sequence[bool] = False
 ) -> list[Probe]:
-    """probe(q, load_kg) for every item, the simulations in one batch of the compiled
-    integrator (model/native_job.py); each Probe equals the one probe() gives."""
+    """probe(q, load_kg, stop) for every item (stop_at_liftoff: one for all, or one each), the
+    simulations in one batch of the compiled integrator (model/native_job.py); each Probe
+    equals the one probe() gives."""
+    stops = [stop_at_liftoff] * len(items) if isinstance(stop_at_liftoff, bool) else stop_at_liftoff
     runs: list[PreparedRun | Probe] = []
-    for q, load_kg in items:
+    for (q, load_kg), stop in zip(items, stops, strict=True):
         sc = scenario_at(q, load_kg)
         try:
             st = initial_static(sc)
@@ -120,7 +122,7 @@ def probe_many(
                 prepare(
                     sc,
                     sample_dt_s=0.0,
-                    stop_on_liftoff=stop_at_liftoff,
+                    stop_on_liftoff=stop,
                     static=st,
                     force_threshold_n=kept,
                 )
