@@ -110,20 +110,35 @@ def main() -> None:
     )
 
 
-def capacity_plot_s(page: Page, base: str, body: dict[str, object]) -> tuple[float, float]:
-    """Tap 'capacity around the crane' under the last answer until the band is drawn, then the
-    same request (another radius: not cached) straight to the API, s."""
-    start = time.perf_counter()
-    with page.expect_response("**/v1/capacity-around", timeout=180_000) as response:
-        page.click("#around-btn")
-    assert response.value.status == 200, response.value.text()
-    page.wait_for_selector("#band-motion", state="attached", timeout=30_000)
-    on_page = time.perf_counter() - start
-    again = {**body, "radius_m": float(body["radius_m"]) + 0.003, "motion_step_deg": 30}  # type: ignore[arg-type]
-    start = time.perf_counter()
-    r = httpx.post(base + "/v1/capacity-around", json=again, timeout=180)
-    assert r.status_code == 200, r.text
-    return on_page, time.perf_counter() - start
+def capacity_plot_s(
+    page: Page, base: str, body: dict[str, object], repeat: int = 3
+) -> tuple[float, float]:
+    """Medians of: tap 'capacity around the crane' under the last answer until the band is
+    drawn, and the same request (another radius each time: not cached) straight to the API, s,
+    interleaved."""
+    on_page, direct = [], []
+    radius_m = float(body["radius_m"])  # type: ignore[arg-type]
+    for k in range(repeat):
+        asked = {**body, "radius_m": radius_m + 0.002 * k}
+        page.fill("#radius", f"{asked['radius_m']:g}")
+        page.click("#go")
+        page.wait_for_function(
+            "!document.querySelector('#out').hasAttribute('aria-busy')", timeout=60_000
+        )
+        page.wait_for_selector("#around-btn", state="visible", timeout=60_000)
+        page.evaluate("document.querySelector('#band-motion')?.remove()")  # no stale band
+        start = time.perf_counter()
+        with page.expect_response("**/v1/capacity-around", timeout=180_000) as response:
+            page.click("#around-btn")
+        assert response.value.status == 200, response.value.text()
+        page.wait_for_selector("#band-motion", state="attached", timeout=30_000)
+        on_page.append(time.perf_counter() - start)
+        again = {**asked, "radius_m": radius_m + 0.002 * k + 0.001, "motion_step_deg": 30}
+        start = time.perf_counter()
+        r = httpx.post(base + "/v1/capacity-around", json=again, timeout=180)
+        assert r.status_code == 200, r.text
+        direct.append(time.perf_counter() - start)
+    return statistics.median(on_page), statistics.median(direct)
 
 
 if __name__ == "__main__":

@@ -31,7 +31,7 @@ import numpy as np
 
 from model.capacity_types import AngleLoad, CapacityAround, MotionSample
 from model.errors import InputRangeError
-from model.native_job import run_jobs_now
+from model.native_job import LANES, run_jobs_now
 from model.operations import Slewing
 from model.parallel import BatchPool, model_threads
 from model.search import max_load
@@ -164,7 +164,7 @@ def capacity_around(
         first[0] = (first[0][0], "asked; static minimum")
     if travel and _is_new(norm_deg(minimum.slew_deg - travel), [a for a, _ in first]):
         first.append((norm_deg(minimum.slew_deg - travel), "slew ends at the static minimum"))
-    pool = BatchPool(run_jobs_now, model_threads())
+    pool = BatchPool(run_jobs_now, model_threads(), LANES)
     # The first samples at once, with the 90 deg grid (samples at any resolution chosen: more
     # samples only add to the reading); none has a done neighbour to start from.
     opening = list(first[:2])

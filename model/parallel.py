@@ -83,15 +83,16 @@ class BatchPool:
     """Runs the jobs of several searches (threads, its clients) together in batches.
 
     A client's call of run_jobs (model/native_job.py) hands its jobs to the pool and waits. A
-    waiting client runs everything waiting as one batch, in its own thread, when a runner slot
-    is free (one per model thread) and every other live client is waiting or in a batch, or
-    when the oldest has waited BATCH_WAIT_S. The compiled integrator runs CRANE_LANES jobs side
-    by side, so searches that each run one simulation at a time share the lanes, and with two
-    slots one batch runs while the next gathers."""
+    waiting client runs the oldest waiting jobs, a set of lanes' worth, as one batch in its own
+    thread, when a runner slot is free (one per model thread) and every other live client is
+    waiting or in a batch, or when the oldest has waited BATCH_WAIT_S. The compiled integrator
+    runs CRANE_LANES jobs side by side, so searches that each run one simulation at a time share
+    the lanes, and with two slots one batch runs while the next gathers."""
 
-    def __init__(self, run: Callable[[list[Any]], None], threads: int) -> None:
+    def __init__(self, run: Callable[[list[Any]], None], threads: int, lanes: int) -> None:
         self._run = run
         self._slots = max(1, threads)
+        self._lanes = lanes
         self._cond = threading.Condition()
         self._live = 0
         self._waiting: list[_Ticket] = []
@@ -154,8 +155,15 @@ class BatchPool:
         return everyone or time.perf_counter() - self._waiting[0].since_s >= BATCH_WAIT_S
 
     def _run_waiting(self) -> None:
-        """With the lock held: run every waiting ticket's jobs (the lock released meanwhile)."""
-        batch, self._waiting = self._waiting, []
+        """With the lock held: run the oldest waiting tickets' jobs, a set of lanes' worth (at
+        least one ticket; the rest is for the next free slot), the lock released meanwhile."""
+        take, jobs = 0, 0
+        while take < len(self._waiting) and (
+            take == 0 or jobs + len(self._waiting[take].jobs) <= self._lanes
+        ):
+            jobs += len(self._waiting[take].jobs)
+            take += 1
+        batch, self._waiting = self._waiting[:take], self._waiting[take:]
         self._busy += 1
         self._in_batches += len(batch)
         error: BaseException | None = None

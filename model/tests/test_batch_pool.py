@@ -38,7 +38,7 @@ def _search(pool_jobs: int) -> list[int]:
 
 def test_every_job_runs_once_and_clients_share_batches() -> None:
     rec = Recorder()
-    pool = BatchPool(rec.run, threads=2)
+    pool = BatchPool(rec.run, threads=2, lanes=4)
     results = pool.map(_search, [3, 5, 8, 8, 2, 1, 6, 4])
     for rounds, got in zip([3, 5, 8, 8, 2, 1, 6, 4], results, strict=True):
         assert got == [10 * (100 * rounds + k) for k in range(rounds)]
@@ -55,7 +55,7 @@ def test_an_error_in_a_batch_reaches_its_clients_and_the_rest_go_on() -> None:
         for job in jobs:
             job.append(job[0])
 
-    pool = BatchPool(run, threads=1)
+    pool = BatchPool(run, threads=1, lanes=4)
 
     def client(first: int) -> int:
         job = [first]
@@ -71,7 +71,7 @@ def test_a_client_that_fails_does_not_hold_the_others() -> None:
     """A client that fails after a job leaves the pool: the others' batches still run (a batch
     waits for every live client, never for one that is gone) and no client stays counted."""
     rec = Recorder()
-    pool = BatchPool(rec.run, threads=1)
+    pool = BatchPool(rec.run, threads=1, lanes=4)
 
     def client(n: int) -> int:
         if n == 0:
