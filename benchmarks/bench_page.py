@@ -2,11 +2,12 @@
 
 Starts the service on loopback (its own data directory), then, side by side in one run: the
 time from tapping Calculate in headless Debian chromium to the answer on screen, and the time of
-the same max-load request posted directly (the page's own cost is the difference). Medians of N
-taps; each tap changes the radius slightly so no answer comes from the cache. Also the time from
-opening the page (its HTML, styles, scripts and string tables, in a fresh browser context: no
-HTTP cache) to the form ready with the ground classes and the top view drawn from the crane's
-parameter set.
+the same max-load request posted directly (the page's own cost is the difference), for the
+README example (ground [30, 80, 80, 80] per pad, 1 m mats, radius 9 m, boom 14 m, slewing 120
+deg). Medians of N taps; each tap changes the radius slightly so no answer comes from the
+cache. Also the time from opening the page (its HTML, styles, scripts and string tables, in a
+fresh browser context: no HTTP cache) to the form ready with the ground classes and the top
+view drawn from the crane's parameter set.
 Run: python -m benchmarks.bench_page [--taps N]
 """
 
@@ -68,6 +69,7 @@ def main() -> None:
                 ready_s = page_ready_s(browser, base, args.taps)
                 page = browser.new_page(viewport={"width": 800, "height": 1280})
                 page.goto(base + "/")
+                readme_ground(page)
                 sent: list[dict[str, object]] = []
                 page.on(
                     "request",
@@ -108,6 +110,16 @@ def main() -> None:
         f"capacity around the crane (envelope on), tap to polar band drawn: {page_around:.1f} s; "
         f"the same request straight to the API: {api_around:.1f} s (target 3 s)"
     )
+
+
+README_GROUND = {"c0": "80", "c1": "30", "c2": "80", "c3": "80"}  # MN/m3, S1 rear-left on fill
+
+
+def readme_ground(page: Page) -> None:
+    """The README example's ground: one value per pad (mats 1 m x 1 m: the page's default)."""
+    page.click("#cmode button[data-mode='four']")
+    for field, value in README_GROUND.items():
+        page.fill(f"#{field}", value)
 
 
 def capacity_plot_s(
