@@ -15,9 +15,9 @@ Two curves, each read on the safe side between its samples (docs/capacity_around
 Reuse between angles: one static scan serves every angle (the troughs, where to put dynamic
 samples, the shape between them). Each dynamic sample is its own search (with the envelope as
 asked), started from its nearest done neighbour's answer scaled by the static hold along the two
-paths (a start only, never evidence). The samples run as CHAINS chains at once, arcs of the circle
-from the angle asked, whose simulations share the compiled integrator's lanes (a batch pool,
-model/parallel.py); a sample's start depends on its chain only, never on timing or threads.
+paths (a start only, never evidence). The searches of a round run at once, their simulations
+sharing the compiled integrator's lanes (a batch pool, model/parallel.py); a sample's start
+depends on the first round only, never on timing or threads.
 The first searches (the static minimum, the angle asked and the 90 deg grid) run first; their cost
 sets the dynamic step (30, 45, 60, 90 deg) that stays within the time budget, else refused.
 """
@@ -40,7 +40,6 @@ from model.static_limits import capacity_kg
 from model.types import LiftQuery, MaxLoadAnswer
 
 MOTION_STEPS_DEG = (30.0, 45.0, 60.0, 90.0)  # dynamic samples: the finest that fits the budget
-CHAINS = 16  # searches at once: two cores' worth of CRANE_LANES
 SAME_ANGLE_DEG = 0.5
 
 
@@ -87,15 +86,6 @@ def _sample(
         elapsed_s=a.elapsed_s,
     )
     return sample, a.versions
-
-
-def _chains(todo: list[tuple[float, str]], asked_deg: float) -> list[list[tuple[float, str]]]:
-    """The samples to do as CHAINS arcs of near-equal length round the circle from the angle
-    asked, each done from its end nearest the angle asked (the first samples' side)."""
-    ahead = sorted(todo, key=lambda t: norm_deg(t[0] - asked_deg))
-    n = len(ahead)
-    arcs = [ahead[i * n // CHAINS : (i + 1) * n // CHAINS] for i in range(CHAINS)]
-    return [arc if 2 * i < CHAINS else arc[::-1] for i, arc in enumerate(arcs) if arc]
 
 
 def _grid(step: float) -> list[float]:
@@ -199,17 +189,15 @@ def capacity_around(
         if _is_new(g, [m.slew_start_deg for m in motion] + [a for a, _ in todo_list]):
             todo_list.append((g, "grid"))
 
-    def chain(todo: list[tuple[float, str]]) -> list[MotionSample]:
-        """One way round from the angle asked: each sample starts from its nearest done one."""
-        done = list(motion)
-        for angle, source in todo:
-            if budget_s is not None and time.perf_counter() - started > budget_s:
-                raise _over_budget(q, len(todo_list) + len(opening), per_s, budget_s)
-            done.append(_sample(q, angle, source, curve, travel, done)[0])
-        return done[len(motion) :]
+    first_done = list(motion)
 
-    for more in pool.map(chain, _chains(todo_list, asked)):
-        motion.extend(more)
+    def later(sample: tuple[float, str]) -> MotionSample:
+        """A sample after the first round: it starts from the nearest first-round answer."""
+        if budget_s is not None and time.perf_counter() - started > budget_s:
+            raise _over_budget(q, len(todo_list) + len(opening), per_s, budget_s)
+        return _sample(q, sample[0], sample[1], curve, travel, first_done)[0]
+
+    motion.extend(pool.map(later, todo_list))
     motion.sort(key=lambda m: m.slew_start_deg)
     return CapacityAround(
         static_hold=curve,

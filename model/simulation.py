@@ -26,9 +26,7 @@ from model.layout import (
 )
 from model.native_job import NativeJob, native_job, run_jobs
 from model.operations import Profile, profiles
-from model.statics import (
-    StaticState,
-)
+from model.statics import StaticState
 from model.types import Scenario
 from model.validated_range import (
     DURATION_RANGE_S,
@@ -111,7 +109,8 @@ def default_duration_s(scenario: Scenario, profs: list[Profile], rope_m: float) 
 
 @dataclass
 class PreparedRun:
-    """A simulation ready to run (model/native_job.py) and what its result is built from."""
+    """A simulation ready to run once (model/native_job.py; running writes its drives' engine
+    releases into the job) and what its result is built from."""
 
     scenario: Scenario
     static: StaticState

@@ -4,7 +4,7 @@
  * Each lane runs its own simulation with its own time, step size and accept/reject decisions;
  * only the evaluation of M, f and 2 Phi is shared (crane_mass_forcing_lanes, one lane each).
  * Lane arithmetic is lane-wise, so a simulation's numbers are the same bit for bit whichever
- * lane it runs in and whatever the others run: a batch gives what one call per job gives.
+ * lane it runs in and whatever the others run: a batch gives what a batch of one gives.
  * A lane whose simulation ends takes the next job of the batch. */
 #include <math.h>
 #include <string.h>
@@ -279,14 +279,6 @@ int crane_simulate_batch(SimJob *jobs, int count)
     }
 }
 
-int crane_simulate(const double *p, const double *y0, Drive *drives,
-                   const LoadContact *contact, const SimConfig *cfg, SimResult *res,
-                   double *samples)
-{
-    SimJob job = {p, y0, drives, contact, cfg, res, samples};
-    crane_simulate_batch(&job, 1);
-    return res->status;
-}
 typedef struct {
     double omega;
 } OscCtx;

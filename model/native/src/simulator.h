@@ -33,7 +33,7 @@ typedef struct {
      * (s the sign of travel, lambda rising linearly from 0 to 1 over t_startup), until the
      * coordinate passes start + travel or t reaches t_latest (the operator releases). Then the
      * brake: the servo law above to a reference that starts where the force is continuous and
-     * comes to rest within t_dec. Before t0 the servo holds the start. crane_simulate sets
+     * comes to rest within t_dec. Before t0 the servo holds the start. The integration sets
      * released, t_release, r_release, v_release. */
     int engine;
     double stall;          /* M_stall > 0, N m or N */
@@ -122,13 +122,8 @@ typedef struct {
 int crane_rhs(double t, const double *y, const double *p, const Drive *drives,
               const LoadContact *contact, double *dy, double *extra);
 
-/* One simulation: a batch of one. Returns res->status. */
-int crane_simulate(const double *p, const double *y0, Drive *drives,
-                   const LoadContact *contact, const SimConfig *cfg, SimResult *res,
-                   double *samples);
-
 /* `count` independent simulations, CRANE_LANES at a time (integrate.c); each job's result is
- * the one crane_simulate gives for it alone, bit for bit. Returns 0. */
+ * the one a batch of that job alone gives, bit for bit. Returns 0. */
 int crane_simulate_batch(SimJob *jobs, int count);
 
 #define STATIC_SINGULAR -1       /* crane_solve_static: a zero pivot in the static stiffness */
