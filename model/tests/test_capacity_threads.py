@@ -1,5 +1,6 @@
-"""Capacity around the crane runs its samples in two chains side by side (model/parallel.py):
-the curve must be the one a single thread computes, sample for sample."""
+"""Capacity around the crane runs its searches at once, their simulations batched together
+(model/parallel.py, BatchPool): the curve must be the one a single thread computes, sample for
+sample, in both rounds (the 90 deg grid with the first samples, then the rest)."""
 
 from __future__ import annotations
 
@@ -27,7 +28,9 @@ def test_capacity_around_does_not_depend_on_the_thread_count(
     curves = []
     for threads in ("2", "1"):
         monkeypatch.setenv("CRANE_MODEL_THREADS", threads)
-        result = capacity_around(QUERY, motion_step_deg=90.0)
+        result = capacity_around(QUERY, motion_step_deg=45.0)
+        assert result.motion_step_deg == 45.0
         curves.append([(m.slew_start_deg, m.max_load_kg, m.simulations) for m in result.motion])
-    assert len(curves[0]) >= 5  # four grid angles and the angle asked, at least
+    second_round = {45.0, 135.0, 225.0, 315.0}
+    assert second_round <= {angle for angle, _, _ in curves[0]}
     assert curves[0] == curves[1]
