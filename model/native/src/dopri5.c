@@ -124,3 +124,47 @@ void dopri5_dense(const DopriWork *w, double theta, double *y)
                theta * (w->cont[1][i] +
                         th1 * (w->cont[2][i] + theta * (w->cont[3][i] + th1 * w->cont[4][i])));
 }
+
+/* DOPRI5 on a harmonic oscillator x'' = -w^2 x (a test of the integrator alone; declared in
+ * simulator.h for the tests). */
+typedef struct {
+    double omega;
+} OscCtx;
+
+static int osc_rhs(void *ctx, double t, const double *y, double *dy)
+{
+    (void)t;
+    double w = ((OscCtx *)ctx)->omega;
+    dy[0] = y[1];
+    dy[1] = -w * w * y[0];
+    return 0;
+}
+
+int dopri_oscillator(double omega, double t_end, double rtol, double atol, double *x_end,
+                     double *v_end, long *n_rhs)
+{
+    OscCtx ctx = {omega};
+    DopriWork w;
+    double y[2] = {1.0, 0.0}, at[2] = {atol, atol}, t = 0.0, h = 1e-3, err;
+    w.n = 2;
+    osc_rhs(&ctx, 0, y, w.k[0]);
+    *n_rhs = 1;
+    while (t < t_end) {
+        if (t + h > t_end) h = t_end - t;
+        dopri5_attempt(osc_rhs, &ctx, &w, t, y, h, rtol, at, &err);
+        *n_rhs += 6;
+        if (err <= 1.0) {
+            t += h;
+            y[0] = w.y_new[0];
+            y[1] = w.y_new[1];
+            w.k[0][0] = w.k[6][0];
+            w.k[0][1] = w.k[6][1];
+            h *= fmin(5.0, fmax(0.2, 0.9 * pow(fmax(err, 1e-10), -0.2)));
+        } else {
+            h *= fmax(0.2, 0.9 * pow(err, -0.2));
+        }
+    }
+    *x_end = y[0];
+    *v_end = y[1];
+    return 0;
+}
