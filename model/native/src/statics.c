@@ -40,9 +40,12 @@ static void jacobian(const StaticProblem *sp, const double *x, double h, double 
     LaneBuffers buf;
     double xs[NQ], q[NQ];
     const int evaluations = 2 * sp->n;
-    crane_lane_buffers_fill(&buf, sp->q0, sp->p);
+    for (int l = 0; l < CRANE_LANES; l++) crane_lane_parameters(&buf, l, sp->p);
     for (int i = 0; i < NQ; i++)
-        for (int l = 0; l < CRANE_LANES; l++) buf.u[i][l] = 0.0;
+        for (int l = 0; l < CRANE_LANES; l++) {
+            buf.q[i][l] = sp->q0[i]; /* lanes a last group leaves idle: finite, unused */
+            buf.u[i][l] = 0.0;
+        }
     for (int first = 0; first < evaluations; first += CRANE_LANES) {
         for (int l = 0; l < CRANE_LANES && first + l < evaluations; l++) {
             int e = first + l, j = e / 2;
