@@ -6,7 +6,7 @@ VENV ?= .venv
 BIN := $(VENV)/bin
 PIP_FLAGS ?= -q --disable-pip-version-check
 
-.PHONY: install serve test lint native generate bench clean
+.PHONY: install serve test lint native generate bench clean sanitize
 
 $(BIN)/python:
 	"$$(scripts/find-python.sh)" -m venv $(VENV)
@@ -35,6 +35,9 @@ lint: install
 
 test: lint
 	$(BIN)/python -m pytest -q
+
+sanitize: install
+	PYTHON=$(abspath $(BIN)/python) bash .ci/sanitize
 
 bench: install
 	$(BIN)/python -m benchmarks.bench_simulation
