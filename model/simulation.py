@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import TypedDict, Unpack
 
 import numpy as np
 
@@ -180,27 +181,22 @@ def prepare(
     return PreparedRun(scenario, st, job, motion_end, force_threshold_n)
 
 
-def simulate(
-    scenario: Scenario,
-    duration_s: float | None = None,
-    sample_dt_s: float = 0.02,
-    stop_on_liftoff: bool = True,
-    force_threshold_n: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0),
-    rtol: float = 1e-6,
-    h_max_s: float = 0.02,
-    static: StaticState | None = None,
-) -> SimulationResult:
-    """Simulate the scenario from static equilibrium. Failure raises IntegrationError."""
-    run = prepare(
-        scenario,
-        duration_s,
-        sample_dt_s,
-        stop_on_liftoff,
-        force_threshold_n,
-        rtol,
-        h_max_s,
-        static,
-    )
+class RunSettings(TypedDict, total=False):
+    """The settings of prepare() (and so of simulate()), by name; defaults there."""
+
+    duration_s: float | None
+    sample_dt_s: float
+    stop_on_liftoff: bool
+    force_threshold_n: tuple[float, float, float, float]
+    rtol: float
+    h_max_s: float
+    static: StaticState | None
+
+
+def simulate(scenario: Scenario, **settings: Unpack[RunSettings]) -> SimulationResult:
+    """Simulate the scenario from static equilibrium (settings: prepare()). Failure raises
+    IntegrationError."""
+    run = prepare(scenario, **settings)
     run_jobs([run.job])
     return result_of(run)
 
