@@ -72,11 +72,20 @@ def cells(view: dict[str, Any]) -> list[tuple[Any, ...]]:
     return [tuple(c[k] for k in keys) for c in view["result"]["cells"]]
 
 
-def kill_one_worker(cluster: LocalCluster) -> int:
-    nanny = next(iter(cluster.workers.values()))
-    pid = int(nanny.process.process.pid)
-    os.kill(pid, signal.SIGKILL)  # the nanny starts a fresh one
-    return pid
+def kill_a_busy_worker(cluster: LocalCluster, within_s: float = 30.0) -> int:
+    """SIGKILL the process of a worker that is running a cell now (the nanny starts a fresh
+    one), so that a cell is surely lost; an idle worker's death would test nothing."""
+    scheduler: Any = cluster.scheduler
+    deadline = time.monotonic() + within_s
+    while time.monotonic() < deadline:
+        busy = {ws.address for ws in scheduler.workers.values() if ws.processing}
+        for nanny in cluster.workers.values():
+            if nanny.worker_address in busy:
+                pid = int(nanny.process.process.pid)
+                os.kill(pid, signal.SIGKILL)
+                return pid
+        time.sleep(0.005)
+    raise AssertionError("no worker was running a cell")
 
 
 @pytest.mark.slow
@@ -91,7 +100,7 @@ def test_chart_job_on_dask_equals_local_pool_even_with_a_killed_worker(
         while remote.get(location).json()["progress"]["done"] < 1:  # mid-job: both busy
             assert time.monotonic() < deadline
             time.sleep(0.05)
-        kill_one_worker(cluster)
+        kill_a_busy_worker(cluster)
         on_dask = poll_job(remote, location)
         reference = local.post(CHART, json=BODY)
         assert reference.status_code == 202, reference.text
