@@ -23,6 +23,7 @@ import pytest
 from distributed import LocalCluster
 
 from api_tests.conftest import PAPER_SLEWING, Server, poll_job, start_server, stop, without
+from api_tests.real_components import loopback_cluster
 from app.core.cache import ResultCache
 from app.core.dask_cells import DaskCellFailed, DaskCells, DaskWorkerLost
 from app.core.failures import ComputeTimeout, WorkerDied
@@ -41,16 +42,7 @@ CLOSE_TIMEOUT_S = 30
 def cluster() -> Iterator[LocalCluster]:
     # a task whose worker dies fails at once (the service retries it), as the pool's does
     with dask.config.set({"distributed.scheduler.allowed-failures": 0}):
-        local = LocalCluster(  # type: ignore[no-untyped-call]
-            n_workers=2,
-            threads_per_worker=1,
-            processes=True,
-            host="127.0.0.1",
-            dashboard_address=None,
-            worker_dashboard_address=None,
-            preload=["app.services.dask_worker"],
-            timeout=60,
-        )
+        local = loopback_cluster(2, timeout=60)
     try:
         yield local
     finally:

@@ -15,7 +15,6 @@ from __future__ import annotations
 import json
 import os
 import re
-import shutil
 import tempfile
 from collections.abc import Iterator
 from pathlib import Path
@@ -27,20 +26,12 @@ from axe_playwright_python.sync_playwright import Axe
 from playwright.sync_api import Browser, Page, Route, sync_playwright
 
 from api_tests.conftest import Server
+from api_tests.real_components import CHROMIUM, CHROMIUM_ARGS
 
-CHROMIUM = shutil.which("chromium")
 pytestmark = pytest.mark.skipif(
     CHROMIUM is None, reason="Debian's chromium is not installed (apt-get install chromium)"
 )
 
-CHROMIUM_ARGS = [
-    "--headless=new",
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--no-first-run",
-]
 VIEWPORTS = {"desktop": (1280, 800), "tablet": (800, 1280), "phone": (390, 844)}
 TIMEOUT_MS = 15_000
 ARTEFACTS = Path(os.environ.get("CRANE_ARTEFACTS_DIR", tempfile.gettempdir())) / "crane-page"

@@ -20,8 +20,7 @@ import time
 from collections.abc import Awaitable, Callable
 from typing import Any
 
-from distributed import LocalCluster
-
+from api_tests.real_components import loopback_cluster
 from app.api.schemas.requests import LoadChartIn
 from app.core.cache import ResultCache
 from app.core.compute_pool import ComputePool, Submitter
@@ -64,21 +63,9 @@ async def on_pool(workers: int, interactive: int, repeats: int) -> float:
         await pool.shutdown()
 
 
-def cluster(workers: int) -> LocalCluster:
-    return LocalCluster(  # type: ignore[no-untyped-call]
-        n_workers=workers,
-        threads_per_worker=1,
-        processes=True,
-        host="127.0.0.1",
-        dashboard_address=None,
-        worker_dashboard_address=None,
-        preload=["app.services.dask_worker"],
-    )
-
-
 async def on_dask(workers: int, repeats: int) -> tuple[float, list[float]]:
     """Chart time, and (1 worker) the time of each cell submitted alone."""
-    with cluster(workers) as local:
+    with loopback_cluster(workers) as local:
         cells = await DaskCells.connect(local.scheduler_address)
         try:
             for _ in range(workers):  # first-call costs on every worker

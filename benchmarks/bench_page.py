@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import shutil
 import statistics
 import tempfile
 import time
@@ -24,16 +23,8 @@ from pathlib import Path
 import httpx
 from playwright.sync_api import Browser, Page, sync_playwright
 
+from api_tests.real_components import CHROMIUM, CHROMIUM_ARGS
 from benchmarks.live_service import free_port, serve
-
-ARGS = [
-    "--headless=new",
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--no-first-run",
-]
 
 
 def page_ready_s(browser: Browser, base: str, loads: int) -> list[float]:
@@ -55,8 +46,7 @@ def main() -> None:
     parser = argparse.ArgumentParser()
     parser.add_argument("--taps", type=int, default=5)
     args = parser.parse_args()
-    chromium = shutil.which("chromium")
-    if chromium is None:
+    if CHROMIUM is None:
         raise SystemExit("Debian's chromium is needed (apt-get install chromium)")
     port = free_port()
     base = f"http://127.0.0.1:{port}"
@@ -65,7 +55,7 @@ def main() -> None:
         try:
             page_s, api_s = [], []
             with sync_playwright() as p:
-                browser = p.chromium.launch(executable_path=chromium, args=ARGS)
+                browser = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
                 ready_s = page_ready_s(browser, base, args.taps)
                 page = browser.new_page(viewport={"width": 800, "height": 1280})
                 page.goto(base + "/")
