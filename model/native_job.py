@@ -51,10 +51,6 @@ class NativeJob:
     samples: np.ndarray
     bounds: tuple[np.ndarray, np.ndarray]  # validated range of the coordinates
 
-    @property
-    def status(self) -> int:
-        return int(self.res.status)
-
     def failure(self) -> str | None:
         """Why the integration failed, in words; None if it did not."""
         res = self.res
