@@ -127,14 +127,13 @@ class ComputePool:
         loop = asyncio.get_running_loop()
         if wait_for_capacity:
             async with self._background_slots:
-                worker = await self._acquire_background()
+                worker = await self._acquire(None, timeout_s, timeout_setting)
                 deadline = loop.time() + timeout_s  # running time only
                 result = await self._run(worker, fn, args, deadline, timeout_s, timeout_setting)
             return cast(R, result)
         deadline = loop.time() + timeout_s
         worker = await self._acquire(deadline, timeout_s, timeout_setting)
-        result = await self._run(worker, fn, args, deadline, timeout_s, timeout_setting)
-        return cast(R, result)
+        return cast(R, await self._run(worker, fn, args, deadline, timeout_s, timeout_setting))
 
     async def warm_up(self, timeout_s: float = 10.0) -> int:
         """Ping every idle worker (busy ones count if their process is alive).
@@ -162,30 +161,26 @@ class ComputePool:
         self._workers.add(handle)
         return handle
 
-    async def _acquire_background(self) -> WorkerHandle:
-        """An idle worker for background work, however long that takes."""
-        while True:
-            worker = await self._idle.get()
-            if worker.is_alive():
-                return worker
-            await self._replace(worker, None)
-
-    async def _acquire(self, deadline: float, limit_s: float, setting: str) -> WorkerHandle:
-        refusal = self.busy()
-        if refusal is not None:
-            raise refusal
-        self._waiting += 1
+    async def _acquire(self, deadline: float | None, limit_s: float, setting: str) -> WorkerHandle:
+        """An idle live worker (one that died while idle is replaced quietly): interactive,
+        admitted and by ``deadline``; background work (None), however long that takes."""
+        loop = asyncio.get_running_loop()
+        if deadline is not None:  # only interactive requests count against max_queue
+            if (refusal := self.busy()) is not None:
+                raise refusal
+            self._waiting += 1
         try:
             while True:
-                remaining = max(deadline - asyncio.get_running_loop().time(), 0.0)
-                worker = await asyncio.wait_for(self._idle.get(), timeout=remaining)
+                left = None if deadline is None else max(deadline - loop.time(), 0.0)
+                worker = await asyncio.wait_for(self._idle.get(), timeout=left)
                 if worker.is_alive():
                     return worker
-                await self._replace(worker, None)  # died while idle: replace it quietly
+                await self._replace(worker, None)
         except TimeoutError:
             raise ComputeTimeout(limit_s, setting, "queued") from None
         finally:
-            self._waiting -= 1
+            if deadline is not None:
+                self._waiting -= 1
 
     async def _run(
         self,

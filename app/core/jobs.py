@@ -100,6 +100,10 @@ class Job:
     def finished(self) -> bool:
         return self.status not in UNFINISHED
 
+    @property
+    def progress(self) -> dict[str, int]:
+        return {"done": self.done, "total": self.total}
+
 
 class JobSink(Protocol):
     """Where job states are kept beyond this process (the database)."""

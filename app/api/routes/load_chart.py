@@ -42,7 +42,7 @@ async def _chart(
     cells = body.cells()
     answers = await run.cells(cells, progress)
     out = [
-        ChartCellOut.of(q.radius_m, q.boom_length_m, a)
+        ChartCellOut.cell(q.radius_m, q.boom_length_m, a)
         for (q, _), a in zip(cells, answers, strict=True)
     ]
     width = len(body.radii_m)

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Mapping
-from typing import Annotated, Any, Literal, TypeVar
+from typing import Annotated, Any, Literal, Self, TypeVar
 
 from pydantic import AliasChoices, BaseModel, BeforeValidator, ConfigDict, Field, computed_field
 
@@ -39,6 +39,16 @@ def _bracket(value: Any) -> Any:
 Finite = Annotated[float | None, BeforeValidator(_finite)]  # inf, NaN -> null
 Support = Annotated[SupportId | None, BeforeValidator(_support)]
 Bracket = Annotated[tuple[float, float | None], BeforeValidator(_bracket)]
+GoverningPosition = Annotated[
+    SupportPosition | None,
+    Field(
+        validation_alias=AliasChoices("governing_support_position", "governing_support_name"),
+        description=POSITION,
+    ),
+]
+AdviceId = Annotated[
+    str | None, Field(description="Id of the kept record of this answer: GET /v1/advice/{id}.")
+]
 
 
 def meant(declared: Mapping[str, str]) -> Callable[[type[M]], type[M]]:
@@ -57,6 +67,11 @@ def meant(declared: Mapping[str, str]) -> Callable[[type[M]], type[M]]:
 
 class Answer(BaseModel):
     model_config = ConfigDict(from_attributes=True)
+
+    @classmethod
+    def of(cls, answer: object, inputs: dict[str, Any], cached: bool) -> Self:
+        """The model's answer (by its attributes) with the request it answers."""
+        return cls.model_validate(answer).model_copy(update={"inputs": inputs, "cached": cached})
 
 
 class Versions(Answer):
@@ -135,10 +150,7 @@ class MaxLoadOut(Answer):
     limit: Limit
     message: str
     governing_support: Support
-    governing_support_position: SupportPosition | None = Field(
-        validation_alias=AliasChoices("governing_support_position", "governing_support_name"),
-        description=POSITION,
-    )
+    governing_support_position: GoverningPosition
     bracket_kg: Bracket
     iterations: int
     simulations: int
@@ -176,10 +188,4 @@ class MaxLoadOut(Answer):
     )
     elapsed_s: float
     cached: bool = Field(default=False, description="True: served from the result cache.")
-    advice_id: str | None = Field(
-        default=None, description="Id of the kept record of this answer: GET /v1/advice/{id}."
-    )
-
-    @classmethod
-    def of(cls, answer: object, inputs: dict[str, Any], cached: bool) -> MaxLoadOut:
-        return cls.model_validate(answer).model_copy(update={"inputs": inputs, "cached": cached})
+    advice_id: AdviceId = None

@@ -71,7 +71,3 @@ class CapacityAroundOut(Answer):
     versions: Versions
     inputs: dict[str, Any] = Field(default_factory=dict, description="The normalised request.")
     cached: bool = Field(default=False, description="True: served from the result cache.")
-
-    @classmethod
-    def of(cls, answer: object, inputs: dict[str, Any], cached: bool) -> CapacityAroundOut:
-        return cls.model_validate(answer).model_copy(update={"inputs": inputs, "cached": cached})

@@ -2,16 +2,12 @@
 
 from __future__ import annotations
 
-from datetime import UTC, datetime
+from datetime import datetime
 from typing import Any
 
 from pydantic import BaseModel, Field
 
 from app.core.jobs import Job, JobStatus
-
-
-def _ts(value: float | None) -> datetime | None:
-    return None if value is None else datetime.fromtimestamp(value, tz=UTC)
 
 
 class JobProgress(BaseModel):
@@ -41,17 +37,8 @@ class JobView(BaseModel):
 
     @classmethod
     def of(cls, job: Job) -> JobView:
-        return cls(
-            id=job.id,
-            kind=job.kind,
-            status=job.status,
-            progress=JobProgress(done=job.done, total=job.total),
-            created_at=datetime.fromtimestamp(job.created_at, tz=UTC),
-            started_at=_ts(job.started_at),
-            finished_at=_ts(job.finished_at),
-            result=job.result,
-            error=job.error,
-        )
+        """The job's view (its times, Unix seconds, as UTC date-times)."""
+        return cls.model_validate(job, from_attributes=True)
 
 
 def job_location(job: Job) -> str:

@@ -4,11 +4,13 @@ from __future__ import annotations
 
 from typing import Any, Literal
 
-from pydantic import AliasChoices, BaseModel, Field
+from pydantic import BaseModel, Field
 
 from app.api.schemas.answers import (
     POSITION,
+    AdviceId,
     Answer,
+    GoverningPosition,
     Support,
     SupportId,
     SupportPosition,
@@ -87,9 +89,7 @@ class SimulationOut(BaseModel):
     n_rhs: int = Field(description="Right-hand-side evaluations.")
     versions: Versions = Field(description="What the simulation was computed with.")
     inputs: dict[str, Any] = Field(description="The normalised request answered.")
-    advice_id: str | None = Field(
-        default=None, description="Id of the kept record of this answer: GET /v1/advice/{id}."
-    )
+    advice_id: AdviceId = None
 
 
 class ChartCellOut(Answer):
@@ -100,14 +100,11 @@ class ChartCellOut(Answer):
         description="What limits the load (as in /v1/max-load); null: error."
     )
     governing_support: Support = Field(description="The support that governs.")
-    governing_support_position: SupportPosition | None = Field(
-        validation_alias=AliasChoices("governing_support_position", "governing_support_name"),
-        description=POSITION,
-    )
+    governing_support_position: GoverningPosition
     error: str | None = Field(description="Why the cell has no value (e.g. radius unreachable).")
 
     @classmethod
-    def of(cls, radius_m: float, boom_length_m: float, answer: Any) -> ChartCellOut:
+    def cell(cls, radius_m: float, boom_length_m: float, answer: Any) -> ChartCellOut:
         """The cell from a max-load answer (its own fields, by name), or from why it has none
         (a ``CellError``: every answer field null)."""
         failed = isinstance(answer, CellError)
