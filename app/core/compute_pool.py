@@ -23,7 +23,7 @@ from contextlib import suppress
 from typing import Any, Protocol, TypeVar, TypeVarTuple, Unpack, cast
 
 from app.core.failures import ComputeTimeout, PoolBusy, WorkerDied
-from app.core.pool_worker import RemoteTraceback, WorkerExitedError, WorkerHandle, ping
+from app.core.pool_worker import RemoteTraceback, WorkerHandle, ping
 
 R = TypeVar("R")
 Ts = TypeVarTuple("Ts")
@@ -207,9 +207,9 @@ class ComputePool:
             raise ComputeTimeout(limit_s, setting, "running")
         try:
             status, payload, tb = call.result()
-        except WorkerExitedError as exc:
+        except WorkerDied:
             await self._replace(worker, call)
-            raise WorkerDied(exc.exitcode) from None
+            raise
         except BaseException:  # pickling failed on either side; the pipe is still in step
             self._idle.put_nowait(worker)
             raise

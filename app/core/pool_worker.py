@@ -1,4 +1,4 @@
-"""One compute worker process and the parent's handle on it (stdlib only).
+"""One compute worker process and the parent's handle on it (stdlib and app.core.failures).
 
 The protocol is strictly one request, one reply over a duplex pipe: the parent sends
 ``(fn, args)``, the child answers ``("ok", result, None)`` or ``("err", exception, traceback)``.
@@ -19,6 +19,8 @@ from dataclasses import dataclass
 from multiprocessing.connection import Connection
 from multiprocessing.context import SpawnContext, SpawnProcess
 from typing import Any, Generic, TypeVar
+
+from app.core.failures import WorkerDied
 
 Reply = tuple[str, Any, str | None]
 R = TypeVar("R")
@@ -51,14 +53,6 @@ class RemoteTraceback(Exception):
 
     def __str__(self) -> str:
         return f'\n"""\n{self.tb}"""'
-
-
-class WorkerExitedError(Exception):
-    """The worker process ended (crash, kill, hard exit) before it replied."""
-
-    def __init__(self, exitcode: int | None) -> None:
-        super().__init__(exitcode)
-        self.exitcode = exitcode
 
 
 def ping() -> int:
@@ -126,19 +120,20 @@ class WorkerHandle:
         return self.process.is_alive()
 
     def call(self, fn: Callable[..., Any], args: tuple[Any, ...]) -> Reply:
-        """Send one job and wait for its reply; :class:`WorkerExitedError` if the child dies."""
+        """Send one job and wait for its reply; :class:`WorkerDied` if the child ends (crash,
+        kill, hard exit) before it replies."""
         try:
             self._conn.send((fn, args))
             reply: Reply = self._conn.recv()
         except (EOFError, ConnectionError, OSError) as exc:
             self.process.join(timeout=1.0)
-            raise WorkerExitedError(self.process.exitcode) from exc
+            raise WorkerDied(self.process.exitcode) from exc
         return reply
 
     def kill(self) -> None:
         """Kill the process (SIGKILL) and reap it.
 
-        A thread blocked in :meth:`call` then gets EOF and raises :class:`WorkerExitedError`;
+        A thread blocked in :meth:`call` then gets EOF and raises :class:`WorkerDied`;
         call :meth:`close` only after that thread is done.
         """
         if self.process.is_alive():
