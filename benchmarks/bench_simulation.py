@@ -107,7 +107,7 @@ def main() -> None:
     print(f"highest natural frequency of the linearised model: {f_max:.1f} Hz")
     print(f"{'method':48s} {'time/sim':>10s} {'RHS evals':>10s} {'us/RHS':>8s}")
     print(
-        f"{'ours: compiled RHS + compiled DOPRI5 (median)':48s} {ours_s * 1e3:8.1f}ms "
+        f"{'ours: compiled RHS + compiled RK4 (median)':48s} {ours_s * 1e3:8.1f}ms "
         f"{n_rhs:10d} {ours_s / n_rhs * 1e6:8.2f}"
     )
     print(

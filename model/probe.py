@@ -78,8 +78,8 @@ def allowable_kpa(q: LiftQuery) -> np.ndarray:
 
 
 # The integration's own error in a support force, as a fraction of the largest static support
-# force: at rtol 1e-6 the minima differ from an rtol 1e-10 run by at most 2.3 N (5e-5 of the
-# static force 50 kN; fast slew, docs/model.md 8), so 2e-4 covers it four times over.
+# force: at rtol 1e-6 the minima differ from an rtol 1e-10 run by at most 0.9 N (2e-5 of the
+# static force 50 kN; fast slew, docs/model.md 8), so 2e-4 covers it ten times over.
 INTEGRATION_ALLOWANCE_FRACTION = 2e-4
 
 

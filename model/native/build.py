@@ -21,8 +21,8 @@ GENERATED = HERE / "generated"
 
 CDEF = (SRC / "simulator.h").read_text()
 # hand-written C beside the generated model: drive laws, the lane-wise right-hand side,
-# monitoring, the batched integration loop, the Dormand-Prince step, the static Newton
-C_SOURCES = ("drives", "simulator", "monitor", "integrate", "dopri5", "statics")
+# monitoring, the batched integration loop, the Runge-Kutta step, the static Newton
+C_SOURCES = ("drives", "simulator", "monitor", "integrate", "rk4", "statics")
 
 
 def _cdef() -> str:

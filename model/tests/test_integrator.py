@@ -1,4 +1,4 @@
-"""The compiled integrator alone (DOPRI5 on a closed form), drive profiles, failures."""
+"""The compiled integrator alone (RK4 on a closed form), drive profiles, failures."""
 
 from __future__ import annotations
 
@@ -17,10 +17,10 @@ from model.types import Scenario
 
 
 @pytest.mark.parametrize("rtol", [1e-6, 1e-9])
-def test_dopri5_on_a_harmonic_oscillator(rtol: float) -> None:
+def test_rk4_on_a_harmonic_oscillator(rtol: float) -> None:
     x, v, n = FFI.new("double *"), FFI.new("double *"), FFI.new("long *")
     omega, t_end = 2 * math.pi * 1.3, 10.0
-    LIB.dopri_oscillator(omega, t_end, rtol, rtol * 1e-2, x, v, n)
+    LIB.rk4_oscillator(omega, t_end, rtol, rtol * 1e-2, x, v, n)
     assert x[0] == pytest.approx(math.cos(omega * t_end), abs=100 * rtol)
     assert v[0] == pytest.approx(-omega * math.sin(omega * t_end), abs=100 * rtol * omega)
 

@@ -1,4 +1,4 @@
-/* The integration loop: DOPRI5 with PI step-size control, monitoring, samples and engine
+/* The integration loop: RK4 (rk4.h) with PI step-size control, monitoring, samples and engine
  * releases, for several independent simulations in lockstep, CRANE_LANES at a time.
  *
  * Each lane runs its own simulation with its own time, step size and accept/reject decisions;
@@ -9,7 +9,7 @@
 #include <math.h>
 #include <string.h>
 #include "crane_model.h"
-#include "dopri5.h"
+#include "rk4.h"
 #include "internal.h"
 #include "simulator.h"
 
@@ -21,7 +21,7 @@ enum { EVAL_START, EVAL_STAGE, EVAL_RELEASE }; /* what a lane's pending evaluati
 
 typedef struct {
     const SimJob *job; /* NULL: the lane is idle */
-    DopriWork w;
+    StepWork w;
     double y[NY];  /* state at t (the last accepted step's end) */
     double ys[NY]; /* the state of the pending evaluation, at t_eval */
     double t, t_eval, h, err_old, fac, next_sample;
@@ -55,8 +55,8 @@ static void lane_evaluate(Lane *ln, int pending, int stage, double t, const doub
 
 static void lane_request_stage(Lane *ln, int s)
 {
-    dopri5_stage_state(&ln->w, ln->y, ln->h, s, ln->ys);
-    lane_evaluate(ln, EVAL_STAGE, s, dopri5_stage_time(ln->t, ln->h, s), ln->ys);
+    rk4_stage_state(&ln->w, ln->y, ln->h, s, ln->ys);
+    lane_evaluate(ln, EVAL_STAGE, s, rk4_stage_time(ln->t, ln->h, s), ln->ys);
 }
 
 static void lane_begin_step(Lane *ln)
@@ -124,42 +124,41 @@ static void lane_accept(Lane *ln, double err)
     const SimConfig *cfg = job->cfg;
     SimResult *res = job->res;
     const double *ct = support_stiffness(job);
-    DopriWork *w = &ln->w;
+    StepWork *w = &ln->w;
     double h = ln->h;
-    /* PI step-size control (Hairer: beta = 0.04). */
-    double fac = 0.9 * pow(err, -0.7 / 5) * pow(ln->err_old, 0.04);
+    /* PI step-size control (Hairer: alpha = 0.7 / (q + 1), beta = 0.04; the estimate's order
+     * q is 3). */
+    double fac = 0.9 * pow(err, -0.7 / 4) * pow(ln->err_old, 0.04);
     if (err == 0.0) fac = 5.0;
     fac = fmin(5.0, fmax(0.2, fac));
     ln->err_old = fmax(err, 1e-4);
     int st = crane_monitor_midpoint(cfg, res, ct, job->drives, w, ln->y, ln->t, h);
     if (st) { /* stopped at a lift-off between the step's ends: end there */
         double ymid[NY];
-        dopri5_prepare_dense(w, ln->y, h);
-        dopri5_dense(w, 0.5, ymid);
+        rk4_dense(w, ln->y, h, 0.5, ymid);
         ln->t += 0.5 * h;
         memcpy(ln->y, ymid, sizeof(ln->y));
         lane_finish(ln, st);
         return;
     }
-    if (ln->n_samples > 0) dopri5_prepare_dense(w, ln->y, h);
     double t_new = ln->t + h;
     while (ln->n_samples > 0 && ln->n_samples < cfg->max_samples &&
            ln->next_sample <= t_new + 1e-12) {
         double ys[NY];
-        dopri5_dense(w, (ln->next_sample - ln->t) / h, ys);
+        rk4_dense(w, ln->y, h, (ln->next_sample - ln->t) / h, ys);
         crane_write_sample(job->samples + (long)ln->n_samples * CRANE_SAMPLE_STRIDE,
                            ln->next_sample, ys, job->p, job->drives, job->contact, ct);
         ln->n_samples++;
         ln->next_sample = ln->n_samples * cfg->sample_dt;
     }
     for (int i = 0; i < 4; i++) {
-        double f2 = fabs(ct[i] * w->k[6][NQ + i]);
+        double f2 = fabs(ct[i] * w->k[RK_LAST][NQ + i]);
         if (f2 > res->max_abs_force_rate2[i]) res->max_abs_force_rate2[i] = f2;
     }
     if (0.5 * h > res->max_monitor_gap_s) res->max_monitor_gap_s = 0.5 * h;
     ln->t = t_new;
     memcpy(ln->y, w->y_new, sizeof(ln->y));
-    memcpy(w->k[0], w->k[6], sizeof(w->k[0]));
+    memcpy(w->k[0], w->k[RK_LAST], sizeof(w->k[0]));
     res->n_steps++;
     if ((st = crane_monitor(cfg, res, ct, job->drives, ln->t, ln->y))) {
         lane_finish(ln, st);
@@ -215,11 +214,11 @@ static void lane_deliver(Lane *ln, int st)
             lane_finish(ln, st);
             return;
         }
-        if (ln->stage < 6) {
+        if (ln->stage < RK_LAST) {
             lane_request_stage(ln, ln->stage + 1);
             return;
         }
-        double err = dopri5_error(&ln->w, ln->y, ln->h, cfg->rtol, cfg->atol);
+        double err = rk4_error(&ln->w, ln->y, ln->h, cfg->rtol, cfg->atol);
         if (!isfinite(err)) {
             lane_reject(ln, 0.25);
             return;
@@ -228,7 +227,7 @@ static void lane_deliver(Lane *ln, int st)
             lane_accept(ln, err);
             return;
         }
-        lane_reject(ln, fmax(0.2, 0.9 * pow(err, -0.2)));
+        lane_reject(ln, fmax(0.2, 0.9 * pow(err, -0.25)));
         return;
     }
 }

@@ -2,7 +2,7 @@
 #ifndef CRANE_INTERNAL_H
 #define CRANE_INTERNAL_H
 #include "crane_model.h"
-#include "dopri5.h"
+#include "rk4.h"
 #include "simulator.h"
 
 #define CRANE_NP 60 /* runtime parameters, in the order of generated/layout.json */
@@ -47,7 +47,7 @@ int crane_monitor(const SimConfig *cfg, SimResult *res, const double *ct, const 
 
 /* Support forces (and the rope) between step ends: the dense-output midpoint of a step. */
 int crane_monitor_midpoint(const SimConfig *cfg, SimResult *res, const double *ct,
-                           const Drive *drives, const DopriWork *w, const double *y_old,
+                           const Drive *drives, const StepWork *w, const double *y_old,
                            double t, double h);
 
 /* One row of samples (layout: model/layout.py, Sample). */

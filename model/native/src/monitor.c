@@ -63,13 +63,13 @@ int crane_release_engines(Drive *drives, double t, const double *y)
 
 /* Support forces (and the rope) between step ends: the dense-output midpoint of a step. */
 int crane_monitor_midpoint(const SimConfig *cfg, SimResult *res, const double *ct,
-                           const Drive *drives, const DopriWork *w, const double *y_old,
+                           const Drive *drives, const StepWork *w, const double *y_old,
                            double t, double h)
 {
     static const int used[] = {0, 1, 2, 3, 11, 13, NQ + 13};
     double ym[NY] = {0};
     for (unsigned k = 0; k < sizeof(used) / sizeof(used[0]); k++)
-        ym[used[k]] = dopri5_dense_component(w, y_old, h, used[k], 0.5);
+        ym[used[k]] = rk4_dense_component(w, y_old, h, used[k], 0.5);
     int lifted = -1;
     for (int i = 0; i < 4; i++) {
         double force = ct[i] * ym[i];

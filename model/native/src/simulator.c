@@ -4,7 +4,7 @@
 #include <math.h>
 #include <string.h>
 #include "crane_model.h"
-#include "dopri5.h"
+#include "rk4.h"
 #include "internal.h"
 #include "simulator.h"
 

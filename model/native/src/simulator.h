@@ -1,4 +1,4 @@
-/* Compiled simulator of the truck-crane model: drives, load contact, DOPRI5 integration.
+/* Compiled simulator of the truck-crane model: drives, load contact, RK4 integration.
  * Hand-written; the equations of motion come from generated/crane_model.c. SI units. */
 #ifndef CRANE_SIMULATOR_H
 #define CRANE_SIMULATOR_H
@@ -152,7 +152,7 @@ int crane_rest_forces(double t, const double *q, const double *p, const Drive *d
 /* Reference profile (trapezoidal speed with linear ramps) of one drive at time t. */
 void crane_profile(const Drive *d, double t, double *r, double *rd, double *rdd);
 
-/* DOPRI5 on a harmonic oscillator x'' = -w^2 x (a test of the integrator alone). */
-int dopri_oscillator(double omega, double t_end, double rtol, double atol, double *x_end,
-                     double *v_end, long *n_rhs);
+/* RK4 on a harmonic oscillator x'' = -w^2 x (a test of the integrator alone). */
+int rk4_oscillator(double omega, double t_end, double rtol, double atol, double *x_end,
+                   double *v_end, long *n_rhs);
 #endif
