@@ -18,6 +18,7 @@ from collections.abc import Callable
 from contextlib import suppress
 from typing import Any, TypeVar, TypeVarTuple, Unpack, cast
 
+from app.core.compute_pool import DEFAULT_TIMEOUT_SETTING
 from app.core.failures import ComputeTimeout, ServiceError, WorkerDied
 from app.core.jobs import Slots
 from app.core.pool_worker import Task, run_named
@@ -96,7 +97,7 @@ class DaskCells:
         fn: Callable[[Unpack[Ts]], R],
         *args: *Ts,
         timeout_s: float,
-        timeout_setting: str = "CRANE_REQUEST_TIMEOUT_S",
+        timeout_setting: str = DEFAULT_TIMEOUT_SETTING,
         wait_for_capacity: bool = True,
     ) -> R:
         """``fn(*args)`` on a Dask worker; ``fn`` must be a :class:`Task` (submitted by name)."""

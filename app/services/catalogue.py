@@ -16,7 +16,6 @@ from model.version import versions as model_versions
 
 CRANES: dict[str, CraneParameters] = catalogue()
 CRANE_IDS: tuple[str, ...] = tuple(CRANES)
-DEFAULT_CRANE = DEFAULT_CRANE_ID
 GROUND_CLASS_NAMES: tuple[str, ...] = tuple(GROUND_CLASSES)
 VARIANT_NAMES: tuple[str, ...] = tuple(VARIANTS)
 SUPPORT_IDS: tuple[str, ...] = tuple(f"S{i}" for i in range(len(SUPPORT_NAMES)))

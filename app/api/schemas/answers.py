@@ -32,13 +32,9 @@ def _support(value: Any) -> Any:
     return f"S{value}" if isinstance(value, int) and not isinstance(value, bool) else value
 
 
-def _bracket(value: Any) -> Any:
-    return tuple(value) if isinstance(value, list) else value
-
-
 Finite = Annotated[float | None, BeforeValidator(_finite)]  # inf, NaN -> null
 Support = Annotated[SupportId | None, BeforeValidator(_support)]
-Bracket = Annotated[tuple[float, float | None], BeforeValidator(_bracket)]
+Bracket = tuple[float, float | None]
 GoverningPosition = Annotated[
     SupportPosition | None,
     Field(

@@ -17,11 +17,11 @@ from pydantic import AfterValidator, Field
 from app.api.schemas.fields import Bounded, Items, OneOf, StrictInput, described, distinct
 from app.api.schemas.ground import GroundIn
 from app.api.schemas.operations import TYPES_TEXT, OperationIn, OperationInput
-from app.services.catalogue import CRANE_IDS, DEFAULT_CRANE, VARIANT_NAMES, band_schema
+from app.services.catalogue import CRANE_IDS, VARIANT_NAMES, band_schema
 from model import bounds as b
 from model import inputs as i
 from model.configuration import Configuration, SupportKind
-from model.crane import get_crane
+from model.crane import DEFAULT_CRANE_ID, get_crane
 from model.operations import Operation, profiles
 from model.types import HoistingClass, LiftQuery, Reserve, Scenario
 from model.validated_range import check_configuration
@@ -60,7 +60,7 @@ class CommonIn(StrictInput):
         "drive).",
     )
     crane: Annotated[str, OneOf(CRANE_IDS, "crane")] = Field(
-        default=DEFAULT_CRANE, description="Crane id (GET /v1/cranes)."
+        default=DEFAULT_CRANE_ID, description="Crane id (GET /v1/cranes)."
     )
     model: Annotated[str, OneOf(VARIANT_NAMES, "model variant")] = Field(
         default=LiftQuery.variant,
