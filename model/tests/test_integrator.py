@@ -125,3 +125,58 @@ def test_the_integration_allowance_covers_the_integration_error(
         (search.hold.min_support_force_n, tight.hold.min_support_force_n),
     ):
         assert np.max(np.abs(a - b)) <= allowance
+
+
+@pytest.mark.parametrize(
+    "operation",
+    [
+        Slewing(angle_deg=90.0, speed_rad_per_s=0.2, ramp_s=0.3),
+        Luffing(angle_deg=-8.0, speed_rad_per_s=0.05, ramp_s=0.3),
+    ],
+)
+def test_the_integrator_agrees_with_an_independent_one(operation: Slewing | Luffing) -> None:
+    """The support-force extremes of the compiled integrator (the search's rtol 1e-6) against
+    scipy's DOP853 (another method, another step control, another code) at rtol 1e-10 on the
+    same compiled right-hand side, sampled every millisecond: within the integration allowance.
+    Fast motions with 0.3 s ramps excite the stiff modes that set the step."""
+    from scipy.integrate import solve_ivp
+
+    from model.layout import NY, PARAMETER_INDEX
+    from model.simulation import prepare
+
+    sc = Scenario(
+        config=Configuration(compressibility_mn_per_m3=(50.0,) * 4, load_kg=3000.0),
+        boom_length_m=14.0,
+        radius_m=9.0,
+        operations=(operation,),
+    )
+    ours = simulate(sc, sample_dt_s=0.0, stop_on_liftoff=False)
+    job = prepare(sc, sample_dt_s=0.0, stop_on_liftoff=False).job
+    p = FFI.cast("double *", FFI.from_buffer(job.p))
+    dy = np.zeros(NY)
+    dy_ptr = FFI.cast("double *", FFI.from_buffer(dy))
+
+    def rhs(t: float, y: np.ndarray) -> np.ndarray:
+        yc = np.ascontiguousarray(y)
+        status = LIB.crane_rhs(
+            t,
+            FFI.cast("double *", FFI.from_buffer(yc)),
+            p,
+            job.drives,
+            job.contact,
+            dy_ptr,
+            FFI.NULL,
+        )
+        assert status == 0
+        return dy.copy()
+
+    times = np.arange(0.0, ours.t_final_s, 1e-3)
+    ref = solve_ivp(
+        rhs, (0.0, ours.t_final_s), job.y0, method="DOP853", rtol=1e-10, atol=1e-12, t_eval=times
+    )
+    assert ref.success
+    ct = [job.p[PARAMETER_INDEX[f"c_t{i}"]] for i in range(4)]  # support force c_t,i xi_i
+    forces = ref.y[:4].T * np.array(ct)
+    allowance = integration_allowance_n(ours)
+    np.testing.assert_allclose(ours.min_support_force_n, forces.min(axis=0), rtol=0, atol=allowance)
+    np.testing.assert_allclose(ours.max_support_force_n, forces.max(axis=0), rtol=0, atol=allowance)
