@@ -24,6 +24,8 @@ from typing import Any
 import httpx
 import pytest
 
+from api_tests.postgres_server import NOT_AVAILABLE, postgres_server
+
 ROOT = Path(__file__).resolve().parents[1]
 HTTP_TIMEOUT = httpx.Timeout(20.0, connect=5.0)
 STARTUP_TIMEOUT_S = 30.0
@@ -175,6 +177,15 @@ def start_server(overrides: dict[str, str], log_dir: Path, name: str) -> Server:
 @pytest.fixture(scope="session")
 def log_dir(tmp_path_factory: pytest.TempPathFactory) -> Path:
     return tmp_path_factory.mktemp("server-logs")
+
+
+@pytest.fixture(scope="session")
+def postgres_url() -> Iterator[str]:
+    """The admin URL of a real PostgreSQL server (api_tests/postgres_server.py); skips without."""
+    with postgres_server() as url:
+        if url is None:
+            pytest.skip(NOT_AVAILABLE)
+        yield url
 
 
 def _serve(overrides: dict[str, str], log_dir: Path, name: str) -> Iterator[Server]:

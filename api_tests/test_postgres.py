@@ -1,42 +1,28 @@
 """The same advice records and jobs on a real PostgreSQL server (psycopg 3).
 
-``.ci/run`` starts a throwaway cluster on loopback and exports ``CRANE_TEST_POSTGRES_URL``;
-each test session gets a database of its own on it (created and dropped here).
+The server: ``CRANE_TEST_POSTGRES_URL``, or a throwaway cluster the session starts where
+PostgreSQL is installed (api_tests/postgres_server.py); each test module gets a database of its
+own on it (created and dropped).
 """
 
 from __future__ import annotations
 
-import os
-import uuid
 from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
 
 from api_tests.conftest import PAPER_SLEWING, poll_job, start_server, stop
+from api_tests.postgres_server import scratch_database
 from api_tests.test_jobs_fair import chart, submit
 
-URL = os.environ.get("CRANE_TEST_POSTGRES_URL")
-pytestmark = pytest.mark.skipif(
-    not URL, reason="CRANE_TEST_POSTGRES_URL is not set (.ci/run starts a PostgreSQL server)"
-)
 FAST = {**PAPER_SLEWING, "envelope": False}
 
 
 @pytest.fixture(scope="module")
-def database() -> Iterator[str]:
-    import psycopg
-
-    assert URL is not None
-    name = f"crane_test_{uuid.uuid4().hex[:12]}"
-    with psycopg.connect(URL, autocommit=True) as admin:
-        admin.execute(f'CREATE DATABASE "{name}"')
-    base, _, _ = URL.rpartition("/")
-    try:
-        yield f"{base}/{name}"
-    finally:
-        with psycopg.connect(URL, autocommit=True) as admin:
-            admin.execute(f'DROP DATABASE IF EXISTS "{name}" WITH (FORCE)')
+def database(postgres_url: str) -> Iterator[str]:
+    with scratch_database(postgres_url, "crane_test") as url:
+        yield url
 
 
 def test_advice_and_jobs_on_postgresql(database: str, log_dir: Path) -> None:

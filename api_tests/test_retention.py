@@ -1,6 +1,6 @@
 """Retention (``CRANE_RETENTION_DAYS``): advice records and finished jobs older than it are
-deleted, never a job that has not finished however old, nothing younger; on SQLite and (with
-``CRANE_TEST_POSTGRES_URL``, as ``.ci/run`` sets it) on PostgreSQL. Also end to end: a server
+deleted, never a job that has not finished however old, nothing younger; on SQLite and on a real
+PostgreSQL server (api_tests/postgres_server.py). Also end to end: a server
 started with the setting prunes at start-up."""
 
 from __future__ import annotations
@@ -15,7 +15,7 @@ from sqlalchemy import select
 from sqlalchemy.orm import Session
 
 from api_tests.conftest import start_server, stop
-from api_tests.test_postgres import URL as POSTGRES_URL
+from api_tests.postgres_server import scratch_database
 from app.core.config import Settings
 from app.db.database import Database
 from app.db.jobs import JobRecords
@@ -45,18 +45,9 @@ def database_url(request: pytest.FixtureRequest, tmp_path: Path) -> Iterator[str
     if request.param == "sqlite":
         yield f"sqlite:///{tmp_path / 'crane.sqlite3'}"
         return
-    if not POSTGRES_URL:
-        pytest.skip("CRANE_TEST_POSTGRES_URL is not set (.ci/run starts a PostgreSQL server)")
-    import psycopg
-
-    name = f"crane_retention_{uuid.uuid4().hex[:12]}"
-    with psycopg.connect(POSTGRES_URL, autocommit=True) as admin:
-        admin.execute(f'CREATE DATABASE "{name}"')
-    try:
-        yield POSTGRES_URL.rpartition("/")[0] + f"/{name}"
-    finally:
-        with psycopg.connect(POSTGRES_URL, autocommit=True) as admin:
-            admin.execute(f'DROP DATABASE IF EXISTS "{name}" WITH (FORCE)')
+    server_url = request.getfixturevalue("postgres_url")  # skips without a server
+    with scratch_database(server_url, "crane_retention") as url:
+        yield url
 
 
 def filled(url: str) -> tuple[Database, dict[str, str]]:
