@@ -9,12 +9,12 @@ from __future__ import annotations
 
 import asyncio
 import logging
-import time
 import uuid
 from collections import OrderedDict
 from collections.abc import AsyncIterator, Awaitable, Callable
 from contextlib import asynccontextmanager, suppress
 from dataclasses import dataclass, field, replace
+from datetime import UTC, datetime
 from typing import Any, Literal, Protocol
 
 from app.core.failures import JobsBusy
@@ -90,9 +90,9 @@ class Job:
     status: JobStatus = "queued"
     result: Any = None
     error: dict[str, Any] | None = None
-    created_at: float = field(default_factory=time.time)
-    started_at: float | None = None
-    finished_at: float | None = None
+    created_at: datetime = field(default_factory=lambda: datetime.now(UTC))
+    started_at: datetime | None = None
+    finished_at: datetime | None = None
     request: dict[str, Any] | None = None
     api_key_id: str | None = None
 
@@ -162,10 +162,10 @@ class JobStore:
                error: dict[str, Any] | None = None) -> None:  # fmt: skip
         total = self._jobs[job_id].total
         self._set(job_id, status=status, result=result, error=error, done=total,
-                  finished_at=time.time())  # fmt: skip
+                  finished_at=datetime.now(UTC))  # fmt: skip
 
     def fail(self, job_id: str, error: dict[str, Any], status: JobStatus = "failed") -> None:
-        self._set(job_id, status=status, error=error, finished_at=time.time())
+        self._set(job_id, status=status, error=error, finished_at=datetime.now(UTC))
 
     def _set(self, job_id: str, **changes: Any) -> None:
         """Change the job's state and keep it (every change reaches the sink, in order)."""
@@ -209,7 +209,7 @@ class JobStore:
         await asyncio.gather(*tasks, return_exceptions=True)
 
     async def _run(self, job_id: str, work: JobWork, on_error: ErrorMapper) -> None:
-        self._set(job_id, status="running", started_at=time.time())
+        self._set(job_id, status="running", started_at=datetime.now(UTC))
         total = self._jobs[job_id].total
         try:
             result = await work(lambda done: self._set(job_id, done=max(0, min(done, total))))

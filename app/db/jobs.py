@@ -14,23 +14,13 @@ from app.core.jobs import INTERRUPTED, UNFINISHED, Job
 from app.db.database import Database
 from app.db.tables import JobRow
 
-_TIMES = ("created_at", "started_at", "finished_at")  # Unix seconds in a Job, UTC in a row
-
 
 def to_row(job: Job) -> JobRow:
-    values = {f.name: getattr(job, f.name) for f in fields(Job)}
-    for name in _TIMES:
-        at = values[name]
-        values[name] = None if at is None else datetime.fromtimestamp(at, tz=UTC)
-    return JobRow(**values)
+    return JobRow(**{f.name: getattr(job, f.name) for f in fields(Job)})
 
 
 def to_job(row: JobRow) -> Job:
-    values = {f.name: getattr(row, f.name) for f in fields(Job)}
-    for name in _TIMES:
-        at = values[name]
-        values[name] = None if at is None else at.timestamp()
-    return Job(**values)
+    return Job(**{f.name: getattr(row, f.name) for f in fields(Job)})
 
 
 class JobRecords:

@@ -37,7 +37,6 @@ class JobView(BaseModel):
 
     @classmethod
     def of(cls, job: Job) -> JobView:
-        """The job's view (its times, Unix seconds, as UTC date-times)."""
         return cls.model_validate(job, from_attributes=True)
 
 
