@@ -14,7 +14,7 @@ from typing import Any
 from app.core.cache import ResultCache
 from app.core.compute_pool import ComputePool, Submitter
 from app.core.dask_cells import DaskCells
-from app.core.failures import ComputeTimeout, ServiceError, WorkerDied
+from app.core.failures import ServiceError, WorkerDied
 from app.core.jobs import Progress, Slots
 from app.services import tasks
 from model.errors import CraneModelError
@@ -80,15 +80,13 @@ class ChartRun:
                     )
             except CraneModelError as exc:
                 return CellError(str(exc))
-            except ComputeTimeout as exc:
-                return CellError(f"not computed: {exc}", exc)
             except WorkerDied as exc:
                 if attempt < self.retries:
                     log.warning("chart cell: worker died, retrying", extra={"try": attempt + 1})
                     continue
                 tries = self.retries + 1
                 return CellError(f"not computed: the worker died on each of {tries} tries", exc)
-            except ServiceError as exc:  # e.g. the Dask cluster failed it: said, not a hole
+            except ServiceError as exc:  # a timeout (it would recur: not retried), a Dask failure
                 return CellError(f"not computed: {exc}", exc)
             return answer
         raise AssertionError("unreachable")
