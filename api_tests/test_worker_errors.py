@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+import copyreg
 import pickle
+
+import pytest
 
 from app.core.errors import error_body, refused_input
 from app.core.failures import ComputeTimeout, PoolBusy, WorkerDied
@@ -29,7 +32,11 @@ def test_model_input_error_round_trips() -> None:
     )
 
 
-def test_unpicklable_exception_made_portable() -> None:
+def test_unpicklable_exception_made_portable(monkeypatch: pytest.MonkeyPatch) -> None:
+    # distributed (through tblib) registers a reducer for every exception class that exists when
+    # it is imported, which makes this one round-trip in a test process that imported it first;
+    # a compute worker never imports distributed
+    monkeypatch.delitem(copyreg.dispatch_table, ModelStyleError, raising=False)
     error = ModelStyleError("load_kg", 1e9, "0 to 16000 kg", "too heavy")
     replaced = portable(error)
     assert isinstance(replaced, RuntimeError)
