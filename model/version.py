@@ -2,7 +2,10 @@
 
 from model.layout import INPUTS_SHA256
 
-CODE_VERSION = "0.1.0"
+# The same as pyproject.toml's version (tested). Raised whenever a change can move a number the
+# service gives (integrator, model, search, limits), so an advice record names the code that
+# computed it. 0.2.0: the RK4 integrator (docs/model.md 7); 0.1.0: everything before.
+CODE_VERSION = "0.2.0"
 
 
 def versions(crane_id: str, parameter_set_version: str, variant: str) -> dict[str, str]:
