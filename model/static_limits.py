@@ -19,7 +19,7 @@ import scipy.optimize
 from model.configuration import GRAVITY_M_PER_S2, Configuration
 from model.layout import ROPE
 from model.operations import Hoisting, Operation, Slewing
-from model.statics import StaticState, solve_for_radius, solve_static
+from model.statics import StaticState, solve_for_radius, support_forces_along_n
 from model.structure import structural_capacity_along_kg
 from model.types import LiftQuery, StaticLimits
 
@@ -81,18 +81,15 @@ def sweep(
         ref = _state(cfg, load, radius_m, boom_length_m, float(slew_deg[0]), rope_length_m)
         refs.append((load, ref.elevation_rad, float(ref.q[ROPE])))
         rows.append(
-            [
-                solve_static(
-                    cfg.with_(load_kg=load),
-                    boom_length_m,
-                    ref.elevation_rad,
-                    float(ref.q[ROPE]),
-                    math.radians(a),
-                ).support_forces_n
-                for a in slew_deg
-            ]
+            support_forces_along_n(
+                cfg.with_(load_kg=load),
+                boom_length_m,
+                ref.elevation_rad,
+                float(ref.q[ROPE]),
+                [math.radians(a) for a in slew_deg],
+            )
         )
-    f0, fb = np.array(rows[0]), np.array(rows[1])
+    f0, fb = rows
     return StaticSweep(np.asarray(slew_deg), f0, (fb - f0) / m_b, tuple(refs))
 
 
@@ -101,9 +98,9 @@ def _roots_at(
 ) -> np.ndarray:
     """Per support, the load (kg) at which its static force falls to reserve_n at this angle."""
     (l0, e0, r0), (l1, e1, r1) = sw.references
-    f0 = solve_static(cfg.with_(load_kg=l0), boom_length_m, e0, r0, math.radians(angle_deg))
-    f1 = solve_static(cfg.with_(load_kg=l1), boom_length_m, e1, r1, math.radians(angle_deg))
-    a, b = f0.support_forces_n, f1.support_forces_n
+    slew = [math.radians(angle_deg)]
+    a = support_forces_along_n(cfg.with_(load_kg=l0), boom_length_m, e0, r0, slew)[0]
+    b = support_forces_along_n(cfg.with_(load_kg=l1), boom_length_m, e1, r1, slew)[0]
     slope = (b - a) / (l1 - l0)
     with np.errstate(divide="ignore", invalid="ignore"):
         return np.asarray(np.where(slope < 0, (reserve_n - a) / slope, np.inf))

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -94,6 +95,33 @@ def solve_static(
         hold[j] = -f_static[j]
     tension = float(f_static[ROPE]) if not load_on_ground else 0.0
     return StaticState(config, q, p, hold, tension, load_on_ground)
+
+
+def support_forces_along_n(
+    config: Configuration,
+    boom_length_m: float,
+    elevation_rad: float,
+    rope_length_m: float,
+    slews_rad: Sequence[float],
+) -> np.ndarray:
+    """Static support forces c_t,i xi_i,st (N, columns S0..S3) at each slew angle (rows): the
+    same solves as solve_static with a suspended load, the same numbers, without what only a
+    simulation needs (the drives' holding forces, one parameter vector per angle)."""
+    p = config.parameter_vector(suspended=True, boom_length_m=boom_length_m)
+    ct = np.array(config.ground_stiffness_n_per_m())
+    q = np.zeros(N)
+    q[LUFF], q[ROPE], q[LENGTH] = elevation_rad, rope_length_m, boom_length_m
+    unknowns = list(ELASTIC)
+    rows = np.empty((len(slews_rad), 4))
+    for k, slew in enumerate(slews_rad):
+        q[SLEW] = slew
+        status, solved = static_newton(q, p, unknowns, LUFF, BEARING, elevation_rad, _FD_STEP, 60)
+        if status == -1:
+            raise StaticEquilibriumError("singular static stiffness: change the configuration")
+        if status != 0:
+            raise StaticEquilibriumError("static equilibrium did not converge in 60 Newton steps")
+        rows[k] = ct * solved[:4]
+    return rows
 
 
 def reachable_radius_m(

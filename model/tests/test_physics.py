@@ -12,7 +12,7 @@ from model.evaluate import energies
 from model.linearize import linearise
 from model.operations import Slewing, Static
 from model.simulation import initial_static, simulate
-from model.statics import total_weight_n
+from model.statics import solve_static, support_forces_along_n, total_weight_n
 from model.types import Scenario
 
 
@@ -30,6 +30,20 @@ def test_static_support_forces_add_up_to_the_weight() -> None:
     )
     total = st.support_forces_n.sum()
     assert abs(total - total_weight_n(cfg)) <= 1e-9 * total_weight_n(cfg)
+
+
+def test_support_forces_along_the_slew_are_the_static_solves() -> None:
+    """The static sweep's solves (statics.support_forces_along_n) give the support forces of
+    solve_static exactly, and each row adds up to the weight."""
+    cfg = Configuration(load_kg=2500.0, compressibility_mn_per_m3=(30.0, 80.0, 80.0, 80.0))
+    slews = [math.radians(a) for a in range(0, 360, 25)]
+    rope = 6.0
+    rows = support_forces_along_n(cfg, 14.0, math.radians(50.0), rope, slews)
+    for row, slew in zip(rows, slews, strict=True):
+        st = solve_static(cfg, 14.0, math.radians(50.0), rope, slew)
+        assert np.array_equal(row, st.support_forces_n)
+        assert abs(row.sum() - total_weight_n(cfg)) <= 1e-9 * total_weight_n(cfg)
+    assert np.ptp(rows[:, 1]) > 0.1 * np.max(rows[:, 1])  # the angles really differ
 
 
 def test_static_equilibrium_is_a_fixed_point() -> None:
