@@ -6,7 +6,7 @@ VENV ?= .venv
 BIN := $(VENV)/bin
 PIP_FLAGS ?= -q --disable-pip-version-check
 
-.PHONY: install serve test lint native generate bench clean sanitize
+.PHONY: install serve test lint native generate bench clean sanitize portable
 
 $(BIN)/python:
 	"$$(scripts/find-python.sh)" -m venv $(VENV)
@@ -38,6 +38,9 @@ test: lint
 
 sanitize: install
 	PYTHON=$(abspath $(BIN)/python) bash .ci/sanitize
+
+portable: install
+	PYTHON=$(abspath $(BIN)/python) bash .ci/portable
 
 bench: install
 	$(BIN)/python -m benchmarks.bench_simulation
