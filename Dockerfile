@@ -5,14 +5,15 @@ RUN apt-get update \
  && apt-get install -y --no-install-recommends gcc libc6-dev \
  && rm -rf /var/lib/apt/lists/*
 WORKDIR /src
-# portable build: the image may run on another CPU than the one that built it
+# portable build: the image may run on another CPU than the one that built it; --with-v3 adds
+# the x86-64-v3 build (AVX2, FMA) that model/native/loader.py loads where the CPU has them
 ENV CRANE_NATIVE_CFLAGS=-funroll-loops
 COPY pyproject.toml constraints.txt README.md ./
 COPY model ./model
 COPY app ./app
 RUN python -m venv /opt/venv \
  && /opt/venv/bin/pip install --no-cache-dir --disable-pip-version-check -c constraints.txt cffi setuptools \
- && /opt/venv/bin/python -m model.native.build \
+ && /opt/venv/bin/python -m model.native.build --with-v3 \
  && /opt/venv/bin/pip install --no-cache-dir --disable-pip-version-check -c constraints.txt . \
  && rm -rf /opt/venv/lib/python3.12/site-packages/model/tests \
  && /opt/venv/bin/python -c "import model.native.loader, app.main"

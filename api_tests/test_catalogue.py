@@ -64,6 +64,8 @@ def test_readyz_reports_the_real_model(client: httpx.Client) -> None:
     assert response.status_code == 200, response.text
     model = response.json()["model"]
     assert len(model["model_inputs_sha256"]) == 64
+    # which compiled build the workers run (a local build here: four lanes with AVX, else two)
+    assert model["native_build"] in ("_crane", "_crane_v3") and model["lanes"] in (2, 4)
     cranes = {c["id"]: c["parameter_set_version"] for c in model["cranes"]}
     listed = {c["id"]: c["version"] for c in client.get("/v1/cranes").json()}
     assert cranes == listed

@@ -18,6 +18,8 @@ from pathlib import Path
 import httpx
 import pytest
 
+from model.native.loader import cpu_has_x86_64_v3
+
 ROOT = Path(__file__).resolve().parents[1]
 pytestmark = [pytest.mark.slow, pytest.mark.container]
 
@@ -67,13 +69,16 @@ def test_runtime_image_has_no_sympy_or_compiler(image: str) -> None:
             "python",
             "-c",
             "import importlib.util as u, os, shutil; "
-            "print(u.find_spec('sympy') is None, shutil.which('gcc') is None, os.getuid() != 0)",
+            "print(u.find_spec('sympy') is None, shutil.which('gcc') is None, os.getuid() != 0); "
+            "from model.native import _crane, _crane_v3; "
+            "print(_crane.lib.crane_lane_count(), _crane_v3.lib.crane_lane_count())",
         ],
         capture_output=True,
         text=True,
         timeout=120,
     )
-    assert out.stdout.split() == ["True", "True", "True"], out.stderr
+    # both builds are in the image: the portable one (two lanes) and the x86-64-v3 one (four)
+    assert out.stdout.split() == ["True", "True", "True", "2", "4"], out.stderr
 
 
 def test_container_answers_a_max_load_query(image: str) -> None:
@@ -121,6 +126,10 @@ def test_container_answers_a_max_load_query(image: str) -> None:
             "ground": {"compressibility_mn_per_m3": 50.0, "mat_area_m2": 1.0},
             "operation": {"type": "slewing", "angle_deg": 120.0, "speed_rad_per_s": 0.0675},
         }
+        model = httpx.get(f"{base}/readyz", timeout=5).json()["model"]
+        # the loader picks the x86-64-v3 build where this processor has it
+        expected = ("_crane_v3", 4) if cpu_has_x86_64_v3() else ("_crane", 2)
+        assert (model["native_build"], model["lanes"]) == expected
         r = httpx.post(f"{base}/v1/max-load", json=body, timeout=60)
         assert r.status_code == 200, r.text
         answer = r.json()

@@ -19,6 +19,8 @@ from app.services.tasks import SimulationRun
 from model.bounds import DURATION_S, MAX_SAMPLES
 from model.errors import InputRangeError
 from model.layout import COORDINATES, ROPE, SUPPORT_NAMES
+from model.native.loader import BUILD
+from model.native_job import LANES
 from model.operations import profiles
 from model.simulation import SimulationResult, default_duration_s, initial_static, simulate
 
@@ -42,7 +44,7 @@ ENERGY_TERMS = {
 
 def model_info() -> dict[str, Any]:
     """The model's identity, from a worker that has loaded the compiled code (``/readyz``)."""
-    return {**model_identity(), "physics_loaded": True}
+    return {**model_identity(), "physics_loaded": True, "native_build": BUILD, "lanes": LANES}
 
 
 def run(job: SimulationRun) -> tuple[SimulationResult, float]:

@@ -56,33 +56,50 @@ def extra_flags() -> list[str]:
     return os.environ.get("CRANE_NATIVE_CFLAGS", DEFAULT_EXTRA_FLAGS).split()
 
 
-def builder() -> FFI:
+# The image's second build, loaded instead of the portable one where the processor has AVX2 and
+# FMA (x86-64-v3; model/native/loader.py): the local build's speed on any recent x86-64 host.
+V3_MODULE = "_crane_v3"
+V3_FLAGS = ["-march=x86-64-v3", "-funroll-loops", "-ffp-contract=fast"]
+
+
+def builder(module: str = "_crane", flags: list[str] | None = None) -> FFI:
     ffi = FFI()
     ffi.cdef(_cdef())
     ffi.set_source(
-        "model.native._crane",
+        f"model.native.{module}",
         '#include "simulator.h"\n#include "crane_model.h"\n',
         sources=[
             str(GENERATED / "crane_model.c"),
             *(str(SRC / f"{name}.c") for name in C_SOURCES),
         ],
         include_dirs=[str(SRC), str(GENERATED)],
-        extra_compile_args=["-O3", "-std=c99", "-fno-math-errno", *extra_flags()],
+        extra_compile_args=["-O3", "-std=c99", "-fno-math-errno", *(flags or extra_flags())],
         libraries=["m"],
     )
     return ffi
 
 
-def main() -> int:
-    ffi = builder()
+def _compile(ffi: FFI) -> Path:
     built = Path(ffi.compile(tmpdir=str(HERE.parent.parent / "build" / "cffi"), verbose=False))
     target = HERE / built.name
     staging = target.with_suffix(".tmp")
     shutil.copy2(built, staging)
     os.replace(staging, target)  # a new inode: a process that has the old one mapped keeps it
-    print(f"built {target}")
+    return target
+
+
+def main(argv: list[str]) -> int:
+    """The extension for CRANE_NATIVE_CFLAGS (default: this machine); with --with-v3 also the
+    x86-64-v3 one (the image). Without it an older x86-64-v3 build is removed, so the loader
+    never picks a stale one over what was just built."""
+    print(f"built {_compile(builder())}")
+    if "--with-v3" in argv:
+        print(f"built {_compile(builder(V3_MODULE, V3_FLAGS))}")
+    else:
+        for stale in HERE.glob(f"{V3_MODULE}*.so"):
+            stale.unlink()
     return 0
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(main(sys.argv[1:]))

@@ -1,10 +1,10 @@
 /* Vectors of CRANE_LANES doubles (GCC/Clang vector extensions): one simulation per lane.
  * The generated crane_mass_forcing_lanes evaluates M, f and 2 Phi of every lane at once;
  * arithmetic is lane-wise, so a lane's result does not depend on what the other lanes hold.
- * As many lanes as one vector register holds: four with AVX (the local build, -march=native),
- * two on a portable x86-64 build (SSE2, the container image). Four lanes on SSE2 take two
- * registers per operation and made a single simulation 2.4 x slower (127 against 53 ms); two
- * lanes there: 62 ms (docs/model.md 7). */
+ * As many lanes as one vector register holds: four with AVX (the local build, -march=native,
+ * and the image's x86-64-v3 build), two on the portable x86-64 build (SSE2). Four lanes on SSE2
+ * take two registers per operation and made a single simulation 2.4 x slower (127 against
+ * 53 ms); two lanes there: 62 ms (docs/model.md 7). */
 #ifndef CRANE_LANES_H
 #define CRANE_LANES_H
 #include <math.h>
