@@ -78,10 +78,28 @@ def solve_static(
     the static deformation (paper, section 2.3): it is solved without the load, sway angles 0.
     """
     p = config.parameter_vector(suspended=not load_on_ground, boom_length_m=boom_length_m)
+    unknowns = [i for i in ELASTIC if not (load_on_ground and i in (9, 10))]
+    q = _elastic_equilibrium(p, unknowns, boom_length_m, elevation_rad, rope_length_m, slew_rad)
+    zero = np.zeros(N)
+    f_static = forcing(q, zero, p)
+    hold = np.zeros(N)
+    for j in (SLEW, LUFF, LENGTH, 16, 17):
+        hold[j] = -f_static[j]
+    tension = float(f_static[ROPE]) if not load_on_ground else 0.0
+    return StaticState(config, q, p, hold, tension, load_on_ground)
+
+
+def _elastic_equilibrium(
+    p: np.ndarray,
+    unknowns: list[int],
+    boom_length_m: float,
+    elevation_rad: float,
+    rope_length_m: float,
+    slew_rad: float,
+) -> np.ndarray:
+    """q with the unknowns solved so that f(q, 0) = 0 there, the drives' coordinates as given."""
     q = np.zeros(N)
     q[SLEW], q[LUFF], q[ROPE], q[LENGTH] = slew_rad, elevation_rad, rope_length_m, boom_length_m
-    unknowns = [i for i in ELASTIC if not (load_on_ground and i in (9, 10))]
-    zero = np.zeros(N)
     # chord Newton in compiled code (native/src/statics.c): a central-difference Jacobian kept
     # while the steps shrink fast (by 0.3 or more), converged at |step| < 1e-15 + 1e-12 |x|
     status, q = static_newton(q, p, unknowns, LUFF, BEARING, elevation_rad, _FD_STEP, 60)
@@ -89,12 +107,7 @@ def solve_static(
         raise StaticEquilibriumError("singular static stiffness: change the configuration")
     if status != 0:
         raise StaticEquilibriumError("static equilibrium did not converge in 60 Newton steps")
-    f_static = forcing(q, zero, p)
-    hold = np.zeros(N)
-    for j in (SLEW, LUFF, LENGTH, 16, 17):
-        hold[j] = -f_static[j]
-    tension = float(f_static[ROPE]) if not load_on_ground else 0.0
-    return StaticState(config, q, p, hold, tension, load_on_ground)
+    return q
 
 
 def support_forces_along_n(
@@ -109,19 +122,13 @@ def support_forces_along_n(
     simulation needs (the drives' holding forces, one parameter vector per angle)."""
     p = config.parameter_vector(suspended=True, boom_length_m=boom_length_m)
     ct = np.array(config.ground_stiffness_n_per_m())
-    q = np.zeros(N)
-    q[LUFF], q[ROPE], q[LENGTH] = elevation_rad, rope_length_m, boom_length_m
     unknowns = list(ELASTIC)
-    rows = np.empty((len(slews_rad), 4))
-    for k, slew in enumerate(slews_rad):
-        q[SLEW] = slew
-        status, solved = static_newton(q, p, unknowns, LUFF, BEARING, elevation_rad, _FD_STEP, 60)
-        if status == -1:
-            raise StaticEquilibriumError("singular static stiffness: change the configuration")
-        if status != 0:
-            raise StaticEquilibriumError("static equilibrium did not converge in 60 Newton steps")
-        rows[k] = ct * solved[:4]
-    return rows
+    rows = [
+        ct
+        * _elastic_equilibrium(p, unknowns, boom_length_m, elevation_rad, rope_length_m, slew)[:4]
+        for slew in slews_rad
+    ]
+    return np.array(rows).reshape(len(slews_rad), 4)
 
 
 def reachable_radius_m(

@@ -7,6 +7,8 @@ AVX2 and FMA, the faster x86-64-v3 one (docs/model.md 7). A local build is only 
 
 from __future__ import annotations
 
+from contextlib import suppress
+from importlib import import_module
 from pathlib import Path
 from typing import Any
 
@@ -27,21 +29,20 @@ def cpu_has_x86_64_v3(cpuinfo: Path = Path("/proc/cpuinfo")) -> bool:
     return False
 
 
-try:
-    if not cpu_has_x86_64_v3():
-        raise ImportError("the processor lacks x86-64-v3")
-    from model.native._crane_v3 import ffi, lib
-
-    BUILD = "_crane_v3"
-except ImportError:
+def _load() -> tuple[Any, Any, str]:
+    """(ffi, lib, module name): the x86-64-v3 build where it is there and the processor has it."""
+    if cpu_has_x86_64_v3():
+        with suppress(ImportError):
+            v3 = import_module("model.native._crane_v3")
+            return v3.ffi, v3.lib, "_crane_v3"
     try:
-        from model.native._crane import ffi, lib
+        portable = import_module("model.native._crane")
     except ImportError as exc:  # pragma: no cover - exercised only on an unbuilt checkout
         raise NativeBuildMissing(
             "the compiled crane model is missing: run `python -m model.native.build` "
             "(the README's set-up command does it)"
         ) from exc
-    BUILD = "_crane"
+    return portable.ffi, portable.lib, "_crane"
 
-FFI: Any = ffi
-LIB: Any = lib
+
+FFI, LIB, BUILD = _load()
