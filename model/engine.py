@@ -96,10 +96,6 @@ def engine_of(
             "'profile' for this operation ('engine': " + ", ".join(ENGINE_DRIVES) + ")",
             "the engine drive law is modelled for " + ", ".join(ENGINE_DRIVES),
         )
-    if travel == 0.0:
-        raise InputRangeError(
-            f"{where}.drive_law", "engine", "'profile' for a zero travel", "nothing to drive"
-        )
     names = parameter_names(op_type)
     stall, friction = crane[names["stall"]], crane[names["friction"]]
     if not friction < stall:

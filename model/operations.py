@@ -5,7 +5,8 @@ acceleration over ramp_s to speed, constant speed, linear deceleration over ramp
 travel. Speeds and ramps default to the crane's data (the paper's slewing speed 0.0675 1/s).
 With drive_law "engine" (every drive) the drive runs on its motor
 characteristic minus friction until the operator releases at the target (model/engine.py): the
-speed is then the no-load speed the lever sets and ramp_s the start-up time.
+speed is then the no-load speed the lever sets and ramp_s the start-up time. An engine drive
+with no travel is never started: it holds, as a profile of zero travel does.
 """
 
 from __future__ import annotations
@@ -212,7 +213,10 @@ def profiles(operations: tuple[Operation, ...], crane: CraneParameters) -> list[
         coordinate, drive, unit = _DRIVES[op.type]
         speed_field = f"speed_{unit}"
         travel = _travel(op)
-        if getattr(op, "drive_law", "profile") == "engine":
+        # an engine with nothing to travel is never started: the drive holds, as a zero profile
+        if getattr(op, "drive_law", "profile") == "engine" and (
+            travel != 0.0 or op.type not in ENGINE_DRIVES
+        ):
             prof = _engine_profile(op, where, crane, travel)
         else:
             ramp = _ramp(f"{where}.ramp_s", op.ramp_s, crane[f"{drive}_ramp_default_s"])

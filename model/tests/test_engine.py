@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -155,6 +156,22 @@ def test_refusals_name_the_field() -> None:
     with pytest.raises(InputRangeError) as err:
         profiles((Slewing(drive_law="engine", ramp_s=50.0),), crane)
     assert err.value.field == "operation.ramp_s"
+
+
+def test_an_engine_with_no_travel_holds_like_a_zero_profile() -> None:
+    """Nothing to travel: the engine is never started, the crane stands still as with a
+    profile of zero travel (schema-valid input, answered rather than refused)."""
+    crane = get_crane()
+    for engine, profile in (
+        (Slewing(angle_deg=0.0, drive_law="engine"), Slewing(angle_deg=0.0)),
+        (Luffing(angle_deg=0.0, drive_law="engine"), Luffing(angle_deg=0.0)),
+    ):
+        assert profiles((engine,), crane) == profiles((profile,), crane)
+    base = _slew({}, "full", 2000.0)
+    still = simulate(replace(base, operations=(Slewing(angle_deg=0.0, drive_law="engine"),)))
+    # at rest on its static equilibrium: the support forces stay at their static values
+    swing = np.ptp(still.support_forces_n, axis=0)
+    assert np.all(swing < 1e-3 * np.max(np.abs(still.static.support_forces_n)))
 
 
 @pytest.mark.slow
