@@ -30,7 +30,7 @@ from model.errors import IntegrationError
 from model.operations import Slewing, profiles
 from model.parallel import map_in_threads, model_threads, start_beside
 from model.probe import allowable_kpa, peak_support_force_n, probe_many
-from model.static_limits import static_limits_of
+from model.static_limits import static_limits_of, static_screen_kg
 from model.types import CaseAnswer, EnvelopeCase, LiftQuery, MaxLoadAnswer, StaticLimits
 
 
@@ -38,10 +38,6 @@ def _limit_of(limits: StaticLimits) -> float:
     """The static ranking value of a case: its static lift-off or strength or capacity, kg."""
     lift = limits.lift_off_kg if math.isfinite(limits.lift_off_kg) else math.inf
     return min(lift, limits.capacity_kg, limits.structural_kg)
-
-
-def _screen_kg(q: LiftQuery) -> float:
-    return _limit_of(static_limits_of(q, refine=False)[0])
 
 
 def max_load(
@@ -65,7 +61,7 @@ def max_load(
         screens = [_limit_of(best.static_limits)]
         order = [0]
     else:
-        screens = map_in_threads(_screen_kg, queries)
+        screens = map_in_threads(static_screen_kg, queries)
         order = sorted(range(len(box)), key=lambda k: screens[k])
         best = search_case(queries[order[0]], start_kg=start_kg)
     best, best_k, simulations, table = _cover_box(box, queries, screens, order, best)
@@ -82,7 +78,7 @@ def max_load(
     elif governing.parameters:
         nominal_q = case_query(q, nominal_case(q, governing.compressibility_mn_per_m3))
         # start where the governing answer scaled by the static limits points (a hint only)
-        scale = _screen_kg(nominal_q) / screens[best_k] if screens[best_k] > 0 else 1.0
+        scale = static_screen_kg(nominal_q) / screens[best_k] if screens[best_k] > 0 else 1.0
         hint = best.max_load_kg * scale if math.isfinite(scale) and best.max_load_kg > 0 else None
         nominal = search_case(nominal_q, start_kg=hint)
         simulations += nominal.simulations

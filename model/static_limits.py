@@ -177,21 +177,38 @@ def static_liftoff(
     return max(0.0, m), angle, int(i)
 
 
-def static_limits_of(q: LiftQuery, refine: bool = True) -> tuple[StaticLimits, StaticSweep]:
-    """Static lift-off, tipping and rated loads of a query, and the sweep they came from."""
+def _lift_off_and_strength(
+    q: LiftQuery, refine: bool
+) -> tuple[StaticSweep, tuple[float, float, int], float]:
+    """The sweep, the static lift-off (load kg, slew deg, support) and the strength limit, kg."""
     cfg = q.config
     angles = slew_angles_deg(q.operations, q.slew_start_deg)
     sw = sweep(cfg, q.radius_m, q.boom_length_m, angles, q.rope_length_m)
-    lift, lift_angle, support = static_liftoff(
+    lift = static_liftoff(
         cfg, q.radius_m, q.boom_length_m, sw, q.reserve.force_n, q.rope_length_m, refine
     )
-    tip, tip_angle = static_tipping(cfg, q.radius_m, sw)
-    fraction = ASME_FRACTION[cfg.support]
-    cap = capacity_kg(cfg)
     elevation = sw.references[0][1] if sw.references else math.radians(45.0)
     strength = structural_capacity_along_kg(
         cfg, q.radius_m, q.boom_length_m, elevation, q.operations
     )
+    return sw, lift, strength
+
+
+def static_screen_kg(q: LiftQuery) -> float:
+    """The lowest static limit of a query (lift-off on the 10 deg grid, capacity, strength), kg:
+    the value the envelope ranks its cases by. The same number as the lowest of those three in
+    static_limits_of(q, refine=False), without the tipping statics it does not need."""
+    _, (lift, _, _), strength = _lift_off_and_strength(q, refine=False)
+    return min(lift, capacity_kg(q.config), strength)
+
+
+def static_limits_of(q: LiftQuery, refine: bool = True) -> tuple[StaticLimits, StaticSweep]:
+    """Static lift-off, tipping and rated loads of a query, and the sweep they came from."""
+    cfg = q.config
+    sw, (lift, lift_angle, support), strength = _lift_off_and_strength(q, refine)
+    tip, tip_angle = static_tipping(cfg, q.radius_m, sw)
+    fraction = ASME_FRACTION[cfg.support]
+    cap = capacity_kg(cfg)
     return StaticLimits(
         lift_off_kg=lift,
         lift_off_slew_deg=lift_angle,

@@ -17,8 +17,26 @@
 #endif
 #endif
 typedef double crane_vd __attribute__((vector_size(8 * CRANE_LANES)));
+typedef long long crane_vl __attribute__((vector_size(8 * CRANE_LANES))); /* lane masks */
 
 #define CRANE_SPLAT(x) ((crane_vd){0} + (x))
+
+/* Square roots of every lane in one instruction where the register holds the lanes (correctly
+ * rounded, as sqrt is: the same numbers as lane by lane). */
+#if CRANE_LANES == 4 && defined(__AVX__)
+#include <immintrin.h>
+static inline crane_vd crane_vsqrt(crane_vd x) { return (crane_vd)_mm256_sqrt_pd((__m256d)x); }
+#elif CRANE_LANES == 2 && defined(__SSE2__)
+#include <immintrin.h>
+static inline crane_vd crane_vsqrt(crane_vd x) { return (crane_vd)_mm_sqrt_pd((__m128d)x); }
+#else
+static inline crane_vd crane_vsqrt(crane_vd x)
+{
+    crane_vd r;
+    for (int l = 0; l < CRANE_LANES; l++) r[l] = sqrt(x[l]);
+    return r;
+}
+#endif
 
 /* sin and cos lane by lane with the C library's scalar functions. */
 static inline crane_vd crane_vsin(crane_vd x)
