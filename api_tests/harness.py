@@ -30,7 +30,10 @@ from model.errors import InputRangeError
 
 router = APIRouter(prefix="/_test", tags=["test-only"])
 TestX = Annotated[float, Bounded(-10.0, 10.0)]
-_ITERATIONS_PER_UNIT = 10_000_000
+# CPU seconds per unit of x: measured on the process's own clock, so the stand-in takes as
+# long on a slow machine as on a fast one (an iteration count made it 7 x longer on a slow one
+# and turned the pool tests' margins against the 2 s request limit into timeouts)
+_CPU_S_PER_UNIT = 0.3
 HERE = __name__
 
 
@@ -58,16 +61,16 @@ class JobIn(StrictInput):
 
 
 def example_compute(x: float) -> float:
-    """CPU-bound stand-in for a simulation: about 0.3 s per unit of ``|x|``; returns ``x**2``
-    (summed the slow way). ``x < 0`` raises the model's range error (a 422 end to end)."""
+    """CPU-bound stand-in for a simulation: 0.3 s of the process's CPU time per unit of ``|x|``
+    (busy, like a simulation, not asleep); returns ``x**2``. ``x < 0`` raises the model's range
+    error (a 422 end to end)."""
     if x < 0:
         raise InputRangeError("x", x, "0 <= value", "the test model is defined for x >= 0")
-    n = int(_ITERATIONS_PER_UNIT * x) + 1
-    step = x / n
-    acc = 0.0
-    for _ in range(n):
-        acc += step
-    return acc * acc
+    until = time.process_time() + _CPU_S_PER_UNIT * x
+    spins = 0
+    while time.process_time() < until:
+        spins += 1
+    return x * x
 
 
 def crash_worker() -> None:

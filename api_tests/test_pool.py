@@ -21,6 +21,16 @@ def _compute_many(server: Server, xs: list[float]) -> list[httpx.Response]:
     return asyncio.run(run())
 
 
+def _wait_until_ready(client: httpx.Client, limit_s: float = 60.0) -> None:
+    """Until /readyz answers 200: a worker killed for its time limit is replaced by a fresh
+    process, whose start (the model's imports: 3.3 s on a slow machine) can outlast a short
+    request limit; a client that got a 504 waits for readiness before it sends more."""
+    deadline = time.monotonic() + limit_s
+    while client.get("/readyz").status_code != 200:
+        assert time.monotonic() < deadline, "the pool did not become ready again"
+        time.sleep(0.2)
+
+
 def test_single_compute(client: httpx.Client) -> None:
     response = client.post(COMPUTE, json={"x": 0.5})
     assert response.status_code == 200
@@ -106,6 +116,7 @@ def test_request_timeout_setting_quoted(small_server: Server) -> None:
         assert body["limit_s"] == 2.0
         assert body["setting"] == "CRANE_REQUEST_TIMEOUT_S"
         assert "CRANE_REQUEST_TIMEOUT_S" in body["detail"]
+        _wait_until_ready(client)
         assert client.post(COMPUTE, json={"x": 0.1}).status_code == 200
 
 
