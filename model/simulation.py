@@ -9,6 +9,7 @@ from typing import TypedDict, Unpack
 
 import numpy as np
 
+from model.bounds import MAX_SAMPLES
 from model.configuration import GRAVITY_M_PER_S2
 from model.drives import build_drives
 from model.errors import InputRangeError, IntegrationError
@@ -75,6 +76,7 @@ class SimulationResult:
     n_rhs: int
     n_steps: int
     n_rejected: int
+    duration_s: float  # the simulated time asked for (t_final_s: where it ended), s
     # Lower bound on each support force for every t >= t_final_s if the crane then holds still
     # (None when the motion had not ended by t_final_s, or with stop_on_liftoff at a lift-off).
     hold: HoldBound | None = None
@@ -153,6 +155,14 @@ def prepare(
             round(t_end, 1),
             f"a motion and its run-out of at most {MAX_DURATION_S:g} s",
             "the operation takes too long to simulate: raise its speeds or shorten it",
+        )
+    samples = math.floor(t_end / sample_dt_s + 1e-9) + 1 if sample_dt_s > 0 else 0
+    if samples > MAX_SAMPLES:  # field named as in /v1/simulate, which asks for samples
+        raise InputRangeError(
+            "sample_interval_s",
+            sample_dt_s,
+            f">= {t_end / (MAX_SAMPLES - 1):.6g} s for a duration of {t_end:.6g} s",
+            f"{samples} samples requested; at most {MAX_SAMPLES} are returned",
         )
     y0 = np.zeros(NY)
     y0[:N] = st.q
@@ -281,5 +291,6 @@ def result_of(run: PreparedRun) -> SimulationResult:
         n_rhs=int(res.n_rhs),
         n_steps=int(res.n_steps),
         n_rejected=int(res.n_rejected),
+        duration_s=float(job.cfg.t_end),
         hold=hold,
     )

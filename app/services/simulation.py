@@ -16,13 +16,10 @@ import numpy as np
 from app.services import plotting
 from app.services.catalogue import SUPPORT_IDS, model_identity, support_id
 from app.services.tasks import SimulationRun
-from model.bounds import DURATION_S, MAX_SAMPLES
-from model.errors import InputRangeError
-from model.layout import COORDINATES, ROPE, SUPPORT_NAMES
+from model.layout import COORDINATES, SUPPORT_NAMES
 from model.native.loader import BUILD
 from model.native_job import LANES
-from model.operations import profiles
-from model.simulation import SimulationResult, default_duration_s, initial_static, simulate
+from model.simulation import SimulationResult, simulate
 
 LIFTOFF_NOTE = (
     "The simulation stops at the first lift-off of a support: after it the support model "
@@ -47,34 +44,14 @@ def model_info() -> dict[str, Any]:
     return {**model_identity(), "physics_loaded": True, "native_build": BUILD, "lanes": LANES}
 
 
-def run(job: SimulationRun) -> tuple[SimulationResult, float]:
-    """(result, duration), the duration and the sample budget checked before integrating."""
-    scenario, dt = job.scenario, job.sample_interval_s
-    static = initial_static(scenario)
-    duration = job.duration_s
-    if duration is None:
-        motion = profiles(scenario.operations, scenario.config.crane)
-        duration = default_duration_s(scenario, motion, float(static.q[ROPE]))
-        if duration > DURATION_S.hi:
-            raise InputRangeError(
-                "operation",
-                round(duration, 1),
-                f"operations lasting at most {DURATION_S.hi:g} s (motion plus run-out)",
-                "the operation takes too long to simulate: shorten it or move faster",
-            )
-    samples = math.floor(duration / dt + 1e-9) + 1
-    if samples > MAX_SAMPLES:
-        smallest = duration / (MAX_SAMPLES - 1)
-        raise InputRangeError(
-            "sample_interval_s",
-            dt,
-            f">= {smallest:.6g} s for a duration of {duration:.6g} s",
-            f"{samples} samples requested; at most {MAX_SAMPLES} are returned",
-        )
-    result = simulate(
-        scenario, duration_s=duration, sample_dt_s=dt, stop_on_liftoff=True, static=static
+def run(job: SimulationRun) -> SimulationResult:
+    """The simulation asked for (the model checks the simulated time and the sample budget)."""
+    return simulate(
+        job.scenario,
+        duration_s=job.duration_s,
+        sample_dt_s=job.sample_interval_s,
+        stop_on_liftoff=True,
     )
-    return result, duration
 
 
 def _series(values: np.ndarray, unit: str, description: str) -> dict[str, Any]:
@@ -93,7 +70,7 @@ def _finite(values: Any) -> Any:
 
 
 def simulation_json(job: SimulationRun) -> dict[str, Any]:
-    r, duration = run(job)
+    r = run(job)
     st = r.static
     return {
         "time_s": _finite(r.time_s),
@@ -132,7 +109,7 @@ def simulation_json(job: SimulationRun) -> dict[str, Any]:
             "elevation_deg": math.degrees(st.elevation_rad),
             "coordinates": {n: float(st.q[i]) for i, (n, _, _) in enumerate(COORDINATES)},
         },
-        "duration_s": duration,
+        "duration_s": r.duration_s,
         "sample_interval_s": job.sample_interval_s,
         "n_samples": len(r.time_s),
         "n_steps": r.n_steps,
@@ -150,7 +127,7 @@ def _energies(r: SimulationResult) -> dict[str, np.ndarray]:
 
 
 def simulation_csv(job: SimulationRun) -> str:
-    r, _ = run(job)
+    r = run(job)
     columns = [
         "time_s",
         *(f"{name}_{unit}" for name, unit, _ in COORDINATES),
@@ -172,7 +149,7 @@ def simulation_csv(job: SimulationRun) -> str:
 
 
 def simulation_plot(job: SimulationRun, image_format: str, series: list[str]) -> bytes:
-    r, _ = run(job)
+    r = run(job)
     lines: list[plotting.Line] = []
     for name in series:
         if name in SUPPORT_IDS:
