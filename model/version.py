@@ -4,8 +4,9 @@ from model.layout import INPUTS_SHA256
 
 # The same as pyproject.toml's version (tested). Raised whenever a change can move a number the
 # service gives (integrator, model, search, limits), so an advice record names the code that
-# computed it. 0.2.0: the RK4 integrator (docs/model.md 7); 0.1.0: everything before.
-CODE_VERSION = "0.2.0"
+# computed it. 0.2.1: an engine drive law with no travel is answered (a standing drive), no longer
+# refused; 0.2.0: the RK4 integrator (docs/model.md 7); 0.1.0: everything before.
+CODE_VERSION = "0.2.1"
 
 
 def versions(crane_id: str, parameter_set_version: str, variant: str) -> dict[str, str]:
