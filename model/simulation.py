@@ -9,7 +9,6 @@ from typing import TypedDict, Unpack
 
 import numpy as np
 
-from model.bounds import MAX_SAMPLES
 from model.configuration import GRAVITY_M_PER_S2
 from model.drives import build_drives
 from model.errors import InputRangeError, IntegrationError
@@ -131,8 +130,12 @@ def prepare(
     rtol: float = 1e-6,
     h_max_s: float = 0.02,
     static: StaticState | None = None,
+    max_samples: int | None = None,
 ) -> PreparedRun:
-    """Statics, drives and integrator settings of one simulation; input errors raise here."""
+    """Statics, drives and integrator settings of one simulation; input errors raise here.
+
+    max_samples: refuse a sample interval that would give more samples (None: no budget; the
+    service's answers have one, model.bounds.MAX_SAMPLES)."""
     st = static or initial_static(scenario)
     load_height_m = float(points(st.q, st.p)["load"][2])
     check_operation_range(
@@ -157,12 +160,12 @@ def prepare(
             "the operation takes too long to simulate: raise its speeds or shorten it",
         )
     samples = math.floor(t_end / sample_dt_s + 1e-9) + 1 if sample_dt_s > 0 else 0
-    if samples > MAX_SAMPLES:  # field named as in /v1/simulate, which asks for samples
+    if max_samples is not None and samples > max_samples:  # named as /v1/simulate names it
         raise InputRangeError(
             "sample_interval_s",
             sample_dt_s,
-            f">= {t_end / (MAX_SAMPLES - 1):.6g} s for a duration of {t_end:.6g} s",
-            f"{samples} samples requested; at most {MAX_SAMPLES} are returned",
+            f">= {t_end / (max_samples - 1):.6g} s for a duration of {t_end:.6g} s",
+            f"{samples} samples requested; at most {max_samples} are returned",
         )
     y0 = np.zeros(NY)
     y0[:N] = st.q
@@ -201,6 +204,7 @@ class RunSettings(TypedDict, total=False):
     rtol: float
     h_max_s: float
     static: StaticState | None
+    max_samples: int | None
 
 
 def simulate(scenario: Scenario, **settings: Unpack[RunSettings]) -> SimulationResult:

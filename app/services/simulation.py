@@ -16,6 +16,7 @@ import numpy as np
 from app.services import plotting
 from app.services.catalogue import SUPPORT_IDS, model_identity, support_id
 from app.services.tasks import SimulationRun
+from model.bounds import MAX_SAMPLES
 from model.layout import COORDINATES, SUPPORT_NAMES
 from model.native.loader import BUILD
 from model.native_job import LANES
@@ -45,12 +46,13 @@ def model_info() -> dict[str, Any]:
 
 
 def run(job: SimulationRun) -> SimulationResult:
-    """The simulation asked for (the model checks the simulated time and the sample budget)."""
+    """The simulation asked for; the model checks its time and the answer's sample budget."""
     return simulate(
         job.scenario,
         duration_s=job.duration_s,
         sample_dt_s=job.sample_interval_s,
         stop_on_liftoff=True,
+        max_samples=MAX_SAMPLES,
     )
 
 
