@@ -31,13 +31,7 @@ from model.operations import Slewing, profiles
 from model.parallel import map_in_threads, model_threads, start_beside
 from model.probe import allowable_kpa, peak_support_force_n, probe_many
 from model.static_limits import static_limits_of, static_screen_kg
-from model.types import CaseAnswer, EnvelopeCase, LiftQuery, MaxLoadAnswer, StaticLimits
-
-
-def _limit_of(limits: StaticLimits) -> float:
-    """The static ranking value of a case: its static lift-off or strength or capacity, kg."""
-    lift = limits.lift_off_kg if math.isfinite(limits.lift_off_kg) else math.inf
-    return min(lift, limits.capacity_kg, limits.structural_kg)
+from model.types import CaseAnswer, EnvelopeCase, LiftQuery, MaxLoadAnswer
 
 
 def max_load(
@@ -58,7 +52,7 @@ def max_load(
         early_nominal = start_beside(partial(search_case, nominal_q, start_kg))
     if len(box) == 1:  # nothing to rank: the search's own static limits stand for the screen
         best = search_case(queries[0], start_kg=start_kg)
-        screens = [_limit_of(best.static_limits)]
+        screens = [best.static_limits.lowest_kg]
         order = [0]
     else:
         screens = map_in_threads(static_screen_kg, queries)

@@ -21,7 +21,7 @@ from model.layout import ROPE
 from model.operations import Hoisting, Operation, Slewing
 from model.statics import StaticState, solve_for_radius, support_forces_along_n
 from model.structure import structural_capacity_along_kg
-from model.types import LiftQuery, StaticLimits
+from model.types import LiftQuery, StaticLimits, lowest_static_kg
 
 ASME_FRACTION = {"outriggers": 0.85, "tyres": 0.75}
 EN13001_HC = {"HC1": (1.05, 0.17), "HC2": (1.10, 0.34), "HC3": (1.15, 0.51), "HC4": (1.20, 0.68)}
@@ -199,7 +199,7 @@ def static_screen_kg(q: LiftQuery) -> float:
     the value the envelope ranks its cases by. The same number as the lowest of those three in
     static_limits_of(q, refine=False), without the tipping statics it does not need."""
     _, (lift, _, _), strength = _lift_off_and_strength(q, refine=False)
-    return min(lift, capacity_kg(q.config), strength)
+    return lowest_static_kg(lift, capacity_kg(q.config), strength)
 
 
 def static_limits_of(q: LiftQuery, refine: bool = True) -> tuple[StaticLimits, StaticSweep]:

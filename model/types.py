@@ -88,6 +88,12 @@ class LiftQuery:
     hoisting_class: HoistingClass = "HC2"
 
 
+def lowest_static_kg(lift_off_kg: float, capacity_kg: float, structural_kg: float) -> float:
+    """The lowest static limit, kg: what the envelope ranks its cases by (docs/model.md 8.2).
+    Tipping is not among them: the ASME rated load derived from it is reported, not ranked."""
+    return min(lift_off_kg, capacity_kg, structural_kg)
+
+
 @dataclass(frozen=True)
 class StaticLimits:
     lift_off_kg: float
@@ -100,6 +106,10 @@ class StaticLimits:
     capacity_kg: float  # rated capacity, winch line pull x falls - hook block
     # the strength table (model/structure.py) at the start and end of the operation, kg
     structural_kg: float = math.inf
+
+    @property
+    def lowest_kg(self) -> float:
+        return lowest_static_kg(self.lift_off_kg, self.capacity_kg, self.structural_kg)
 
 
 @dataclass(frozen=True)
