@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import httpx
+import pytest
 
 from api_tests.conftest import PAPER_SLEWING
 
@@ -47,7 +48,14 @@ def test_ground_classes(client: httpx.Client) -> None:
     assert "stiff clay" in classes
     for g in classes.values():
         assert g["allowable_kpa"] > 0 and g["compressibility_mn_per_m3"] > 0
-        assert isinstance(g["within_validated_range"], bool) and g["source"]
+        c_min, c_max = g["compressibility_range_mn_per_m3"]
+        assert c_min == pytest.approx(g["compressibility_mn_per_m3"] / 2)
+        assert c_max == pytest.approx(g["compressibility_mn_per_m3"] * 2)
+        assert g["within_validated_range"] is (c_min >= 10.0 and c_max <= 250.0) and g["source"]
+    # Bowles' Table 9-1: clay below 200 kPa 12-24 MN/m3, 200-800 kPa 24-48; stiff clay at
+    # 196 kPa sits on the boundary and its range spans both rows (within 3 %)
+    c_min, c_max = classes["stiff clay"]["compressibility_range_mn_per_m3"]
+    assert c_min <= 12.0 and c_max >= 0.97 * 48.0
 
 
 def test_model_variants(client: httpx.Client) -> None:

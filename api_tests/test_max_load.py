@@ -118,14 +118,20 @@ def test_ground_class_sets_compressibility_and_allowable(client: httpx.Client) -
     classes = {g["name"]: g for g in client.get("/v1/ground-classes").json()}
     # envelope off: its own warning (which case governs) is not about the pads
     clay = classes["stiff clay"]
+    c_min, c_max = clay["compressibility_range_mn_per_m3"]
     for mats in (None, 2.0):  # bare pads: the clay cannot bear the crane; on 2 m2 mats it can
         ground = {"ground_class": "stiff clay", "mat_area_m2": mats}
         response = client.post(MAX_LOAD, json=with_changes(ground=ground, envelope=False))
         assert response.status_code == 200, response.text
         answer = response.json()
+        # the class stands for its range at every support (issue 7), not one number
         assert (
             answer["inputs"]["ground"]["compressibility_mn_per_m3"]
-            == [clay["compressibility_mn_per_m3"]] * 4
+            == [{"min": c_min, "max": c_max}] * 4
+        )
+        assert all(
+            c in (c_min, c_max, (c_min + c_max) / 2)
+            for c in answer["governing_case"]["compressibility_mn_per_m3"]
         )
         assert answer["ground_allowable_kpa"] == clay["allowable_kpa"]
         assert answer["allowable_pressure_kpa"] == [clay["allowable_kpa"]] * 4
@@ -135,6 +141,59 @@ def test_ground_class_sets_compressibility_and_allowable(client: httpx.Client) -
         else:
             assert answer["max_load_kg"] > 0.0
             assert max(answer["pad_pressure_kpa"]) <= clay["allowable_kpa"]
+
+
+def test_a_class_alone_is_the_minimum_over_its_range(client: httpx.Client) -> None:
+    """A named class stands for its documented range (estimate / 2 to x 2, model/ground.py):
+    the answer is the one for that range given as numbers, and never above the answer at the
+    class's own estimate or at any point inside the range."""
+    clay = {g["name"]: g for g in client.get("/v1/ground-classes").json()}["stiff clay"]
+    c_min, c_max = clay["compressibility_range_mn_per_m3"]
+    assert c_min < clay["compressibility_mn_per_m3"] < c_max
+    assert c_max / c_min == pytest.approx(4.0)  # / 2 to x 2
+    radius = {"radius_m": 9.0, "boom_length_m": 14.0, "envelope": False}
+    op = {"type": "slewing", "angle_deg": 90.0, "speed_rad_per_s": 0.15, "ramp_s": 0.5}
+
+    def answer(compressibility: object) -> dict[str, Any]:
+        ground: dict[str, Any] = {"ground_class": "stiff clay", "mat_area_m2": 1.0}
+        if compressibility is not None:
+            ground["compressibility_mn_per_m3"] = compressibility
+        response = client.post(MAX_LOAD, json={**radius, "ground": ground, "operation": op})
+        assert response.status_code == 200, response.text
+        body: dict[str, Any] = response.json()
+        return body
+
+    alone = answer(None)
+    as_range = answer({"min": c_min, "max": c_max})
+    assert alone["max_load_kg"] == as_range["max_load_kg"]
+    assert alone["governing_case"] == as_range["governing_case"]
+    for point in (
+        clay["compressibility_mn_per_m3"],
+        [c_min, c_max, c_max, c_min],
+        [30, 15, 40, 20],
+    ):
+        assert alone["max_load_kg"] <= answer(point)["max_load_kg"], point
+
+
+def test_a_class_whose_range_leaves_the_validated_range_needs_a_value(
+    client: httpx.Client,
+) -> None:
+    classes = {g["name"]: g for g in client.get("/v1/ground-classes").json()}
+    rock = classes["hard rock"]
+    assert (
+        rock["within_validated_range"] is False and rock["compressibility_range_mn_per_m3"][1] > 250
+    )
+    response = client.post(MAX_LOAD, json=with_changes(ground={"ground_class": "hard rock"}))
+    assert response.status_code == 422
+    (error,) = response.json()["detail"]
+    assert error["field"] == "body.ground.ground_class" and error["value"] == "hard rock"
+    assert "117.7 to 470.8 MN/m3" in error["message"] and "10 to 250 MN/m3" in error["message"]
+    assert "stiff clay" in error["allowed"] and "hard rock" not in error["allowed"]
+    # with a measured compressibility beside it the class sets the allowable pressure only
+    ground = {"ground_class": "hard rock", "compressibility_mn_per_m3": 200.0}
+    response = client.post(MAX_LOAD, json=with_changes(ground=ground, envelope=False))
+    assert response.status_code == 200, response.text
+    assert response.json()["ground_allowable_kpa"] == rock["allowable_kpa"]
 
 
 def _speed_max(client: httpx.Client) -> float:

@@ -18,6 +18,7 @@ from api_tests.test_page_harness import (
     Tab,
     _contrast,
     in_viewport,
+    on_measured_rock,
     ring_colours,
     text,
 )
@@ -72,7 +73,7 @@ def test_lift_off_answer_in_plain_words_with_one_number(tab: Tab) -> None:
 
 def test_capacity_answer_names_no_support(tab: Tab) -> None:
     page = tab.open()
-    page.select_option("#gclass", "hard rock")
+    on_measured_rock(page)
     page.select_option("#op", "static")
     page.fill("#radius", "2,8")  # the strength table allows more than 16 t only this close in
     page.fill("#boom", "8,5")
@@ -91,7 +92,7 @@ def test_capacity_answer_names_no_support(tab: Tab) -> None:
 
 def test_structure_answer_says_the_strength_limits_it(tab: Tab) -> None:
     page = tab.open()
-    page.select_option("#gclass", "hard rock")
+    on_measured_rock(page)
     page.select_option("#op", "static")
     page.fill("#radius", "3")
     page.fill("#boom", "9")

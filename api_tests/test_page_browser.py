@@ -104,3 +104,19 @@ def test_speed_error_names_the_range_in_the_units_of_the_field(tab: Tab) -> None
     tab.calculate()
     message = field_error(page, "#speed")
     assert message == "Speed must be more than 0 and at most 1 rad/s.", message
+
+
+def test_a_class_alone_beyond_the_checked_range_asks_for_a_measured_value(tab: Tab) -> None:
+    """Hard rock alone stands for 117.7-470.8 MN/m3 (its estimate / 2 to x 2), beyond the
+    model's validated range: refused at the class, in the page's words, with what to do."""
+    page = tab.open()
+    page.select_option("#gclass", "hard rock")
+    with page.expect_response("**/v1/max-load") as response:
+        tab.calculate()
+    assert response.value.status == 422
+    words = field_error(page, "#gclass")
+    assert "stands for 117.7–470.8 MN/m³, beyond what the model was checked for (10–250 MN/m³)" in (
+        words
+    ), words
+    assert "One value" in words and "compressibility_mn_per_m3" not in words
+    assert page.query_selector("#big") is None

@@ -27,6 +27,7 @@ from api_tests.test_page_harness import (
     _serious,
     field_error,
     make_tab,
+    on_measured_rock,
     text,
 )
 
@@ -108,7 +109,7 @@ def test_german_page_has_no_english_of_its_own(browser: Browser, server: Server)
         page = t.open()
         english = _english_only(page)
         crane = page.evaluate("() => crane.id")
-        page.select_option("#gclass", "hard rock")
+        on_measured_rock(page)
         page.route("**/v1/max-load", _with_warning)
         page.route("**/v1/capacity-around", _bounded_around)
         with page.expect_response("**/v1/max-load") as response:

@@ -100,6 +100,15 @@ def make_tab(browser: Browser, server: Server, size: tuple[int, int], locale: st
     return Tab(browser, server, size, locale)
 
 
+def on_measured_rock(page: Page) -> None:
+    """Hard rock with a measured 200 MN/m3 at every pad: lift-off governs, not the ground
+    bearing (1962 kPa). The class alone is refused: its range / 2 to x 2 reaches 471 MN/m3,
+    beyond the validated range (model/ground.py)."""
+    page.select_option("#gclass", "hard rock")
+    page.click("#cmode button[data-mode='one']")
+    page.fill("#c", "200")
+
+
 def text(page: Page, selector: str) -> str:
     return page.inner_text(selector).strip()
 
@@ -179,7 +188,7 @@ def _bounded_around(route: Route) -> None:
 
 def _answer_with_band(t: Tab) -> tuple[dict[str, Any], dict[str, Any]]:
     page = t.page
-    page.select_option("#gclass", "hard rock")  # lift-off governs, not the ground bearing
+    on_measured_rock(page)
     page.route("**/v1/capacity-around", _bounded_around)
     with page.expect_response("**/v1/max-load") as first:
         t.calculate()

@@ -72,10 +72,15 @@ def test_bare_pads_on_soft_ground_say_do_not_lift_and_advise_mats(
             f"{['front-left', 'rear-left', 'rear-right', 'front-right'][worst]} pad (S{worst}) "
             "the pressure exceeds the allowable 196 kPa even without a load"
         )
+        # stiff clay alone stands for 11.75-47 MN/m3: at the governing ground corner the
+        # outriggers alone hold less than the planned 2 t, and the mats are sized for that
+        bears = answer["mat_area_load_kg"]
+        assert bears == answer["lift_off_only_max_load_kg"] < 2000
         advice = text(page, "#mats-advice")
         assert advice.startswith(
             f"Use mats of at least {area:.2f} m² ({side:.1f} m × {side:.1f} m) under every pad "
-            "to bear the planned 2.00 t"
+            f"to bear {math.floor(bears / 10) / 100:.2f} t, what the outriggers alone would hold "
+            "(less than the planned 2.00 t)"
         ), advice
         assert page.is_visible("#mats-advice")
         assert text(page, "#util") == "Planned 2.00 t: no load is permitted here"
@@ -90,14 +95,16 @@ def test_bare_pads_on_soft_ground_say_do_not_lift_and_advise_mats(
         assert _serious(page) == [] and page.evaluate(TARGETS_JS) == []
         page.fill("#planned", "2")  # the advice was for the planned load
         assert page.is_visible("#stale")
-        # follow the advice: the planned load is then permitted
+        # follow the advice: the load the mats were sized for is then permitted
         page.select_option("#mats", "square")
         page.fill("#matside", f"{side:.1f}".replace(".", ","))
         with page.expect_response("**/v1/max-load") as again:
             assert t.calculate()["ground"]["mat_area_m2"] == pytest.approx(side * side)
-        assert again.value.json()["max_load_kg"] >= 2000
+        permitted = again.value.json()["max_load_kg"]
+        assert permitted >= bears
         page.wait_for_selector("#big")
-        assert page.query_selector(".nolift") is None
+        # "do not lift" stands exactly when the planned 2 t is above what is now permitted
+        assert (page.query_selector(".nolift") is None) == (permitted >= 2000)
         assert t.off_host() == [] and t.errors == []
     finally:
         t.context.close()

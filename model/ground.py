@@ -4,21 +4,37 @@ bearing pressure.
 Allowable pressures: Queensland mobile crane code table (../shared/crane-data.md). The
 compressibility is Bowles' estimate k_s ~ 40 x SF x q_a with SF = 3, i.e. 120 q_a (k_s in
 kN/m^3 for q_a in kPa; Foundation Analysis and Design, section 9-6), which falls inside Bowles'
-Table 9-1 ranges for the matching soils (clay 200-800 kPa: 24-48 MN/m^3). Classes whose estimate
-lies outside the model's validated range are listed but refused for the dynamic answer.
+Table 9-1 ranges for the matching soils (clay 200-800 kPa: 24-48 MN/m^3).
+
+A class is a description, not a measurement, so it stands for a range: its estimate divided and
+multiplied by CLASS_RANGE_FACTOR = 2 (docs/model.md 8.2). Bowles' Table 9-1 rows for one soil
+span a factor of 2 (clay below 200 kPa: 12-24; 200-800 kPa: 24-48; dense sand 64-128) to 3.3
+(loose sand 4.8-16) and 8 (medium dense sand 9.6-80), and where the estimate 120 q_a falls in its
+row is not known: stiff clay at 196 kPa sits on the boundary of the two clay rows, and its range
+11.75-47 spans both. A class whose range leaves the model's validated range is listed but
+refused where it alone would set the compressibility (give a measured value or range instead).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
+# A class's compressibility range: its estimate / 2 to x 2 (see the module text).
+CLASS_RANGE_FACTOR = 2.0
+
 
 @dataclass(frozen=True)
 class GroundClass:
     name: str
     allowable_kpa: float
-    compressibility_mn_per_m3: float
+    compressibility_mn_per_m3: float  # the estimate: the class's nominal value
     source: str
+
+    @property
+    def compressibility_range_mn_per_m3(self) -> tuple[float, float]:
+        """The range the class stands for, MN/m^3 (min, max)."""
+        k = self.compressibility_mn_per_m3
+        return (k / CLASS_RANGE_FACTOR, k * CLASS_RANGE_FACTOR)
 
 
 # Bowles: k_s ~ 40 x SF x q_a with SF = 3 (k_s in kN/m^3, q_a in kPa).
@@ -36,7 +52,8 @@ def _klass(name: str, q_a: float) -> GroundClass:
         name,
         q_a,
         round(BOWLES_KS_PER_QA * q_a / 1000.0, 1),
-        "allowable pressure: Queensland mobile crane code; k_s = 120 q_a (Bowles)",
+        "allowable pressure: Queensland mobile crane code; k_s = 120 q_a (Bowles), "
+        "the range / 2 to x 2 (Bowles' Table 9-1 rows)",
     )
 
 

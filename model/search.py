@@ -210,6 +210,7 @@ def _with_mat_advice(answer: MaxLoadAnswer, q: LiftQuery) -> tuple[MaxLoadAnswer
         answer,
         lift_off_only_max_load_kg=lift_only.max_load_kg,
         mat_area_needed_m2=needed,
+        mat_area_load_kg=target,
         warnings=[
             *answer.warnings,
             f"ground bearing governs: the outriggers alone would hold {lift_only.max_load_kg:.0f} "

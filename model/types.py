@@ -186,6 +186,9 @@ class MaxLoadAnswer:
     allowable_pressure_kpa: list[float] = field(default_factory=list)
     lift_off_only_max_load_kg: float | None = None
     mat_area_needed_m2: list[float] = field(default_factory=list)
+    # the load those mats bear, kg: the planned load, or the lift-off answer when the plan is
+    # above it (or none was given)
+    mat_area_load_kg: float | None = None
     # The envelope: the answer above is the minimum over these cases (one case when off).
     governing_case: EnvelopeCase | None = None
     nominal_max_load_kg: float | None = None  # nominal parameters at the governing ground

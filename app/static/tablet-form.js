@@ -125,6 +125,9 @@ function fieldFor(path) { // API field path (body.operation[1].ramp_s or operati
 
 const NUMBER = "(-?\\d+(?:\\.\\d+)?(?:e[+-]?\\d+)?)";
 function plain(d, name, unit, scale) { // the API's 422 item in plain words: its range (numbers) in the page's words, other text as the core wrote it
+  const g = /ground_class$/.test(d.field || "") && /^alone:/.test(d.allowed || "") && classes.find((c) => c.name === d.value);
+  const checked = /validated range (\S+) to (\S+) MN\/m3/.exec(d.message || ""); // the model's range, as the core wrote it
+  if (g && checked) return T("errClassRange", { cls: gcName(g.name), range: classCp(g), lo: fmt(checked[1], 1), hi: fmt(checked[2], 1) }); // a class alone whose range the model was not checked for
   const u = unit ? " " + unit : "", r = new RegExp(NUMBER + " (<=?) \\w+ <= " + NUMBER + "$").exec(d.allowed || "");
   if (r) return T(r[2] === "<" ? "errAbove" : "errBetween", { name, lo: fmt(r[1] / scale, 4), hi: fmt(r[3] / scale, 4), u });
   const reach = new RegExp("^" + NUMBER + " to " + NUMBER + " m at boom_length_m=" + NUMBER + " with this load$").exec(d.allowed || "");

@@ -25,8 +25,9 @@ function matAdvice(a, sup, req) { // when the ground governs: square mats that b
   const n = a.mat_area_needed_m2 || [], w = worstMat(a);
   if (a.limit !== "ground-bearing" || sup === "tyres" || w < 0) return "";
   const top = n[w], side = fmtFixed(Math.ceil(Math.sqrt(top) * 10) / 10, 1);
-  const aim = req.planned_load_kg != null ? T("aimPlanned", { kg: L(req.planned_load_kg) })
-    : a.lift_off_only_max_load_kg != null ? T("aimOutriggers", { kg: L(a.lift_off_only_max_load_kg) }) : T("aimLoad");
+  const plan = req.planned_load_kg, bears = a.mat_area_load_kg ?? a.lift_off_only_max_load_kg; // the load the API sized the mats for
+  const aim = plan != null && bears === plan ? T("aimPlanned", { kg: L(plan) })
+    : bears == null ? T("aimLoad") : plan != null ? T("aimOutriggersPlan", { kg: L(bears), plan: L(plan) }) : T("aimOutriggers", { kg: L(bears) });
   const words = top > 9 ? T("matsTooSmall", { aim }) : T("matsUse", { area: fmtFixed(Math.ceil(top * 100) / 100, 2), side, aim, pad: pad(w, sup) });
   return "<p class='box' id='mats-advice'>" + esc(words + " " + T("matsAgain")) + "</p>";
 }
@@ -59,7 +60,8 @@ function caseWords(c) { // the uncertainty case from its ground and parameters (
 }
 
 function groundWords(g, sup) {
-  const c = g.compressibility_mn_per_m3, cs = Array.isArray(c) ? (c.every((x) => x === c[0]) ? fmt(c[0], 1) : c.map((x) => fmt(x, 1)).join(" / ")) : c == null ? "" : fmt(c, 1);
+  const one = (x) => x && typeof x === "object" ? (x.min === x.max ? fmt(x.min, 1) : fmt(x.min, 1) + "–" + fmt(x.max, 1)) : fmt(x, 1); // a number or a range
+  const c = g.compressibility_mn_per_m3, all = [].concat(c ?? []).map(one), cs = all.length && all.every((x) => x === all[0]) ? all[0] : all.join(" / ");
   const m = [].concat(g.mat_area_m2 ?? []), side = (x) => fmt(Math.sqrt(x), 2) + " m";
   const mats = sup === "tyres" ? "" : !m.length ? ", " + T("barePads") : m.every((x) => x === m[0])
     ? ", " + T("matsEcho", { s: side(m[0]), a: fmt(m[0], 2) }) : ", " + T("matsList", { a: m.map((x) => fmt(x, 2)).join(" / ") });

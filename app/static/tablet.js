@@ -69,10 +69,12 @@ function setUnit(kg) {
   if (chart) showChart();
 }
 
+const classCp = (g) => { const r = g.compressibility_range_mn_per_m3; return Array.isArray(r) ? fmt(r[0], 1) + "–" + fmt(r[1], 1) : fmt(g.compressibility_mn_per_m3, 1); }; // the range a class stands for
+
 function fillClasses() {
   const keep = $("gclass").value;
   $("gclass").innerHTML = "<option value=''>" + esc(T("noClassOption")) + "</option>" + classes.map((g) => "<option value='" + esc(g.name) + "'" + (LANG !== "en" && !STR["gc_" + g.name] ? " lang='en'" : "") + ">" + // a name not in the table: the API's English
-    esc(gcName(g.name)) + " — " + fmt(g.allowable_kpa, 0) + " kPa, " + fmt(g.compressibility_mn_per_m3, 1) + " MN/m³</option>").join("");
+    esc(gcName(g.name)) + " — " + fmt(g.allowable_kpa, 0) + " kPa, " + classCp(g) + " MN/m³</option>").join("");
   $("gclass").value = keep;
 }
 

@@ -56,11 +56,21 @@ def test_advised_mats_admit_the_planned_load(bearing_governs) -> None:  # type: 
     q, a = bearing_governs
     planned = 0.9 * a.lift_off_only_max_load_kg
     advised = max_load(replace(q, planned_load_kg=planned))
+    assert advised.mat_area_load_kg == planned  # what the advice says the mats bear
     mats = tuple(math.ceil(m * 100) / 100 for m in advised.mat_area_needed_m2)
     assert max(mats) > 0.126  # larger than the bare 0.4 m pad
     with_mats = max_load(replace(q, config=q.config.with_(mat_area_m2=mats)))
     assert with_mats.max_load_kg >= planned
     assert max(with_mats.pad_pressure_kpa) <= 900.0
+
+
+def test_mats_for_a_plan_above_the_lift_off_answer_bear_that_answer(bearing_governs) -> None:  # type: ignore[no-untyped-def]
+    """Mats cannot raise the lift-off limit: for a plan above it the advice is sized for the
+    lift-off answer, and says so (mat_area_load_kg), never for the plan."""
+    q, a = bearing_governs
+    advised = max_load(replace(q, planned_load_kg=1.5 * a.lift_off_only_max_load_kg))
+    assert advised.mat_area_load_kg == advised.lift_off_only_max_load_kg
+    assert advised.mat_area_needed_m2 == a.mat_area_needed_m2
 
 
 def test_derived_allowable_and_no_load_on_weak_ground() -> None:

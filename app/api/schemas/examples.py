@@ -101,11 +101,14 @@ LOAD_CHART_EXAMPLES: dict[str, Example] = {
         },
     ),
     "job": Example(
-        summary="3 x 4 chart on soft clay (a background job, 202)",
+        summary="3 x 4 chart on soft clay known to 12-24 MN/m3 (a background job, 202)",
         value={
             "radii_m": [4.0, 6.0, 8.0, 10.0],
             "boom_lengths_m": [10.0, 14.0, 18.0],
-            "ground": {"ground_class": "soft clay"},
+            "ground": {
+                "compressibility_mn_per_m3": {"min": 12.0, "max": 24.0},
+                "ground_class": "soft clay",
+            },
             "operation": {"type": "slewing", "angle_deg": 180.0},
         },
     ),

@@ -4,11 +4,19 @@ from __future__ import annotations
 
 from typing import Annotated, Any
 
-from pydantic import ConfigDict, Discriminator, Field, Tag, model_validator
+from pydantic import (
+    ConfigDict,
+    Discriminator,
+    Field,
+    Tag,
+    ValidationInfo,
+    field_validator,
+    model_validator,
+)
 from pydantic_core import PydanticCustomError
 
 from app.api.schemas.fields import Bounded, Items, OneOf, StrictInput, described, shape_tag
-from app.services.catalogue import GROUND_CLASS_NAMES
+from app.services.catalogue import GROUND_CLASS_NAMES, class_within_validated_range
 from model import inputs as i
 from model.bounds import ALLOWABLE_KPA, COMPRESSIBILITY, MAT_AREA
 from model.ground import GROUND_CLASSES
@@ -88,6 +96,27 @@ class GroundIn(StrictInput):
     )
     mat_area_m2: MatAreaInput | None = described(i.MAT_AREA, None)
 
+    @field_validator("ground_class")
+    @classmethod
+    def _class_range_validated(cls, name: str | None, info: ValidationInfo) -> str | None:
+        """A class alone sets the compressibility to its whole range: that range must be one
+        the model was validated for (a compressibility given beside it takes its place)."""
+        given = info.data.get("compressibility_mn_per_m3", "failed")  # failed: its own error
+        if name is None or given is not None:
+            return name
+        g = GROUND_CLASSES[name]
+        if not class_within_validated_range(g):
+            c_min, c_max = g.compressibility_range_mn_per_m3
+            ok = ", ".join(n for n, c in GROUND_CLASSES.items() if class_within_validated_range(c))
+            raise PydanticCustomError(
+                "ground_class_range",
+                f"{name} stands for {c_min:g} to {c_max:g} MN/m3, beyond the validated range "
+                f"{COMPRESSIBILITY.span}: give compressibility_mn_per_m3 (a measured value or "
+                "range) beside the class",
+                {"allowed": f"alone: {ok}; any class with compressibility_mn_per_m3"},
+            )
+        return name
+
     @model_validator(mode="after")
     def _one_given(self) -> GroundIn:
         if self.compressibility_mn_per_m3 is None and self.ground_class is None:
@@ -115,19 +144,21 @@ class GroundIn(StrictInput):
         return (quad[0], quad[1], quad[2], quad[3])
 
     def per_support(self) -> list[float | RangeIn]:
-        """Four items, S0..S3: a number or a range each.
-
-        A class alone gives its point value. The class really stands for a range of soils;
-        when ``model/ground.py`` declares that range, return it here (as a ``RangeIn``).
-        """
+        """Four items, S0..S3: a number or a range each. A class alone stands for its range
+        at every support, as if that range had been given for all (model/ground.py)."""
         given = self.compressibility_mn_per_m3
         if given is None:
             assert self.ground_class is not None  # _one_given
-            return [GROUND_CLASSES[self.ground_class].compressibility_mn_per_m3] * 4
+            c_min, c_max = GROUND_CLASSES[self.ground_class].compressibility_range_mn_per_m3
+            return [RangeIn(min=c_min, max=c_max)] * 4
         return list(given) if isinstance(given, list) else [given] * 4
 
     def points(self) -> Quad:
-        """The configuration's compressibility: each range's midpoint (its nominal value)."""
+        """The configuration's compressibility (what /v1/simulate runs): each range's midpoint,
+        or a class's own estimate where the class alone sets it."""
+        if self.compressibility_mn_per_m3 is None:
+            assert self.ground_class is not None  # _one_given
+            return (GROUND_CLASSES[self.ground_class].compressibility_mn_per_m3,) * 4
         c = [
             (x.min + x.max) / 2 if isinstance(x, RangeIn) else float(x) for x in self.per_support()
         ]

@@ -153,9 +153,14 @@ class CraneDetail(CraneSummary):
 class GroundClassOut(BaseModel):
     name: str = Field(description="Class name (the `ground.ground_class` field).")
     allowable_kpa: float = Field(description="Allowable bearing pressure, kPa.")
-    compressibility_mn_per_m3: float = Field(description="Estimated c_p, MN/m3.")
+    compressibility_mn_per_m3: float = Field(description="Estimated c_p, MN/m3 (nominal).")
+    compressibility_range_mn_per_m3: tuple[float, float] = Field(
+        description="The range the class stands for, MN/m3 (min, max: the estimate / 2 to x 2): "
+        "a max-load answer with the class alone is the minimum over it at every support."
+    )
     within_validated_range: bool = Field(
-        description="Whether the compressibility is inside the model's validated range."
+        description="Whether that whole range is inside the model's validated range; if not, "
+        "the class alone is refused and needs a measured compressibility beside it."
     )
     source: str = Field(description="Where the values come from.")
 
