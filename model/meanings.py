@@ -74,9 +74,14 @@ MAX_LOAD: dict[str, str] = {
         "otherwise)."
     ),
     "mat_area_needed_m2": (
-        f"Mat area per support, m2, {PER_SUPPORT}, that keeps the peak pressure at the "
-        "allowable at the lift-off answer (when ground bearing governs) or at this answer. "
-        "Mats stiffen the ground: re-run with ground.mat_area_m2."
+        f"Mat area per support, m2, {PER_SUPPORT}, when ground bearing governs: it keeps the "
+        "peak pressure at the allowable at mat_area_load_kg. Mats stiffen the ground: re-run "
+        "with ground.mat_area_m2."
+    ),
+    "mat_area_load_kg": (
+        "The load the mats of mat_area_needed_m2 bear, kg: the planned load, or the lift-off "
+        "answer (lift_off_only_max_load_kg) when the plan is above it or none was given; mats "
+        "cannot raise the lift-off limit (null when ground bearing does not govern)."
     ),
     "governing_case": "The envelope case that gives the answer (null: none).",
     "nominal_max_load_kg": (

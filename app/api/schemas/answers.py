@@ -170,11 +170,7 @@ class MaxLoadOut(Answer):
     allowable_pressure_kpa: list[float] = Field(default_factory=list)
     lift_off_only_max_load_kg: Finite = None
     mat_area_needed_m2: list[float] = Field(default_factory=list)
-    mat_area_load_kg: Finite = Field(
-        default=None,
-        description="The load the mats of mat_area_needed_m2 bear, kg: the planned load, or "
-        "lift_off_only_max_load_kg when the plan is above it or none was given.",
-    )
+    mat_area_load_kg: Finite = None
     warnings: list[str]
     upper_end_reason: str | None
     probes: Annotated[list[Probe], BeforeValidator(_probes)]

@@ -60,15 +60,21 @@ CompressibilityInput = Annotated[
 ]
 
 
+# The classes that may stand alone: their whole range lies inside the validated range.
+ALONE = [n for n, g in GROUND_CLASSES.items() if class_within_validated_range(g)]
+
+
 def _one_required(schema: dict[str, Any]) -> None:
-    """The OpenAPI rule the validator enforces: a compressibility or a class, given and not
-    null (the other may be null, as every optional field)."""
+    """The OpenAPI rule the validators enforce: a compressibility, given and not null, or a
+    class that may stand alone (the other may be null, as every optional field)."""
     either = []
     for name in ("compressibility_mn_per_m3", "ground_class"):
         prop = schema["properties"][name]
         prop.pop("default", None)
         kept = [b for b in prop.get("anyOf", [prop]) if b != {"type": "null"}]
         given = kept[0] if len(kept) == 1 else {"anyOf": kept}
+        if name == "ground_class":
+            given = {**given, "enum": ALONE}
         either.append({"required": [name], "properties": {name: given}})
     schema["anyOf"] = either
 
@@ -88,8 +94,10 @@ class GroundIn(StrictInput):
     compressibility_mn_per_m3: CompressibilityInput | None = described(i.COMPRESSIBILITY, None)
     ground_class: Annotated[str, OneOf(GROUND_CLASS_NAMES, "ground class")] | None = Field(
         default=None,
-        description="Named ground class (GET /v1/ground-classes): sets the compressibility "
-        "(unless given) and the allowable bearing pressure (kPa) for the pad-pressure warnings.",
+        description="Named ground class (GET /v1/ground-classes): sets the allowable bearing "
+        "pressure (kPa) and, unless compressibility_mn_per_m3 is given, the compressibility: "
+        "the class's range (its estimate / 2 to x 2) at every support, the answer being the "
+        "minimum over it. A class whose range leaves the validated range may not stand alone.",
     )
     allowable_bearing_kpa: Annotated[float, Bounded.of(ALLOWABLE_KPA)] | None = described(
         i.ALLOWABLE, None
@@ -107,7 +115,7 @@ class GroundIn(StrictInput):
         g = GROUND_CLASSES[name]
         if not class_within_validated_range(g):
             c_min, c_max = g.compressibility_range_mn_per_m3
-            ok = ", ".join(n for n, c in GROUND_CLASSES.items() if class_within_validated_range(c))
+            ok = ", ".join(ALONE)
             raise PydanticCustomError(
                 "ground_class_range",
                 f"{name} stands for {c_min:g} to {c_max:g} MN/m3, beyond the validated range "
