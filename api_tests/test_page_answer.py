@@ -49,6 +49,9 @@ def test_lift_off_answer_in_plain_words_with_one_number(tab: Tab) -> None:
     assert body["ground"] == {"ground_class": "stiff clay", "mat_area_m2": 1.0}  # the default
     answer = response.value.json()
     assert answer["limit"] == "lift-off"
+    # the class stands for its range, shown with its ends as they are (11.75, not 11.8)
+    assert "stiff clay (allowable 196 kPa), 11.75–47 MN/m³" in text(page, "#out")
+    assert "stiff clay — 196 kPa, 11.75–47 MN/m³" in text(page, "#gclass")
     n = int(answer["governing_support"][1])
     position = answer["governing_support_position"]
     assert text(page, "#gov") == f"Limited by outrigger lift-off at the {position} pad (S{n})"

@@ -50,7 +50,7 @@ function opWords(o) { // "slewing 120° anticlockwise at 0.07 rad/s"
 
 function caseWords(c) { // the uncertainty case from its ground and parameters (its label is the core's English)
   const cp = c.compressibility_mn_per_m3 || [], p = c.parameters || {}, k = "chassis_torsion_stiffness_n_m_per_rad", tw = "levelling_twist_rad";
-  const parts = [cp.length && cp.every((x) => x === cp[0]) ? T("caseGround", { c: fmt(cp[0], 1) }) : T("casePads", { c: cp.map((x) => fmt(x, 1)).join(" / ") })];
+  const parts = [cp.length && cp.every((x) => x === cp[0]) ? T("caseGround", { c: fmt(cp[0], 2) }) : T("casePads", { c: cp.map((x) => fmt(x, 2)).join(" / ") })];
   if (c.emergency_stop_s != null) parts.push(T("caseStop", { s: fmt(c.emergency_stop_s, 1) }));
   if (!Object.keys(p).length) return parts.concat(T("caseNominal")).join("; ");
   if (k in p) parts.push(T("caseTorsion", { k: fmt(p[k] / 1e6, 1), tw: (p[tw] > 0 ? "+" : "") + fmt((p[tw] || 0) * 1000, 1) }));
@@ -60,7 +60,7 @@ function caseWords(c) { // the uncertainty case from its ground and parameters (
 }
 
 function groundWords(g, sup) {
-  const one = (x) => x && typeof x === "object" ? (x.min === x.max ? fmt(x.min, 1) : fmt(x.min, 1) + "–" + fmt(x.max, 1)) : fmt(x, 1); // a number or a range
+  const one = (x) => x && typeof x === "object" ? (x.min === x.max ? fmt(x.min, 2) : fmt(x.min, 2) + "–" + fmt(x.max, 2)) : fmt(x, 2); // a number or a range
   const c = g.compressibility_mn_per_m3, all = [].concat(c ?? []).map(one), cs = all.length && all.every((x) => x === all[0]) ? all[0] : all.join(" / ");
   const m = [].concat(g.mat_area_m2 ?? []), side = (x) => fmt(Math.sqrt(x), 2) + " m";
   const mats = sup === "tyres" ? "" : !m.length ? ", " + T("barePads") : m.every((x) => x === m[0])

@@ -69,7 +69,7 @@ function setUnit(kg) {
   if (chart) showChart();
 }
 
-const classCp = (g) => { const r = g.compressibility_range_mn_per_m3; return Array.isArray(r) ? fmt(r[0], 1) + "–" + fmt(r[1], 1) : fmt(g.compressibility_mn_per_m3, 1); }; // the range a class stands for
+const classCp = (g) => { const r = g.compressibility_range_mn_per_m3; return Array.isArray(r) ? fmt(r[0], 2) + "–" + fmt(r[1], 2) : fmt(g.compressibility_mn_per_m3, 1); }; // the range a class stands for, its ends unrounded (11.75, not 11.8)
 
 function fillClasses() {
   const keep = $("gclass").value;
