@@ -19,6 +19,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from model.validated_range import COMPRESSIBILITY_MN_PER_M3
+
 # A class's compressibility range: its estimate / 2 to x 2 (see the module text).
 CLASS_RANGE_FACTOR = 2.0
 
@@ -35,6 +37,14 @@ class GroundClass:
         """The range the class stands for, MN/m^3 (min, max)."""
         k = self.compressibility_mn_per_m3
         return (k / CLASS_RANGE_FACTOR, k * CLASS_RANGE_FACTOR)
+
+    @property
+    def may_stand_alone(self) -> bool:
+        """Whether the whole range lies inside the validated range, so the class alone may set
+        the compressibility."""
+        lo, hi = COMPRESSIBILITY_MN_PER_M3
+        c_min, c_max = self.compressibility_range_mn_per_m3
+        return lo <= c_min and c_max <= hi
 
 
 # Bowles: k_s ~ 40 x SF x q_a with SF = 3 (k_s in kN/m^3, q_a in kPa).

@@ -7,9 +7,8 @@ from __future__ import annotations
 from typing import Any
 
 from model.crane import DEFAULT_CRANE_ID, CraneParameters, catalogue, get_crane
-from model.ground import GROUND_CLASSES, GroundClass
+from model.ground import GROUND_CLASSES
 from model.layout import COORDINATES, INPUTS_SHA256, SUPPORT_NAMES
-from model.validated_range import COMPRESSIBILITY_MN_PER_M3
 from model.variants import VARIANTS
 from model.version import CODE_VERSION
 from model.version import versions as model_versions
@@ -50,13 +49,6 @@ def model_identity() -> dict[str, Any]:
     }
 
 
-def class_within_validated_range(g: GroundClass) -> bool:
-    """Whether the class's whole compressibility range is inside the model's validated range."""
-    lo, hi = COMPRESSIBILITY_MN_PER_M3
-    c_min, c_max = g.compressibility_range_mn_per_m3
-    return lo <= c_min and c_max <= hi
-
-
 def ground_classes() -> list[dict[str, Any]]:
     return [
         {
@@ -64,7 +56,7 @@ def ground_classes() -> list[dict[str, Any]]:
             "allowable_kpa": g.allowable_kpa,
             "compressibility_mn_per_m3": g.compressibility_mn_per_m3,
             "compressibility_range_mn_per_m3": list(g.compressibility_range_mn_per_m3),
-            "within_validated_range": class_within_validated_range(g),
+            "within_validated_range": g.may_stand_alone,
             "source": g.source,
         }
         for g in GROUND_CLASSES.values()

@@ -16,7 +16,7 @@ from pydantic import (
 from pydantic_core import PydanticCustomError
 
 from app.api.schemas.fields import Bounded, Items, OneOf, StrictInput, described, shape_tag
-from app.services.catalogue import GROUND_CLASS_NAMES, class_within_validated_range
+from app.services.catalogue import GROUND_CLASS_NAMES
 from model import inputs as i
 from model.bounds import ALLOWABLE_KPA, COMPRESSIBILITY, MAT_AREA
 from model.ground import GROUND_CLASSES
@@ -61,7 +61,7 @@ CompressibilityInput = Annotated[
 
 
 # The classes that may stand alone: their whole range lies inside the validated range.
-ALONE = [n for n, g in GROUND_CLASSES.items() if class_within_validated_range(g)]
+ALONE = [n for n, g in GROUND_CLASSES.items() if g.may_stand_alone]
 
 
 def _one_required(schema: dict[str, Any]) -> None:
@@ -113,7 +113,7 @@ class GroundIn(StrictInput):
         if name is None or given is not None:
             return name
         g = GROUND_CLASSES[name]
-        if not class_within_validated_range(g):
+        if not g.may_stand_alone:
             c_min, c_max = g.compressibility_range_mn_per_m3
             ok = ", ".join(ALONE)
             raise PydanticCustomError(
