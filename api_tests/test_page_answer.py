@@ -61,6 +61,13 @@ def test_lift_off_answer_in_plain_words_with_one_number(tab: Tab) -> None:
     page.click("#evidence summary")
     evidence = text(page, "#evidence")
     assert f"{big} kept every pad on the ground" in evidence
+    # over a box most simulations are its cases at the answer, not other loads: said so
+    n_cases = len(answer["cases"])
+    said = (
+        f"simulated {answer['simulations']} times: different loads, and the permitted load at "
+        f"each of the {n_cases} uncertainty cases"
+    )
+    assert n_cases > 1 and said in evidence, evidence
     # the load that lifted is rounded up: never shown as the same number as the load that held
     upper_t = math.ceil(answer["bracket_kg"][1] / 10) / 100
     assert f"{upper_t:.2f} t lifted the {position} pad (S{n}) off" in evidence
