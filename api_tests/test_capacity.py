@@ -14,6 +14,7 @@ import httpx
 import pytest
 
 from api_tests.test_validation import assert_invalid_input
+from model.motion_band import CHECKED
 
 ROCK_50 = {"compressibility_mn_per_m3": 50, "ground_class": "hard rock"}
 MIXED = {"compressibility_mn_per_m3": [30, 80, 80, 80], "ground_class": "hard rock"}
@@ -75,12 +76,16 @@ def test_motion_capacity_never_above_a_direct_max_load(
     assert {"asked", "static minimum", "slew ends at the static minimum"} <= sources | {
         "asked; static minimum"
     }
-    # every sample is max-load's own answer there; between samples the reading is not above it
+    # every sample is max-load's own answer there; between samples every reading was simulated
+    # at every case, so it stays below any load a direct search saw break a limit
     between = [a for a in band if a not in sampled]
-    for angle in [round(minimum, 3), 90.0, *between[1::9]]:
+    assert {band[a]["source"] for a in between} == {CHECKED}
+    for angle in [round(minimum, 3), 90.0, *between[1::4]]:
         mine = sampled[angle]["max_load_kg"] if angle in sampled else band[angle]["max_load_kg"]
-        theirs = direct(client, SLEW, angle)["max_load_kg"]
-        assert mine <= theirs + tolerance(theirs), (angle, mine, theirs)
+        theirs = direct(client, SLEW, angle)
+        assert mine <= theirs["max_load_kg"] + tolerance(theirs["max_load_kg"]), (angle, mine)
+        failed_kg = theirs["bracket_kg"][1]
+        assert failed_kg is None or mine < failed_kg, (angle, mine, theirs["bracket_kg"])
     for angle, m in sampled.items():  # the band passes through the samples
         if angle in band:
             assert band[angle]["max_load_kg"] == m["max_load_kg"]

@@ -29,6 +29,7 @@ from api_tests.test_page_harness import (
     ring_colours,
     text,
 )
+from model.motion_band import CHECKED
 
 browser = test_page_harness.browser  # its fixtures: one chromium per module, a phone tab
 tab = test_page_harness.tab
@@ -59,7 +60,13 @@ def test_capacity_band_envelope_and_evidence_plot(
         words = text(page, "#around")
         low_t = math.floor(lowest["max_load_kg"] / 10) / 100
         assert f"Planned motion: lowest {low_t:.2f} t" in words
-        assert "over the rear" in words and "front" in words and "Static hold: lowest" in words
+        assert "over the rear" in words and "front" in words
+        assert "Static lift-off (dashed; no motion, a limit, not a permitted load): lowest" in words
+        # every corner of the band was simulated, and the note says how
+        assert {p["source"] for p in band} <= {"sample", CHECKED}
+        searches = len(around["motion"])
+        note = f"simulated at every corner of the blue band ({len(band)} points: {searches} "
+        assert note in text(page, "#view")
         gov = int(answer["governing_support"][1])
         assert ring_colours(page)[gov] == "#b00020"
         # the envelope beside the answer, and in the evidence
@@ -134,7 +141,7 @@ def test_printed_lift_plan_is_one_page_with_every_limit(browser: Browser, server
             "Static tipping", t_(limits["tipping_kg"]),
             "ASME B30.5", t_(limits["rated_asme_kg"]), "Crane capacity", "16.00 t",
             "Nominal parameters", answer["governing_case"]["label"][:20],
-            "Capacity around the crane", "Static hold: lowest",
+            "Capacity around the crane", "Static lift-off (dashed; no motion",
             t_(around["static_minimum"]["max_load_kg"]),
             "kept every pad on the ground", answer["versions"]["parameter_set_version"],
         ]  # fmt: skip

@@ -56,13 +56,10 @@ def _tolerance(q: LiftQuery, load: float) -> float:
     return max(TOLERANCE_KG, TOLERANCE_FRACTION * load)
 
 
-def search_case(q: LiftQuery, start_kg: float | None = None) -> MaxLoadAnswer:
-    """The maximum permitted load (kg) at this query's point values, with its evidence.
-
-    start_kg: where to probe first (e.g. a neighbouring case's answer scaled by the static
-    limits); only where the search starts, never evidence."""
-    started = time.perf_counter()
-    solve_for_radius(q.config, q.radius_m, q.boom_length_m)  # geometry errors first, clearly
+def static_cap(q: LiftQuery) -> tuple[float, str, StaticLimits, StaticSweep]:
+    """The highest load the search may answer before any simulation (kg, on the 0.1 kg grid,
+    rounded down), what sets it ('capacity', 'structure' or 'hoisting-factor'), and the static
+    limits and sweep it came from."""
     limits, sw = static_limits_of(q)
     cap, cap_limit = limits.capacity_kg, "capacity"
     if limits.structural_kg < cap:
@@ -72,7 +69,17 @@ def search_case(q: LiftQuery, start_kg: float | None = None) -> MaxLoadAnswer:
     # EN 13001-2 is the floor for a lift off the ground: at most static lift-off / phi_2
     if off_ground and phi_2 is not None and limits.lift_off_kg / phi_2 < cap:
         cap, cap_limit = limits.lift_off_kg / phi_2, "hoisting-factor"
-    cap = math.floor(cap * 10.0) / 10.0
+    return math.floor(cap * 10.0) / 10.0, cap_limit, limits, sw
+
+
+def search_case(q: LiftQuery, start_kg: float | None = None) -> MaxLoadAnswer:
+    """The maximum permitted load (kg) at this query's point values, with its evidence.
+
+    start_kg: where to probe first (e.g. a neighbouring case's answer scaled by the static
+    limits); only where the search starts, never evidence."""
+    started = time.perf_counter()
+    solve_for_radius(q.config, q.radius_m, q.boom_length_m)  # geometry errors first, clearly
+    cap, cap_limit, limits, sw = static_cap(q)
     probes: list[Probe] = []
 
     def run(*asked: tuple[float, bool]) -> list[Probe]:
@@ -185,4 +192,4 @@ def _bracket(probes: list[Probe]) -> tuple[Probe | None, Probe | None]:
     return lower, upper
 
 
-__all__ = ["Probe", "probe", "search_case"]
+__all__ = ["Probe", "probe", "search_case", "static_cap"]

@@ -1,16 +1,17 @@
 """Capacity around the crane: the permitted load as a function of the slew position, 0-360 deg.
 
-Two curves, each read on the safe side between its samples (docs/capacity_around.md):
+Two curves (docs/capacity_around.md):
 
-- Static hold (no motion): model/static_hold.py (exact static solves every few degrees plus
-  every trough, the minimum over the uncertainty box; the lower neighbour is a safe reading).
+- Static lift-off (no motion; a limit to compare with, not a permitted load):
+  model/static_hold.py (exact static solves every few degrees plus every trough, the minimum
+  over the uncertainty box; the lower neighbour is a safe reading between samples).
 - Planned motion: model.search.max_load with the motion starting at each sampled angle (for a
   slewing operation the angle is where the slew starts; the motion then passes
   [start, start + travel]); samples every ``motion_step_deg`` plus the angle asked, the static
-  minimum and, for a slew, the start whose slew ends at the static minimum. Between samples the
-  reading is the lower of the lower neighbour and the static hold capacity along the path times
-  the lower of the neighbours' dynamic ratios (answer / static along its path): troughs of the
-  static curve between dynamic samples are followed, not skipped.
+  minimum and, for a slew, the start whose slew ends at the static minimum. At the static
+  angles between samples an estimate (model/motion_band.py) is shown only once simulated at
+  every case of the uncertainty box and kept within every limit; one that breaks a limit is
+  replaced by a search there. Every point of the band was simulated.
 
 Reuse between angles: one static scan serves every angle (the troughs, where to put dynamic
 samples, the shape between them). Each dynamic sample is its own search (with the envelope as
@@ -19,7 +20,9 @@ paths (a start only, never evidence). The searches of a round run at once, their
 sharing the compiled integrator's lanes (a batch pool, model/parallel.py); a sample's start
 depends on the first round only, never on timing or threads.
 The first searches (the static minimum, the angle asked and the 90 deg grid) run first; their cost
-sets the dynamic step (30, 45, 60, 90 deg) that stays within the time budget, else refused.
+sets the dynamic step (30, 45, 60, 90 deg) that stays within the time budget with the estimates
+simulated, else without them (the band is then the samples alone, and a warning says so), else
+the request is refused.
 """
 
 from __future__ import annotations
@@ -31,14 +34,16 @@ import numpy as np
 
 from model.capacity_types import AngleLoad, CapacityAround, MotionSample
 from model.errors import InputRangeError
+from model.motion_band import ESTIMATE, checked_band, estimated_band
 from model.native_job import LANES, run_jobs_now
 from model.operations import Slewing
 from model.parallel import BatchPool, model_threads
-from model.search import max_load
+from model.search import box_of, kept_at_every_case, max_load
 from model.static_hold import STATIC_STEP_DEG, norm_deg, static_along_path, static_hold
 from model.static_limits import capacity_kg
 from model.types import LiftQuery, MaxLoadAnswer
 
+REPLACED = "a reading between samples that broke a limit when simulated"
 MOTION_STEPS_DEG = (30.0, 45.0, 60.0, 90.0)  # dynamic samples: the finest that fits the budget
 SAME_ANGLE_DEG = 0.5
 
@@ -96,34 +101,6 @@ def _is_new(angle: float, taken: list[float]) -> bool:
     return all(abs((angle - t + 180.0) % 360.0 - 180.0) >= SAME_ANGLE_DEG for t in taken)
 
 
-def motion_band(
-    curve: list[AngleLoad], motion: list[MotionSample], travel: float
-) -> list[AngleLoad]:
-    """The planned motion's safe reading at every static sample angle (see the module text)."""
-    pts = sorted(motion, key=lambda m: m.slew_start_deg)
-    out = []
-    for s in curve:
-        exact = [m for m in pts if abs(m.slew_start_deg - s.slew_deg) < 1e-9]
-        if exact:
-            m = exact[0]
-            out.append(AngleLoad(s.slew_deg, m.max_load_kg, m.limit, m.governing_support, "sample"))
-            continue
-        after = next((i for i, m in enumerate(pts) if m.slew_start_deg > s.slew_deg), 0)
-        a, b = pts[after - 1], pts[after]
-        low = a if a.max_load_kg <= b.max_load_kg else b
-
-        def ratio(m: MotionSample) -> float:
-            return m.max_load_kg / m.static_along_path_kg if m.static_along_path_kg > 0 else 0.0
-
-        shaped = min(ratio(a), ratio(b)) * static_along_path(curve, s.slew_deg, travel)
-        value = min(low.max_load_kg, shaped)
-        limit = low.limit if value >= low.max_load_kg else "lift-off"
-        out.append(
-            AngleLoad(s.slew_deg, value, limit, low.governing_support, "read between samples")
-        )
-    return out
-
-
 def _over_budget(q: LiftQuery, searches: int, per_s: float, budget_s: float) -> InputRangeError:
     field_name, advice = (
         ("envelope", "ask with envelope false, a point ground or a shorter motion")
@@ -137,6 +114,11 @@ def _over_budget(q: LiftQuery, searches: int, per_s: float, budget_s: float) -> 
         f"capacity around the crane needs {searches} searches of about {per_s:.1f} s each "
         f"(the coarsest resolution, {MOTION_STEPS_DEG[-1]:g} deg): over the time limit; {advice}",
     )
+
+
+def _estimates_left(curve: list[AngleLoad], sampled: list[float]) -> int:
+    """How many static angles no motion sample covers: the band's estimates to simulate."""
+    return sum(1 for s in curve if all(abs(s.slew_deg - a) >= 1e-9 for a in sampled))
 
 
 def capacity_around(
@@ -164,21 +146,30 @@ def capacity_around(
     runs = pool.map(lambda a: _sample(q, a[0], a[1], curve, travel, []), opening)
     motion = [sample for sample, _ in runs]
     versions = runs[0][1]
-    # what one search costs when its simulations share the lanes with the others'
+    # what one search and one simulation cost when they share the lanes with the others'
     per_s = (time.perf_counter() - started) / len(motion)
+    per_simulation_s = per_s * len(motion) / max(1, sum(m.simulations for m in motion))
+    box_size = len(box_of(q))  # simulations that check one estimate between samples
     rest_first = first[2:]
     warnings: list[str] = []
     steps = [s for s in MOTION_STEPS_DEG if s >= motion_step_deg]
-    chosen = None
-    for step in steps:
-        taken = [m.slew_start_deg for m in motion] + [a for a, _ in rest_first]
-        todo = len(rest_first) + sum(1 for g in _grid(step) if _is_new(g, taken))
-        if budget_s is None or time.perf_counter() - started + 1.2 * per_s * todo <= budget_s:
-            chosen = step
+    plan: tuple[float, bool] | None = None
+    for check in (True, False):  # any step with the estimates simulated, else samples only
+        for step in steps:
+            taken = [m.slew_start_deg for m in motion] + [a for a, _ in rest_first]
+            new = [g for g in _grid(step) if _is_new(g, taken)]
+            cost_s = per_s * (len(rest_first) + len(new))
+            if check:  # a check's static caps cost about 0.4 of its simulation (measured)
+                cost_s += 1.4 * per_simulation_s * box_size * _estimates_left(curve, taken + new)
+            if budget_s is None or time.perf_counter() - started + 1.2 * cost_s <= budget_s:
+                plan = (step, check)
+                break
+        if plan:
             break
-    if chosen is None:
+    if plan is None:
         assert budget_s is not None
         raise _over_budget(q, len(_grid(steps[-1])) + len(first), per_s, budget_s)
+    chosen, check = plan
     if chosen != motion_step_deg:
         warnings.append(
             f"the planned motion was sampled every {chosen:g} deg, not {motion_step_deg:g}: "
@@ -191,25 +182,63 @@ def capacity_around(
 
     first_done = list(motion)
 
+    def out_of_time() -> bool:
+        return budget_s is not None and time.perf_counter() - started > budget_s
+
     def later(sample: tuple[float, str]) -> MotionSample:
         """A sample after the first round: it starts from the nearest first-round answer."""
-        if budget_s is not None and time.perf_counter() - started > budget_s:
-            raise _over_budget(q, len(todo_list) + len(opening), per_s, budget_s)
+        if out_of_time():
+            raise _over_budget(q, len(todo_list) + len(opening), per_s, budget_s or 0.0)
         return _sample(q, sample[0], sample[1], curve, travel, first_done)[0]
 
     motion.extend(pool.map(later, todo_list))
+    band = estimated_band(curve, motion, travel)
+    # every estimate simulated at every case of its box, all in one batch per model thread
+    pending = [a for a in band if a.source == ESTIMATE] if check else []
+    late = bool(pending) and out_of_time()
+    estimates = [] if late else pending
+    verdicts = kept_at_every_case(
+        [(replace(q, slew_start_deg=a.slew_deg), a.max_load_kg) for a in estimates]
+    )
+    kept = {a.slew_deg: ok for a, (ok, _) in zip(estimates, verdicts, strict=True)}
+
+    def searched(a: AngleLoad) -> MotionSample | None:  # an estimate that broke a limit
+        if out_of_time():
+            return None
+        return _sample(q, a.slew_deg, REPLACED, curve, travel, first_done)[0]
+
+    failed = [a for a in estimates if kept.get(a.slew_deg) is False]
+    replaced = [m for m in pool.map(searched, failed) if m is not None]
+    motion.extend(replaced)
     motion.sort(key=lambda m: m.slew_start_deg)
+    shown = checked_band(band, kept, motion)
+    if not check:
+        warnings.append(
+            "between the motion samples the planned motion was not simulated (that would not "
+            "fit the time limit): the band joins the samples only; ask /v1/max-load for a "
+            "start angle between them"
+        )
+    elif late:
+        warnings.append(
+            f"the {len(pending)} readings between the motion samples are left out: no time was "
+            "left to simulate them"
+        )
+    if len(replaced) < len(failed):
+        warnings.append(
+            f"{len(failed) - len(replaced)} readings between the motion samples broke a limit "
+            "when simulated and are left out: no time was left to search them"
+        )
     return CapacityAround(
         static_hold=curve,
         static_minimum=minimum,
         motion=motion,
-        motion_band=motion_band(curve, motion, travel),
+        motion_band=shown,
         angle_is_slew_start=bool(travel),
         slew_travel_deg=travel,
         static_step_deg=STATIC_STEP_DEG,
         motion_step_deg=chosen,
         capacity_kg=capacity_kg(q.config),
-        simulations=sum(m.simulations for m in motion),
+        simulations=sum(m.simulations for m in motion) + sum(n for _, n in verdicts),
         elapsed_s=time.perf_counter() - started,
         versions=versions,
         warnings=warnings,

@@ -145,16 +145,28 @@ CASE: dict[str, str] = {
 # AngleLoad
 ANGLE_LOAD: dict[str, str] = {
     "slew_deg": "Slew position, deg (0 rear, 90 right, 180 front).",
-    "max_load_kg": "Permitted load there, kg.",
+    "max_load_kg": (
+        "kg. In static_hold: the static lift-off load (no motion, no dynamic allowance), a "
+        "limit to compare with, not a permitted load. In motion_band: the permitted load for "
+        "the planned motion, simulated at this start angle."
+    ),
     "limit": "What limits it ('lift-off', 'capacity', 'unstable', ...).",
     "governing_support": "The support that governs (null: none).",
-    "source": "'sample', 'trough (refined)' or 'read between samples'.",
+    "source": (
+        "static_hold: 'sample' or 'trough (refined)'. motion_band: 'sample' (a max-load "
+        "search there) or 'reading between samples, simulated at every case' (an estimate "
+        "from the neighbouring samples, simulated at every case of the uncertainty box and "
+        "kept within every limit)."
+    ),
 }
 
 # MotionSample
 MOTION_SAMPLE: dict[str, str] = {
     "slew_start_deg": "Where the motion starts, deg.",
-    "source": "Why sampled: 'grid', 'asked', 'static minimum', 'slew ends at the static minimum'.",
+    "source": (
+        "Why sampled: 'grid', 'asked', 'static minimum', 'slew ends at the static minimum', or "
+        "'a reading between samples that broke a limit when simulated'."
+    ),
     "max_load_kg": "max-load's answer with the motion starting here, kg.",
     "limit": "What limits it (as in /v1/max-load).",
     "governing_support": "The support that governs.",
@@ -169,16 +181,19 @@ MOTION_SAMPLE: dict[str, str] = {
 # CapacityAround
 CAPACITY_AROUND: dict[str, str] = {
     "static_hold": (
-        "Static hold (no motion), every static_step_deg plus its troughs. Between two samples"
-        " read the LOWER neighbour (static hold: every trough is a sample, so the curve is "
-        "monotone between samples); motion_band gives the motion's safe reading."
+        "The static lift-off load (no motion; a limit, not a permitted load) every "
+        "static_step_deg plus its troughs. Between two samples read the LOWER neighbour "
+        "(every trough is a sample, so the curve is monotone between samples)."
     ),
-    "static_minimum": "The static hold's minimum over 360 deg.",
+    "static_minimum": "The static lift-off load's minimum over 360 deg.",
     "motion": "The planned motion: one max-load search per sampled start angle.",
     "motion_band": (
-        "The planned motion read safely at every static_hold angle: a sample, or the lower of"
-        " the lower neighbour and the static capacity along the path times the neighbours' "
-        "lower dynamic ratio."
+        "The permitted load for the planned motion at every static_hold angle, each one "
+        "simulated: a sample, or a reading between samples (the lower of the lower neighbour "
+        "and the static capacity along the path times the neighbours' lower dynamic ratio) "
+        "simulated at every case of the uncertainty box and kept within every limit. A "
+        "reading that broke a limit is replaced by a search there; one that could not be "
+        "simulated in time is left out (warnings). Between two entries nothing was simulated."
     ),
     "angle_is_slew_start": (
         "True (a slewing operation): the motion curve's angle is where it starts."
@@ -187,8 +202,8 @@ CAPACITY_AROUND: dict[str, str] = {
     "static_step_deg": "Step of the static samples, deg.",
     "motion_step_deg": "Step of the motion samples used, deg.",
     "capacity_kg": "Structural capacity, kg.",
-    "simulations": "Simulations run in all.",
+    "simulations": "Simulations run in all (searches and the readings' checks).",
     "elapsed_s": "Computation time, s.",
     "versions": "What the answer was computed with.",
-    "warnings": "E.g. the motion step was coarsened.",
+    "warnings": "E.g. the motion step was coarsened, or readings were left out.",
 }

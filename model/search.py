@@ -18,12 +18,13 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Sequence
 from dataclasses import replace
 from functools import partial
 
 import numpy as np
 
-from model.bracket import Probe, probe, search_case
+from model.bracket import Probe, probe, search_case, static_cap
 from model.emergency import stop_candidates_s
 from model.envelope import case_query, cases, nominal_case, worst_stop_asked
 from model.errors import IntegrationError
@@ -43,7 +44,7 @@ def max_load(
     with_nominal: also search the nominal parameter set for comparison (nominal_max_load_kg;
     None without it)."""
     started = time.perf_counter()
-    box = _with_stop_moments(q, cases(q))  # geometry errors surface here, or in search_case
+    box = box_of(q)  # geometry errors surface here, or in search_case
     queries = [case_query(q, c) for c in box]
     early_nominal = None
     if with_nominal and q.envelope and len({c.compressibility_mn_per_m3 for c in box}) == 1:
@@ -79,18 +80,44 @@ def max_load(
     return _with_envelope(best, governing, nominal, table, simulations, started)
 
 
-def _checks(queries: list[LiftQuery], load_kg: float, todo: list[int]) -> list[Probe]:
-    """The load simulated at each case of todo (stopping at a lift-off): one batch of the
-    compiled integrator per thread (model/native_job.py), the same probes as one by one."""
-    if not todo:
+def box_of(q: LiftQuery) -> list[EnvelopeCase]:
+    """The cases the answer is the minimum over: the uncertainty box (model/envelope.py), with
+    an emergency stop asked at the worst moment as one case per candidate moment."""
+    return _with_stop_moments(q, cases(q))
+
+
+def kept_at_every_case(asked: Sequence[tuple[LiftQuery, float]]) -> list[tuple[bool, int]]:
+    """For each (query, load_kg): whether the load stays within every limit at every case of
+    the query's box: at or under each case's static cap (capacity, strength, the EN 13001
+    hoisting floor) and, simulated, with every support down and every pad within its bearing
+    through the motion and any hold after it (the same judgement as the search's probes). A
+    check, not a search: a False says only that some case breaks a limit there. Every
+    simulation of every item runs in one batch per model thread (lanes kept full). Returns
+    (kept, simulations run) per item."""
+    boxes = [[case_query(q, c) for c in box_of(q)] for q, _ in asked]
+    flat = [(cq, kg) for cqs, (_, kg) in zip(boxes, asked, strict=True) for cq in cqs]
+    caps = iter(map_in_threads(lambda item: static_cap(item[0])[0], flat))
+    under = [all(kg <= next(caps) for _ in cqs) for cqs, (_, kg) in zip(boxes, asked, strict=True)]
+    todo = [
+        (cq, kg) for ok, cqs, (_, kg) in zip(under, boxes, asked, strict=True) if ok for cq in cqs
+    ]
+    probes = iter(_checks(todo))
+    out = []
+    for ok, cqs in zip(under, boxes, strict=True):
+        kept = [next(probes).permitted for _ in cqs] if ok else [False]
+        out.append((all(kept), len(cqs) if ok else 0))
+    return out
+
+
+def _checks(items: list[tuple[LiftQuery, float]]) -> list[Probe]:
+    """Each (query, load) simulated (stopping at a lift-off): one batch of the compiled
+    integrator per thread (model/native_job.py), the same probes as one by one."""
+    if not items:
         return []
-    threads = min(model_threads(), len(todo))
-    share = -(-len(todo) // threads)
-    parts = [todo[i : i + share] for i in range(0, len(todo), share)]
-    done = map_in_threads(
-        lambda part: probe_many([(queries[k], load_kg) for k in part], stop_at_liftoff=True),
-        parts,
-    )
+    threads = min(model_threads(), len(items))
+    share = -(-len(items) // threads)
+    parts = [items[i : i + share] for i in range(0, len(items), share)]
+    done = map_in_threads(lambda part: probe_many(part, stop_at_liftoff=True), parts)
     return [p for part in done for p in part]
 
 
@@ -127,7 +154,7 @@ def _cover_box(
             return best, best_k, simulations, [done[k] for k in range(len(box))]
         answer_kg = best.max_load_kg
         todo = [k for k in order if shown_kg.get(k) != answer_kg]
-        checks = _checks(queries, answer_kg, todo)
+        checks = _checks([(queries[k], answer_kg) for k in todo])
         simulations += len(todo)
         failed = []
         for k, check in zip(todo, checks, strict=True):
@@ -239,4 +266,4 @@ def _with_envelope(  # what the envelope cost is nominal_max_load_kg, not a warn
     )
 
 
-__all__ = ["max_load"]
+__all__ = ["box_of", "kept_at_every_case", "max_load"]

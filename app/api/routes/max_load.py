@@ -64,12 +64,14 @@ async def max_load(
     "/capacity-around",
     summary="Permitted load around the crane (0-360 deg): static hold and the planned motion",
     description=(
-        "The max-load request, answered at every slew position: the static hold capacity every "
-        "10 deg plus its refined troughs (cheap), and the planned motion simulated by a max-load "
-        "search per start angle, every `motion_step_deg` plus the angle asked, the static "
-        "minimum and, for a slew, the start whose slew ends there. Read between samples on the "
-        "safe side (`motion_band`). The motion step is coarsened to fit the time limit "
-        "(`warnings`); a request that cannot fit is refused with 422."
+        "The max-load request, answered at every slew position: the static lift-off load every "
+        "10 deg plus its refined troughs (cheap; a limit, not a permitted load), and the planned "
+        "motion simulated by a max-load search per start angle, every `motion_step_deg` plus the "
+        "angle asked, the static minimum and, for a slew, the start whose slew ends there. "
+        "`motion_band` gives the permitted load at every 10 deg angle, each simulated: a sample, "
+        "or a reading between samples simulated at every case of the uncertainty box. The motion "
+        "step is coarsened to fit the time limit (`warnings`); a request that cannot fit is "
+        "refused with 422."
     ),
 )
 async def capacity_around(
