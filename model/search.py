@@ -96,8 +96,11 @@ def kept_at_every_case(asked: Sequence[tuple[LiftQuery, float]]) -> list[tuple[b
     (kept, simulations run) per item."""
     boxes = [[case_query(q, c) for c in box_of(q)] for q, _ in asked]
     flat = [(cq, kg) for cqs, (_, kg) in zip(boxes, asked, strict=True) for cq in cqs]
-    caps = iter(map_in_threads(lambda item: static_cap(item[0])[0], flat))
-    under = [all(kg <= next(caps) for _ in cqs) for cqs, (_, kg) in zip(boxes, asked, strict=True)]
+    caps = map_in_threads(lambda item: static_cap(item[0])[0], flat)
+    under, at = [], 0
+    for cqs, (_, kg) in zip(boxes, asked, strict=True):
+        under.append(all(kg <= cap for cap in caps[at : at + len(cqs)]))
+        at += len(cqs)
     todo = [
         (cq, kg) for ok, cqs, (_, kg) in zip(under, boxes, asked, strict=True) if ok for cq in cqs
     ]

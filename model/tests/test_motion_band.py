@@ -107,3 +107,15 @@ def test_the_check_refuses_a_load_a_search_saw_fail() -> None:
     # one call, all in one batch; a load above a case's static cap needs no simulation
     verdicts = kept_at_every_case([(q, safe), (q, failed), (q, 1e6)])
     assert verdicts == [(True, 1), (False, 1), (False, 0)]
+
+
+@pytest.mark.slow
+def test_checks_of_many_loads_equal_the_checks_one_by_one() -> None:
+    """Over the envelope's cases: a load refused by a static cap at its first case must not
+    shift the next load's caps or probes."""
+    far = replace(FAST_SLEW, envelope=True, slew_start_deg=310.0)
+    near = replace(far, radius_m=5.0)  # a higher strength cap than at 9 m
+    asked = [(far, 1e6), (near, 5000.0), (far, 2000.0)]
+    together = kept_at_every_case(asked)
+    assert together == [kept_at_every_case([item])[0] for item in asked]
+    assert together[0] == (False, 0) and together[1][1] == together[2][1] == len(box_of(far)) > 1
