@@ -65,7 +65,9 @@ def test_capacity_band_envelope_and_evidence_plot(
         # every corner of the band was simulated, and the note says how
         assert {p["source"] for p in band} <= {"sample", CHECKED}
         searches = len(around["motion"])
-        note = f"simulated at every corner of the blue band ({len(band)} points: {searches} "
+        checked = len(band) - searches
+        assert sum(p["source"] == CHECKED for p in band) == checked > 0
+        note = f"band ({len(band)} points: {searches} searched, {checked} checked at every "
         assert note in text(page, "#view")
         gov = int(answer["governing_support"][1])
         assert ring_colours(page)[gov] == "#b00020"

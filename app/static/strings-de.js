@@ -88,7 +88,7 @@
   aroundH: "Traglast rund um den Kran", aroundMotion: "Geplante Bewegung: kleinste {kg} {where}{d}° (◆); ", whereStart: "bei Drehbeginn bei ", whereBoom: "mit dem Ausleger bei ",
   sideRear: "nach hinten", sideRight: "rechts", sideFront: "nach vorne", sideLeft: "links",
   aroundStatic: "Statisches Abheben (gestrichelt; ohne Bewegung, eine Grenze, keine zulässige Last): kleinste {kg} mit dem Ausleger bei {d}°.",
-  aroundNote: "Abstand von der Mitte = zulässige Last für die geplante Bewegung, an jeder Ecke des blauen Bands simuliert ({p} Punkte: {n} Suchläufe, die übrigen in jedem Unsicherheitsfall geprüft); Bewegung alle {step}° gesucht.",
+  aroundNote: "Abstand von der Mitte = zulässige Last für die geplante Bewegung, an jeder Ecke des blauen Bands simuliert ({p} Punkte: {n} gesucht, {c} in jedem Unsicherheitsfall geprüft); Bewegung alle {step}° gesucht.",
   chartTitle: "Traglasttabelle", chartHint: "Zulässige Last für jede Ausladung und Auslegerlänge, auf dem Untergrund und für die Bewegung von oben (Ausladung, Auslegerlänge und geplante Last von oben werden nicht verwendet).",
   rLegend: "Ausladung (m)", bLegend: "Auslegerlänge (m)", from: "von", to: "bis", step: "Schritt",
   chartGo: "Traglasttabelle berechnen", chartBusy: "Tabelle wird berechnet…", printChart: "Traglasttabelle drucken",

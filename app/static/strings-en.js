@@ -86,7 +86,7 @@
   aroundH: "Capacity around the crane", aroundMotion: "Planned motion: lowest {kg} {where}{d}° (◆); ", whereStart: "with the slew starting at ", whereBoom: "with the boom at ",
   sideRear: "over the rear", sideRight: "right side", sideFront: "front", sideLeft: "left side",
   aroundStatic: "Static lift-off (dashed; no motion, a limit, not a permitted load): lowest {kg} with the boom at {d}°.",
-  aroundNote: "Distance from the centre = permitted load for the planned motion, simulated at every corner of the blue band ({p} points: {n} searches, the others checked at every uncertainty case); motion searched every {step}°.",
+  aroundNote: "Distance from the centre = permitted load for the planned motion, simulated at every corner of the blue band ({p} points: {n} searched, {c} checked at every uncertainty case); motion searched every {step}°.",
   // the load chart
   chartTitle: "Load chart", chartHint: "Permitted load for every radius and boom length, on the ground and for the operation chosen above (the radius, boom length and planned load above are not used).",
   rLegend: "Radius (m)", bLegend: "Boom length (m)", from: "from", to: "to", step: "step",
