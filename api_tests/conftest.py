@@ -198,12 +198,14 @@ def _serve(overrides: dict[str, str], log_dir: Path, name: str) -> Iterator[Serv
 
 @pytest.fixture(scope="session")
 def server(log_dir: Path) -> Iterator[Server]:
-    """Two workers, queue of two, no API key, CORS for one origin."""
+    """Two workers, queue of two, no API key, CORS for one origin. A 30 s request limit: the
+    page's default ground (a class alone: 85 uncertainty cases) takes 4-5 s a query on a quiet
+    2 GHz machine, and a chart job's cells share the two cores (10 s timed out in CI)."""
     yield from _serve(
         {
             "CRANE_WORKERS": "2",
             "CRANE_MAX_QUEUE": "2",
-            "CRANE_REQUEST_TIMEOUT_S": "10",
+            "CRANE_REQUEST_TIMEOUT_S": "30",
             "CRANE_CORS_ORIGINS": CORS_ORIGIN,
             "CRANE_MAX_BODY_BYTES": "65536",
         },

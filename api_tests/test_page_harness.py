@@ -180,7 +180,7 @@ def _serious(page: Page) -> list[str]:
 
 
 def _bounded_around(route: Route) -> None:
-    """The page's capacity-around request, made cheap for the test server's 10 s limit:
+    """The page's capacity-around request, made cheap for the test server's time limit:
     nominal parameters and 90 deg motion steps (the drawing is what is tested here)."""
     body = json.loads(route.request.post_data or "{}")
     route.continue_(post_data=json.dumps({**body, "envelope": False, "motion_step_deg": 90}))
