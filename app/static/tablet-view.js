@@ -132,6 +132,8 @@ function band() {
     "<polygon id='band-min' fill='#b00020' points='" + [[0, -0.3], [0.3, 0], [0, 0.3], [-0.3, 0]].map(([x, y]) => n3(mx + x) + "," + n3(my + y)).join(" ") + "'/>";
 }
 
+const sentence = (w) => w.charAt(0).toUpperCase() + w.slice(1) + (/[.!?]$/.test(w) ? "" : "."); // the API's warnings are clauses
+
 function aroundText() { // on request: a search per sampled angle, seconds of computation
   if (!around) return "<button type='button' id='around-btn' class='tog'>" + esc(T("aroundBtn")) + "</button>";
   if (around.pending) return "<p class='muted' id='around'>" + esc(T("aroundBusy")) + "</p>";
@@ -142,5 +144,5 @@ function aroundText() { // on request: a search per sampled angle, seconds of co
   return "<p class='lbl' id='around-h'>" + esc(T("aroundH")) + "</p><p id='around'><span class='key'></span>" +
     T("aroundMotion", { kg: "<b>" + esc(L(low.max_load_kg)) + "</b>", where: esc(T(around.angle_is_slew_start ? "whereStart" : "whereBoom")), d: fmt(low.slew_deg, 0) }) +
     esc(sides) + ".<br><span class='key static'></span>" + esc(T("aroundStatic", { kg: L(smin.max_load_kg), d: fmt(smin.slew_deg, 0) })) + "</p><p class='muted'>" +
-    esc(T("aroundNote", { step: fmt(around.motion_step_deg, 0), n: around.motion.length, p: around.motion_band.length, c: around.motion_band.length - around.motion.length })) + (around.warnings || []).map((w) => " " + core(w)).join("") + "</p>";
+    esc(T("aroundNote", { step: fmt(around.motion_step_deg, 0), n: around.motion.length, p: around.motion_band.length, c: around.motion_band.length - around.motion.length })) + (around.warnings || []).map((w) => "<br>" + core(sentence(w))).join("") + "</p>";
 }
