@@ -215,8 +215,8 @@ def capacity_around(
     if not check:
         warnings.append(
             "between the motion samples the planned motion was not simulated (that would not "
-            "fit the time limit): the band joins the samples only; ask /v1/max-load for a "
-            "start angle between them"
+            "fit the time limit): the band joins the samples only; for a start angle between "
+            "them ask for the permitted load there (max-load with slew_start_deg)"
         )
     elif late:
         warnings.append(

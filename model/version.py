@@ -6,8 +6,9 @@ from model.layout import INPUTS_SHA256
 # service gives (integrator, model, search, limits), so an advice record names the code that
 # computed it. 0.3.1: capacity around the crane simulates every point of its motion band (the
 # estimates between samples were shown unsimulated) and replaces an estimate that breaks a
-# limit by a search; max-load answers are unchanged; 0.3.0: a ground class given alone stands for its range (/ 2 to x 2) and the
-# answer is the minimum over it (was: the class's one estimate); 0.2.1: an engine drive law
+# limit by a search; max-load answers are unchanged; 0.3.0: a ground class given alone stands
+# for its range (/ 2 to x 2) and the answer is the minimum over it (was: the class's one
+# estimate); 0.2.1: an engine drive law
 # with no travel is answered (a standing drive), no longer refused; 0.2.0: the RK4 integrator
 # (docs/model.md 7); 0.1.0: everything before.
 CODE_VERSION = "0.3.1"
