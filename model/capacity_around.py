@@ -34,7 +34,7 @@ import numpy as np
 
 from model.capacity_types import AngleLoad, CapacityAround, MotionSample
 from model.errors import InputRangeError
-from model.motion_band import ESTIMATE, checked_band, estimated_band
+from model.motion_band import ESTIMATE, REPLACED, checked_band, estimated_band
 from model.native_job import LANES, run_jobs_now
 from model.operations import Slewing
 from model.parallel import BatchPool, model_threads
@@ -43,7 +43,6 @@ from model.static_hold import STATIC_STEP_DEG, norm_deg, static_along_path, stat
 from model.static_limits import capacity_kg
 from model.types import LiftQuery, MaxLoadAnswer
 
-REPLACED = "a reading between samples that broke a limit when simulated"
 MOTION_STEPS_DEG = (30.0, 45.0, 60.0, 90.0)  # dynamic samples: the finest that fits the budget
 SAME_ANGLE_DEG = 0.5
 

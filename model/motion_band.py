@@ -21,6 +21,7 @@ from model.static_hold import static_along_path
 SAMPLE = "sample"
 ESTIMATE = "estimate"  # not yet simulated: never returned
 CHECKED = "reading between samples, simulated at every case"
+REPLACED = "a reading between samples that broke a limit when simulated"  # a sample's source
 
 
 def estimated_band(

@@ -14,11 +14,11 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from model.capacity_around import REPLACED, capacity_around
+from model.capacity_around import capacity_around
 from model.capacity_types import AngleLoad, MotionSample
 from model.configuration import Configuration
 from model.envelope import case_query
-from model.motion_band import CHECKED, ESTIMATE, SAMPLE, checked_band
+from model.motion_band import CHECKED, ESTIMATE, REPLACED, SAMPLE, checked_band
 from model.operations import Slewing, profiles
 from model.probe import scenario_at
 from model.search import box_of, kept_at_every_case, max_load
