@@ -7,6 +7,7 @@ Run as ``python -m model.native.build``. Needs a C compiler; the result
 from __future__ import annotations
 
 import os
+import platform
 import shutil
 import sys
 from pathlib import Path
@@ -62,6 +63,12 @@ V3_MODULE = "_crane_v3"
 V3_FLAGS = ["-march=x86-64-v3", "-funroll-loops", "-ffp-contract=fast"]
 
 
+# glibc's vector math library on x86-64: sin and cos of all lanes in one call (src/lanes.h, which
+# keeps the scalar functions elsewhere)
+X86_GLIBC = platform.libc_ver()[0] == "glibc" and platform.machine() in ("x86_64", "AMD64")
+VECTOR_MATH = ["mvec"] if X86_GLIBC else []
+
+
 def builder(module: str = "_crane", flags: list[str] | None = None) -> FFI:
     ffi = FFI()
     ffi.cdef(_cdef())
@@ -74,7 +81,7 @@ def builder(module: str = "_crane", flags: list[str] | None = None) -> FFI:
         ],
         include_dirs=[str(SRC), str(GENERATED)],
         extra_compile_args=["-O3", "-std=c99", "-fno-math-errno", *(flags or extra_flags())],
-        libraries=["m"],
+        libraries=["m", *VECTOR_MATH],
     )
     return ffi
 

@@ -38,7 +38,33 @@ static inline crane_vd crane_vsqrt(crane_vd x)
 }
 #endif
 
-/* sin and cos lane by lane with the C library's scalar functions. */
+/* sin and cos of every lane in one call to glibc's vector math library (libmvec: the
+ * _ZGV<isa>N<lanes>v_ functions the compiler itself calls for vectorised loops; at most 4 ulp
+ * from the correctly rounded value, as the scalar functions are within 1). Lane-wise like the
+ * rest, so a lane's result does not depend on the other lanes. Measured: 14 calls per
+ * evaluation of M and f, lane by lane 9.5 % of a ground-range query's time; vectorised, 8-9 %
+ * less time per simulation on AVX2, 2 % on the portable build (docs/model.md 7).
+ * CRANE_SCALAR_TRIG, or a C library without libmvec, keeps the scalar functions. */
+#if defined(__GLIBC__) && defined(__x86_64__) && !defined(CRANE_SCALAR_TRIG) && \
+    ((CRANE_LANES == 4 && defined(__AVX__)) || (CRANE_LANES == 2 && defined(__SSE2__)))
+#include <immintrin.h>
+#if CRANE_LANES == 4 && defined(__AVX2__)
+__m256d _ZGVdN4v_sin(__m256d x);
+__m256d _ZGVdN4v_cos(__m256d x);
+static inline crane_vd crane_vsin(crane_vd x) { return (crane_vd)_ZGVdN4v_sin((__m256d)x); }
+static inline crane_vd crane_vcos(crane_vd x) { return (crane_vd)_ZGVdN4v_cos((__m256d)x); }
+#elif CRANE_LANES == 4
+__m256d _ZGVcN4v_sin(__m256d x);
+__m256d _ZGVcN4v_cos(__m256d x);
+static inline crane_vd crane_vsin(crane_vd x) { return (crane_vd)_ZGVcN4v_sin((__m256d)x); }
+static inline crane_vd crane_vcos(crane_vd x) { return (crane_vd)_ZGVcN4v_cos((__m256d)x); }
+#else
+__m128d _ZGVbN2v_sin(__m128d x);
+__m128d _ZGVbN2v_cos(__m128d x);
+static inline crane_vd crane_vsin(crane_vd x) { return (crane_vd)_ZGVbN2v_sin((__m128d)x); }
+static inline crane_vd crane_vcos(crane_vd x) { return (crane_vd)_ZGVbN2v_cos((__m128d)x); }
+#endif
+#else
 static inline crane_vd crane_vsin(crane_vd x)
 {
     crane_vd r;
@@ -52,4 +78,5 @@ static inline crane_vd crane_vcos(crane_vd x)
     for (int l = 0; l < CRANE_LANES; l++) r[l] = cos(x[l]);
     return r;
 }
+#endif
 #endif
