@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Callable
 
 import numpy as np
 
@@ -23,7 +24,13 @@ from model.errors import IntegrationError
 from model.evidence import answer_from
 from model.operations import load_on_ground
 from model.probe import Probe, allowable_kpa, bearing_applies, probe, probe_many
-from model.static_limits import StaticSweep, hoisting_factor_en13001, static_limits_of
+from model.static_limits import (
+    StaticSweep,
+    capacity_kg,
+    hoisting_factor_en13001,
+    static_limits_of,
+    structural_kg,
+)
 from model.statics import solve_for_radius
 from model.types import LiftQuery, MaxLoadAnswer, StaticLimits
 
@@ -61,15 +68,32 @@ def static_cap(q: LiftQuery) -> tuple[float, str, StaticLimits, StaticSweep]:
     rounded down), what sets it ('capacity', 'structure' or 'hoisting-factor'), and the static
     limits and sweep it came from."""
     limits, sw = static_limits_of(q)
-    cap, cap_limit = limits.capacity_kg, "capacity"
-    if limits.structural_kg < cap:
-        cap, cap_limit = limits.structural_kg, "structure"
+    cap, cap_limit = _cap(q, limits.capacity_kg, limits.structural_kg, lambda: limits.lift_off_kg)
+    return cap, cap_limit, limits, sw
+
+
+def static_cap_kg(q: LiftQuery) -> float:
+    """static_cap's load alone, the same number, without the static limits it does not use:
+    the static lift-off (its continuous worst angle, 11 of the 12 ms) only for a lift off the
+    ground, where the EN 13001 floor takes it in."""
+    return _cap(
+        q, capacity_kg(q.config), structural_kg(q), lambda: static_limits_of(q)[0].lift_off_kg
+    )[0]
+
+
+def _cap(
+    q: LiftQuery, capacity: float, structural: float, lift_off_kg: Callable[[], float]
+) -> tuple[float, str]:
+    cap, cap_limit = capacity, "capacity"
+    if structural < cap:
+        cap, cap_limit = structural, "structure"
     phi_2 = hoisting_factor_en13001(q.config, q.operations, q.hoisting_class)
-    off_ground = load_on_ground(q.operations) is not None and phi_2 is not None
     # EN 13001-2 is the floor for a lift off the ground: at most static lift-off / phi_2
-    if off_ground and phi_2 is not None and limits.lift_off_kg / phi_2 < cap:
-        cap, cap_limit = limits.lift_off_kg / phi_2, "hoisting-factor"
-    return math.floor(cap * 10.0) / 10.0, cap_limit, limits, sw
+    if load_on_ground(q.operations) is not None and phi_2 is not None:
+        floor_kg = lift_off_kg() / phi_2
+        if floor_kg < cap:
+            cap, cap_limit = floor_kg, "hoisting-factor"
+    return math.floor(cap * 10.0) / 10.0, cap_limit
 
 
 def search_case(q: LiftQuery, start_kg: float | None = None) -> MaxLoadAnswer:
@@ -192,4 +216,4 @@ def _bracket(probes: list[Probe]) -> tuple[Probe | None, Probe | None]:
     return lower, upper
 
 
-__all__ = ["Probe", "probe", "search_case", "static_cap"]
+__all__ = ["Probe", "probe", "search_case", "static_cap", "static_cap_kg"]

@@ -158,8 +158,8 @@ def capacity_around(
             taken = [m.slew_start_deg for m in motion] + [a for a, _ in rest_first]
             new = [g for g in _grid(step) if _is_new(g, taken)]
             cost_s = per_s * (len(rest_first) + len(new))
-            if check:  # a check's static caps cost about 0.4 of its simulation (measured)
-                cost_s += 1.4 * per_simulation_s * box_size * _estimates_left(curve, taken + new)
+            if check:  # a check's box and static cap: 0.08-0.10 of its simulation (measured)
+                cost_s += 1.15 * per_simulation_s * box_size * _estimates_left(curve, taken + new)
             if budget_s is None or time.perf_counter() - started + 1.2 * cost_s <= budget_s:
                 plan = (step, check)
                 break

@@ -9,7 +9,7 @@ from __future__ import annotations
 import json
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import cache
 from pathlib import Path
 from typing import Any
@@ -55,14 +55,18 @@ class CraneParameters:
         return state
 
     def with_values(self, **changes: float) -> CraneParameters:
-        """A modified, re-validated copy (e.g. for tests or what-if studies)."""
-        raw = self.as_json()
+        """A modified copy (e.g. for tests, what-if studies, the envelope's cases), validated
+        as on load: the changed values one by one, then the rules between values (the rest
+        was validated when this set was; re-parsing all of it cost 0.7 ms a copy)."""
+        values, bands = dict(self.values), dict(self.bands)
         for key, value in changes.items():
-            if key not in raw["parameters"]:
+            if key not in values:
                 raise ParameterError(f"unknown parameter {key!r}")
-            raw["parameters"][key]["value"] = value
-            raw["parameters"][key].pop("band", None)  # a what-if value is not the estimate
-        return parse_parameters(raw)
+            entry = {"value": value, "unit": self.units[key], "source": self.sources[key]}
+            values[key] = _number(key, entry)[0]
+            bands.pop(key, None)  # a what-if value is not the estimate
+        _check_consistent(values)
+        return replace(self, values=values, bands=bands)
 
     def at_band_values(
         self, values: Mapping[str, float], field: str = "parameters"
@@ -144,6 +148,17 @@ def _band(name: str, entry: Mapping[str, Any], value: float) -> tuple[float, flo
     return float(lo), float(hi), source
 
 
+def _check_consistent(values: Mapping[str, float]) -> None:
+    """The rules between values: ordered pairs, a positive winch pull."""
+    for small, large in _ORDERED:
+        if not values[small] < values[large]:
+            raise ParameterError(
+                f"inconsistent: {small}={values[small]} must be below {large}={values[large]}"
+            )
+    if values["winch_line_pull_n"] * values["rope_falls"] <= 0:
+        raise ParameterError("winch_line_pull_n x rope_falls must be positive")
+
+
 def parse_parameters(raw: Mapping[str, Any]) -> CraneParameters:
     """Validate a parameter set given as parsed JSON."""
     for key in ("id", "name", "version", "description", "parameters"):
@@ -167,13 +182,7 @@ def parse_parameters(raw: Mapping[str, Any]) -> CraneParameters:
         band = _band(name, given[name], values[name])
         if band is not None:
             bands[name] = band
-    for small, large in _ORDERED:
-        if not values[small] < values[large]:
-            raise ParameterError(
-                f"inconsistent: {small}={values[small]} must be below {large}={values[large]}"
-            )
-    if values["winch_line_pull_n"] * values["rope_falls"] <= 0:
-        raise ParameterError("winch_line_pull_n x rope_falls must be positive")
+    _check_consistent(values)
     return CraneParameters(
         crane_id=str(raw["id"]),
         name=str(raw["name"]),

@@ -24,7 +24,7 @@ from functools import partial
 
 import numpy as np
 
-from model.bracket import Probe, probe, search_case, static_cap
+from model.bracket import Probe, probe, search_case, static_cap_kg
 from model.emergency import stop_candidates_s
 from model.envelope import case_query, cases, nominal_case, worst_stop_asked
 from model.errors import IntegrationError
@@ -96,7 +96,7 @@ def kept_at_every_case(asked: Sequence[tuple[LiftQuery, float]]) -> list[tuple[b
     (kept, simulations run) per item."""
     boxes = [[case_query(q, c) for c in box_of(q)] for q, _ in asked]
     flat = [(cq, kg) for cqs, (_, kg) in zip(boxes, asked, strict=True) for cq in cqs]
-    caps = map_in_threads(lambda item: static_cap(item[0])[0], flat)
+    caps = map_in_threads(lambda item: static_cap_kg(item[0]), flat)
     under, at = [], 0
     for cqs, (_, kg) in zip(boxes, asked, strict=True):
         under.append(all(kg <= cap for cap in caps[at : at + len(cqs)]))

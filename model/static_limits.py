@@ -27,6 +27,12 @@ ASME_FRACTION = {"outriggers": 0.85, "tyres": 0.75}
 EN13001_HC = {"HC1": (1.05, 0.17), "HC2": (1.10, 0.34), "HC3": (1.15, 0.51), "HC4": (1.20, 0.68)}
 SLEW_SAMPLE_DEG = 10.0
 ANGLE_TOLERANCE_DEG = 0.05  # the continuous worst slew angle, to this
+# Above this multiple of the rated capacity a static lift-off load is not refined by exact
+# solves: no limit can take it in (the caps are at most the capacity, and the EN 13001 floor
+# divides it by phi_2 <= 1.2 + 0.68 x 0.3 m/s = 1.40), and at such loads (38-160 t at 2-3 m)
+# the boom's deflection leaves the range the model was built for, so that a radius solve failed
+# and the query was refused with a wrong reachable range.
+LIFT_OFF_CEILING = 2.0
 
 
 def capacity_kg(cfg: Configuration) -> float:
@@ -150,7 +156,8 @@ def static_liftoff(
     """(load kg, slew deg, support) at which the smallest static support force hits reserve_n.
 
     From the affine sweep; refine: the worst angle as a continuous minimum (not the 10 deg
-    grid), then secant steps with exact radius solves at that angle.
+    grid), then secant steps with exact radius solves at that angle, up to LIFT_OFF_CEILING
+    times the capacity (beyond it the sweep's estimate stands).
     """
     with np.errstate(divide="ignore", invalid="ignore"):
         roots = np.where(
@@ -163,8 +170,11 @@ def static_liftoff(
     if refine and sw.references:
         angle = _worst_angle_deg(cfg, boom_length_m, sw, int(k), reserve_n)
         i = np.int64(np.argmin(_roots_at(cfg, boom_length_m, sw, angle, reserve_n)))
+    ceiling_kg = LIFT_OFF_CEILING * capacity_kg(cfg)
     for _ in range(3):
         m = max(0.0, m)
+        if m > ceiling_kg:  # the sweep's estimate: never a limit there, and no equilibrium
+            break  # is solved at loads the boom model was not built for
         f1 = _state(cfg, m, radius_m, boom_length_m, angle, rope_length_m).support_forces_n[i]
         m2 = m * 1.01 + 1.0
         f2 = _state(cfg, m2, radius_m, boom_length_m, angle, rope_length_m).support_forces_n[i]
@@ -188,10 +198,21 @@ def _lift_off_and_strength(
         cfg, q.radius_m, q.boom_length_m, sw, q.reserve.force_n, q.rope_length_m, refine
     )
     elevation = sw.references[0][1] if sw.references else math.radians(45.0)
-    strength = structural_capacity_along_kg(
-        cfg, q.radius_m, q.boom_length_m, elevation, q.operations
+    return sw, lift, _strength_kg(q, elevation)
+
+
+def _strength_kg(q: LiftQuery, elevation_rad: float) -> float:
+    return structural_capacity_along_kg(
+        q.config, q.radius_m, q.boom_length_m, elevation_rad, q.operations
     )
-    return sw, lift, strength
+
+
+def structural_kg(q: LiftQuery) -> float:
+    """The strength limit alone (kg), the same number static_limits_of gives: at the elevation
+    of the unloaded crane at the operation's first slew angle (its sweep's first reference)."""
+    first_deg = float(slew_angles_deg(q.operations, q.slew_start_deg)[0])
+    ref = _state(q.config, 0.0, q.radius_m, q.boom_length_m, first_deg, q.rope_length_m)
+    return _strength_kg(q, ref.elevation_rad)
 
 
 def static_screen_kg(q: LiftQuery) -> float:

@@ -10,10 +10,16 @@ import pytest
 
 from model.bracket import probe
 from model.configuration import Configuration
-from model.operations import Hoisting, Slewing
+from model.operations import Hoisting, Luffing, Slewing
 from model.probe import peak_support_force_n
 from model.search import max_load
-from model.static_limits import hoisting_factor_en13001, static_limits_of
+from model.static_limits import (
+    EN13001_HC,
+    LIFT_OFF_CEILING,
+    capacity_kg,
+    hoisting_factor_en13001,
+    static_limits_of,
+)
 from model.types import LiftQuery
 
 SLEW = (Slewing(angle_deg=120.0, speed_rad_per_s=0.0675),)
@@ -112,3 +118,40 @@ def test_a_higher_hoisting_class_lowers_a_lift_off_the_ground() -> None:
     assert hard.hoisting_factor_en13001 is not None
     assert hard.max_load_kg <= limits.lift_off_kg / hard.hoisting_factor_en13001
     assert hard.max_load_kg <= gentle.max_load_kg
+
+
+@pytest.mark.parametrize(
+    ("radius_m", "boom_length_m"), [(2.5, 8.5), (2.5, 11.0), (2.5, 14.0), (3.0, 20.0)]
+)
+def test_a_short_radius_with_a_lift_off_far_above_the_capacity_is_answered(
+    radius_m: float, boom_length_m: float
+) -> None:
+    """At 2.5-3 m the static lift-off lies at 38-160 t, where no equilibrium is solved any more:
+    it stays the sweep's estimate (above LIFT_OFF_CEILING x capacity, never a limit) instead of
+    refusing a reachable radius with an inverted 'allowed' range (6.02 to 5.75 m) or a failed
+    static Newton, as it did for hoisting and luffing."""
+    lift = (Hoisting(distance_m=1.0, speed_m_per_s=0.3, ramp_s=0.2, load_on_ground=True),)
+    for ops in (lift, (Luffing(angle_deg=-5.0),)):
+        q = _query(operations=ops, radius_m=radius_m, boom_length_m=boom_length_m)
+        limits, _ = static_limits_of(q)
+        assert limits.lift_off_kg > LIFT_OFF_CEILING * limits.capacity_kg
+        assert limits.rated_asme_kg <= limits.capacity_kg
+
+
+def test_the_lift_off_ceiling_lies_above_every_hoisting_floor() -> None:
+    """Above LIFT_OFF_CEILING x capacity a static lift-off cannot set the EN 13001 cap (lift-off
+    / phi_2 < capacity) for any hoisting class at the crane's fastest hoisting speed."""
+    q = _query()
+    fastest = q.config.crane["hoisting_speed_max_m_per_s"]
+    lift = (Hoisting(distance_m=1.0, speed_m_per_s=fastest, load_on_ground=True),)
+    for hc in EN13001_HC:
+        phi_2 = hoisting_factor_en13001(q.config, lift, hc)
+        assert phi_2 is not None and phi_2 < LIFT_OFF_CEILING
+
+
+def test_a_lift_off_the_ground_at_a_short_radius_keeps_every_support_down() -> None:
+    lift = (Hoisting(distance_m=1.0, speed_m_per_s=0.3, ramp_s=0.2, load_on_ground=True),)
+    q = _query(operations=lift, radius_m=2.5, boom_length_m=8.5, bearing_limit=False)
+    a = max_load(q)
+    assert 0.0 < a.max_load_kg <= capacity_kg(q.config)
+    assert probe(q, a.max_load_kg).permitted

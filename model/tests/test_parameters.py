@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 from typing import Any
 
@@ -87,3 +88,24 @@ def test_a_what_if_value_drops_its_band() -> None:
     changed = crane.with_values(chassis_torsion_stiffness_n_m_per_rad=5e7)
     assert "chassis_torsion_stiffness_n_m_per_rad" not in changed.bands
     assert changed.bands["levelling_twist_rad"] == crane.bands["levelling_twist_rad"]
+
+
+def test_a_copy_with_values_is_the_set_parsed_with_them() -> None:
+    """with_values validates only what changes: the copy equals a full re-parse of the set
+    with those values, and a value out of range, of the wrong type or an unknown name is
+    refused as on load."""
+    crane = get_crane()
+    changes = {"chassis_torsion_stiffness_n_m_per_rad": 0.0, "counterweight_mass_kg": 2500}
+    raw = crane.as_json()
+    for key, value in changes.items():
+        raw["parameters"][key]["value"] = value
+        raw["parameters"][key].pop("band", None)
+    assert crane.with_values(**changes) == parse_parameters(raw)
+    with pytest.raises(ParameterError, match=r"counterweight_mass_kg=-1\.0 is outside"):
+        crane.with_values(counterweight_mass_kg=-1.0)
+    with pytest.raises(ParameterError, match="value must be finite"):
+        crane.with_values(counterweight_mass_kg=math.inf)
+    with pytest.raises(ParameterError, match="value must be a number"):
+        crane.with_values(counterweight_mass_kg=True)
+    with pytest.raises(ParameterError, match="unknown parameter 'boom_colour'"):
+        crane.with_values(boom_colour=1.0)
