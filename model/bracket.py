@@ -74,8 +74,8 @@ def static_cap(q: LiftQuery) -> tuple[float, str, StaticLimits, StaticSweep]:
 
 def static_cap_kg(q: LiftQuery) -> float:
     """static_cap's load alone, the same number, without the static limits it does not use:
-    the static lift-off (its continuous worst angle, 11 of the 12 ms) only for a lift off the
-    ground, where the EN 13001 floor takes it in."""
+    the static lift-off (its continuous worst angle and exact solves, most of their cost) only
+    for a lift off the ground, where the EN 13001 floor takes it in."""
     return _cap(
         q, capacity_kg(q.config), structural_kg(q), lambda: static_limits_of(q)[0].lift_off_kg
     )[0]

@@ -57,7 +57,7 @@ class CraneParameters:
     def with_values(self, **changes: float) -> CraneParameters:
         """A modified copy (e.g. for tests, what-if studies, the envelope's cases), validated
         as on load: the changed values one by one, then the rules between values (the rest
-        was validated when this set was; re-parsing all of it cost 0.7 ms a copy)."""
+        was validated when this set was; re-parsing all of it cost 0.2-0.3 ms a copy)."""
         values, bands = dict(self.values), dict(self.bands)
         for key, value in changes.items():
             if key not in values:
