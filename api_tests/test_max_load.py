@@ -114,6 +114,31 @@ def test_per_support_ground_is_used(client: httpx.Client, paper: dict[str, Any])
     assert soft[1] < even[1] and soft[0] > even[0] and soft[2] > even[2]
 
 
+@pytest.mark.parametrize(
+    "operation",
+    [
+        {"type": "hoisting", "distance_m": 1.0, "speed_m_per_s": 0.3, "load_on_ground": True},
+        {"type": "luffing", "angle_deg": -5},
+    ],
+)
+def test_a_short_reachable_radius_is_answered(
+    client: httpx.Client, operation: dict[str, Any]
+) -> None:
+    """2.5 m on the shortest boom: the static lift-off lies near 60 t, far above the capacity;
+    it was refused as 'radius not reachable' with an inverted range (6.02 to 5.75 m)."""
+    body = with_changes(
+        radius_m=2.5,
+        boom_length_m=8.5,
+        ground={"compressibility_mn_per_m3": 50, "mat_area_m2": 1.0},
+        operation=operation,
+    )
+    response = client.post(MAX_LOAD, json=body)
+    assert response.status_code == 200, response.text
+    answer = response.json()
+    assert 0.0 < answer["max_load_kg"] <= answer["static_limits"]["capacity_kg"]
+    assert answer["limit"] in ("capacity", "structure", "lift-off", "hoisting-factor")
+
+
 def test_ground_class_sets_compressibility_and_allowable(client: httpx.Client) -> None:
     classes = {g["name"]: g for g in client.get("/v1/ground-classes").json()}
     # envelope off: its own warning (which case governs) is not about the pads

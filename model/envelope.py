@@ -57,11 +57,13 @@ def ground_points(q: LiftQuery) -> list[tuple[str, Quad]]:
 
 def _static_worst_ends(q: LiftQuery, cp: Quad) -> dict[str, float]:
     """For each banded mass, centre of gravity or stiffness: the end that lowers the governing
-    support's static force at the nominal worst pose, at the nominal static lift-off load."""
+    support's static force at the nominal worst pose, at the nominal static lift-off load or
+    the capacity, whichever is lower (no answer exceeds the capacity, and far above it, e.g.
+    60 t at 2.5 m, the radius cannot be held and no equilibrium is solved)."""
     crane = q.config.crane
     cfg = q.config.with_(compressibility_mn_per_m3=cp)
     limits, _ = static_limits_of(replace(q, config=cfg), refine=False)
-    load = limits.lift_off_kg if math.isfinite(limits.lift_off_kg) else limits.capacity_kg
+    load = min(limits.lift_off_kg, limits.capacity_kg)
     slew = math.radians(limits.lift_off_slew_deg)
     ref = solve_for_radius(
         cfg.with_(load_kg=load), q.radius_m, q.boom_length_m, slew, q.rope_length_m

@@ -149,9 +149,19 @@ def test_the_lift_off_ceiling_lies_above_every_hoisting_floor() -> None:
         assert phi_2 is not None and phi_2 < LIFT_OFF_CEILING
 
 
-def test_a_lift_off_the_ground_at_a_short_radius_keeps_every_support_down() -> None:
+@pytest.mark.parametrize("envelope", [False, True])
+def test_a_lift_off_the_ground_at_a_short_radius_keeps_every_support_down(envelope: bool) -> None:
+    """Answered with and without the parameter envelope (whose band ends are chosen at the
+    lower of the static lift-off and the capacity: at the lift-off of 60 t the radius could not
+    be held and the query was refused)."""
     lift = (Hoisting(distance_m=1.0, speed_m_per_s=0.3, ramp_s=0.2, load_on_ground=True),)
-    q = _query(operations=lift, radius_m=2.5, boom_length_m=8.5, bearing_limit=False)
+    q = _query(
+        operations=lift, radius_m=2.5, boom_length_m=8.5, bearing_limit=False, envelope=envelope
+    )
     a = max_load(q)
     assert 0.0 < a.max_load_kg <= capacity_kg(q.config)
-    assert probe(q, a.max_load_kg).permitted
+    case = replace(q, envelope=False)
+    if a.governing_case is not None and a.governing_case.parameters:
+        crane = q.config.crane.at_band_values(a.governing_case.parameters)
+        case = replace(case, config=q.config.with_(crane=crane))
+    assert probe(case, a.max_load_kg).permitted
