@@ -27,11 +27,12 @@ ASME_FRACTION = {"outriggers": 0.85, "tyres": 0.75}
 EN13001_HC = {"HC1": (1.05, 0.17), "HC2": (1.10, 0.34), "HC3": (1.15, 0.51), "HC4": (1.20, 0.68)}
 SLEW_SAMPLE_DEG = 10.0
 ANGLE_TOLERANCE_DEG = 0.05  # the continuous worst slew angle, to this
-# Above this multiple of the rated capacity a static lift-off load is not refined by exact
-# solves: no limit can take it in (the caps are at most the capacity, and the EN 13001 floor
-# divides it by phi_2 <= 1.2 + 0.68 x 0.3 m/s = 1.40), and at such loads (38-160 t at 2-3 m)
-# the boom's deflection leaves the range the model was built for, so that a radius solve failed
-# and the query was refused with a wrong reachable range.
+# Above this multiple of the rated capacity (or of the largest phi_2, if higher) a static
+# lift-off load is not refined by exact solves: no limit can take it in (the caps are at most
+# the capacity, and the EN 13001 floor divides it by phi_2: at most 1.2 + 0.68 x 0.3 m/s = 1.40
+# for the AD-16 class), and at such loads (38-160 t at 2-3 m) the boom's deflection leaves the
+# range the model was built for, so that a radius solve failed and the query was refused with
+# a wrong reachable range.
 LIFT_OFF_CEILING = 2.0
 
 
@@ -39,6 +40,14 @@ def capacity_kg(cfg: Configuration) -> float:
     c = cfg.crane
     winch = c["winch_line_pull_n"] * c["rope_falls"] / GRAVITY_M_PER_S2 - c["hook_block_mass_kg"]
     return min(c["rated_capacity_kg"], winch)
+
+
+def lift_off_ceiling_kg(cfg: Configuration) -> float:
+    """The load above which a static lift-off is not refined (LIFT_OFF_CEILING): one that
+    neither the capacity nor any EN 13001 floor at the crane's fastest hoisting can reach."""
+    phi_min, beta = EN13001_HC["HC4"]  # the highest class: the largest phi_2
+    phi_2_max = phi_min + beta * cfg.crane["hoisting_speed_max_m_per_s"]
+    return max(LIFT_OFF_CEILING, phi_2_max) * capacity_kg(cfg)
 
 
 def slew_angles_deg(operations: tuple[Operation, ...], start_deg: float) -> np.ndarray:
@@ -170,7 +179,7 @@ def static_liftoff(
     if refine and sw.references:
         angle = _worst_angle_deg(cfg, boom_length_m, sw, int(k), reserve_n)
         i = np.int64(np.argmin(_roots_at(cfg, boom_length_m, sw, angle, reserve_n)))
-    ceiling_kg = LIFT_OFF_CEILING * capacity_kg(cfg)
+    ceiling_kg = lift_off_ceiling_kg(cfg)
     for _ in range(3):
         m = max(0.0, m)
         if m > ceiling_kg:  # the sweep's estimate: never a limit there, and no equilibrium

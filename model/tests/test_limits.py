@@ -18,6 +18,7 @@ from model.static_limits import (
     LIFT_OFF_CEILING,
     capacity_kg,
     hoisting_factor_en13001,
+    lift_off_ceiling_kg,
     static_limits_of,
 )
 from model.types import LiftQuery
@@ -139,14 +140,21 @@ def test_a_short_radius_with_a_lift_off_far_above_the_capacity_is_answered(
 
 
 def test_the_lift_off_ceiling_lies_above_every_hoisting_floor() -> None:
-    """Above LIFT_OFF_CEILING x capacity a static lift-off cannot set the EN 13001 cap (lift-off
-    / phi_2 < capacity) for any hoisting class at the crane's fastest hoisting speed."""
-    q = _query()
-    fastest = q.config.crane["hoisting_speed_max_m_per_s"]
-    lift = (Hoisting(distance_m=1.0, speed_m_per_s=fastest, load_on_ground=True),)
-    for hc in EN13001_HC:
-        phi_2 = hoisting_factor_en13001(q.config, lift, hc)
-        assert phi_2 is not None and phi_2 < LIFT_OFF_CEILING
+    """Above the ceiling a static lift-off cannot set the EN 13001 cap (lift-off / phi_2 below
+    the capacity) for any hoisting class at the crane's fastest hoisting speed, also for a crane
+    that hoists faster than ours."""
+    base = _query().config
+    for fastest in (base.crane["hoisting_speed_max_m_per_s"], 2.5):
+        crane = base.crane.with_values(
+            hoisting_speed_max_m_per_s=fastest, hoisting_speed_default_m_per_s=0.1
+        )
+        cfg = base.with_(crane=crane)
+        lift = (Hoisting(distance_m=1.0, speed_m_per_s=fastest, load_on_ground=True),)
+        for hc in EN13001_HC:
+            phi_2 = hoisting_factor_en13001(cfg, lift, hc)
+            assert phi_2 is not None
+            assert lift_off_ceiling_kg(cfg) / phi_2 >= capacity_kg(cfg)
+    assert lift_off_ceiling_kg(base) == LIFT_OFF_CEILING * capacity_kg(base)
 
 
 @pytest.mark.parametrize("envelope", [False, True])
