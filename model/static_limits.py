@@ -45,8 +45,7 @@ def capacity_kg(cfg: Configuration) -> float:
 def lift_off_ceiling_kg(cfg: Configuration) -> float:
     """The load above which a static lift-off is not refined (LIFT_OFF_CEILING): one that
     neither the capacity nor any EN 13001 floor at the crane's fastest hoisting can reach."""
-    phi_min, beta = EN13001_HC["HC4"]  # the highest class: the largest phi_2
-    phi_2_max = phi_min + beta * cfg.crane["hoisting_speed_max_m_per_s"]
+    phi_2_max = phi_2_en13001("HC4", cfg.crane["hoisting_speed_max_m_per_s"])  # highest class
     return max(LIFT_OFF_CEILING, phi_2_max) * capacity_kg(cfg)
 
 
@@ -301,8 +300,13 @@ def hoisting_factor_en13001(
     hoists = [op for op in operations if isinstance(op, Hoisting)]
     if not hoists:
         return None
-    phi_min, beta = EN13001_HC[hc]
     speed = hoists[0].speed_m_per_s
     if speed is None:
         speed = cfg.crane["hoisting_speed_default_m_per_s"]
-    return phi_min + beta * speed
+    return phi_2_en13001(hc, speed)
+
+
+def phi_2_en13001(hc: str, hoisting_speed_m_per_s: float) -> float:
+    """EN 13001-2 phi_2 = phi_2,min + beta_2 v_h of hoisting class hc."""
+    phi_min, beta = EN13001_HC[hc]
+    return phi_min + beta * hoisting_speed_m_per_s
