@@ -27,8 +27,10 @@ from model.probe import Probe, allowable_kpa, bearing_applies, probe, probe_many
 from model.static_limits import (
     StaticSweep,
     capacity_kg,
+    empty_hook_forces_n,
     hoisting_factor_en13001,
     static_limits_of,
+    static_screen,
     structural_kg,
 )
 from model.statics import solve_for_radius
@@ -45,11 +47,41 @@ def _static_slope(sw: StaticSweep, limits: StaticLimits) -> float:
     return float(sw.slope_n_per_kg[k, limits.lift_off_support])
 
 
+def _bearing_n(q: LiftQuery) -> np.ndarray:
+    """The force each pad may bear, N: the allowable pressure times its area."""
+    return np.asarray(allowable_kpa(q) * 1e3 * np.array(q.config.pad_areas_m2()))
+
+
+def stands_empty_hook(q: LiftQuery, forces_n: np.ndarray) -> bool:
+    """Whether the crane stands with an empty hook, from its static support forces (angles, 4)
+    along the operation: every support at or above the reserve and, where the bearing applies,
+    every pad within it. Every lift starts and ends with an empty hook; static forces are affine
+    in the load, so with this and the load itself kept, every load between is kept statically.
+    A case that fails here may still keep a heavier load (the load relieves the counterweight's
+    pads), which is why a check at the answer alone cannot clear it."""
+    if np.any(forces_n < q.reserve.force_n):
+        return False
+    return not (bearing_applies(q) and np.any(forces_n >= _bearing_n(q)))
+
+
+def case_screen_kg(q: LiftQuery) -> float:
+    """The value the envelope ranks a case by (model/search.py), kg: its lowest static limit
+    (model.static_limits.static_screen), or 0 where the crane does not stand with an empty
+    hook, so that such a case is searched, from no load, and never only checked at the answer."""
+    kg, sw = static_screen(q)
+    return kg if stands_empty_hook(q, sw.forces_unloaded_n) else 0.0
+
+
+def static_cap_or_empty_kg(q: LiftQuery) -> float:
+    """static_cap_kg, or 0 where the crane does not stand with an empty hook (a check of a load
+    at every case, model.search.kept_at_every_case, then never clears the case)."""
+    return static_cap_kg(q) if stands_empty_hook(q, empty_hook_forces_n(q)) else 0.0
+
+
 def _static_bearing_kg(q: LiftQuery, sw: StaticSweep) -> float:
     """Load (kg) at which a static pad pressure reaches the allowable along the operation (0 when
     the crane's own weight already exceeds it): where the search starts, not an answer."""
-    bearing_n = allowable_kpa(q) * 1e3 * np.array(q.config.pad_areas_m2())
-    room = bearing_n - sw.forces_unloaded_n
+    room = _bearing_n(q) - sw.forces_unloaded_n
     if np.any(room <= 0.0):
         return 0.0
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -123,6 +155,8 @@ def search_case(q: LiftQuery, start_kg: float | None = None) -> MaxLoadAnswer:
         return done
 
     guess = min(cap, limits.lift_off_kg) if math.isfinite(limits.lift_off_kg) else cap
+    if not stands_empty_hook(q, sw.forces_unloaded_n):
+        start_kg = None  # no hint: the search starts at no load, which decides
     if bearing_applies(q):
         guess = min(guess, _static_bearing_kg(q, sw))
     # The margin falls with the load about as fast as the governing static support force does:
@@ -216,4 +250,13 @@ def _bracket(probes: list[Probe]) -> tuple[Probe | None, Probe | None]:
     return lower, upper
 
 
-__all__ = ["Probe", "probe", "search_case", "static_cap", "static_cap_kg"]
+__all__ = [
+    "Probe",
+    "case_screen_kg",
+    "probe",
+    "search_case",
+    "stands_empty_hook",
+    "static_cap",
+    "static_cap_kg",
+    "static_cap_or_empty_kg",
+]

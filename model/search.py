@@ -24,14 +24,14 @@ from functools import partial
 
 import numpy as np
 
-from model.bracket import Probe, probe, search_case, static_cap_kg
+from model.bracket import Probe, case_screen_kg, probe, search_case, static_cap_or_empty_kg
 from model.emergency import stop_candidates_s
 from model.envelope import case_query, cases, nominal_case, worst_stop_asked
 from model.errors import IntegrationError
 from model.operations import Slewing, profiles
 from model.parallel import map_in_threads, model_threads, start_beside
 from model.probe import allowable_kpa, peak_support_force_n, probe_many
-from model.static_limits import static_limits_of, static_screen_kg
+from model.static_limits import static_limits_of
 from model.types import CaseAnswer, EnvelopeCase, LiftQuery, MaxLoadAnswer
 
 
@@ -56,7 +56,7 @@ def max_load(
         screens = [best.static_limits.lowest_kg]
         order = [0]
     else:
-        screens = map_in_threads(static_screen_kg, queries)
+        screens = map_in_threads(case_screen_kg, queries)
         order = sorted(range(len(box)), key=lambda k: screens[k])
         best = search_case(queries[order[0]], start_kg=start_kg)
     best, best_k, simulations, table = _cover_box(box, queries, screens, order, best)
@@ -73,7 +73,7 @@ def max_load(
     elif governing.parameters:
         nominal_q = case_query(q, nominal_case(q, governing.compressibility_mn_per_m3))
         # start where the governing answer scaled by the static limits points (a hint only)
-        scale = static_screen_kg(nominal_q) / screens[best_k] if screens[best_k] > 0 else 1.0
+        scale = case_screen_kg(nominal_q) / screens[best_k] if screens[best_k] > 0 else 1.0
         hint = best.max_load_kg * scale if math.isfinite(scale) and best.max_load_kg > 0 else None
         nominal = search_case(nominal_q, start_kg=hint)
         simulations += nominal.simulations
@@ -88,7 +88,8 @@ def box_of(q: LiftQuery) -> list[EnvelopeCase]:
 
 def kept_at_every_case(asked: Sequence[tuple[LiftQuery, float]]) -> list[tuple[bool, int]]:
     """For each (query, load_kg): whether the load stays within every limit at every case of
-    the query's box: at or under each case's static cap (capacity, strength, the EN 13001
+    the query's box: with the crane standing with an empty hook there (model.bracket.
+    stands_empty_hook), at or under each case's static cap (capacity, strength, the EN 13001
     hoisting floor) and, simulated, with every support down and every pad within its bearing
     through the motion and any hold after it (the same judgement as the search's probes). A
     check, not a search: a False says only that some case breaks a limit there. Every
@@ -96,7 +97,7 @@ def kept_at_every_case(asked: Sequence[tuple[LiftQuery, float]]) -> list[tuple[b
     (kept, simulations run) per item."""
     boxes = [[case_query(q, c) for c in box_of(q)] for q, _ in asked]
     flat = [(cq, kg) for cqs, (_, kg) in zip(boxes, asked, strict=True) for cq in cqs]
-    caps = map_in_threads(lambda item: static_cap_kg(item[0]), flat)
+    caps = map_in_threads(lambda item: static_cap_or_empty_kg(item[0]), flat)
     under, at = [], 0
     for cqs, (_, kg) in zip(boxes, asked, strict=True):
         under.append(all(kg <= cap for cap in caps[at : at + len(cqs)]))

@@ -19,7 +19,13 @@ import numpy as np
 from model.capacity_types import AngleLoad
 from model.envelope import case_query, cases
 from model.operations import Slewing
-from model.static_limits import capacity_kg, static_liftoff, static_limits_of, sweep
+from model.static_limits import (
+    affine_lift_off_kg,
+    capacity_kg,
+    static_liftoff,
+    static_limits_of,
+    sweep,
+)
 from model.types import LiftQuery
 
 SCAN_STEP_DEG = 5.0  # affine scan: troughs and governing cases
@@ -35,13 +41,7 @@ def norm_deg(a: float) -> float:
 def _affine_lowest(q: LiftQuery, case_q: LiftQuery, angles: np.ndarray) -> np.ndarray:
     """(angles, 4): affine estimate of each support's static lift-off load, kg."""
     sw = sweep(case_q.config, q.radius_m, q.boom_length_m, angles, q.rope_length_m)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        roots = np.where(
-            sw.slope_n_per_kg < 0,
-            (q.reserve.force_n - sw.forces_unloaded_n) / sw.slope_n_per_kg,
-            np.inf,
-        )
-    return np.asarray(np.maximum(roots, 0.0))
+    return affine_lift_off_kg(sw, q.reserve.force_n)
 
 
 def _exact_at(q: LiftQuery, case_q: LiftQuery, angle: float) -> tuple[float, int]:

@@ -92,19 +92,51 @@ def sweep(
     rows = []
     refs = []
     for load in (0.0, m_b):
-        ref = _state(cfg, load, radius_m, boom_length_m, float(slew_deg[0]), rope_length_m)
-        refs.append((load, ref.elevation_rad, float(ref.q[ROPE])))
-        rows.append(
-            support_forces_along_n(
-                cfg.with_(load_kg=load),
-                boom_length_m,
-                ref.elevation_rad,
-                float(ref.q[ROPE]),
-                [math.radians(a) for a in slew_deg],
-            )
-        )
+        forces, ref = _forces_along(cfg, load, radius_m, boom_length_m, slew_deg, rope_length_m)
+        refs.append(ref)
+        rows.append(forces)
     f0, fb = rows
     return StaticSweep(np.asarray(slew_deg), f0, (fb - f0) / m_b, tuple(refs))
+
+
+def _forces_along(
+    cfg: Configuration,
+    load_kg: float,
+    radius_m: float,
+    boom_length_m: float,
+    slew_deg: np.ndarray,
+    rope_length_m: float | None,
+) -> tuple[np.ndarray, tuple[float, float, float]]:
+    """Static support forces (angles, 4), N, at the elevation that gives the radius at the
+    first angle, and that reference (load kg, elevation rad, rope m)."""
+    ref = _state(cfg, load_kg, radius_m, boom_length_m, float(slew_deg[0]), rope_length_m)
+    forces = support_forces_along_n(
+        cfg.with_(load_kg=load_kg),
+        boom_length_m,
+        ref.elevation_rad,
+        float(ref.q[ROPE]),
+        [math.radians(a) for a in slew_deg],
+    )
+    return forces, (load_kg, ref.elevation_rad, float(ref.q[ROPE]))
+
+
+def empty_hook_forces_n(q: LiftQuery) -> np.ndarray:
+    """Static support forces (angles, 4), N, with an empty hook (the hook block alone) along the
+    operation's slew angles: the sweep's unloaded row, without its loaded one."""
+    angles = slew_angles_deg(q.operations, q.slew_start_deg)
+    return _forces_along(q.config, 0.0, q.radius_m, q.boom_length_m, angles, q.rope_length_m)[0]
+
+
+def affine_lift_off_kg(sw: StaticSweep, reserve_n: float) -> np.ndarray:
+    """(angles, 4): the load (kg) at which each support's static force falls to reserve_n, from
+    the affine sweep; 0 where it is below the reserve with an empty hook already, whichever way
+    the load moves it (a support on the boom's side lifts with no load: the crane tips
+    backwards; the search then starts at no load and says so)."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        roots = np.where(
+            sw.slope_n_per_kg < 0, (reserve_n - sw.forces_unloaded_n) / sw.slope_n_per_kg, np.inf
+        )
+    return np.asarray(np.where(sw.forces_unloaded_n < reserve_n, 0.0, roots))
 
 
 def _roots_at(
@@ -165,16 +197,16 @@ def static_liftoff(
 
     From the affine sweep; refine: the worst angle as a continuous minimum (not the 10 deg
     grid), then secant steps with exact radius solves at that angle, up to LIFT_OFF_CEILING
-    times the capacity (beyond it the sweep's estimate stands).
+    times the capacity (beyond it the sweep's estimate stands). 0 when a support is below the
+    reserve with an empty hook (the sweep's unloaded forces are exact solves).
     """
-    with np.errstate(divide="ignore", invalid="ignore"):
-        roots = np.where(
-            sw.slope_n_per_kg < 0, (reserve_n - sw.forces_unloaded_n) / sw.slope_n_per_kg, np.inf
-        )
+    roots = affine_lift_off_kg(sw, reserve_n)
     k, i = np.unravel_index(int(np.argmin(roots)), roots.shape)
     m, angle = float(roots[k, i]), float(sw.angles_deg[k])
     if not math.isfinite(m):
         return math.inf, angle, int(i)
+    if sw.forces_unloaded_n[k, i] < reserve_n:
+        return 0.0, angle, int(i)
     if refine and sw.references:
         angle = _worst_angle_deg(cfg, boom_length_m, sw, int(k), reserve_n)
         i = np.int64(np.argmin(_roots_at(cfg, boom_length_m, sw, angle, reserve_n)))
@@ -223,12 +255,13 @@ def structural_kg(q: LiftQuery) -> float:
     return _strength_kg(q, ref.elevation_rad)
 
 
-def static_screen_kg(q: LiftQuery) -> float:
-    """The lowest static limit of a query (lift-off on the 10 deg grid, capacity, strength), kg:
-    the value the envelope ranks its cases by. The same number as the lowest of those three in
-    static_limits_of(q, refine=False), without the tipping statics it does not need."""
-    _, (lift, _, _), strength = _lift_off_and_strength(q, refine=False)
-    return lowest_static_kg(lift, capacity_kg(q.config), strength)
+def static_screen(q: LiftQuery) -> tuple[float, StaticSweep]:
+    """The lowest static limit of a query (lift-off on the 10 deg grid, capacity, strength), kg,
+    and its sweep: the value the envelope ranks its cases by (model.bracket.case_screen_kg). The
+    same number as the lowest of those three in static_limits_of(q, refine=False), without the
+    tipping statics it does not need."""
+    sw, (lift, _, _), strength = _lift_off_and_strength(q, refine=False)
+    return lowest_static_kg(lift, capacity_kg(q.config), strength), sw
 
 
 def static_limits_of(q: LiftQuery, refine: bool = True) -> tuple[StaticLimits, StaticSweep]:

@@ -14,7 +14,7 @@ from model.crane import get_crane
 from model.envelope import TORSION, case_query, cases
 from model.operations import Slewing
 from model.search import max_load
-from model.static_limits import static_limits_of, static_screen_kg, sweep
+from model.static_limits import static_limits_of, static_screen, sweep
 from model.types import GroundRange, LiftQuery
 
 SLEW = (Slewing(angle_deg=120.0, speed_rad_per_s=0.0675),)
@@ -177,7 +177,7 @@ def test_static_lift_off_is_the_continuous_minimum() -> None:
 
 
 def test_the_screen_is_the_lowest_static_limit_of_each_case() -> None:
-    """The envelope ranks its cases by static_screen_kg: for every case of a ground box (and a
+    """The envelope ranks its cases by static_screen: for every case of a ground box (and a
     strength-limited short radius), the lowest of the static lift-off, capacity and strength
     that static_limits_of reports."""
     for q in (
@@ -188,4 +188,4 @@ def test_the_screen_is_the_lowest_static_limit_of_each_case() -> None:
             cq = case_query(q, case)
             limits, _ = static_limits_of(cq, refine=False)
             lowest = min(limits.lift_off_kg, limits.capacity_kg, limits.structural_kg)
-            assert static_screen_kg(cq) == lowest, case.label
+            assert static_screen(cq)[0] == lowest, case.label

@@ -1,0 +1,92 @@
+"""A crane that cannot stand with an empty hook is given no load, even where a load would help.
+
+Every lift starts and ends with an empty hook. Static support forces are affine in the load, so
+a load that relieves an overloaded pad (the counterweight's side) or presses down a support that
+lifts backwards (the boom's side) can pass a check at that load while the crane, unloaded, sinks
+or tips. Found by a random search over queries: the envelope answered 5577 kg where its nominal
+answer was 0 (the ground under S2 and S3 cannot bear the unloaded crane in half the cases).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from model.bracket import stands_empty_hook
+from model.configuration import Configuration
+from model.envelope import case_query, nominal_case
+from model.operations import Luffing, Slewing
+from model.search import box_of, kept_at_every_case, max_load
+from model.static_limits import empty_hook_forces_n, static_limits_of
+from model.types import LiftQuery, Reserve
+
+# Soft ground under S2 and S3 (10 MN/m^3, about 85 kPa allowable), the boom over the left side
+SOFT_RIGHT = LiftQuery(
+    config=Configuration(
+        compressibility_mn_per_m3=(48.8, 129.0, 10.2, 10.0), mat_area_m2=(0.5, 0.5, 0.5, 1.0)
+    ),
+    radius_m=4.22,
+    boom_length_m=16.6,
+    operations=(Luffing(angle_deg=-5.65),),
+    slew_start_deg=-90.0,
+)
+# The boom over the rear at a short radius with a 55 kN reserve: the rear supports S1 and S2
+# carry about 50.9 kN unloaded (below the reserve) and 6.4 N more per kg of load.
+BACKWARDS = LiftQuery(
+    config=Configuration(compressibility_mn_per_m3=(50.0,) * 4, mat_area_m2=(1.0,) * 4),
+    radius_m=4.0,
+    boom_length_m=10.0,
+    operations=(Slewing(angle_deg=20.0),),
+    reserve=Reserve(force_n=55_000.0),
+    envelope=False,
+)
+
+
+def test_the_soft_ground_example_has_cases_that_cannot_stand_unloaded() -> None:
+    """The premise, from the statics alone: some cases of the box sink unloaded, some do not."""
+    verdicts = [
+        stands_empty_hook(cq, empty_hook_forces_n(cq))
+        for cq in (case_query(SOFT_RIGHT, c) for c in box_of(SOFT_RIGHT))
+    ]
+    assert any(verdicts) and not all(verdicts)
+
+
+@pytest.mark.slow
+def test_the_envelope_never_answers_above_the_nominal_where_the_crane_sinks_unloaded() -> None:
+    answer = max_load(SOFT_RIGHT)
+    assert answer.nominal_max_load_kg is not None
+    assert answer.max_load_kg <= answer.nominal_max_load_kg
+    assert answer.max_load_kg == 0.0
+    assert answer.limit == "ground-bearing"
+    governing = case_query(SOFT_RIGHT, answer.governing_case)  # type: ignore[arg-type]
+    assert not stands_empty_hook(governing, empty_hook_forces_n(governing))
+
+
+@pytest.mark.slow
+def test_a_check_at_a_load_never_clears_a_case_that_sinks_unloaded() -> None:
+    """5577 kg kept every support down and every pad within its bearing at every case; the
+    cases that sink unloaded make it not kept."""
+    ((kept, _),) = kept_at_every_case([(SOFT_RIGHT, 5577.0)])
+    assert not kept
+
+
+def test_a_support_below_the_reserve_unloaded_is_a_static_lift_off_at_no_load() -> None:
+    forces = empty_hook_forces_n(BACKWARDS)
+    assert np.all(forces[:, 1:3] < BACKWARDS.reserve.force_n)  # the premise: S1, S2 unloaded
+    limits, sweep = static_limits_of(BACKWARDS)
+    # a load raises S1 and S2 (positive slope): the old affine rule saw no lift-off there
+    assert np.all(sweep.slope_n_per_kg[:, 1:3] > 0)
+    assert limits.lift_off_kg == 0.0
+    assert limits.lift_off_support in (1, 2)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("start_kg", [None, 3000.0])
+def test_the_search_starts_at_no_load_whatever_its_hint(start_kg: float | None) -> None:
+    """A hint (a neighbour's answer) would start the search at a load that presses S1 and S2
+    above the reserve and keeps everything; the crane tips backwards unloaded."""
+    answer = max_load(BACKWARDS, start_kg=start_kg)
+    assert answer.max_load_kg == 0.0
+    assert answer.limit == "unstable"
+    nominal = case_query(BACKWARDS, nominal_case(BACKWARDS, (50.0,) * 4))
+    assert stands_empty_hook(nominal, empty_hook_forces_n(nominal)) is False
