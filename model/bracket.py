@@ -69,7 +69,7 @@ def case_screen_kg(q: LiftQuery) -> float:
     (model.static_limits.static_screen), or 0 where the crane does not stand with an empty
     hook, so that such a case is searched, from no load, and never only checked at the answer."""
     kg, sw = static_screen(q)
-    return kg if stands_empty_hook(q, sw.forces_unloaded_n) else 0.0
+    return kg if stands_empty_hook(q, empty_hook_forces_n(q, sw)) else 0.0
 
 
 def static_cap_or_empty_kg(q: LiftQuery) -> float:
@@ -155,8 +155,8 @@ def search_case(q: LiftQuery, start_kg: float | None = None) -> MaxLoadAnswer:
         return done
 
     guess = min(cap, limits.lift_off_kg) if math.isfinite(limits.lift_off_kg) else cap
-    if not stands_empty_hook(q, sw.forces_unloaded_n):
-        start_kg = None  # no hint: the search starts at no load, which decides
+    if not stands_empty_hook(q, empty_hook_forces_n(q, sw)):
+        start_kg, guess = None, 0.0  # no hint: the search starts at no load, which decides
     if bearing_applies(q):
         guess = min(guess, _static_bearing_kg(q, sw))
     # The margin falls with the load about as fast as the governing static support force does:

@@ -18,8 +18,8 @@ import scipy.optimize
 
 from model.configuration import GRAVITY_M_PER_S2, Configuration
 from model.layout import ROPE
-from model.operations import Hoisting, Operation, Slewing
-from model.statics import StaticState, solve_for_radius, support_forces_along_n
+from model.operations import Hoisting, Luffing, Operation, Slewing, Telescoping
+from model.statics import StaticState, solve_for_radius, solve_static, support_forces_along_n
 from model.structure import structural_capacity_along_kg
 from model.types import LiftQuery, StaticLimits, lowest_static_kg
 
@@ -120,11 +120,30 @@ def _forces_along(
     return forces, (load_kg, ref.elevation_rad, float(ref.q[ROPE]))
 
 
-def empty_hook_forces_n(q: LiftQuery) -> np.ndarray:
-    """Static support forces (angles, 4), N, with an empty hook (the hook block alone) along the
-    operation's slew angles: the sweep's unloaded row, without its loaded one."""
+def empty_hook_forces_n(q: LiftQuery, sw: StaticSweep | None = None) -> np.ndarray:
+    """Static support forces (rows, 4), N, with an empty hook (the hook block alone): along the
+    operation's slew angles at its start (the sweep's unloaded row: sw's, when given), and at
+    the end of a luffing or telescoping motion (its elevation and boom length, its last slew
+    angle), where the load is set down."""
     angles = slew_angles_deg(q.operations, q.slew_start_deg)
-    return _forces_along(q.config, 0.0, q.radius_m, q.boom_length_m, angles, q.rope_length_m)[0]
+    if sw is not None and sw.references:
+        forces, (_, elevation, rope) = sw.forces_unloaded_n, sw.references[0]
+    else:
+        forces, (_, elevation, rope) = _forces_along(
+            q.config, 0.0, q.radius_m, q.boom_length_m, angles, q.rope_length_m
+        )
+    luff_deg = sum(op.angle_deg for op in q.operations if isinstance(op, Luffing))
+    extend_m = sum(op.distance_m for op in q.operations if isinstance(op, Telescoping))
+    if luff_deg == 0.0 and extend_m == 0.0:
+        return np.asarray(forces)
+    end = solve_static(
+        q.config.with_(load_kg=0.0),
+        q.boom_length_m + extend_m,
+        elevation + math.radians(luff_deg),
+        rope,
+        math.radians(float(angles[-1])),
+    )
+    return np.vstack([forces, end.support_forces_n])
 
 
 def affine_lift_off_kg(sw: StaticSweep, reserve_n: float) -> np.ndarray:

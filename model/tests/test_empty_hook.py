@@ -90,3 +90,29 @@ def test_the_search_starts_at_no_load_whatever_its_hint(start_kg: float | None) 
     assert answer.limit == "unstable"
     nominal = case_query(BACKWARDS, nominal_case(BACKWARDS, (50.0,) * 4))
     assert stands_empty_hook(nominal, empty_hook_forces_n(nominal)) is False
+
+
+# Luffing up 8 deg with the boom over the left: the pads under S2 and S3 (15 MN/m^3, 0.5 m2
+# mats) bear the unloaded crane at the start (S3 at 0.99 of its allowable) but not at the end,
+# where the boom is steeper (1.02); the load relieves them all the way.
+LUFF_UP = LiftQuery(
+    config=Configuration(
+        compressibility_mn_per_m3=(48.8, 129.0, 15.0, 15.0), mat_area_m2=(0.5,) * 4
+    ),
+    radius_m=6.0,
+    boom_length_m=12.0,
+    operations=(Luffing(angle_deg=8.0),),
+    slew_start_deg=-90.0,
+    envelope=False,
+)
+
+
+@pytest.mark.slow
+def test_the_empty_hook_where_a_luff_sets_the_load_down() -> None:
+    forces = empty_hook_forces_n(LUFF_UP)
+    # the start's sweep (one slew angle, sampled at both ends), then the end of the luff
+    assert stands_empty_hook(LUFF_UP, forces[:-1])  # the premise: the start pose bears it
+    assert not stands_empty_hook(LUFF_UP, forces)
+    answer = max_load(LUFF_UP)
+    assert answer.max_load_kg == 0.0
+    assert answer.limit == "ground-bearing"
