@@ -6,6 +6,10 @@ ranges). The answer is the minimum over the box; docs/model.md, section 8.2, giv
 - Frame torsion k_tor and the levelling twist tau_0 redistribute the support forces along the
   diagonals, in either direction depending on the ground: both ends of their bands and the
   nominal k_tor are cases of their own (the answer is not monotone in k_tor).
+- The outrigger stiffness c_h (in series with the ground under each pad) redistributes them
+  too, and its static effect is too small to pick its worse end (0.1-0.3 % of the static
+  lift-off against up to 3.3 % of the answer, mostly through the hold after the motion): both
+  ends of its band are cases of their own.
 - Every other banded value (masses, centres of gravity, stiffnesses) moves the static support
   forces nearly linearly: the end that lowers the governing support's static force (a signed
   static sensitivity at the nominal worst pose) is taken. A band with no static effect takes the
@@ -19,14 +23,19 @@ import itertools
 import math
 from dataclasses import replace
 
+import numpy as np
+
+from model.configuration import GRAVITY_M_PER_S2
 from model.emergency import EmergencyStop
 from model.operations import Luffing, Slewing
+from model.probe import allowable_kpa, bearing_applies
 from model.static_limits import static_limits_of
 from model.statics import solve_for_radius, solve_static
 from model.types import EnvelopeCase, LiftQuery, Quad
 
 TORSION = "chassis_torsion_stiffness_n_m_per_rad"
 TWIST = "levelling_twist_rad"
+OUTRIGGER = "outrigger_stiffness_n_per_m"
 DAMPING = ("drive_damping_ratio", "ground_damping_ratio", "chassis_damping_s", "boom_damping_s")
 # No static effect: the end the sensitivity table (docs/sensitivity.md) shows lowers the answer.
 DYNAMIC_ONLY_WORST = {"slewing_drive_stiffness_n_m_per_rad": "min"}
@@ -55,23 +64,34 @@ def ground_points(q: LiftQuery) -> list[tuple[str, Quad]]:
     return [(label, point) for point, label in seen.items()]
 
 
-def _static_worst_ends(q: LiftQuery, cp: Quad) -> dict[str, float]:
-    """For each banded mass, centre of gravity or stiffness: the end that lowers the governing
-    support's static force at the nominal worst pose, at the nominal static lift-off load or
-    the capacity, whichever is lower (no answer exceeds the capacity, and far above it, e.g.
-    60 t at 2.5 m, the radius cannot be held and no equilibrium is solved)."""
+def _static_worst_ends(q: LiftQuery, cp: Quad, bearing: bool = False) -> dict[str, float]:
+    """For each banded mass, centre of gravity or stiffness: the end that moves the governing
+    support's static force the unsafe way at the nominal worst pose, at the nominal static
+    lift-off load or the capacity, whichever is lower (no answer exceeds the capacity, and far
+    above it, e.g. 60 t at 2.5 m, the radius cannot be held and no equilibrium is solved).
+
+    bearing False: the support that lifts off first, its force lowered. bearing True: the pad
+    with the least room under its allowable (at no load or at that load, whichever is less),
+    its force raised: a heavier crane presses its pads harder but lifts off later, so ground
+    bearing needs ends of its own."""
     crane = q.config.crane
     cfg = q.config.with_(compressibility_mn_per_m3=cp)
-    limits, _ = static_limits_of(replace(q, config=cfg), refine=False)
+    case_q = replace(q, config=cfg)
+    limits, sw = static_limits_of(case_q, refine=False)
     load = min(limits.lift_off_kg, limits.capacity_kg)
-    slew = math.radians(limits.lift_off_slew_deg)
+    slew_deg, i = limits.lift_off_slew_deg, limits.lift_off_support
+    if bearing:
+        bears_n = allowable_kpa(case_q) * 1e3 * np.array(cfg.pad_areas_m2())
+        room = np.stack([bears_n - sw.forces_n(0.0), bears_n - sw.forces_n(load)])
+        at_load, k, pad = np.unravel_index(int(np.argmin(room)), room.shape)
+        load, slew_deg, i = (load if at_load else 0.0), float(sw.angles_deg[k]), int(pad)
+    slew = math.radians(slew_deg)
     ref = solve_for_radius(
         cfg.with_(load_kg=load), q.radius_m, q.boom_length_m, slew, q.rope_length_m
     )
-    i = limits.lift_off_support
     ends: dict[str, float] = {}
     for name, (lo, hi, _) in crane.bands.items():
-        if name in (TORSION, TWIST) or name in DAMPING:
+        if name in (TORSION, TWIST, OUTRIGGER) or name in DAMPING:
             continue
         if name in DYNAMIC_ONLY_WORST:
             ends[name] = lo if DYNAMIC_ONLY_WORST[name] == "min" else hi
@@ -81,8 +101,43 @@ def _static_worst_ends(q: LiftQuery, cp: Quad) -> dict[str, float]:
             c = cfg.with_(crane=crane.with_values(**{name: value}), load_kg=load)
             st = solve_static(c, q.boom_length_m, ref.elevation_rad, float(ref.q[13]), slew)
             forces.append(float(st.support_forces_n[i]))
-        ends[name] = lo if forces[0] <= forces[1] else hi
+        lower_is_worse = not bearing
+        ends[name] = lo if (forces[0] <= forces[1]) == lower_is_worse else hi
     return ends
+
+
+def _parameter_sets(q: LiftQuery, points: list[Quad]) -> list[tuple[str, dict[str, float]]]:
+    """(label, banded values) the grid of k_tor, twist and c_h is taken with: the ends worst for
+    lift-off and, where a pad may reach its bearing (_pads_may_fail), those worst for the pads.
+    The ends are found once at the box's centre (the last point)."""
+    crane = q.config.crane
+    damping = {name: crane.bands[name][0] for name in DAMPING if name in crane.bands}
+    sets = [("", _static_worst_ends(q, points[-1]) | damping)]
+    if bearing_applies(q):
+        for_pads = _static_worst_ends(q, points[-1], bearing=True) | damping
+        if for_pads != sets[0][1] and any(_pads_may_fail(q, cp, for_pads) for cp in points):
+            sets.append((", masses worst for the pads", for_pads))
+    return sets
+
+
+def _pads_may_fail(q: LiftQuery, cp: Quad, values: dict[str, float]) -> bool:
+    """Whether a pad may reach its allowable with these banded values on this ground: its static
+    force anywhere along the operation, with no load or at the highest load an answer can have
+    (the lowest static limit L), plus a dynamic allowance of 2 L g + 0.1 x the largest static
+    support force, exceeds what its ground bears. The allowance covers the load's sway (at most
+    25 deg: a horizontal force of 0.47 L g at the boom tip, about 1.1 L g at a pad over the
+    track), a snatch when hoisting (EN 13001 phi_2 - 1 <= 0.4) and the crane's own vibration;
+    the largest dynamic increment over the static force at the start in 30 random searches was
+    1.32 x the largest static support force, most of it the static change along the slew
+    (docs/model.md 8.3). Below it, the lift-off set's cases stand for these values too."""
+    crane = q.config.crane.with_values(**values)
+    case_q = replace(q, config=q.config.with_(crane=crane, compressibility_mn_per_m3=cp))
+    limits, sw = static_limits_of(case_q, refine=False)
+    top_kg = min(limits.lift_off_kg, limits.capacity_kg, limits.structural_kg)
+    statics = np.stack([sw.forces_n(0.0), sw.forces_n(top_kg)])
+    allowance = 2.0 * top_kg * GRAVITY_M_PER_S2 + 0.1 * float(statics.max())
+    bears_n = allowable_kpa(case_q) * 1e3 * np.array(case_q.config.pad_areas_m2())
+    return bool(np.any(statics + allowance > bears_n))
 
 
 def cases(q: LiftQuery) -> list[EnvelopeCase]:
@@ -93,19 +148,20 @@ def cases(q: LiftQuery) -> list[EnvelopeCase]:
         return [EnvelopeCase(f"{label}, nominal parameters", cp) for label, cp in points]
     out: list[EnvelopeCase] = []
     # the signs of the mass and centre-of-gravity effects, found once at the box's centre
-    base = _static_worst_ends(q, points[-1][1])
-    base.update({name: crane.bands[name][0] for name in DAMPING if name in crane.bands})
+    sets = _parameter_sets(q, [cp for _, cp in points])
+    k_lo, k_hi, _ = crane.bands.get(TORSION, (crane[TORSION], crane[TORSION], ""))
+    t_lo, t_hi, _ = crane.bands.get(TWIST, (0.0, 0.0, ""))
+    c_lo, c_hi, _ = crane.bands.get(OUTRIGGER, (crane[OUTRIGGER], crane[OUTRIGGER], ""))
     for label, cp in points:
-        k_lo, k_hi, _ = crane.bands.get(TORSION, (crane[TORSION], crane[TORSION], ""))
-        t_lo, t_hi, _ = crane.bands.get(TWIST, (0.0, 0.0, ""))
-        for k_tor in sorted({k_lo, crane[TORSION], k_hi}):
-            for twist in sorted({0.0} if k_tor == 0.0 else {t_lo, t_hi}):
-                params = dict(base) | {TORSION: k_tor, TWIST: twist}
-                out.append(
-                    EnvelopeCase(
-                        f"{label}, k_tor {k_tor:.3g} N m/rad, twist {twist:+.1e} rad", cp, params
-                    )
-                )
+        for suffix, base in sets:
+            for k_tor in sorted({k_lo, crane[TORSION], k_hi}):
+                for twist in sorted({0.0} if k_tor == 0.0 else {t_lo, t_hi}):
+                    for c_h in sorted({c_lo, c_hi}):
+                        params = base | {TORSION: k_tor, TWIST: twist, OUTRIGGER: c_h}
+                        name = f"{label}, k_tor {k_tor:.3g} N m/rad, twist {twist:+.1e} rad"
+                        out.append(
+                            EnvelopeCase(f"{name}, outrigger {c_h:.3g} N/m{suffix}", cp, params)
+                        )
     return out
 
 

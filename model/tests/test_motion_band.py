@@ -118,4 +118,5 @@ def test_checks_of_many_loads_equal_the_checks_one_by_one() -> None:
     asked = [(far, 1e6), (near, 5000.0), (far, 2000.0)]
     together = kept_at_every_case(asked)
     assert together == [kept_at_every_case([item])[0] for item in asked]
-    assert together[0] == (False, 0) and together[1][1] == together[2][1] == len(box_of(far)) > 1
+    assert together[0] == (False, 0)
+    assert together[1][1] == len(box_of(near)) and together[2][1] == len(box_of(far)) > 1
