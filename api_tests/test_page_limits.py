@@ -55,10 +55,10 @@ def test_bare_pads_on_soft_ground_say_do_not_lift_and_advise_mats(
     try:
         page = t.open()
         page.select_option("#mats", "none")  # stiff clay (196 kPa) on bare 0.4 m pads
-        page.fill("#planned", "2,0")
+        page.fill("#planned", "3,0")
         with page.expect_response("**/v1/max-load") as response:
             body = t.calculate()
-        assert body["planned_load_kg"] == 2000 and "mat_area_m2" not in body["ground"]
+        assert body["planned_load_kg"] == 3000 and "mat_area_m2" not in body["ground"]
         answer = response.value.json()
         assert answer["limit"] == "ground-bearing" and answer["max_load_kg"] == 0
         page.wait_for_selector(".nolift")
@@ -73,17 +73,17 @@ def test_bare_pads_on_soft_ground_say_do_not_lift_and_advise_mats(
             "the pressure exceeds the allowable 196 kPa even without a load"
         )
         # stiff clay alone stands for 11.75-47 MN/m3: at the governing ground corner the
-        # outriggers alone hold less than the planned 2 t, and the mats are sized for that
+        # outriggers alone hold less than the planned 3 t, and the mats are sized for that
         bears = answer["mat_area_load_kg"]
-        assert bears == answer["lift_off_only_max_load_kg"] < 2000
+        assert bears == answer["lift_off_only_max_load_kg"] < 3000
         advice = text(page, "#mats-advice")
         assert advice.startswith(
             f"Use mats of at least {area:.2f} m² ({side:.1f} m × {side:.1f} m) under every pad "
             f"to bear {math.floor(bears / 10) / 100:.2f} t, what the outriggers alone would hold "
-            "(less than the planned 2.00 t)"
+            "(less than the planned 3.00 t)"
         ), advice
         assert page.is_visible("#mats-advice")
-        assert text(page, "#util") == "Planned 2.00 t: no load is permitted here"
+        assert text(page, "#util") == "Planned 3.00 t: no load is permitted here"
         assert "NaN" not in text(page, "#out") and page.query_selector("#around-btn") is None
         assert "ground bearing governs" not in text(page, "#out")  # the API's words, replaced
         page.click("#evidence summary")
@@ -93,7 +93,7 @@ def test_bare_pads_on_soft_ground_say_do_not_lift_and_advise_mats(
         ARTEFACTS.mkdir(parents=True, exist_ok=True)
         page.screenshot(path=str(ARTEFACTS / f"ground-bearing-{name}-full.png"), full_page=True)
         assert _serious(page) == [] and page.evaluate(TARGETS_JS) == []
-        page.fill("#planned", "2")  # the advice was for the planned load
+        page.fill("#planned", "3")  # the advice was for the planned load
         assert page.is_visible("#stale")
         # follow the advice: the load the mats were sized for is then permitted
         page.select_option("#mats", "square")
@@ -103,8 +103,8 @@ def test_bare_pads_on_soft_ground_say_do_not_lift_and_advise_mats(
         permitted = again.value.json()["max_load_kg"]
         assert permitted >= bears
         page.wait_for_selector("#big")
-        # "do not lift" stands exactly when the planned 2 t is above what is now permitted
-        assert (page.query_selector(".nolift") is None) == (permitted >= 2000)
+        # "do not lift" stands exactly when the planned 3 t is above what is now permitted
+        assert (page.query_selector(".nolift") is None) == (permitted >= 3000)
         assert t.off_host() == [] and t.errors == []
     finally:
         t.context.close()

@@ -36,6 +36,7 @@ from model.types import EnvelopeCase, LiftQuery, Quad
 TORSION = "chassis_torsion_stiffness_n_m_per_rad"
 TWIST = "levelling_twist_rad"
 OUTRIGGER = "outrigger_stiffness_n_per_m"
+FOR_PADS = ", masses worst for the pads"  # the label's ending of the second parameter set
 DAMPING = ("drive_damping_ratio", "ground_damping_ratio", "chassis_damping_s", "boom_damping_s")
 # No static effect: the end the sensitivity table (docs/sensitivity.md) shows lowers the answer.
 DYNAMIC_ONLY_WORST = {"slewing_drive_stiffness_n_m_per_rad": "min"}
@@ -116,7 +117,7 @@ def _parameter_sets(q: LiftQuery, points: list[Quad]) -> list[tuple[str, dict[st
     if bearing_applies(q):
         for_pads = _static_worst_ends(q, points[-1], bearing=True) | damping
         if for_pads != sets[0][1] and any(_pads_may_fail(q, cp, for_pads) for cp in points):
-            sets.append((", masses worst for the pads", for_pads))
+            sets.append((FOR_PADS, for_pads))
     return sets
 
 

@@ -24,7 +24,7 @@ from functools import partial
 
 import numpy as np
 
-from model.bracket import Probe, case_screen_kg, probe, search_case, static_cap_or_empty_kg
+from model.bracket import Probe, case_screen_kg, search_case, static_cap_or_empty_kg
 from model.emergency import stop_candidates_s
 from model.envelope import case_query, cases, nominal_case, worst_stop_asked
 from model.errors import IntegrationError
@@ -62,7 +62,7 @@ def max_load(
     best, best_k, simulations, table = _cover_box(box, queries, screens, order, best)
     governing = box[best_k]
     if best.limit == "ground-bearing":
-        best, more = _with_mat_advice(best, queries[best_k])
+        best, more = _with_mat_advice(best, q, queries)
         simulations += more
     nominal: MaxLoadAnswer | None = best
     if not with_nominal:
@@ -220,23 +220,27 @@ def _with_stop_moments(q: LiftQuery, box: list[EnvelopeCase]) -> list[EnvelopeCa
     ] + box
 
 
-def _with_mat_advice(answer: MaxLoadAnswer, q: LiftQuery) -> tuple[MaxLoadAnswer, int]:
-    """Ground bearing governs: the lift-off answer without it, and the mat area per support
-    (m^2) that keeps the peak pressure at the allowable at the planned load (or, without one or
-    above the lift-off answer, at the lift-off answer). A mat also stiffens the ground: the
-    advice is to re-run with the mats (mat_area_m2), not an answer."""
-    free = replace(q, bearing_limit=False)
-    lift_only = search_case(free)
+def _with_mat_advice(
+    answer: MaxLoadAnswer, q: LiftQuery, queries: list[LiftQuery]
+) -> tuple[MaxLoadAnswer, int]:
+    """Ground bearing governs: the lift-off answer without it over the whole box, and the mat
+    area per support (m^2) that keeps the peak pressure at the allowable at the planned load
+    (or, without one or above the lift-off answer, at the lift-off answer) at every case of the
+    box (queries). A mat also stiffens the ground: the advice is to re-run with the mats
+    (mat_area_m2), not an answer."""
+    lift_only = max_load(replace(q, bearing_limit=False), with_nominal=False)
     simulations = lift_only.simulations
-    allowable = allowable_kpa(q) * 1e3
     target = lift_only.max_load_kg
-    peak = np.array(lift_only.peak_support_force_n)
-    if q.planned_load_kg is not None and q.planned_load_kg < lift_only.max_load_kg:
-        at_plan = probe(free, q.planned_load_kg)
-        simulations += 1
-        if at_plan.result is not None:
-            target, peak = q.planned_load_kg, peak_support_force_n(at_plan.result)
-    needed = [float(a) for a in peak / allowable] if len(peak) else []
+    if q.planned_load_kg is not None and q.planned_load_kg < target:
+        target = q.planned_load_kg
+    frees = [replace(cq, bearing_limit=False) for cq in queries]
+    needed_per_case = [
+        peak_support_force_n(p.result) / (allowable_kpa(cq) * 1e3)
+        for cq, p in zip(frees, _checks([(cq, target) for cq in frees]), strict=True)
+        if p.result is not None
+    ]
+    simulations += len(frees)
+    needed = [float(a) for a in np.max(needed_per_case, axis=0)] if needed_per_case else []
     advised = replace(
         answer,
         lift_off_only_max_load_kg=lift_only.max_load_kg,

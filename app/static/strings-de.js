@@ -114,7 +114,7 @@
   failNotFound: "Das kennt der Dienst nicht (HTTP {s}).", failCancelled: "Abgebrochen.", failInterrupted: "Unterbrochen: der Dienst wurde währenddessen neu gestartet.",
   failOther: "Der Dienst hat die Anfrage abgelehnt (HTTP {s}).", job_failed: "fehlgeschlagen", job_cancelled: "abgebrochen", job_interrupted: "unterbrochen",
   caseStop: "Notstopp {s} s nach dem Start", caseGround: "Boden {c} MN/m³", casePads: "Boden je Stütze {c} MN/m³", caseNominal: "nominale Kranparameter",
-  caseTorsion: "Torsionssteifigkeit des Rahmens {k} MN·m/rad, Verwindung beim Nivellieren {tw} mrad", caseOthers: "{n} weitere Kranparameter am ungünstigen Ende ihres Unsicherheitsbereichs",
+  caseOutrigger: "Steifigkeit der Abstützung {c} MN/m", caseTorsion: "Torsionssteifigkeit des Rahmens {k} MN·m/rad, Verwindung beim Nivellieren {tw} mrad", caseOthers: "{n} weitere Kranparameter am ungünstigen Ende ihres Unsicherheitsbereichs",
   rCaseLabel: "Fall, wie der Rechenkern ihn benennt", chartCoreNotes: "Felder ohne Wert, im Wortlaut des Rechenkerns:",
   plotCore: "Das Diagramm zeichnet der Rechenkern; seine Beschriftung ist englisch.",
   viewData: "Maßstäblich nach den Daten des Krans: Abstützteller, Reifenaufstandsflächen auf ihren Achsen, Drehmitte, Auslegerfuß und Gegengewicht; die Abstützträger als Linien (schematisch). Der Aufbau des Unterwagens steht nicht in den Daten und wird nicht gezeichnet.",

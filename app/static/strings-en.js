@@ -112,7 +112,7 @@
   failOther: "The service refused the request (HTTP {s}).", job_failed: "failed", job_cancelled: "cancelled", job_interrupted: "interrupted",
   // the uncertainty case, from its ground and parameters
   caseStop: "emergency stop {s} s after the start", caseGround: "ground {c} MN/m³", casePads: "ground per pad {c} MN/m³", caseNominal: "nominal crane parameters",
-  caseTorsion: "frame torsion stiffness {k} MN·m/rad, levelling twist {tw} mrad", caseOthers: "{n} further crane parameters at the unfavourable end of their uncertainty band",
+  caseOutrigger: "outrigger stiffness {c} MN/m", caseTorsion: "frame torsion stiffness {k} MN·m/rad, levelling twist {tw} mrad", caseOthers: "{n} further crane parameters at the unfavourable end of their uncertainty band",
   rCaseLabel: "Case as the calculation core names it", chartCoreNotes: "Cells without a value, as the calculation core words it:",
   plotCore: "The plot is drawn by the calculation core; its lettering is in English.",
   // the top view

@@ -49,12 +49,13 @@ function opWords(o) { // "slewing 120° anticlockwise at 0.07 rad/s"
 }
 
 function caseWords(c) { // the uncertainty case from its ground and parameters (its label is the core's English)
-  const cp = c.compressibility_mn_per_m3 || [], p = c.parameters || {}, k = "chassis_torsion_stiffness_n_m_per_rad", tw = "levelling_twist_rad";
+  const cp = c.compressibility_mn_per_m3 || [], p = c.parameters || {}, k = "chassis_torsion_stiffness_n_m_per_rad", tw = "levelling_twist_rad", ch = "outrigger_stiffness_n_per_m";
   const parts = [cp.length && cp.every((x) => x === cp[0]) ? T("caseGround", { c: fmt(cp[0], 2) }) : T("casePads", { c: cp.map((x) => fmt(x, 2)).join(" / ") })];
   if (c.emergency_stop_s != null) parts.push(T("caseStop", { s: fmt(c.emergency_stop_s, 1) }));
   if (!Object.keys(p).length) return parts.concat(T("caseNominal")).join("; ");
   if (k in p) parts.push(T("caseTorsion", { k: fmt(p[k] / 1e6, 1), tw: (p[tw] > 0 ? "+" : "") + fmt((p[tw] || 0) * 1000, 1) }));
-  const others = Object.keys(p).filter((n) => n !== k && n !== tw).length;
+  if (ch in p) parts.push(T("caseOutrigger", { c: fmt(p[ch] / 1e6, 0) }));
+  const others = Object.keys(p).filter((n) => n !== k && n !== tw && n !== ch).length;
   if (others) parts.push(T("caseOthers", { n: others }));
   return parts.join("; ");
 }
