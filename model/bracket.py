@@ -23,7 +23,7 @@ import numpy as np
 from model.errors import IntegrationError
 from model.evidence import answer_from
 from model.operations import load_on_ground
-from model.probe import Probe, allowable_kpa, bearing_applies, probe, probe_many
+from model.probe import Probe, bearing_applies, bearing_capacity_n, probe, probe_many
 from model.static_limits import (
     StaticSweep,
     capacity_kg,
@@ -47,11 +47,6 @@ def _static_slope(sw: StaticSweep, limits: StaticLimits) -> float:
     return float(sw.slope_n_per_kg[k, limits.lift_off_support])
 
 
-def _bearing_n(q: LiftQuery) -> np.ndarray:
-    """The force each pad may bear, N: the allowable pressure times its area."""
-    return np.asarray(allowable_kpa(q) * 1e3 * np.array(q.config.pad_areas_m2()))
-
-
 def stands_empty_hook(q: LiftQuery, forces_n: np.ndarray) -> bool:
     """Whether the crane stands with an empty hook, from its static support forces (angles, 4)
     along the operation: every support at or above the reserve and, where the bearing applies,
@@ -61,7 +56,7 @@ def stands_empty_hook(q: LiftQuery, forces_n: np.ndarray) -> bool:
     pads), which is why a check at the answer alone cannot clear it."""
     if np.any(forces_n < q.reserve.force_n):
         return False
-    return not (bearing_applies(q) and np.any(forces_n >= _bearing_n(q)))
+    return not (bearing_applies(q) and np.any(forces_n >= bearing_capacity_n(q)))
 
 
 def case_screen_kg(q: LiftQuery) -> float:
@@ -81,7 +76,7 @@ def static_cap_or_empty_kg(q: LiftQuery) -> float:
 def _static_bearing_kg(q: LiftQuery, sw: StaticSweep) -> float:
     """Load (kg) at which a static pad pressure reaches the allowable along the operation (0 when
     the crane's own weight already exceeds it): where the search starts, not an answer."""
-    room = _bearing_n(q) - sw.forces_unloaded_n
+    room = bearing_capacity_n(q) - sw.forces_unloaded_n
     if np.any(room <= 0.0):
         return 0.0
     with np.errstate(divide="ignore", invalid="ignore"):

@@ -28,7 +28,7 @@ import numpy as np
 from model.configuration import GRAVITY_M_PER_S2
 from model.emergency import EmergencyStop
 from model.operations import Luffing, Slewing
-from model.probe import allowable_kpa, bearing_applies
+from model.probe import bearing_applies, bearing_capacity_n
 from model.static_limits import static_limits_of
 from model.statics import solve_for_radius, solve_static
 from model.types import EnvelopeCase, LiftQuery, Quad
@@ -82,7 +82,7 @@ def _static_worst_ends(q: LiftQuery, cp: Quad, bearing: bool = False) -> dict[st
     load = min(limits.lift_off_kg, limits.capacity_kg)
     slew_deg, i = limits.lift_off_slew_deg, limits.lift_off_support
     if bearing:
-        bears_n = allowable_kpa(case_q) * 1e3 * np.array(cfg.pad_areas_m2())
+        bears_n = bearing_capacity_n(case_q)
         room = np.stack([bears_n - sw.forces_n(0.0), bears_n - sw.forces_n(load)])
         at_load, k, pad = np.unravel_index(int(np.argmin(room)), room.shape)
         load, slew_deg, i = (load if at_load else 0.0), float(sw.angles_deg[k]), int(pad)
@@ -130,14 +130,14 @@ def _pads_may_fail(q: LiftQuery, cp: Quad, values: dict[str, float]) -> bool:
     track), a snatch when hoisting (EN 13001 phi_2 - 1 <= 0.4) and the crane's own vibration;
     the largest dynamic increment over the static force at the start in 30 random searches was
     1.32 x the largest static support force, most of it the static change along the slew
-    (docs/model.md 8.3). Below it, the lift-off set's cases stand for these values too."""
+    (docs/model.md 8.2). Below it, the lift-off set's cases stand for these values too."""
     crane = q.config.crane.with_values(**values)
     case_q = replace(q, config=q.config.with_(crane=crane, compressibility_mn_per_m3=cp))
     limits, sw = static_limits_of(case_q, refine=False)
     top_kg = min(limits.lift_off_kg, limits.capacity_kg, limits.structural_kg)
     statics = np.stack([sw.forces_n(0.0), sw.forces_n(top_kg)])
     allowance = 2.0 * top_kg * GRAVITY_M_PER_S2 + 0.1 * float(statics.max())
-    bears_n = allowable_kpa(case_q) * 1e3 * np.array(case_q.config.pad_areas_m2())
+    bears_n = bearing_capacity_n(case_q)
     return bool(np.any(statics + allowance > bears_n))
 
 

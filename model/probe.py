@@ -68,6 +68,11 @@ def bearing_applies(q: LiftQuery) -> bool:
     )
 
 
+def bearing_capacity_n(q: LiftQuery) -> np.ndarray:
+    """The force each pad's ground may bear, N: the allowable pressure times the pad's area."""
+    return np.asarray(allowable_kpa(q) * 1e3 * np.array(q.config.pad_areas_m2()))
+
+
 def allowable_kpa(q: LiftQuery) -> np.ndarray:
     """Allowable bearing pressure under each support, kPa: given, or derived from its c_p."""
     if q.ground_allowable_kpa is not None:
@@ -172,10 +177,7 @@ def _judged(q: LiftQuery, load_kg: float, res: SimulationResult, kept: tuple[flo
     lift = np.minimum(during, after)
     margins = [("lift-off", lift)]
     if bearing_applies(q):
-        areas = np.array(q.config.pad_areas_m2())
-        margins.append(
-            ("ground-bearing", allowable_kpa(q) * 1e3 * areas - peak_support_force_n(res))
-        )
+        margins.append(("ground-bearing", bearing_capacity_n(q) - peak_support_force_n(res)))
     name, worst = min(margins, key=lambda m: float(np.min(m[1])))
     margin = float(np.min(worst))
     if margin >= 0:
