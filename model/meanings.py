@@ -70,13 +70,13 @@ MAX_LOAD: dict[str, str] = {
         f"ground class, or {BOWLES}."
     ),
     "lift_off_only_max_load_kg": (
-        "When ground bearing governs: the answer the outriggers alone would allow, kg (null "
-        "otherwise)."
+        "When ground bearing governs: the answer the outriggers alone would allow over every "
+        "case of the uncertainty box, kg (null otherwise)."
     ),
     "mat_area_needed_m2": (
         f"Mat area per support, m2, {PER_SUPPORT}, when ground bearing governs: it keeps the "
-        "peak pressure at the allowable at mat_area_load_kg. Mats stiffen the ground: re-run "
-        "with ground.mat_area_m2."
+        "peak pressure at the allowable at mat_area_load_kg at every case of the uncertainty "
+        "box. Mats stiffen the ground: re-run with ground.mat_area_m2."
     ),
     "mat_area_load_kg": (
         "The load the mats of mat_area_needed_m2 bear, kg: the planned load, or the lift-off "
