@@ -134,7 +134,7 @@ def _pads_may_fail(q: LiftQuery, cp: Quad, values: dict[str, float]) -> bool:
     crane = q.config.crane.with_values(**values)
     case_q = replace(q, config=q.config.with_(crane=crane, compressibility_mn_per_m3=cp))
     limits, sw = static_limits_of(case_q, refine=False)
-    top_kg = min(limits.lift_off_kg, limits.capacity_kg, limits.structural_kg)
+    top_kg = limits.lowest_kg
     statics = np.stack([sw.forces_n(0.0), sw.forces_n(top_kg)])
     allowance = 2.0 * top_kg * GRAVITY_M_PER_S2 + 0.1 * float(statics.max())
     bears_n = bearing_capacity_n(case_q)
