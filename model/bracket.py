@@ -22,12 +22,14 @@ import numpy as np
 
 from model.errors import IntegrationError
 from model.evidence import answer_from
+from model.layout import SUPPORT_NAMES
 from model.operations import load_on_ground
 from model.probe import Probe, bearing_applies, bearing_capacity_n, probe, probe_many
 from model.static_limits import (
     StaticSweep,
     capacity_kg,
     empty_hook_forces_n,
+    empty_hook_poses,
     hoisting_factor_en13001,
     static_limits_of,
     static_screen,
@@ -48,21 +50,55 @@ def _static_slope(sw: StaticSweep, limits: StaticLimits) -> float:
 
 
 def stands_empty_hook(q: LiftQuery, forces_n: np.ndarray) -> bool:
-    """Whether the crane stands with an empty hook, from its static support forces (angles, 4)
-    along the operation: every support at or above the reserve and, where the bearing applies,
-    every pad within it. Every lift starts and ends with an empty hook; static forces are affine
-    in the load, so with this and the load itself kept, every load between is kept statically.
-    A case that fails here may still keep a heavier load (the load relieves the counterweight's
-    pads), which is why a check at the answer alone cannot clear it."""
-    if np.any(forces_n < q.reserve.force_n):
-        return False
-    return not (bearing_applies(q) and np.any(forces_n >= bearing_capacity_n(q)))
+    """Whether the crane stands with an empty hook, from its static support forces (rows, 4)
+    along the operation (model.static_limits.empty_hook_poses): empty_hook_failure finds none."""
+    return empty_hook_failure(q, forces_n) is None
+
+
+def empty_hook_failure(
+    q: LiftQuery, forces_n: np.ndarray, where: list[str] | None = None
+) -> Probe | None:
+    """Where the crane does not stand with an empty hook, the static evidence as a failed probe
+    at no load (no simulation: result None), else None. Standing means every support at or
+    above the reserve and, where the bearing applies, every pad within it, at every pose of
+    forces_n (rows; where: their descriptions). Every lift starts and ends with an empty hook;
+    static forces are affine in the load, so with this and the load itself kept, every load
+    between is kept statically. A case that fails here may still keep a heavier load (the load
+    relieves the counterweight's pads), which is why a check at the answer alone cannot clear
+    it, and why its answer is 0 kg whatever a simulation at a load would show."""
+    reserve = q.reserve.force_n
+    shortfall = reserve - forces_n  # > 0: below the reserve (reported first: the crane tips)
+    if np.max(shortfall) > 0.0:
+        row, i = (int(k) for k in np.unravel_index(int(np.argmax(shortfall)), shortfall.shape))
+        reason = (
+            f"with an empty hook{_pose(where, row)}, support S{i} ({SUPPORT_NAMES[i]}) carries "
+            f"{forces_n[row, i] / 1e3:.1f} kN, below the reserve {reserve / 1e3:.1f} kN (static)"
+        )
+        return Probe(0.0, False, -float(shortfall[row, i]), reason, None, "lift-off")
+    if not bearing_applies(q):
+        return None
+    capacity = bearing_capacity_n(q)
+    excess = forces_n - capacity  # >= 0: the pad's ground does not bear it
+    if np.max(excess) < 0.0:
+        return None
+    row, i = (int(k) for k in np.unravel_index(int(np.argmax(excess / capacity)), excess.shape))
+    reason = (
+        f"with an empty hook{_pose(where, row)}, the pad under S{i} ({SUPPORT_NAMES[i]}) carries "
+        f"{forces_n[row, i] / 1e3:.1f} kN, more than its ground bears ({capacity[i] / 1e3:.1f} "
+        "kN, static)"
+    )
+    return Probe(0.0, False, -float(excess[row, i]), reason, None, "ground-bearing")
+
+
+def _pose(where: list[str] | None, row: int) -> str:
+    return f" {where[row]}" if where is not None else ""
 
 
 def case_screen_kg(q: LiftQuery) -> float:
     """The value the envelope ranks a case by (model/search.py), kg: its lowest static limit
     (model.static_limits.static_screen), or 0 where the crane does not stand with an empty
-    hook, so that such a case is searched, from no load, and never only checked at the answer."""
+    hook, so that such a case ranks first (its search answers 0 kg) and is never only checked
+    at the answer."""
     kg, sw = static_screen(q)
     return kg if stands_empty_hook(q, empty_hook_forces_n(q, sw)) else 0.0
 
@@ -149,9 +185,11 @@ def search_case(q: LiftQuery, start_kg: float | None = None) -> MaxLoadAnswer:
         probes.extend(done)
         return done
 
+    unloaded = empty_hook_failure(q, *empty_hook_poses(q, sw))
+    if unloaded is not None:  # 0 kg, whatever a load would show: the static evidence decides
+        limit = "ground-bearing" if unloaded.limit == "ground-bearing" else "unstable"
+        return answer_from(q, limits, sw, None, unloaded, [], limit, started)
     guess = min(cap, limits.lift_off_kg) if math.isfinite(limits.lift_off_kg) else cap
-    if not stands_empty_hook(q, empty_hook_forces_n(q, sw)):
-        start_kg, guess = None, 0.0  # no hint: the search starts at no load, which decides
     if bearing_applies(q):
         guess = min(guess, _static_bearing_kg(q, sw))
     # The margin falls with the load about as fast as the governing static support force does:
@@ -248,6 +286,7 @@ def _bracket(probes: list[Probe]) -> tuple[Probe | None, Probe | None]:
 __all__ = [
     "Probe",
     "case_screen_kg",
+    "empty_hook_failure",
     "probe",
     "search_case",
     "stands_empty_hook",

@@ -78,8 +78,8 @@ def answer_from(
             "exceeds the allowable even with no load; do not lift without mats (see "
             "mat_area_needed_m2)"
             if limit == "ground-bearing"
-            else "a support lifts off even with no load: the crane is unstable at this "
-            "configuration and operation; do not lift"
+            else "a support lifts off, or falls below its reserve, even with no load: the crane "
+            "is unstable at this configuration and operation; do not lift"
         )
         return MaxLoadAnswer(
             max_load_kg=0.0,

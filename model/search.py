@@ -31,7 +31,7 @@ from model.errors import IntegrationError
 from model.operations import Slewing, profiles
 from model.parallel import map_in_threads, model_threads, start_beside
 from model.probe import allowable_kpa, peak_support_force_n, probe_many
-from model.static_limits import static_limits_of
+from model.static_limits import empty_hook_forces_n, static_limits_of
 from model.types import CaseAnswer, EnvelopeCase, LiftQuery, MaxLoadAnswer
 
 
@@ -226,8 +226,9 @@ def _with_mat_advice(
     """Ground bearing governs: the lift-off answer without it over the whole box, and the mat
     area per support (m^2) that keeps the peak pressure at the allowable at the planned load
     (or, without one or above the lift-off answer, at the lift-off answer) at every case of the
-    box (queries). A mat also stiffens the ground: the advice is to re-run with the mats
-    (mat_area_m2), not an answer."""
+    box (queries), and with an empty hook there (statically, model.bracket.empty_hook_failure).
+    A mat also stiffens the ground: the advice is to re-run with the mats (mat_area_m2), not an
+    answer."""
     lift_only = max_load(replace(q, bearing_limit=False), with_nominal=False)
     simulations = lift_only.simulations
     target = lift_only.max_load_kg
@@ -240,6 +241,8 @@ def _with_mat_advice(
         if p.result is not None
     ]
     simulations += len(frees)
+    # the crane stands on them with an empty hook too (the load relieves some pads)
+    needed_per_case += map_in_threads(_empty_hook_mats_m2, queries)
     needed = [float(a) for a in np.max(needed_per_case, axis=0)] if needed_per_case else []
     advised = replace(
         answer,
@@ -254,6 +257,29 @@ def _with_mat_advice(
         ],
     )
     return advised, simulations
+
+
+MAT_ROUNDS = 5
+
+
+def _empty_hook_mats_m2(q: LiftQuery) -> np.ndarray:
+    """Mat area per support (m^2) on which every pad bears the crane with an empty hook along
+    the operation, statically. A mat stiffens the ground under it (c_t = c_p A) and draws force
+    to it, so the area is taken to a fixed point, A = F(A) / q_a with the ground under each pad
+    at least as large as now (A_pad), in a few rounds of static solves; what they leave is for
+    the re-run."""
+    pads = np.array(q.config.pad_areas_m2())
+    capacity_n_per_m2 = allowable_kpa(q) * 1e3
+    area = pads
+    for _ in range(MAT_ROUNDS):
+        mats = tuple(float(a) for a in area)
+        forces = empty_hook_forces_n(replace(q, config=q.config.with_(mat_area_m2=mats)))
+        needed = np.max(forces, axis=0) / capacity_n_per_m2
+        grown = np.maximum(area, needed)
+        if np.all(grown <= area * (1 + 1e-3)):
+            break
+        area = grown
+    return np.asarray(needed)
 
 
 def _with_envelope(  # what the envelope cost is nominal_max_load_kg, not a warning

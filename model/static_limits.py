@@ -19,7 +19,7 @@ import scipy.optimize
 from model.configuration import GRAVITY_M_PER_S2, Configuration
 from model.layout import ROPE
 from model.operations import Hoisting, Luffing, Operation, Slewing, Telescoping
-from model.statics import StaticState, solve_for_radius, solve_static, support_forces_along_n
+from model.statics import StaticState, solve_for_radius, support_forces_along_n
 from model.structure import structural_capacity_along_kg
 from model.types import LiftQuery, StaticLimits, lowest_static_kg
 
@@ -121,10 +121,18 @@ def _forces_along(
 
 
 def empty_hook_forces_n(q: LiftQuery, sw: StaticSweep | None = None) -> np.ndarray:
-    """Static support forces (rows, 4), N, with an empty hook (the hook block alone): along the
-    operation's slew angles at its start (the sweep's unloaded row: sw's, when given), and at
-    the end of a luffing or telescoping motion (its elevation and boom length, its last slew
-    angle), where the load is set down."""
+    """empty_hook_poses' forces alone (rows, 4), N."""
+    return empty_hook_poses(q, sw)[0]
+
+
+def empty_hook_poses(q: LiftQuery, sw: StaticSweep | None = None) -> tuple[np.ndarray, list[str]]:
+    """Static support forces (rows, 4), N, with an empty hook (the hook block alone), and where
+    each row stands: along the operation's slew angles at its start (the sweep's unloaded rows:
+    sw's, when given) and, after a luffing or telescoping motion, at its end elevation and boom
+    length along the same angles: the load is set down there, and the crane may slew back empty.
+    Luffing or telescoping back empty passes the poses between: at each angle the static forces
+    are monotone in the elevation (and in the boom length), so the two ends bound one such
+    motion (docs/model.md 11)."""
     angles = slew_angles_deg(q.operations, q.slew_start_deg)
     if sw is not None and sw.references:
         forces, (_, elevation, rope) = sw.forces_unloaded_n, sw.references[0]
@@ -132,18 +140,21 @@ def empty_hook_forces_n(q: LiftQuery, sw: StaticSweep | None = None) -> np.ndarr
         forces, (_, elevation, rope) = _forces_along(
             q.config, 0.0, q.radius_m, q.boom_length_m, angles, q.rope_length_m
         )
+    where = [f"at slew angle {a:.0f} deg" for a in angles]
     luff_deg = sum(op.angle_deg for op in q.operations if isinstance(op, Luffing))
     extend_m = sum(op.distance_m for op in q.operations if isinstance(op, Telescoping))
     if luff_deg == 0.0 and extend_m == 0.0:
-        return np.asarray(forces)
-    end = solve_static(
+        return np.asarray(forces), where
+    end_angles = np.unique(angles)
+    end = support_forces_along_n(
         q.config.with_(load_kg=0.0),
         q.boom_length_m + extend_m,
         elevation + math.radians(luff_deg),
         rope,
-        math.radians(float(angles[-1])),
+        [math.radians(a) for a in end_angles],
     )
-    return np.vstack([forces, end.support_forces_n])
+    where += [f"at the end of the motion, slew angle {a:.0f} deg" for a in end_angles]
+    return np.vstack([forces, end]), where
 
 
 def affine_lift_off_kg(sw: StaticSweep, reserve_n: float) -> np.ndarray:

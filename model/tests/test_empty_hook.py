@@ -9,6 +9,9 @@ answer was 0 (the ground under S2 and S3 cannot bear the unloaded crane in half 
 
 from __future__ import annotations
 
+import math
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -16,8 +19,14 @@ from model.bracket import stands_empty_hook
 from model.configuration import Configuration
 from model.envelope import case_query, nominal_case
 from model.operations import Luffing, Slewing
+from model.probe import bearing_capacity_n
 from model.search import box_of, kept_at_every_case, max_load
-from model.static_limits import empty_hook_forces_n, static_limits_of
+from model.static_limits import (
+    empty_hook_forces_n,
+    empty_hook_poses,
+    slew_angles_deg,
+    static_limits_of,
+)
 from model.types import LiftQuery, Reserve
 
 # Soft ground under S2 and S3 (10 MN/m^3, about 85 kPa allowable), the boom over the left side
@@ -80,14 +89,20 @@ def test_a_support_below_the_reserve_unloaded_is_a_static_lift_off_at_no_load() 
     assert limits.lift_off_support in (1, 2)
 
 
-@pytest.mark.slow
 @pytest.mark.parametrize("start_kg", [None, 3000.0])
-def test_the_search_starts_at_no_load_whatever_its_hint(start_kg: float | None) -> None:
+def test_the_static_evidence_answers_no_load_whatever_the_hint(start_kg: float | None) -> None:
     """A hint (a neighbour's answer) would start the search at a load that presses S1 and S2
-    above the reserve and keeps everything; the crane tips backwards unloaded."""
+    above the reserve and keeps everything; the crane tips backwards unloaded. The statics
+    decide it, before any simulation (which, on a fast slew, may not even integrate with the
+    empty hook), and the answer says which support, where, and by how much."""
     answer = max_load(BACKWARDS, start_kg=start_kg)
     assert answer.max_load_kg == 0.0
     assert answer.limit == "unstable"
+    assert answer.simulations == 0 and answer.probes == []
+    (reason,) = answer.warnings
+    worst = empty_hook_forces_n(BACKWARDS)[:, 1:3].min() / 1e3
+    assert "with an empty hook at slew angle" in reason and f"{worst:.1f} kN" in reason
+    assert "below the reserve 55.0 kN" in reason
     nominal = case_query(BACKWARDS, nominal_case(BACKWARDS, (50.0,) * 4))
     assert stands_empty_hook(nominal, empty_hook_forces_n(nominal)) is False
 
@@ -116,3 +131,36 @@ def test_the_empty_hook_where_a_luff_sets_the_load_down() -> None:
     answer = max_load(LUFF_UP)
     assert answer.max_load_kg == 0.0
     assert answer.limit == "ground-bearing"
+    # the advised mats (rounded up to 0.01 m2, as the page shows them) bear the empty hook too:
+    # sized at the load alone, which relieves S3, they left it overloaded at the luff's end
+    mats = tuple(
+        max(now, math.ceil(need * 100) / 100)
+        for now, need in zip(LUFF_UP.config.pad_areas_m2(), answer.mat_area_needed_m2, strict=True)
+    )
+    on_mats = replace(LUFF_UP, config=LUFF_UP.config.with_(mat_area_m2=mats))
+    assert stands_empty_hook(on_mats, empty_hook_forces_n(on_mats))
+    assert max_load(on_mats).max_load_kg > 0.0
+
+
+# Slewing 50 deg from the left towards the front while luffing up 8 deg, S3 on a 0.51 m2 mat:
+# with an empty hook at the luff's end elevation S3 bears 1.0045 of its allowable at the
+# start's slew angle and 0.9987 at the end's; at the start elevation at most 0.967.
+SLEW_AND_LUFF = replace(
+    LUFF_UP,
+    config=LUFF_UP.config.with_(mat_area_m2=(0.5, 0.5, 0.5, 0.51)),
+    operations=(Slewing(angle_deg=50.0), Luffing(angle_deg=8.0)),
+)
+
+
+@pytest.mark.slow
+def test_the_empty_hook_at_the_end_elevation_along_the_whole_slew() -> None:
+    """The load is set down at the end pose; the crane then slews back empty along the path."""
+    forces, where = empty_hook_poses(SLEW_AND_LUFF)
+    angles = len(slew_angles_deg(SLEW_AND_LUFF.operations, SLEW_AND_LUFF.slew_start_deg))
+    use = forces[:, 3] / bearing_capacity_n(SLEW_AND_LUFF)[3]
+    assert np.all(use[:angles] < 1.0) and use[-1] < 1.0  # the premise: what was checked before
+    assert use[angles] > 1.0 and where[angles] == "at the end of the motion, slew angle -90 deg"
+    answer = max_load(SLEW_AND_LUFF)
+    assert answer.max_load_kg == 0.0
+    assert answer.limit == "ground-bearing"
+    assert "at the end of the motion, slew angle -90 deg, the pad under S3" in answer.warnings[0]
