@@ -4,7 +4,9 @@ from model.layout import INPUTS_SHA256
 
 # The same as pyproject.toml's version (tested). Raised whenever a change can move a number the
 # service gives (integrator, model, search, limits), so an advice record names the code that
-# computed it. 0.4.0: a load is permitted only where the crane stands with an empty hook; both
+# computed it. 0.4.1: a case that does not stand with an empty hook is answered 0 kg from its
+# statics; the end pose of a luff along every slew angle; mat advice bears the empty hook too;
+# 0.4.0: a load is permitted only where the crane stands with an empty hook; both
 # ends of the outrigger stiffness band and, where a pad may reach its bearing, masses worst for
 # the pads are envelope cases; mat advice over the whole box (docs/model.md 8.2, 8.3); 0.3.1:
 # capacity around the crane simulates every point of its motion band (the
@@ -14,7 +16,7 @@ from model.layout import INPUTS_SHA256
 # estimate); 0.2.1: an engine drive law
 # with no travel is answered (a standing drive), no longer refused; 0.2.0: the RK4 integrator
 # (docs/model.md 7); 0.1.0: everything before.
-CODE_VERSION = "0.4.0"
+CODE_VERSION = "0.4.1"
 
 
 def versions(crane_id: str, parameter_set_version: str, variant: str) -> dict[str, str]:
