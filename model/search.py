@@ -19,7 +19,7 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Sequence
-from dataclasses import replace
+from dataclasses import dataclass, replace
 from functools import partial
 
 import numpy as np
@@ -51,18 +51,11 @@ def max_load(
         # one ground: the nominal comparison is known before the envelope and runs beside it
         nominal_q = case_query(q, nominal_case(q, box[0].compressibility_mn_per_m3))
         early_nominal = start_beside(partial(search_case, nominal_q, start_kg))
-    if len(box) == 1:  # nothing to rank: the search's own static limits stand for the screen
-        best = search_case(queries[0], start_kg=start_kg)
-        screens = [best.static_limits.lowest_kg]
-        order = [0]
-    else:
-        screens = map_in_threads(case_screen_kg, queries)
-        order = sorted(range(len(box)), key=lambda k: screens[k])
-        best = search_case(queries[order[0]], start_kg=start_kg)
-    best, best_k, simulations, table = _cover_box(box, queries, screens, order, best)
-    governing = box[best_k]
+    least = _least_over_box(box, queries, start_kg)
+    best, simulations, screens = least.answer, least.simulations, least.screens
+    governing = box[least.case]
     if best.limit == "ground-bearing":
-        best, more = _with_mat_advice(best, q, queries)
+        best, more = _with_mat_advice(best, q, box, queries)
         simulations += more
     nominal: MaxLoadAnswer | None = best
     if not with_nominal:
@@ -73,11 +66,40 @@ def max_load(
     elif governing.parameters:
         nominal_q = case_query(q, nominal_case(q, governing.compressibility_mn_per_m3))
         # start where the governing answer scaled by the static limits points (a hint only)
-        scale = case_screen_kg(nominal_q) / screens[best_k] if screens[best_k] > 0 else 1.0
+        at = screens[least.case]
+        scale = case_screen_kg(nominal_q) / at if at > 0 else 1.0
         hint = best.max_load_kg * scale if math.isfinite(scale) and best.max_load_kg > 0 else None
         nominal = search_case(nominal_q, start_kg=hint)
         simulations += nominal.simulations
-    return _with_envelope(best, governing, nominal, table, simulations, started)
+    return _with_envelope(best, governing, nominal, least.table, simulations, started)
+
+
+@dataclass(frozen=True)
+class _BoxMinimum:
+    """The least answer over a box and how it was found (model.search._least_over_box)."""
+
+    answer: MaxLoadAnswer
+    case: int  # the governing case's index in the box
+    simulations: int
+    table: list[CaseAnswer]
+    screens: list[float]  # each case's static screen, kg
+    kept: dict[int, Probe]  # case index -> its check at the answer that kept every limit
+
+
+def _least_over_box(
+    box: list[EnvelopeCase], queries: list[LiftQuery], start_kg: float | None
+) -> _BoxMinimum:
+    """Steps 1-3 of the module's docstring: screen, search the worst case, cover the box."""
+    if len(box) == 1:  # nothing to rank: the search's own static limits stand for the screen
+        best = search_case(queries[0], start_kg=start_kg)
+        screens = [best.static_limits.lowest_kg]
+        order = [0]
+    else:
+        screens = map_in_threads(case_screen_kg, queries)
+        order = sorted(range(len(box)), key=lambda k: screens[k])
+        best = search_case(queries[order[0]], start_kg=start_kg)
+    best, best_k, simulations, table, kept = _cover_box(box, queries, screens, order, best)
+    return _BoxMinimum(best, best_k, simulations, table, screens, kept)
 
 
 def box_of(q: LiftQuery) -> list[EnvelopeCase]:
@@ -131,13 +153,15 @@ def _cover_box(
     screens: list[float],
     order: list[int],
     best: MaxLoadAnswer,
-) -> tuple[MaxLoadAnswer, int, int, list[CaseAnswer]]:
+) -> tuple[MaxLoadAnswer, int, int, list[CaseAnswer], dict[int, Probe]]:
     """Simulate the answer at every case of the box (side by side, model/parallel.py); search
     each case where a support lifts and keep the lowest answer, until the final answer has been
     simulated at every case and kept every support down (a case shown safe only at a higher
     load is simulated again at the lower answer: the margin is not assumed monotone in the load).
 
-    Returns the answer, its case's index, the simulations run and the table of cases."""
+    Returns the answer, its case's index, the simulations run, the table of cases and, per case
+    index, the check at the answer that kept every limit (not the governing case's: its
+    evidence is its search's)."""
     best_k = order[0]
     simulations = best.simulations
     done = {
@@ -146,6 +170,7 @@ def _cover_box(
         )
     }
     shown_kg = {best_k: best.max_load_kg}  # the load each case was simulated at and kept down
+    kept: dict[int, Probe] = {}  # the check behind shown_kg
     # a round that does not finish lowers the answer to a case searched in it: at most one
     # round per case
     for _ in range(len(box) + 1):
@@ -155,7 +180,7 @@ def _cover_box(
                     done[k] = CaseAnswer(
                         box[k], "not needed: the answer is already zero", screens[k]
                     )
-            return best, best_k, simulations, [done[k] for k in range(len(box))]
+            return best, best_k, simulations, [done[k] for k in range(len(box))], {}
         answer_kg = best.max_load_kg
         todo = [k for k in order if shown_kg.get(k) != answer_kg]
         checks = _checks([(queries[k], answer_kg) for k in todo])
@@ -167,12 +192,14 @@ def _cover_box(
                 failed.append(k)
                 continue
             shown_kg[k] = answer_kg
+            kept[k] = check
             if prior is None:
                 done[k] = CaseAnswer(box[k], "kept down at the answer", screens[k], simulations=1)
             else:
                 done[k] = replace(prior, simulations=prior.simulations + 1)
         if not failed:
-            return best, best_k, simulations, [done[k] for k in range(len(box))]
+            at_answer = {k: p for k, p in kept.items() if shown_kg[k] == answer_kg}
+            return best, best_k, simulations, [done[k] for k in range(len(box))], at_answer
         for k, other in zip(
             failed, map_in_threads(lambda k: search_case(queries[k]), failed), strict=True
         ):
@@ -221,26 +248,38 @@ def _with_stop_moments(q: LiftQuery, box: list[EnvelopeCase]) -> list[EnvelopeCa
 
 
 def _with_mat_advice(
-    answer: MaxLoadAnswer, q: LiftQuery, queries: list[LiftQuery]
+    answer: MaxLoadAnswer, q: LiftQuery, box: list[EnvelopeCase], queries: list[LiftQuery]
 ) -> tuple[MaxLoadAnswer, int]:
     """Ground bearing governs: the lift-off answer without it over the whole box, and the mat
     area per support (m^2) that keeps the peak pressure at the allowable at the planned load
     (or, without one or above the lift-off answer, at the lift-off answer) at every case of the
-    box (queries), and with an empty hook there (statically, model.bracket.empty_hook_failure).
-    A mat also stiffens the ground: the advice is to re-run with the mats (mat_area_m2), not an
-    answer."""
-    lift_only = max_load(replace(q, bearing_limit=False), with_nominal=False)
-    simulations = lift_only.simulations
+    box (box, queries), and with an empty hook there (statically, model.bracket.
+    empty_hook_failure). A mat also stiffens the ground: the advice is to re-run with the mats
+    (mat_area_m2), not an answer. At the lift-off answer, the checks that kept it are the
+    simulations the peaks come from (the same runs: a case's probe is the same in any batch)."""
+    free_q = replace(q, bearing_limit=False)
+    free_box = box_of(free_q)
+    least = _least_over_box(free_box, [case_query(free_q, c) for c in free_box], None)
+    lift_only, simulations = least.answer, least.simulations
     target = lift_only.max_load_kg
     if q.planned_load_kg is not None and q.planned_load_kg < target:
         target = q.planned_load_kg
+    reuse: dict[int, Probe] = {}
+    if target == lift_only.max_load_kg:  # the same case (label and values) kept at the target
+        index = {c.label: k for k, c in enumerate(free_box)}
+        for k, c in enumerate(box):
+            j = index.get(c.label)
+            if j is not None and j in least.kept and free_box[j] == c:
+                reuse[k] = least.kept[j]
     frees = [replace(cq, bearing_limit=False) for cq in queries]
-    needed_per_case = [
-        peak_support_force_n(p.result) / (allowable_kpa(cq) * 1e3)
-        for cq, p in zip(frees, _checks([(cq, target) for cq in frees]), strict=True)
-        if p.result is not None
-    ]
-    simulations += len(frees)
+    todo = [k for k in range(len(box)) if k not in reuse]
+    checks = reuse | dict(zip(todo, _checks([(frees[k], target) for k in todo]), strict=True))
+    simulations += len(todo)
+    needed_per_case = []
+    for k in range(len(box)):
+        p = checks[k]
+        if p.result is not None:
+            needed_per_case.append(peak_support_force_n(p.result) / (allowable_kpa(frees[k]) * 1e3))
     # the crane stands on them with an empty hook too (the load relieves some pads)
     needed_per_case += map_in_threads(_empty_hook_mats_m2, queries)
     needed = [float(a) for a in np.max(needed_per_case, axis=0)] if needed_per_case else []

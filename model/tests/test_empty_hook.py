@@ -19,7 +19,7 @@ from model.bracket import stands_empty_hook
 from model.configuration import Configuration
 from model.envelope import case_query, nominal_case
 from model.operations import Luffing, Slewing
-from model.probe import bearing_capacity_n
+from model.probe import allowable_kpa, bearing_capacity_n, peak_support_force_n, probe_many
 from model.search import box_of, kept_at_every_case, max_load
 from model.static_limits import (
     empty_hook_forces_n,
@@ -164,3 +164,25 @@ def test_the_empty_hook_at_the_end_elevation_along_the_whole_slew() -> None:
     assert answer.max_load_kg == 0.0
     assert answer.limit == "ground-bearing"
     assert "at the end of the motion, slew angle -90 deg, the pad under S3" in answer.warnings[0]
+
+
+@pytest.mark.slow
+def test_mats_at_the_lift_off_answer_come_from_every_case_simulated_there() -> None:
+    """The advice at the lift-off answer reuses the checks that kept it (one simulation per
+    case fewer); each case simulated afresh at that load, bearing off, gives the same peaks."""
+    answer = max_load(SOFT_RIGHT)
+    target = answer.lift_off_only_max_load_kg
+    assert target is not None and answer.mat_area_load_kg == target
+    frees = [replace(case_query(SOFT_RIGHT, c), bearing_limit=False) for c in box_of(SOFT_RIGHT)]
+    peaks = np.array(
+        [
+            peak_support_force_n(p.result) / (allowable_kpa(f) * 1e3)
+            for f, p in zip(frees, probe_many([(f, target) for f in frees]), strict=True)
+            if p.result is not None
+        ]
+    )
+    assert len(peaks) == len(frees)
+    needed = np.array(answer.mat_area_needed_m2)
+    assert np.all(peaks.max(axis=0) <= needed)
+    # S0 and S1 (firm ground, the load on the other side) are sized by the simulations alone
+    assert list(peaks.max(axis=0)[:2]) == list(needed[:2])
