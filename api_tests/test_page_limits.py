@@ -89,7 +89,10 @@ def test_bare_pads_on_soft_ground_say_do_not_lift_and_advise_mats(
         page.click("#evidence summary")
         evidence = text(page, "#evidence")
         assert evidence.count("/ 196 kPa") == 4 and evidence.count("mat ≥") == 4, evidence
-        assert "Even without a load a pad pressed the ground" in evidence
+        # the statics decided it (the empty hook overloads a pad): said so, with the numbers
+        assert "At the governing case no load was simulated: the statics alone" in evidence
+        said = text(page, "#out")  # the core's words, as it wrote them
+        assert "⚠ with an empty hook at slew angle" in said and "more than its ground bears" in said
         ARTEFACTS.mkdir(parents=True, exist_ok=True)
         page.screenshot(path=str(ARTEFACTS / f"ground-bearing-{name}-full.png"), full_page=True)
         assert _serious(page) == [] and page.evaluate(TARGETS_JS) == []

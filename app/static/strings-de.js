@@ -72,7 +72,7 @@
   rHoistFactor: "Hubwerksbeiwert: simuliert; EN 13001 HC2", rCase: "Maßgebender Unsicherheitsfall", rNominal: "Mit den nominalen Parametern",
   firstSupport: "erste Stütze", whyStructure: "die Festigkeit des Krans bei dieser Ausladung und Auslegerlänge", whyHoist: "die Grenze durch den Hubwerksbeiwert",
   whyRange: "das Ende des validierten Bereichs des Modells", whyCapacity: "die Tragfähigkeit des Krans",
-  sims: "Der ganze Bewegungsablauf wurde {n}-mal mit verschiedenen Lasten simuliert.", simsCases: "Der ganze Bewegungsablauf wurde {n}-mal simuliert: mit verschiedenen Lasten und mit der zulässigen Last in jedem der {c} Unsicherheitsfälle.", simsUnstable: "Schon ohne Last hob ein Auflagepunkt ({w}) ab.",
+  sims: "Der ganze Bewegungsablauf wurde {n}-mal mit verschiedenen Lasten simuliert.", simsCases: "Der ganze Bewegungsablauf wurde {n}-mal simuliert: mit verschiedenen Lasten und mit der zulässigen Last in jedem der {c} Unsicherheitsfälle.", simsStatic: "Im maßgebenden Fall wurde keine Last simuliert: schon die Statik zeigt, dass der Kran dort mit leerem Haken nicht sicher steht (siehe Warnhinweis).", simsUnstable: "Schon ohne Last hob ein Auflagepunkt ({w}) ab.",
   simsGroundNone: "Schon ohne Last überschritt die Bodenpressung unter einer Stütze die zulässige.", simsKept: "Bei {kg} blieb jeder Auflagepunkt ({w}) am Boden",
   simsKeptGround: "Bei {kg} blieb jeder Auflagepunkt ({w}) am Boden und innerhalb der zulässigen Bodenpressung",
   simsOverGround: "; bei {kg} überschritt die Bodenpressung unter {pad} die zulässige.", simsLifted: "; bei {kg} hob {pad} ab.",

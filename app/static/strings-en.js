@@ -70,7 +70,7 @@
   rHoistFactor: "Hoisting factor: simulated; EN 13001 HC2", rCase: "Uncertainty case that governs", rNominal: "With the nominal parameters",
   firstSupport: "first support", whyStructure: "the crane's strength at this radius and boom length", whyHoist: "the hoisting-factor limit",
   whyRange: "where the model's validated range ends", whyCapacity: "the crane's capacity",
-  sims: "The whole operation was simulated {n} times with different loads.", simsCases: "The whole operation was simulated {n} times: different loads, and the permitted load at each of the {c} uncertainty cases.", simsUnstable: "A {w} lifted off even without a load.",
+  sims: "The whole operation was simulated {n} times with different loads.", simsCases: "The whole operation was simulated {n} times: different loads, and the permitted load at each of the {c} uncertainty cases.", simsStatic: "At the governing case no load was simulated: the statics alone show that the crane does not stand there with an empty hook (see the warning).", simsUnstable: "A {w} lifted off even without a load.",
   simsGroundNone: "Even without a load a pad pressed the ground beyond its allowable pressure.", simsKept: "{kg} kept every {w} on the ground",
   simsKeptGround: "{kg} kept every {w} on the ground within the allowable pressure", simsOverGround: "; {kg} pressed the ground under the {pad} beyond it.",
   simsLifted: "; {kg} lifted the {pad} off.", simsNoHeavier: "; no heavier load was tried, as that is {why}.",
