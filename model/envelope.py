@@ -12,8 +12,9 @@ ranges). The answer is the minimum over the box; docs/model.md, section 8.2, giv
   ends of its band are cases of their own.
 - Every other banded value (masses, centres of gravity, stiffnesses) moves the static support
   forces nearly linearly: the end that lowers the governing support's static force (a signed
-  static sensitivity at the nominal worst pose) is taken. A band with no static effect takes the
-  end that the sensitivity table shows is worse. Damping always takes its lower end.
+  static sensitivity at the nominal worst pose of each ground point) is taken. A band with no
+  static effect takes the end that the sensitivity table shows is worse. Damping always takes
+  its lower end.
 - The ground: every corner of the compressibility box, and its centre.
 """
 
@@ -28,6 +29,7 @@ import numpy as np
 from model.configuration import GRAVITY_M_PER_S2
 from model.emergency import EmergencyStop
 from model.operations import Luffing, Slewing
+from model.parallel import map_in_threads
 from model.probe import bearing_applies, bearing_capacity_n
 from model.static_limits import static_limits_of
 from model.statics import solve_for_radius, solve_static
@@ -107,16 +109,17 @@ def _static_worst_ends(q: LiftQuery, cp: Quad, bearing: bool = False) -> dict[st
     return ends
 
 
-def _parameter_sets(q: LiftQuery, points: list[Quad]) -> list[tuple[str, dict[str, float]]]:
-    """(label, banded values) the grid of k_tor, twist and c_h is taken with: the ends worst for
-    lift-off and, where a pad may reach its bearing (_pads_may_fail), those worst for the pads.
-    The ends are found once at the box's centre (the last point)."""
+def _parameter_sets(q: LiftQuery, cp: Quad) -> list[tuple[str, dict[str, float]]]:
+    """(label, banded values) the grid of k_tor, twist and c_h is taken with at this ground
+    point: the ends worst for lift-off and, where a pad may reach its bearing here
+    (_pads_may_fail), those worst for the pads. Found at each point: which support lifts first
+    and which pad has the least room change across a ground box, and with them the ends."""
     crane = q.config.crane
     damping = {name: crane.bands[name][0] for name in DAMPING if name in crane.bands}
-    sets = [("", _static_worst_ends(q, points[-1]) | damping)]
+    sets = [("", _static_worst_ends(q, cp) | damping)]
     if bearing_applies(q):
-        for_pads = _static_worst_ends(q, points[-1], bearing=True) | damping
-        if for_pads != sets[0][1] and any(_pads_may_fail(q, cp, for_pads) for cp in points):
+        for_pads = _static_worst_ends(q, cp, bearing=True) | damping
+        if for_pads != sets[0][1] and _pads_may_fail(q, cp, for_pads):
             sets.append((FOR_PADS, for_pads))
     return sets
 
@@ -148,12 +151,12 @@ def cases(q: LiftQuery) -> list[EnvelopeCase]:
     if not q.envelope:
         return [EnvelopeCase(f"{label}, nominal parameters", cp) for label, cp in points]
     out: list[EnvelopeCase] = []
-    # the signs of the mass and centre-of-gravity effects, found once at the box's centre
-    sets = _parameter_sets(q, [cp for _, cp in points])
+    # the signs of the mass and centre-of-gravity effects, at each ground point (statics only)
+    sets_at = map_in_threads(lambda point: _parameter_sets(q, point[1]), points)
     k_lo, k_hi, _ = crane.bands.get(TORSION, (crane[TORSION], crane[TORSION], ""))
     t_lo, t_hi, _ = crane.bands.get(TWIST, (0.0, 0.0, ""))
     c_lo, c_hi, _ = crane.bands.get(OUTRIGGER, (crane[OUTRIGGER], crane[OUTRIGGER], ""))
-    for label, cp in points:
+    for (label, cp), sets in zip(points, sets_at, strict=True):
         for suffix, base in sets:
             for k_tor in sorted({k_lo, crane[TORSION], k_hi}):
                 for twist in sorted({0.0} if k_tor == 0.0 else {t_lo, t_hi}):

@@ -39,15 +39,21 @@ def record(monkeypatch: pytest.MonkeyPatch) -> list[tuple[int, float]]:
     return simulated
 
 
-def _cover(searched_first: SimpleNamespace) -> tuple[object, int, int, list[object]]:
+def _cover(
+    searched_first: SimpleNamespace,
+) -> tuple[object, int, int, list[object], dict[int, object]]:
     box = [EnvelopeCase(f"case {k}", (50.0, 50.0, 50.0, 50.0)) for k in range(4)]
     queries = list(range(4))
     return search._cover_box(box, queries, [0.0] * 4, [0, 1, 2, 3], searched_first)  # type: ignore[arg-type, return-value]
 
 
 def test_a_lower_answer_found_later_is_simulated_again_at_every_case(record) -> None:  # type: ignore[no-untyped-def]
-    best, best_k, _, table = _cover(_answer(1000.0))
+    best, best_k, _, table, kept_checks = _cover(_answer(1000.0))
     assert (best.max_load_kg, best_k) == (800.0, 2)  # type: ignore[attr-defined]
+    # the checks handed on (the mat advice's peaks) are those at the final answer, every case
+    # but the governing one (its evidence is its search's)
+    assert sorted(kept_checks) == [0, 1, 3]
+    assert all(c.permitted for c in kept_checks.values())  # type: ignore[attr-defined]
     for k in range(4):  # cases 0, 1 and 3 were first shown safe at 1000 kg only
         assert (k, 800.0) in record, f"case {k} never simulated at the final answer"
     statuses = [row.status for row in table]  # type: ignore[attr-defined]

@@ -12,7 +12,7 @@ import pytest
 
 from benchmarks.bench_search import README
 from model.configuration import Configuration
-from model.envelope import OUTRIGGER, case_query, cases
+from model.envelope import FOR_PADS, OUTRIGGER, case_query, cases
 from model.operations import Hoisting, Luffing
 from model.probe import probe
 from model.search import max_load
@@ -96,3 +96,37 @@ def test_a_narrow_ground_range_is_kept_at_a_point_inside_it() -> None:
     assert inside.governing_case is not None
     at_inside = probe(case_query(point, inside.governing_case), ranged.max_load_kg)
     assert at_inside.permitted, at_inside.reason
+
+
+# Luffing down 5.1 deg at 5 m on the 15.7 m boom over a wide, mixed ground box (1 m2 mats): the
+# pad with the least room is S2 at the corner +--- (S0 firm, the others soft), another pad at
+# the box's centre. With the masses worst for the centre's pad at every point, the envelope
+# answered 2818.1 kg (found by a random search; the query as drawn, rounded here).
+MIXED_BOX = LiftQuery(
+    config=Configuration(
+        compressibility_mn_per_m3=(60.0, 15.0, 30.0, 30.0), mat_area_m2=(1.0,) * 4
+    ),
+    radius_m=4.988,
+    boom_length_m=15.677,
+    operations=(Luffing(angle_deg=-5.111),),
+    slew_start_deg=78.65,
+    ground_ranges=(
+        GroundRange(25.2, 142.8),
+        GroundRange(10.0, 35.7),
+        GroundRange(12.6, 71.4),
+        GroundRange(12.6, 71.4),
+    ),
+)
+PADS_CORNER = (
+    "ground corner +---, k_tor 2.4e+07 N m/rad, twist +2.0e-03 rad, outrigger 2.6e+07 N/m"
+    + FOR_PADS
+)
+
+
+def test_the_masses_worst_for_the_pads_are_those_of_each_ground_point() -> None:
+    """At 2700 kg the corner's case with the masses worst for its own pad (S2) overloads S2;
+    with the centre's masses the same case kept it (margin +1.5 kN), so the box answered more."""
+    (corner,) = [c for c in cases(MIXED_BOX) if c.label == PADS_CORNER]
+    at = probe(case_query(MIXED_BOX, corner), 2700.0)
+    assert not at.permitted and at.limit == "ground-bearing"
+    assert "S2" in at.reason
