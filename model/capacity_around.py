@@ -33,6 +33,7 @@ from dataclasses import replace
 import numpy as np
 
 from model.capacity_types import AngleLoad, CapacityAround, MotionSample
+from model.envelope import DYNAMIC_ONLY
 from model.errors import InputRangeError
 from model.motion_band import ESTIMATE, REPLACED, checked_band, estimated_band
 from model.native_job import LANES, run_jobs_now
@@ -88,8 +89,23 @@ def _sample(
         static_along_path_kg=along,
         simulations=a.simulations,
         elapsed_s=a.elapsed_s,
+        dynamic_ends=tuple(
+            sorted(
+                (name, value)
+                for name, value in (a.governing_case.parameters if a.governing_case else {}).items()
+                if name in DYNAMIC_ONLY
+            )
+        ),
     )
     return sample, a.versions
+
+
+def _neighbours_ends(motion: list[MotionSample], angle: float) -> list[dict[str, float] | None]:
+    """The values with no static effect an estimate at this angle is checked with: those of the
+    two samples nearest it (one box each where they differ; the first ends without samples)."""
+    near = sorted(motion, key=lambda m: abs(norm_deg(m.slew_start_deg - angle + 180.0) - 180.0))
+    ends = {m.dynamic_ends for m in near[:2] if m.dynamic_ends}
+    return [dict(e) for e in sorted(ends)] or [None]
 
 
 def _grid(step: float) -> list[float]:
@@ -197,7 +213,8 @@ def capacity_around(
     late = bool(pending) and out_of_time()
     estimates = [] if late else pending
     verdicts = kept_at_every_case(
-        [(replace(q, slew_start_deg=a.slew_deg), a.max_load_kg) for a in estimates]
+        [(replace(q, slew_start_deg=a.slew_deg), a.max_load_kg) for a in estimates],
+        [_neighbours_ends(motion, a.slew_deg) for a in estimates],
     )
     kept = {a.slew_deg: ok for a, (ok, _) in zip(estimates, verdicts, strict=True)}
 

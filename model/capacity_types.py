@@ -35,6 +35,9 @@ class MotionSample:
     static_along_path_kg: float  # the static hold capacity along the motion's path
     simulations: int
     elapsed_s: float
+    # the governing case's values with no static effect (model.envelope.DYNAMIC_ONLY): the ends
+    # its search found worse, which the estimates beside it are checked with
+    dynamic_ends: tuple[tuple[str, float], ...] = ()
 
 
 @dataclass(frozen=True)

@@ -13,8 +13,9 @@ ranges). The answer is the minimum over the box; docs/model.md, section 8.2, giv
 - Every other banded value (masses, centres of gravity, stiffnesses) moves the static support
   forces nearly linearly: the end that lowers the governing support's static force (a signed
   static sensitivity at the nominal worst pose of each ground point) is taken. A band with no
-  static effect takes the end that the sensitivity table shows is worse. Damping always takes
-  its lower end.
+  static effect (damping, the slewing drive's stiffness) is first taken at its lower end; the
+  search flips each at the governing case by simulation and, where that lowers the margin,
+  takes the box again with the worse ends too (model/search.py).
 - The ground: every corner of the compressibility box, and its centre.
 """
 
@@ -40,8 +41,12 @@ TWIST = "levelling_twist_rad"
 OUTRIGGER = "outrigger_stiffness_n_per_m"
 FOR_PADS = ", masses worst for the pads"  # the label's ending of the second parameter set
 DAMPING = ("drive_damping_ratio", "ground_damping_ratio", "chassis_damping_s", "boom_damping_s")
-# No static effect: the end the sensitivity table (docs/sensitivity.md) shows lowers the answer.
-DYNAMIC_ONLY_WORST = {"slewing_drive_stiffness_n_m_per_rad": "min"}
+SLEWING_DRIVE = "slewing_drive_stiffness_n_m_per_rad"
+# No static effect: first taken at the lower end (damping: no credit for it; the slewing drive:
+# the end the sensitivity table, docs/sensitivity.md, shows lowers the reference answer); which
+# end is worse depends on the motion (a stiffer or better damped drive passes more of a fast
+# stop to the crane), so model/search.py confirms each at the governing case by simulation.
+DYNAMIC_ONLY = (*DAMPING, SLEWING_DRIVE)
 
 
 def ground_points(q: LiftQuery) -> list[tuple[str, Quad]]:
@@ -94,10 +99,7 @@ def _static_worst_ends(q: LiftQuery, cp: Quad, bearing: bool = False) -> dict[st
     )
     ends: dict[str, float] = {}
     for name, (lo, hi, _) in crane.bands.items():
-        if name in (TORSION, TWIST, OUTRIGGER) or name in DAMPING:
-            continue
-        if name in DYNAMIC_ONLY_WORST:
-            ends[name] = lo if DYNAMIC_ONLY_WORST[name] == "min" else hi
+        if name in (TORSION, TWIST, OUTRIGGER) or name in DYNAMIC_ONLY:
             continue
         forces = []
         for value in (lo, hi):
@@ -114,11 +116,9 @@ def _parameter_sets(q: LiftQuery, cp: Quad) -> list[tuple[str, dict[str, float]]
     point: the ends worst for lift-off and, where a pad may reach its bearing here
     (_pads_may_fail), those worst for the pads. Found at each point: which support lifts first
     and which pad has the least room change across a ground box, and with them the ends."""
-    crane = q.config.crane
-    damping = {name: crane.bands[name][0] for name in DAMPING if name in crane.bands}
-    sets = [("", _static_worst_ends(q, cp) | damping)]
+    sets = [("", _static_worst_ends(q, cp))]
     if bearing_applies(q):
-        for_pads = _static_worst_ends(q, cp, bearing=True) | damping
+        for_pads = _static_worst_ends(q, cp, bearing=True)
         if for_pads != sets[0][1] and _pads_may_fail(q, cp, for_pads):
             sets.append((FOR_PADS, for_pads))
     return sets
@@ -144,12 +144,29 @@ def _pads_may_fail(q: LiftQuery, cp: Quad, values: dict[str, float]) -> bool:
     return bool(np.any(statics + allowance > bears_n))
 
 
-def cases(q: LiftQuery) -> list[EnvelopeCase]:
-    """Every case the answer is the minimum over (the nominal set alone without the envelope)."""
+def dynamic_ends(q: LiftQuery) -> dict[str, float]:
+    """The first ends of the values with no static effect (DYNAMIC_ONLY): their lower ends."""
+    bands = q.config.crane.bands
+    return {name: bands[name][0] for name in DYNAMIC_ONLY if name in bands}
+
+
+def dynamic_label(q: LiftQuery, dynamic: dict[str, float]) -> str:
+    """A case label's ending naming the values with no static effect not at their first ends."""
+    first = dynamic_ends(q)
+    moved = [f"{name} {value:.3g}" for name, value in dynamic.items() if first.get(name) != value]
+    return (", " + ", ".join(moved)) if moved else ""
+
+
+def cases(q: LiftQuery, dynamic: dict[str, float] | None = None) -> list[EnvelopeCase]:
+    """Every case the answer is the minimum over (the nominal set alone without the envelope).
+
+    dynamic: the values with no static effect in every case (default: dynamic_ends)."""
     crane = q.config.crane
     points = ground_points(q)
     if not q.envelope:
         return [EnvelopeCase(f"{label}, nominal parameters", cp) for label, cp in points]
+    dynamic = dynamic_ends(q) if dynamic is None else dynamic
+    ending = dynamic_label(q, dynamic)
     out: list[EnvelopeCase] = []
     # the signs of the mass and centre-of-gravity effects, at each ground point (statics only)
     sets_at = map_in_threads(lambda point: _parameter_sets(q, point[1]), points)
@@ -161,11 +178,11 @@ def cases(q: LiftQuery) -> list[EnvelopeCase]:
             for k_tor in sorted({k_lo, crane[TORSION], k_hi}):
                 for twist in sorted({0.0} if k_tor == 0.0 else {t_lo, t_hi}):
                     for c_h in sorted({c_lo, c_hi}):
-                        params = base | {TORSION: k_tor, TWIST: twist, OUTRIGGER: c_h}
+                        grid = {TORSION: k_tor, TWIST: twist, OUTRIGGER: c_h}
+                        params = base | dynamic | grid
                         name = f"{label}, k_tor {k_tor:.3g} N m/rad, twist {twist:+.1e} rad"
-                        out.append(
-                            EnvelopeCase(f"{name}, outrigger {c_h:.3g} N/m{suffix}", cp, params)
-                        )
+                        name += f", outrigger {c_h:.3g} N/m{suffix}{ending}"
+                        out.append(EnvelopeCase(name, cp, params))
     return out
 
 

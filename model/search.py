@@ -26,7 +26,7 @@ import numpy as np
 
 from model.bracket import Probe, case_screen_kg, search_case, static_cap_or_empty_kg
 from model.emergency import stop_candidates_s
-from model.envelope import case_query, cases, nominal_case, worst_stop_asked
+from model.envelope import DYNAMIC_ONLY, case_query, cases, nominal_case, worst_stop_asked
 from model.errors import IntegrationError
 from model.operations import Slewing, profiles
 from model.parallel import map_in_threads, model_threads, start_beside
@@ -51,7 +51,7 @@ def max_load(
         # one ground: the nominal comparison is known before the envelope and runs beside it
         nominal_q = case_query(q, nominal_case(q, box[0].compressibility_mn_per_m3))
         early_nominal = start_beside(partial(search_case, nominal_q, start_kg))
-    least = _least_over_box(box, queries, start_kg)
+    box, queries, least = _least_over_box(box, queries, start_kg, q if q.envelope else None)
     best, simulations, screens = least.answer, least.simulations, least.screens
     governing = box[least.case]
     if best.limit == "ground-bearing":
@@ -87,9 +87,22 @@ class _BoxMinimum:
 
 
 def _least_over_box(
-    box: list[EnvelopeCase], queries: list[LiftQuery], start_kg: float | None
-) -> _BoxMinimum:
-    """Steps 1-3 of the module's docstring: screen, search the worst case, cover the box."""
+    box: list[EnvelopeCase],
+    queries: list[LiftQuery],
+    start_kg: float | None,
+    q: LiftQuery | None = None,
+) -> tuple[list[EnvelopeCase], list[LiftQuery], _BoxMinimum]:
+    """Steps 1-3 of the module's docstring: screen, search the worst case, cover the box.
+
+    q (the query of an envelope): the values with no static effect (damping, the slewing
+    drive's stiffness: model.envelope.DYNAMIC_ONLY) are confirmed by simulation: at the first
+    searched case, each flipped to its other end at its answer, one at a time (one batch);
+    where that lowers the margin, the whole box takes the worse end, and that case is searched
+    again. Which end is worse depends on the motion: a stiffer or better damped drive passes
+    more of a fast stop to the crane (a fast slew at 13 m lost 2.2 kN of margin with the
+    slewing drive at 6e7 instead of 1.5e7 N m/rad, and its answer 22 %). At the governing case
+    of the covered box they are confirmed again; a worse end there adds the box with it beside
+    the first, and the answer is the least over both. Returns the box, its queries, the least."""
     if len(box) == 1:  # nothing to rank: the search's own static limits stand for the screen
         best = search_case(queries[0], start_kg=start_kg)
         screens = [best.static_limits.lowest_kg]
@@ -98,26 +111,81 @@ def _least_over_box(
         screens = map_in_threads(case_screen_kg, queries)
         order = sorted(range(len(box)), key=lambda k: screens[k])
         best = search_case(queries[order[0]], start_kg=start_kg)
+    spent = 0  # simulations _cover_box does not count (it counts best's)
+    if q is not None and best.max_load_kg > 0.0:
+        worse, spent = _worse_dynamic_ends(q, box[order[0]], best.max_load_kg)
+        if worse:  # the same cases (the same statics, screens and order) with the worse ends
+            spent += best.simulations  # the search before its case took them
+            box = box_of(q, _dynamic_of(box[order[0]]) | worse)
+            queries = [case_query(q, c) for c in box]
+            best = search_case(queries[order[0]], start_kg=best.max_load_kg)
     best, best_k, simulations, table, kept = _cover_box(box, queries, screens, order, best)
-    return _BoxMinimum(best, best_k, simulations, table, screens, kept)
+    least = _BoxMinimum(best, best_k, spent + simulations, table, screens, kept)
+    if q is None or best.max_load_kg <= 0.0 or best_k == order[0]:
+        return box, queries, least
+    worse, tried = _worse_dynamic_ends(q, box[best_k], best.max_load_kg)
+    if not worse:
+        return box, queries, replace(least, simulations=least.simulations + tried)
+    both = box + box_of(q, _dynamic_of(box[best_k]) | worse)
+    both_queries = [case_query(q, c) for c in both]
+    both, both_queries, again = _least_over_box(both, both_queries, best.max_load_kg)
+    return (
+        both,
+        both_queries,
+        replace(again, simulations=least.simulations + tried + again.simulations),
+    )
 
 
-def box_of(q: LiftQuery) -> list[EnvelopeCase]:
-    """The cases the answer is the minimum over: the uncertainty box (model/envelope.py), with
-    an emergency stop asked at the worst moment as one case per candidate moment."""
-    return _with_stop_moments(q, cases(q))
+def _dynamic_of(case: EnvelopeCase) -> dict[str, float]:
+    """A case's values with no static effect."""
+    return {n: v for n, v in case.parameters.items() if n in DYNAMIC_ONLY}
 
 
-def kept_at_every_case(asked: Sequence[tuple[LiftQuery, float]]) -> list[tuple[bool, int]]:
+def _worse_dynamic_ends(
+    q: LiftQuery, case: EnvelopeCase, load_kg: float
+) -> tuple[dict[str, float], int]:
+    """The values with no static effect whose other end lowers this case's margin at load_kg
+    (each flipped alone, all in one batch, with the case itself), and the simulations run."""
+    bands = q.config.crane.bands
+    now = _dynamic_of(case)
+    other = {n: bands[n][1] if v == bands[n][0] else bands[n][0] for n, v in now.items()}
+    flipped = [replace(case, parameters={**case.parameters, n: v}) for n, v in other.items()]
+    base, *trials = _checks([(case_query(q, c), load_kg) for c in (case, *flipped)])
+    kept = base.margin_n if base.permitted and base.margin_n is not None else -math.inf
+    worse = {
+        n: v
+        for (n, v), trial in zip(other.items(), trials, strict=True)
+        if not trial.permitted or trial.margin_n is None or trial.margin_n < kept
+    }
+    return worse, 1 + len(flipped)
+
+
+def box_of(q: LiftQuery, dynamic: dict[str, float] | None = None) -> list[EnvelopeCase]:
+    """The cases the answer is the minimum over: the uncertainty box (model/envelope.py; dynamic:
+    its values with no static effect), with an emergency stop asked at the worst moment as one
+    case per candidate moment."""
+    return _with_stop_moments(q, cases(q, dynamic))
+
+
+def kept_at_every_case(
+    asked: Sequence[tuple[LiftQuery, float]],
+    dynamics: Sequence[Sequence[dict[str, float] | None]] | None = None,
+) -> list[tuple[bool, int]]:
     """For each (query, load_kg): whether the load stays within every limit at every case of
-    the query's box: with the crane standing with an empty hook there (model.bracket.
+    the query's box (dynamics: per item, the values with no static effect its box is taken with,
+    one box for each, e.g. those the neighbouring searches found worse; default: the first
+    ends): with the crane standing with an empty hook there (model.bracket.
     stands_empty_hook), at or under each case's static cap (capacity, strength, the EN 13001
     hoisting floor) and, simulated, with every support down and every pad within its bearing
     through the motion and any hold after it (the same judgement as the search's probes). A
     check, not a search: a False says only that some case breaks a limit there. Every
     simulation of every item runs in one batch per model thread (lanes kept full). Returns
     (kept, simulations run) per item."""
-    boxes = [[case_query(q, c) for c in box_of(q)] for q, _ in asked]
+    per_item = dynamics if dynamics is not None else [[None]] * len(asked)
+    boxes = [
+        [case_query(q, c) for d in ends for c in box_of(q, d)]
+        for (q, _), ends in zip(asked, per_item, strict=True)
+    ]
     flat = [(cq, kg) for cqs, (_, kg) in zip(boxes, asked, strict=True) for cq in cqs]
     caps = map_in_threads(lambda item: static_cap_or_empty_kg(item[0]), flat)
     under, at = [], 0
@@ -259,7 +327,10 @@ def _with_mat_advice(
     simulations the peaks come from (the same runs: a case's probe is the same in any batch)."""
     free_q = replace(q, bearing_limit=False)
     free_box = box_of(free_q)
-    least = _least_over_box(free_box, [case_query(free_q, c) for c in free_box], None)
+    free_queries = [case_query(free_q, c) for c in free_box]
+    free_box, _, least = _least_over_box(
+        free_box, free_queries, None, free_q if q.envelope else None
+    )
     lift_only, simulations = least.answer, least.simulations
     target = lift_only.max_load_kg
     if q.planned_load_kg is not None and q.planned_load_kg < target:

@@ -1,0 +1,80 @@
+"""Values with no static effect (damping, the slewing drive's stiffness) at their worse ends.
+
+Found by a random search that moved single parameters of the governing case inside their bands:
+a fast slew at 13.2 m on the 20 m boom was answered 524.4 kg with the slewing drive at the lower
+end of its band (1.5e7 N m/rad, the end the sensitivity table shows worse for the paper's slow
+slew); with the drive at 6e7 the same case lifts S1 in the hold at that load (margin -2.2 kN).
+A stiffer drive passes more of the stop to the crane. Each end is now confirmed by simulation
+(model/search.py, _least_over_box); the first test shows the premise, the others fail on the
+envelope before.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import pytest
+
+from model.configuration import Configuration
+from model.envelope import DYNAMIC_ONLY, SLEWING_DRIVE, case_query, cases, dynamic_ends
+from model.operations import Slewing
+from model.probe import probe
+from model.search import max_load
+from model.types import EnvelopeCase, LiftQuery
+
+FAST_SLEW = LiftQuery(
+    config=Configuration(
+        compressibility_mn_per_m3=(21.78, 77.23, 51.71, 19.03), mat_area_m2=(0.5, 0.5, 1.5, 1.5)
+    ),
+    radius_m=13.19,
+    boom_length_m=19.97,
+    operations=(Slewing(angle_deg=36.4, speed_rad_per_s=0.1267, ramp_s=1.643),),
+    slew_start_deg=97.3,
+)
+OLD_ANSWER_KG = 524.4
+
+
+def _with(case: EnvelopeCase, **values: float) -> EnvelopeCase:
+    return replace(case, parameters={**case.parameters, **values})
+
+
+def test_the_first_box_takes_the_lower_ends_and_names_no_other() -> None:
+    first = dynamic_ends(FAST_SLEW)
+    bands = FAST_SLEW.config.crane.bands
+    assert set(first) == set(DYNAMIC_ONLY)
+    assert all(first[name] == bands[name][0] for name in first)
+    assert all(all(c.parameters[name] == first[name] for name in first) for c in cases(FAST_SLEW))
+
+
+@pytest.mark.slow
+def test_the_stiffer_slewing_drive_lifts_a_support_at_the_old_answer() -> None:
+    """The premise, at the case the old envelope found governing (k_tor 2.4e7, twist +2e-3,
+    outrigger 2.6e7): kept with the slewing drive at 1.5e7, lifted at 6e7."""
+    (governing,) = [
+        c
+        for c in cases(FAST_SLEW)
+        if c.label
+        == "given ground, k_tor 2.4e+07 N m/rad, twist +2.0e-03 rad, outrigger 2.6e+07 N/m"
+    ]
+    lo, hi, _ = FAST_SLEW.config.crane.bands[SLEWING_DRIVE]
+    soft = probe(case_query(FAST_SLEW, _with(governing, **{SLEWING_DRIVE: lo})), OLD_ANSWER_KG)
+    stiff = probe(case_query(FAST_SLEW, _with(governing, **{SLEWING_DRIVE: hi})), OLD_ANSWER_KG)
+    assert soft.permitted
+    assert not stiff.permitted and "S1" in stiff.reason
+
+
+@pytest.mark.slow
+def test_the_answer_holds_with_the_worse_slewing_drive() -> None:
+    answer = max_load(FAST_SLEW)
+    governing = answer.governing_case
+    assert governing is not None
+    hi = FAST_SLEW.config.crane.bands[SLEWING_DRIVE][1]
+    assert governing.parameters[SLEWING_DRIVE] == hi  # found worse, and named in the label
+    assert f"{SLEWING_DRIVE} {hi:.3g}" in governing.label
+    assert answer.max_load_kg < OLD_ANSWER_KG
+    # every value with no static effect, at either end, keeps the answer at the governing case
+    bands = FAST_SLEW.config.crane.bands
+    for name in DYNAMIC_ONLY:
+        for end in bands[name][:2]:
+            at = probe(case_query(FAST_SLEW, _with(governing, **{name: end})), answer.max_load_kg)
+            assert at.permitted, (name, end, at.reason)
