@@ -96,11 +96,15 @@ def _pose(where: list[str] | None, row: int) -> str:
 
 def case_screen_kg(q: LiftQuery) -> float:
     """The value the envelope ranks a case by (model/search.py), kg: its lowest static limit
-    (model.static_limits.static_screen), or 0 where the crane does not stand with an empty
-    hook, so that such a case ranks first (its search answers 0 kg) and is never only checked
-    at the answer."""
+    (model.static_limits.static_screen, and the static bearing where it applies), or 0 where
+    the crane does not stand with an empty hook, so that such a case ranks first (its search
+    answers 0 kg) and is never only checked at the answer."""
     kg, sw = static_screen(q)
-    return kg if stands_empty_hook(q, empty_hook_forces_n(q, sw)) else 0.0
+    if not stands_empty_hook(q, empty_hook_forces_n(q, sw)):
+        return 0.0
+    # where the bearing applies, the load at which a static pad pressure reaches the allowable
+    # is a static limit too: the cases whose pads give first rank first
+    return min(kg, _static_bearing_kg(q, sw)) if bearing_applies(q) else kg
 
 
 def static_cap_or_empty_kg(q: LiftQuery) -> float:

@@ -30,7 +30,7 @@ from model.envelope import DYNAMIC_ONLY, case_query, cases, nominal_case, worst_
 from model.errors import IntegrationError
 from model.operations import Slewing, profiles
 from model.parallel import map_in_threads, model_threads, start_beside
-from model.probe import allowable_kpa, peak_support_force_n, probe_many
+from model.probe import allowable_kpa, integration_allowance_n, peak_support_force_n, probe_many
 from model.static_limits import empty_hook_forces_n, static_limits_of
 from model.types import CaseAnswer, EnvelopeCase, LiftQuery, MaxLoadAnswer
 
@@ -145,13 +145,23 @@ def _worse_dynamic_ends(
     q: LiftQuery, case: EnvelopeCase, load_kg: float
 ) -> tuple[dict[str, float], int]:
     """The values with no static effect whose other end lowers this case's margin at load_kg
-    (each flipped alone, all in one batch, with the case itself), and the simulations run."""
+    (each flipped alone, all in one batch, with the case itself) by more than half the
+    integration allowance, and the simulations run.
+
+    Why half: every margin already keeps the integration allowance (model.probe, 2e-4 of the
+    largest static support force, ten times the integration's own error) on the safe side, so a
+    value whose other end costs less than half of it leaves the exact solution's supports down
+    and pads within their bearing there all the same; such values (a slewing drive that only
+    holds still while hoisting: a few newtons either way) would otherwise double the box."""
     bands = q.config.crane.bands
     now = _dynamic_of(case)
     other = {n: bands[n][1] if v == bands[n][0] else bands[n][0] for n, v in now.items()}
     flipped = [replace(case, parameters={**case.parameters, n: v}) for n, v in other.items()]
     base, *trials = _checks([(case_query(q, c), load_kg) for c in (case, *flipped)])
-    kept = base.margin_n if base.permitted and base.margin_n is not None else -math.inf
+    if base.permitted and base.margin_n is not None and base.result is not None:
+        kept = base.margin_n - 0.5 * integration_allowance_n(base.result)
+    else:
+        kept = math.inf  # not kept at its own answer (cannot happen): every end is worse
     worse = {
         n: v
         for (n, v), trial in zip(other.items(), trials, strict=True)
