@@ -15,11 +15,13 @@ from dataclasses import replace
 
 import pytest
 
+from model.capacity_around import _neighbours_ends
+from model.capacity_types import MotionSample
 from model.configuration import Configuration
 from model.envelope import DYNAMIC_ONLY, SLEWING_DRIVE, case_query, cases, dynamic_ends
 from model.operations import Slewing
 from model.probe import probe
-from model.search import max_load
+from model.search import kept_at_every_case, max_load
 from model.types import EnvelopeCase, LiftQuery
 
 FAST_SLEW = LiftQuery(
@@ -78,3 +80,31 @@ def test_the_answer_holds_with_the_worse_slewing_drive() -> None:
         for end in bands[name][:2]:
             at = probe(case_query(FAST_SLEW, _with(governing, **{name: end})), answer.max_load_kg)
             assert at.permitted, (name, end, at.reason)
+
+
+@pytest.mark.slow
+def test_a_check_at_every_case_takes_the_ends_it_is_given() -> None:
+    """Capacity around checks its estimates with the ends its neighbouring searches found:
+    the old answer is kept over the box with the first ends and not with the stiff drive."""
+    first = dynamic_ends(FAST_SLEW)
+    stiff = first | {SLEWING_DRIVE: FAST_SLEW.config.crane.bands[SLEWING_DRIVE][1]}
+    n = len(cases(FAST_SLEW))
+    (kept_first, runs_first), (kept_stiff, _), (kept_both, runs_both) = kept_at_every_case(
+        [(FAST_SLEW, OLD_ANSWER_KG)] * 3, [[None], [stiff], [first, stiff]]
+    )
+    assert kept_first and runs_first == n
+    assert not kept_stiff and not kept_both and runs_both == 2 * n
+
+
+def test_an_estimate_takes_the_ends_of_its_two_nearest_samples() -> None:
+    def sample(angle: float, ends: tuple[tuple[str, float], ...]) -> MotionSample:
+        return MotionSample(
+            angle, "grid", 1000.0, "lift-off", 1, (1000.0, 1010.0), None, None, 2000.0, 5, 0.1, ends
+        )
+
+    soft, stiff = ((SLEWING_DRIVE, 1.5e7),), ((SLEWING_DRIVE, 6e7),)
+    motion = [sample(0.0, soft), sample(90.0, stiff), sample(180.0, soft), sample(270.0, ())]
+    assert _neighbours_ends(motion, 45.0) == [{SLEWING_DRIVE: 1.5e7}, {SLEWING_DRIVE: 6e7}]
+    assert _neighbours_ends(motion, 10.0) == [{SLEWING_DRIVE: 1.5e7}, {SLEWING_DRIVE: 6e7}]
+    assert _neighbours_ends(motion, 350.0) == [{SLEWING_DRIVE: 1.5e7}]  # 0 and 270 (no ends)
+    assert _neighbours_ends([sample(0.0, ())], 10.0) == [None]  # the first ends

@@ -8,11 +8,12 @@ import numpy as np
 import pytest
 
 from model.boom import cg_fraction
-from model.bracket import probe
+from model.bracket import case_screen_kg, probe
 from model.configuration import Configuration
 from model.crane import get_crane
 from model.envelope import TORSION, case_query, cases
 from model.operations import Slewing
+from model.probe import bearing_capacity_n
 from model.search import max_load
 from model.static_limits import static_limits_of, static_screen, sweep
 from model.types import GroundRange, LiftQuery
@@ -189,3 +190,28 @@ def test_the_screen_is_the_lowest_static_limit_of_each_case() -> None:
             limits, _ = static_limits_of(cq, refine=False)
             lowest = min(limits.lift_off_kg, limits.capacity_kg, limits.structural_kg)
             assert static_screen(cq)[0] == lowest, case.label
+
+
+def test_a_pad_that_reaches_its_bearing_first_ranks_its_case_by_that_load() -> None:
+    """Where the bearing applies, the screen is also the load at which a static pad force
+    reaches what its ground bears (the case whose pads give first is searched first: ranked by
+    lift-off alone, a hoist over soft ground searched 150 of its 340 cases, 6131 simulations)."""
+    q = replace(
+        _query(GroundRange(18.0, 30.0), rest=30.0),
+        bearing_limit=True,
+        config=Configuration(mat_area_m2=(0.5,) * 4),
+    )
+    by_bearing, by_lift_off = 0, 0
+    for case in cases(q)[::3]:
+        cq = case_query(q, case)
+        screen = case_screen_kg(cq)
+        lowest, sw = static_screen(cq)
+        assert 0.0 < screen <= lowest, case.label
+        if screen < lowest:  # a pad reaches its bearing statically at the screen, none before
+            use = sw.forces_n(screen) / bearing_capacity_n(cq)
+            assert float(np.max(use)) == pytest.approx(1.0, abs=1e-9), case.label
+            assert float(np.max(sw.forces_n(0.99 * screen) / bearing_capacity_n(cq))) < 1.0
+            by_bearing += 1
+        else:
+            by_lift_off += 1
+    assert by_bearing > 0 and by_lift_off > 0  # the premise: a box where either comes first
