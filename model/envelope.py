@@ -150,10 +150,24 @@ def dynamic_ends(q: LiftQuery) -> dict[str, float]:
     return {name: bands[name][0] for name in DYNAMIC_ONLY if name in bands}
 
 
+# How a case's label names a value with no static effect away from its first end.
+DYNAMIC_WORDS = {
+    "drive_damping_ratio": "drive damping {:.3g}",
+    "ground_damping_ratio": "ground damping {:.3g}",
+    "chassis_damping_s": "chassis damping {:.3g} s",
+    "boom_damping_s": "boom damping {:.3g} s",
+    SLEWING_DRIVE: "slewing drive {:.3g} N m/rad",
+}
+
+
 def dynamic_label(q: LiftQuery, dynamic: dict[str, float]) -> str:
     """A case label's ending naming the values with no static effect not at their first ends."""
     first = dynamic_ends(q)
-    moved = [f"{name} {value:.3g}" for name, value in dynamic.items() if first.get(name) != value]
+    moved = [
+        DYNAMIC_WORDS.get(name, name + " {:.3g}").format(value)
+        for name, value in dynamic.items()
+        if first.get(name) != value
+    ]
     return (", " + ", ".join(moved)) if moved else ""
 
 

@@ -176,6 +176,11 @@ MOTION_SAMPLE: dict[str, str] = {
     "static_along_path_kg": "The static hold capacity along the motion's path, kg.",
     "simulations": "Simulations of that search.",
     "elapsed_s": "Time of that search, s.",
+    "dynamic_ends": (
+        "The governing case's values with no static effect (damping, the slewing drive's "
+        "stiffness: the ends its search found worse); the readings beside it are checked "
+        "with them."
+    ),
 }
 
 # CapacityAround

@@ -72,7 +72,7 @@ def test_the_answer_holds_with_the_worse_slewing_drive() -> None:
     assert governing is not None
     hi = FAST_SLEW.config.crane.bands[SLEWING_DRIVE][1]
     assert governing.parameters[SLEWING_DRIVE] == hi  # found worse, and named in the label
-    assert f"{SLEWING_DRIVE} {hi:.3g}" in governing.label
+    assert f"slewing drive {hi:.3g} N m/rad" in governing.label
     assert answer.max_load_kg < OLD_ANSWER_KG
     # every value with no static effect, at either end, keeps the answer at the governing case
     bands = FAST_SLEW.config.crane.bands
