@@ -100,7 +100,9 @@ def test_progress_bar_advances_and_the_table_equals_the_api_cells(
         assert body["operation"] == {"type": "slewing", "angle_deg": 120}
         assert "radius_m" not in body and "planned_load_kg" not in body
         seen: list[tuple[float, float]] = []
-        deadline = time.monotonic() + 90
+        # stiff clay alone is a box of 340 cases per cell; the drives at their confirmed worse
+        # ends (a stiffer or better damped drive) cost up to 2 x per simulation (docs/model.md 8.2)
+        deadline = time.monotonic() + 240
         while page.query_selector("#chart-table table") is None:
             assert time.monotonic() < deadline, f"no chart after 90 s; progress {seen}"
             state = page.evaluate(
@@ -192,7 +194,7 @@ def test_chart_screenshots_axe_targets_and_print(
         with page.expect_response("**/v1/load-chart") as started:
             page.click("#chart-go")
         found = {"running": _serious(page)} if started.value.status == 202 else {}
-        page.wait_for_selector("#chart-table table", timeout=120_000)
+        page.wait_for_selector("#chart-table table", timeout=300_000)  # 15 cells: see above
         found["done"] = _serious(page)
         assert page.evaluate(TARGETS_JS) == []
         ARTEFACTS.mkdir(parents=True, exist_ok=True)

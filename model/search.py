@@ -126,13 +126,24 @@ def _least_over_box(
     worse, tried = _worse_dynamic_ends(q, box[best_k], best.max_load_kg)
     if not worse:
         return box, queries, replace(least, simulations=least.simulations + tried)
+    # the same cases again with the governing case's worse ends, beside the first box: its
+    # governing case searched first; the first box's checks stand while the answer does
     both = box + box_of(q, _dynamic_of(box[best_k]) | worse)
     both_queries = [case_query(q, c) for c in both]
-    both, both_queries, again = _least_over_box(both, both_queries, best.max_load_kg)
+    twin = len(box) + best_k
+    again = search_case(both_queries[twin], start_kg=best.max_load_kg)
+    lower = again.max_load_kg < best.max_load_kg
+    first, first_k = (again, twin) if lower else (best, best_k)
+    # the cover counts first's simulations; least's include best's
+    spent = least.simulations + tried + again.simulations - first.simulations
+    rest = [k for k in range(len(both)) if k != first_k]
+    best, best_k, simulations, table, kept = _cover_box(
+        both, both_queries, screens + screens, [first_k, *rest], first, None if lower else least
+    )
     return (
         both,
         both_queries,
-        replace(again, simulations=least.simulations + tried + again.simulations),
+        _BoxMinimum(best, best_k, spent + simulations, table, screens + screens, kept),
     )
 
 
@@ -231,11 +242,15 @@ def _cover_box(
     screens: list[float],
     order: list[int],
     best: MaxLoadAnswer,
+    before: _BoxMinimum | None = None,
 ) -> tuple[MaxLoadAnswer, int, int, list[CaseAnswer], dict[int, Probe]]:
     """Simulate the answer at every case of the box (side by side, model/parallel.py); search
     each case where a support lifts and keep the lowest answer, until the final answer has been
     simulated at every case and kept every support down (a case shown safe only at a higher
     load is simulated again at the lower answer: the margin is not assumed monotone in the load).
+
+    before: a cover of the first cases of this box that ended at best's answer: its checks
+    that kept every limit there and their rows stand (not run again while the answer does).
 
     Returns the answer, its case's index, the simulations run, the table of cases and, per case
     index, the check at the answer that kept every limit (not the governing case's: its
@@ -248,7 +263,10 @@ def _cover_box(
         )
     }
     shown_kg = {best_k: best.max_load_kg}  # the load each case was simulated at and kept down
-    kept: dict[int, Probe] = {}  # the check behind shown_kg
+    kept: dict[int, Probe] = dict(before.kept) if before else {}  # the check behind shown_kg
+    for k in kept:
+        shown_kg[k] = best.max_load_kg
+        done[k] = before.table[k] if before else CaseAnswer(box[k], "kept down", screens[k])
     # a round that does not finish lowers the answer to a case searched in it: at most one
     # round per case
     for _ in range(len(box) + 1):
@@ -282,14 +300,14 @@ def _cover_box(
             failed, map_in_threads(lambda k: search_case(queries[k]), failed), strict=True
         ):
             simulations += other.simulations
-            before = done[k].simulations if k in done else 0
+            so_far = done[k].simulations if k in done else 0
             done[k] = CaseAnswer(
                 box[k],
                 "searched",
                 screens[k],
                 other.max_load_kg,
                 other.limit,
-                before + 1 + other.simulations,
+                so_far + 1 + other.simulations,
             )
             shown_kg[k] = other.max_load_kg
             if other.max_load_kg >= answer_kg:  # it lifted at the answer, its search held more
