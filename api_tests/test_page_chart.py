@@ -104,7 +104,7 @@ def test_progress_bar_advances_and_the_table_equals_the_api_cells(
         # ends (a stiffer or better damped drive) cost up to 2 x per simulation (docs/model.md 8.2)
         deadline = time.monotonic() + 240
         while page.query_selector("#chart-table table") is None:
-            assert time.monotonic() < deadline, f"no chart after 90 s; progress {seen}"
+            assert time.monotonic() < deadline, f"no chart after 240 s; progress {seen}"
             state = page.evaluate(
                 "(() => { const p = document.querySelector('#chart-progress');"
                 " return [p.value, p.max, p.getBoundingClientRect().height]; })()"
