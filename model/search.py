@@ -3,7 +3,9 @@
 1. Every case of the box (model/envelope.py: ground corners and centre x parameter bands) is
    screened by its static lift-off load, which is cheap.
 2. The statically worst case is searched (model/bracket.py): its answer was simulated and kept
-   every support down through the motion and, by the hold bound, for any hold after it.
+   every support down through the motion and, by the hold bound, for any hold after it. The
+   values with no static effect (damping, the slewing drive) are flipped there one at a time,
+   and the box takes every end that lowers the margin (confirmed again at the governing case).
 3. The answer is simulated at every other case; a case where a support lifts is searched in turn
    and the lower answer kept. No case is skipped on statics alone: the dynamic share of the
    limit differs between cases by up to 40 points for fast motions (docs/model.md, 8.2).
@@ -263,10 +265,10 @@ def _cover_box(
         )
     }
     shown_kg = {best_k: best.max_load_kg}  # the load each case was simulated at and kept down
-    kept: dict[int, Probe] = dict(before.kept) if before else {}  # the check behind shown_kg
-    for k in kept:
-        shown_kg[k] = best.max_load_kg
-        done[k] = before.table[k] if before else CaseAnswer(box[k], "kept down", screens[k])
+    kept: dict[int, Probe] = {}  # the check behind shown_kg
+    if before is not None:
+        for k, check in before.kept.items():
+            shown_kg[k], kept[k], done[k] = best.max_load_kg, check, before.table[k]
     # a round that does not finish lowers the answer to a case searched in it: at most one
     # round per case
     for _ in range(len(box) + 1):
