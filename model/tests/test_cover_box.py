@@ -65,3 +65,24 @@ def test_a_margin_not_monotone_in_the_load_is_an_error(monkeypatch, record) -> N
     monkeypatch.setattr(search, "search_case", lambda k: _answer(1050.0))  # lifts at 1000 kg
     with pytest.raises(IntegrationError, match="not monotone"):
         _cover(_answer(1000.0))
+
+
+def test_checks_a_first_cover_ran_at_the_same_answer_are_not_run_again(record) -> None:  # type: ignore[no-untyped-def]
+    """The box taken again with other ends beside the first: the first box's checks at the
+    answer stand while the answer does; only the other cases are simulated."""
+    box = [EnvelopeCase(f"case {k}", (50.0, 50.0, 50.0, 50.0)) for k in range(4)]
+    ok = SimpleNamespace(permitted=True)
+    rows = [SimpleNamespace(status="kept down at the answer", first=True) for _ in range(4)]
+    first = search._BoxMinimum(_answer(800.0), 2, 0, rows, [0.0] * 4, {0: ok, 1: ok})  # type: ignore[arg-type, dict-item]
+    best, best_k, _, table, kept_checks = search._cover_box(
+        box,
+        list(range(4)),  # type: ignore[arg-type]
+        [0.0] * 4,
+        [2, 0, 1, 3],
+        _answer(800.0),  # type: ignore[arg-type]
+        first,
+    )
+    assert (best.max_load_kg, best_k) == (800.0, 2)
+    assert record == [(3, 800.0)]  # cases 0 and 1 not again, 2 is the searched one
+    assert table[0] is rows[0] and table[1] is rows[1]  # type: ignore[comparison-overlap]
+    assert sorted(kept_checks) == [0, 1, 3]
