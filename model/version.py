@@ -7,6 +7,7 @@ from model.layout import INPUTS_SHA256
 # computed it. 0.4.1: a case that does not stand with an empty hook is answered 0 kg from its
 # statics; the end pose of a luff along every slew angle; mat advice bears the empty hook too;
 # the mass and centre-of-gravity ends (and the pads' set) are chosen at each ground point;
+# damping and the slewing drive's stiffness are taken at the ends a simulation shows worse;
 # 0.4.0: a load is permitted only where the crane stands with an empty hook; both
 # ends of the outrigger stiffness band and, where a pad may reach its bearing, masses worst for
 # the pads are envelope cases; mat advice over the whole box (docs/model.md 8.2, 8.3); 0.3.1:
