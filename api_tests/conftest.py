@@ -198,14 +198,15 @@ def _serve(overrides: dict[str, str], log_dir: Path, name: str) -> Iterator[Serv
 
 @pytest.fixture(scope="session")
 def server(log_dir: Path) -> Iterator[Server]:
-    """Two workers, queue of two, no API key, CORS for one origin. A 30 s request limit: the
-    page's default ground (a class alone: 85 uncertainty cases) takes 4-5 s a query on a quiet
-    2 GHz machine, and a chart job's cells share the two cores (10 s timed out in CI)."""
+    """Two workers, queue of two, no API key, CORS for one origin. A 120 s request limit: the
+    page's default ground (a class alone: 340 uncertainty cases) takes 5-25 s a query on a
+    quiet 2-core machine, up to 50 s where the drives' worse ends need the box twice, and a
+    chart job's cells share the two cores (30 s timed out in CI, session 12)."""
     yield from _serve(
         {
             "CRANE_WORKERS": "2",
             "CRANE_MAX_QUEUE": "2",
-            "CRANE_REQUEST_TIMEOUT_S": "30",
+            "CRANE_REQUEST_TIMEOUT_S": "120",
             "CRANE_CORS_ORIGINS": CORS_ORIGIN,
             "CRANE_MAX_BODY_BYTES": "65536",
         },

@@ -33,7 +33,7 @@ pytestmark = pytest.mark.skipif(
 )
 
 VIEWPORTS = {"desktop": (1280, 800), "tablet": (800, 1280), "phone": (390, 844)}
-TIMEOUT_MS = 15_000
+TIMEOUT_MS = 60_000  # a class alone is 340 cases a query (see conftest.server)
 ARTEFACTS = Path(os.environ.get("CRANE_ARTEFACTS_DIR", tempfile.gettempdir())) / "crane-page"
 STALE = "Out of date — recalculate"
 
