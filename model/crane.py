@@ -49,9 +49,10 @@ class CraneParameters:
         return self.values[name]
 
     def __getstate__(self) -> dict[str, Any]:
-        """Pickled without the parameter vectors kept for it (Configuration.parameter_vector)."""
+        """Pickled without what is kept for it (Configuration.parameter_vector, model.envelope)."""
         state = dict(self.__dict__)
         state.pop("_vectors", None)
+        state.pop("_parameter_sets", None)  # model.envelope's per-point ends
         return state
 
     def with_values(self, **changes: float) -> CraneParameters:

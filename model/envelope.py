@@ -111,11 +111,33 @@ def _static_worst_ends(q: LiftQuery, cp: Quad, bearing: bool = False) -> dict[st
     return ends
 
 
+_KEPT_SETS = 512  # (query, ground point) pairs whose parameter sets are kept, per crane set
+
+
 def _parameter_sets(q: LiftQuery, cp: Quad) -> list[tuple[str, dict[str, float]]]:
     """(label, banded values) the grid of k_tor, twist and c_h is taken with at this ground
     point: the ends worst for lift-off and, where a pad may reach its bearing here
     (_pads_may_fail), those worst for the pads. Found at each point: which support lifts first
-    and which pad has the least room change across a ground box, and with them the ends."""
+    and which pad has the least room change across a ground box, and with them the ends.
+
+    Statics only (about 30 ms a point), and the same each time one query's box is built again
+    (with other values of no static effect, for the mat advice, per estimate of capacity
+    around): kept per crane parameter set, like its parameter vectors, keyed by everything
+    else in the query (the parameter set's object stands for its values: a changed set is a
+    new object, CraneParameters.with_values)."""
+    key = (replace(q, config=replace(q.config, crane=None)), cp)  # type: ignore[arg-type]
+    kept: dict[object, list[tuple[str, dict[str, float]]]] = q.config.crane.__dict__.setdefault(
+        "_parameter_sets", {}
+    )
+    found = kept.get(key)
+    if found is None:
+        if len(kept) >= _KEPT_SETS:
+            kept.clear()
+        found = kept[key] = _parameter_sets_now(q, cp)
+    return [(label, dict(values)) for label, values in found]
+
+
+def _parameter_sets_now(q: LiftQuery, cp: Quad) -> list[tuple[str, dict[str, float]]]:
     sets = [("", _static_worst_ends(q, cp))]
     if bearing_applies(q):
         for_pads = _static_worst_ends(q, cp, bearing=True)

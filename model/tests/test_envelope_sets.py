@@ -130,3 +130,34 @@ def test_the_masses_worst_for_the_pads_are_those_of_each_ground_point() -> None:
     at = probe(case_query(MIXED_BOX, corner), 2700.0)
     assert not at.permitted and at.limit == "ground-bearing"
     assert "S2" in at.reason
+
+
+def test_a_box_built_again_takes_its_parameter_sets_from_the_first_build(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """The per-point ends are statics of the query alone: built again (the flipped box, the
+    mat advice), the same cases without solving them again; a changed parameter set (a new
+    object) and a changed query solve their own."""
+    from model import envelope
+
+    calls: list[object] = []
+    solve = envelope._static_worst_ends
+
+    def counted(q: LiftQuery, cp: object, bearing: bool = False) -> dict[str, float]:
+        calls.append(cp)
+        return solve(q, cp, bearing)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(envelope, "_static_worst_ends", counted)
+    q = replace(README, radius_m=8.7)
+    first = cases(q)
+    solved = len(calls)
+    assert solved >= 1
+    assert cases(q) == first
+    assert len(calls) == solved
+    heavier = q.config.crane.with_values(
+        counterweight_mass_kg=q.config.crane["counterweight_mass_kg"]
+    )
+    cases(replace(q, config=q.config.with_(crane=heavier)))
+    assert len(calls) == 2 * solved
+    cases(replace(q, radius_m=8.8))
+    assert len(calls) == 3 * solved
