@@ -39,6 +39,7 @@ from model.types import EnvelopeCase, LiftQuery, Quad
 TORSION = "chassis_torsion_stiffness_n_m_per_rad"
 TWIST = "levelling_twist_rad"
 OUTRIGGER = "outrigger_stiffness_n_per_m"
+GRID = (TORSION, TWIST, OUTRIGGER)  # both ends (and the nominal k_tor) are cases of their own
 FOR_PADS = ", masses worst for the pads"  # the label's ending of the second parameter set
 DAMPING = ("drive_damping_ratio", "ground_damping_ratio", "chassis_damping_s", "boom_damping_s")
 SLEWING_DRIVE = "slewing_drive_stiffness_n_m_per_rad"
@@ -99,7 +100,7 @@ def _static_worst_ends(q: LiftQuery, cp: Quad, bearing: bool = False) -> dict[st
     )
     ends: dict[str, float] = {}
     for name, (lo, hi, _) in crane.bands.items():
-        if name in (TORSION, TWIST, OUTRIGGER) or name in DYNAMIC_ONLY:
+        if name in GRID or name in DYNAMIC_ONLY:
             continue
         forces = []
         for value in (lo, hi):

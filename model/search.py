@@ -8,7 +8,9 @@
    and the box takes every end that lowers the margin (confirmed again at the governing case).
 3. The answer is simulated at every other case; a case where a support lifts is searched in turn
    and the lower answer kept. No case is skipped on statics alone: the dynamic share of the
-   limit differs between cases by up to 40 points for fast motions (docs/model.md, 8.2).
+   limit differs between cases by up to 40 points for fast motions (docs/model.md, 8.2). Where
+   ground bearing governs, the masses' and centres of gravity's ends (chosen by a static sign)
+   are flipped at the governing case too, and a worse end adds that case with it to the box.
 4. The nominal parameter set is searched at the governing ground for comparison (on a point
    ground, beside steps 1-3 from the start, since the governing ground is known then).
 
@@ -28,7 +30,14 @@ import numpy as np
 
 from model.bracket import Probe, case_screen_kg, search_case, static_cap_or_empty_kg
 from model.emergency import stop_candidates_s
-from model.envelope import DYNAMIC_ONLY, case_query, cases, nominal_case, worst_stop_asked
+from model.envelope import (
+    DYNAMIC_ONLY,
+    GRID,
+    case_query,
+    cases,
+    nominal_case,
+    worst_stop_asked,
+)
 from model.errors import IntegrationError
 from model.operations import Slewing, profiles
 from model.parallel import map_in_threads, model_threads, start_beside
@@ -89,6 +98,59 @@ class _BoxMinimum:
 
 
 def _least_over_box(
+    box: list[EnvelopeCase],
+    queries: list[LiftQuery],
+    start_kg: float | None,
+    q: LiftQuery | None = None,
+) -> tuple[list[EnvelopeCase], list[LiftQuery], _BoxMinimum]:
+    """Steps 1-3 of the module's docstring (_least_with_dynamic_ends) and, where ground bearing
+    governs an envelope, the masses' ends confirmed at the governing case
+    (_with_pad_ends_confirmed). Returns the box, its queries, the least."""
+    box, queries, least = _least_with_dynamic_ends(box, queries, start_kg, q)
+    if q is None or least.answer.limit != "ground-bearing" or least.answer.max_load_kg <= 0.0:
+        return box, queries, least
+    return _with_pad_ends_confirmed(q, box, queries, least)
+
+
+def _with_pad_ends_confirmed(
+    q: LiftQuery, box: list[EnvelopeCase], queries: list[LiftQuery], least: _BoxMinimum
+) -> tuple[list[EnvelopeCase], list[LiftQuery], _BoxMinimum]:
+    """Ground bearing governs: the ends of the masses and centres of gravity were chosen by a
+    static sign, at the pad with the least room and its pose (model.envelope), but a pad's peak
+    force comes with the motion, at another moment and pose (a slew with a luff: the
+    counterweight's upper end, not the lower one the statics chose, overloaded S3 by 74 N at
+    the answer). At the governing case each is flipped alone at the answer (one batch); where
+    one lowers the margin by more than half the integration allowance, that case with every
+    worse end (its twin) joins the box: searched from the answer, and the box covered again
+    (its checks stand while the answer does)."""
+    case = box[least.case]
+    bands = q.config.crane.bands
+    names = [n for n in case.parameters if n in bands and n not in (*DYNAMIC_ONLY, *GRID)]
+    answer_kg = least.answer.max_load_kg
+    worse, tried = _worse_ends(q, case, answer_kg, names)
+    if not worse:
+        return box, queries, replace(least, simulations=least.simulations + tried)
+    ends = ", ".join(f"{name} {value:.4g}" for name, value in worse.items())
+    twin = replace(
+        case,
+        label=f"{case.label}, {ends} (worse for the pads in the motion)",
+        parameters={**case.parameters, **worse},
+    )
+    both, both_queries = [*box, twin], [*queries, case_query(q, twin)]
+    again = search_case(both_queries[-1], start_kg=answer_kg)
+    lower = again.max_load_kg < answer_kg
+    first, first_k = (again, len(box)) if lower else (least.answer, least.case)
+    # the cover counts first's simulations; least's include its answer's
+    spent = least.simulations + tried + again.simulations - first.simulations
+    screens = [*least.screens, case_screen_kg(both_queries[-1])]
+    rest = [k for k in range(len(both)) if k != first_k]
+    best, best_k, simulations, table, kept = _cover_box(
+        both, both_queries, screens, [first_k, *rest], first, None if lower else least
+    )
+    return both, both_queries, _BoxMinimum(best, best_k, spent + simulations, table, screens, kept)
+
+
+def _least_with_dynamic_ends(
     box: list[EnvelopeCase],
     queries: list[LiftQuery],
     start_kg: float | None,
@@ -159,6 +221,15 @@ def _worse_dynamic_ends(
 ) -> tuple[dict[str, float], int]:
     """The values with no static effect whose other end lowers this case's margin at load_kg
     (each flipped alone, all in one batch, with the case itself) by more than half the
+    integration allowance, and the simulations run (_worse_ends)."""
+    return _worse_ends(q, case, load_kg, list(_dynamic_of(case)))
+
+
+def _worse_ends(
+    q: LiftQuery, case: EnvelopeCase, load_kg: float, names: list[str]
+) -> tuple[dict[str, float], int]:
+    """Those of the case's banded values (names) whose other end lowers its margin at load_kg
+    (each flipped alone, all in one batch, with the case itself) by more than half the
     integration allowance, and the simulations run.
 
     Why half: every margin already keeps the integration allowance (model.probe, 2e-4 of the
@@ -167,7 +238,7 @@ def _worse_dynamic_ends(
     and pads within their bearing there all the same; such values (a slewing drive that only
     holds still while hoisting: a few newtons either way) would otherwise double the box."""
     bands = q.config.crane.bands
-    now = _dynamic_of(case)
+    now = {n: case.parameters[n] for n in names}
     other = {n: bands[n][1] if v == bands[n][0] else bands[n][0] for n, v in now.items()}
     flipped = [replace(case, parameters={**case.parameters, n: v}) for n, v in other.items()]
     base, *trials = _checks([(case_query(q, c), load_kg) for c in (case, *flipped)])

@@ -1,0 +1,80 @@
+"""Where ground bearing governs, the masses' ends are confirmed by simulation at the governing case.
+
+The envelope picks each banded mass, centre of gravity or stiffness at the end a static sign
+says is worse for the pad with the least room (model.envelope._static_worst_ends). A pad's peak
+comes with the motion, at another moment and pose, so the sign can be wrong: a random search
+found a slew with a luff where the counterweight's other end overloaded S3 by 74 N at the
+answer. model.search._with_pad_ends_confirmed flips each at the governing case. These tests make
+the static sign wrong on purpose (every end for the pads reversed) and check that the answer is
+still kept with the ends that are really worse; they fail on the envelope before.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import pytest
+
+from model import envelope
+from model.configuration import Configuration
+from model.envelope import DYNAMIC_ONLY, GRID, case_query
+from model.operations import Luffing
+from model.probe import probe
+from model.search import max_load
+from model.types import LiftQuery, Quad
+
+# Found by a random scan (seed 5, query 43): bearing-governed, luffing up on mixed ground.
+LUFF_ON_MATS = LiftQuery(
+    config=Configuration(
+        compressibility_mn_per_m3=(18.9, 88.4, 17.5, 58.3), mat_area_m2=(1.46, 0.87, 0.66, 0.73)
+    ),
+    radius_m=5.11,
+    boom_length_m=11.0,
+    operations=(Luffing(angle_deg=3.76),),
+)
+
+
+@pytest.fixture
+def wrong_pad_signs(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Every end the statics choose for the pads replaced by its other end."""
+    solve = envelope._static_worst_ends
+
+    def reversed_for_pads(q: LiftQuery, cp: Quad, bearing: bool = False) -> dict[str, float]:
+        ends = solve(q, cp, bearing)
+        if not bearing:
+            return ends
+        bands = q.config.crane.bands
+        return {n: bands[n][1] if v == bands[n][0] else bands[n][0] for n, v in ends.items()}
+
+    monkeypatch.setattr(envelope, "_static_worst_ends", reversed_for_pads)
+    # the sets kept from earlier boxes of this parameter set are the statics' own: not these
+    monkeypatch.setitem(LUFF_ON_MATS.config.crane.__dict__, "_parameter_sets", {})
+
+
+def _true_pad_ends(q: LiftQuery, cp: Quad) -> dict[str, float]:
+    return envelope._static_worst_ends(q, cp, bearing=True)
+
+
+@pytest.mark.slow
+def test_bearing_governs_this_query_and_its_ends_are_confirmed() -> None:
+    """The premise: bearing governs, and with the statics' own signs no flip is worse, so the
+    governing case is one of the box's own cases."""
+    a = max_load(LUFF_ON_MATS, with_nominal=False)
+    assert a.limit == "ground-bearing"
+    assert a.max_load_kg > 0.0
+    assert a.governing_case is not None
+    assert "worse for the pads in the motion" not in a.governing_case.label
+
+
+@pytest.mark.slow
+def test_a_wrong_static_sign_for_the_pads_is_found_by_simulation(wrong_pad_signs: None) -> None:
+    a = max_load(LUFF_ON_MATS, with_nominal=False)
+    case = a.governing_case
+    assert a.limit == "ground-bearing" and case is not None
+    assert "worse for the pads in the motion" in case.label
+    # the answer holds at the governing ground and grid with the ends that are really worse
+    true_ends = _true_pad_ends(LUFF_ON_MATS, case.compressibility_mn_per_m3)
+    grid_and_dynamic = {n: v for n, v in case.parameters.items() if n in (*GRID, *DYNAMIC_ONLY)}
+    honest = replace(case, parameters={**case.parameters, **true_ends, **grid_and_dynamic})
+    check = probe(case_query(LUFF_ON_MATS, honest), a.max_load_kg)
+    assert check.permitted, check.reason
