@@ -86,3 +86,38 @@ def test_checks_a_first_cover_ran_at_the_same_answer_are_not_run_again(record) -
     assert record == [(3, 800.0)]  # cases 0 and 1 not again, 2 is the searched one
     assert table[0] is rows[0] and table[1] is rows[1]  # type: ignore[comparison-overlap]
     assert sorted(kept_checks) == [0, 1, 3]
+
+
+def test_the_checks_run_worst_first_in_stages(monkeypatch: pytest.MonkeyPatch) -> None:
+    """A case that lifts at the answer among the first (statically worst) cases lowers the
+    answer before the rest of the box is simulated at the higher load; without a failure every
+    case is simulated once, in stages of 8, 32, ... (the last up to twice as large)."""
+    n = 60
+    limits = {k: 1000.0 for k in range(n)} | {0: 900.0, 3: 850.0}  # case 3 lifts at 900 kg
+    simulated: list[tuple[int, float]] = []
+    batches: list[int] = []
+
+    def fake_probes(
+        items: list[tuple[int, float]], stop_at_liftoff: bool = False
+    ) -> list[SimpleNamespace]:
+        simulated.extend(items)
+        batches.append(len(items))
+        return [SimpleNamespace(permitted=load_kg <= limits[k]) for k, load_kg in items]
+
+    monkeypatch.setattr(search, "probe_many", fake_probes)
+    monkeypatch.setattr(search, "search_case", lambda k: _answer(limits[k]))
+    monkeypatch.setattr(search, "model_threads", lambda: 1)
+    box = [EnvelopeCase(f"case {k}", (50.0, 50.0, 50.0, 50.0)) for k in range(n)]
+    best, best_k, _, _, kept_checks = search._cover_box(
+        box,
+        list(range(n)),  # type: ignore[arg-type]
+        [0.0] * n,
+        list(range(n)),
+        _answer(900.0),  # type: ignore[arg-type]
+    )
+    assert (best.max_load_kg, best_k) == (850.0, 3)
+    at_900 = [k for k, kg in simulated if kg == 900.0]
+    assert at_900 == list(range(1, 9))  # the first stage only, then case 3 was searched
+    assert sorted(k for k, kg in simulated if kg == 850.0) == [k for k in range(n) if k != 3]
+    assert batches == [8, 8, 51]  # at 850 kg: 8, then the last 51 (< 2 x 32: no short stage)
+    assert sorted(kept_checks) == [k for k in range(n) if k != 3]
