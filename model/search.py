@@ -66,7 +66,7 @@ def max_load(
     best, simulations, screens = least.answer, least.simulations, least.screens
     governing = box[least.case]
     if best.limit == "ground-bearing":
-        best, more = _with_mat_advice(best, q, box, queries)
+        best, more = _with_mat_advice(best, q, box, queries, _dynamic_of(governing))
         simulations += more
     nominal: MaxLoadAnswer | None = best
     if not with_nominal:
@@ -309,6 +309,19 @@ def _checks(items: list[tuple[LiftQuery, float]]) -> list[Probe]:
     return [p for part in done for p in part]
 
 
+FIRST_STAGE_CHECKS = 8  # two batches of four lanes on two threads: one simulation's time
+STAGE_GROWTH = 4
+
+
+def _stages(cases: int) -> int:
+    """How many stages of _cover_box's checks cover this many cases at one answer."""
+    stages, covered = 1, FIRST_STAGE_CHECKS
+    while covered < cases:
+        covered += FIRST_STAGE_CHECKS * STAGE_GROWTH**stages
+        stages += 1
+    return stages
+
+
 def _cover_box(
     box: list[EnvelopeCase],
     queries: list[LiftQuery],
@@ -317,8 +330,10 @@ def _cover_box(
     best: MaxLoadAnswer,
     before: _BoxMinimum | None = None,
 ) -> tuple[MaxLoadAnswer, int, int, list[CaseAnswer], dict[int, Probe]]:
-    """Simulate the answer at every case of the box (side by side, model/parallel.py); search
-    each case where a support lifts and keep the lowest answer, until the final answer has been
+    """Simulate the answer at every case of the box (side by side, model/parallel.py; in
+    stages of 8, 32, 128, ... cases, the statically worst first, the last one up to twice as
+    large); search each case where a
+    support lifts and keep the lowest answer, until the final answer has been
     simulated at every case and kept every support down (a case shown safe only at a higher
     load is simulated again at the lower answer: the margin is not assumed monotone in the load).
 
@@ -340,9 +355,14 @@ def _cover_box(
     if before is not None:
         for k, check in before.kept.items():
             shown_kg[k], kept[k], done[k] = best.max_load_kg, check, before.table[k]
-    # a round that does not finish lowers the answer to a case searched in it: at most one
-    # round per case
-    for _ in range(len(box) + 1):
+    # The checks at one answer run in stages of growing size, the statically worst cases
+    # first (order): a case that lifts at the answer is most often among them, and its search
+    # lowers the answer before the rest of the box was simulated at the higher one only to be
+    # simulated again (a mixed-ground slew with a luff: 339 + 339 checks -> 339 + 8). A round
+    # that fails lowers the answer to a case searched in it (at most once per case), and the
+    # stages start again; without a failure every case is simulated once either way.
+    stage = 0
+    for _ in range((len(box) + 1) * _stages(len(box))):
         if best.max_load_kg <= 0.0:  # "unstable" already: nothing can lower it
             for k in order:
                 if k not in done:
@@ -351,7 +371,9 @@ def _cover_box(
                     )
             return best, best_k, simulations, [done[k] for k in range(len(box))], {}
         answer_kg = best.max_load_kg
-        todo = [k for k in order if shown_kg.get(k) != answer_kg]
+        pending = [k for k in order if shown_kg.get(k) != answer_kg]
+        size = FIRST_STAGE_CHECKS * STAGE_GROWTH**stage
+        todo = pending if len(pending) < 2 * size else pending[:size]  # no short last stage
         checks = _checks([(queries[k], answer_kg) for k in todo])
         simulations += len(todo)
         failed = []
@@ -366,9 +388,13 @@ def _cover_box(
                 done[k] = CaseAnswer(box[k], "kept down at the answer", screens[k], simulations=1)
             else:
                 done[k] = replace(prior, simulations=prior.simulations + 1)
+        if not failed and len(todo) < len(pending):
+            stage += 1
+            continue
         if not failed:
             at_answer = {k: p for k, p in kept.items() if shown_kg[k] == answer_kg}
             return best, best_k, simulations, [done[k] for k in range(len(box))], at_answer
+        stage = 0
         for k, other in zip(
             failed, map_in_threads(lambda k: search_case(queries[k]), failed), strict=True
         ):
@@ -417,7 +443,11 @@ def _with_stop_moments(q: LiftQuery, box: list[EnvelopeCase]) -> list[EnvelopeCa
 
 
 def _with_mat_advice(
-    answer: MaxLoadAnswer, q: LiftQuery, box: list[EnvelopeCase], queries: list[LiftQuery]
+    answer: MaxLoadAnswer,
+    q: LiftQuery,
+    box: list[EnvelopeCase],
+    queries: list[LiftQuery],
+    dynamic: dict[str, float],
 ) -> tuple[MaxLoadAnswer, int]:
     """Ground bearing governs: the lift-off answer without it over the whole box, and the mat
     area per support (m^2) that keeps the peak pressure at the allowable at the planned load
@@ -425,9 +455,14 @@ def _with_mat_advice(
     box (box, queries), and with an empty hook there (statically, model.bracket.
     empty_hook_failure). A mat also stiffens the ground: the advice is to re-run with the mats
     (mat_area_m2), not an answer. At the lift-off answer, the checks that kept it are the
-    simulations the peaks come from (the same runs: a case's probe is the same in any batch)."""
+    simulations the peaks come from (the same runs: a case's probe is the same in any batch).
+
+    dynamic: the governing case's values with no static effect. The lift-off box starts from
+    them (its search flips each at its own first case all the same, so either start is as
+    safe), so that where it keeps them its cases are the box's own and their checks serve the
+    peaks (a slew with a luff over a ground box: 340 -> 171 simulations for the peaks)."""
     free_q = replace(q, bearing_limit=False)
-    free_box = box_of(free_q)
+    free_box = box_of(free_q, dynamic if q.envelope else None)
     free_queries = [case_query(free_q, c) for c in free_box]
     free_box, _, least = _least_over_box(
         free_box, free_queries, None, free_q if q.envelope else None
