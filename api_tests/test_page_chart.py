@@ -46,6 +46,15 @@ def _set_chart(page: Page, radii: tuple[str, str, str], booms: tuple[str, str, s
         page.fill(field, value)
 
 
+def _measured_stiff_clay(page: Page) -> None:
+    """Stiff clay with a measured 50 MN/m3 at every pad: a box of 10 cases per cell instead of
+    the class's range alone (340 cases, 5-25 s a cell on this machine), which the page's
+    progress, table, print and screenshots do not depend on (the class alone is what
+    test_cancel_deletes_the_job sends)."""
+    page.click("#cmode button[data-mode='one']")
+    page.fill("#c", "50")
+
+
 def _tonnes(kg: float) -> str:
     return f"{math.floor(kg / 10) / 100:.2f} t"
 
@@ -89,6 +98,7 @@ def test_progress_bar_advances_and_the_table_equals_the_api_cells(
     t = make_tab(browser, server, VIEWPORTS["tablet"])
     try:
         page = t.open()
+        _measured_stiff_clay(page)
         _set_chart(page, ("5,25", "9,25", "2"), ("11,5", "15,5", "4"))  # 3 x 2 = 6 cells: a job
         with page.expect_response("**/v1/load-chart") as started:
             page.click("#chart-go")
@@ -96,15 +106,17 @@ def test_progress_bar_advances_and_the_table_equals_the_api_cells(
         assert started.value.status == 202 and job["progress"]["total"] == 6
         body: dict[str, Any] = started.value.request.post_data_json or {}
         assert body["radii_m"] == [5.25, 7.25, 9.25] and body["boom_lengths_m"] == [11.5, 15.5]
-        assert body["ground"] == {"ground_class": "stiff clay", "mat_area_m2": 1.0}
+        assert body["ground"] == {
+            "ground_class": "stiff clay",
+            "compressibility_mn_per_m3": 50,
+            "mat_area_m2": 1.0,
+        }
         assert body["operation"] == {"type": "slewing", "angle_deg": 120}
         assert "radius_m" not in body and "planned_load_kg" not in body
         seen: list[tuple[float, float]] = []
-        # stiff clay alone is a box of 340 cases per cell; the drives at their confirmed worse
-        # ends (a stiffer or better damped drive) cost up to 2 x per simulation (docs/model.md 8.2)
-        deadline = time.monotonic() + 240
+        deadline = time.monotonic() + 120
         while page.query_selector("#chart-table table") is None:
-            assert time.monotonic() < deadline, f"no chart after 240 s; progress {seen}"
+            assert time.monotonic() < deadline, f"no chart after 120 s; progress {seen}"
             state = page.evaluate(
                 "(() => { const p = document.querySelector('#chart-progress');"
                 " return [p.value, p.max, p.getBoundingClientRect().height]; })()"
@@ -140,6 +152,9 @@ def test_cancel_deletes_the_job(browser: Browser, server: Server, client: httpx.
         with page.expect_response("**/v1/load-chart") as started:
             page.click("#chart-go")
         job_id = started.value.json()["id"]
+        body: dict[str, Any] = started.value.request.post_data_json or {}
+        # the page's default ground: the class alone, its range (a box of 340 cases a cell)
+        assert body["ground"] == {"ground_class": "stiff clay", "mat_area_m2": 1.0}
         assert page.is_visible("#chart-progress") and page.is_visible("#chart-cancel")
         with page.expect_request(lambda r: r.method == "DELETE" and job_id in r.url):
             page.click("#chart-cancel")
@@ -190,11 +205,12 @@ def test_chart_screenshots_axe_targets_and_print(
     try:
         page = t.open()
         page.fill("#job", "Job 4711 roof units")
+        _measured_stiff_clay(page)
         _set_chart(page, ("4,5", "12,5", "2"), ("10,5", "20,5", "5"))  # 5 x 3, shared by viewports
         with page.expect_response("**/v1/load-chart") as started:
             page.click("#chart-go")
         found = {"running": _serious(page)} if started.value.status == 202 else {}
-        page.wait_for_selector("#chart-table table", timeout=300_000)  # 15 cells: see above
+        page.wait_for_selector("#chart-table table", timeout=120_000)  # 15 cells
         found["done"] = _serious(page)
         assert page.evaluate(TARGETS_JS) == []
         ARTEFACTS.mkdir(parents=True, exist_ok=True)

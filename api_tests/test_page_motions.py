@@ -34,6 +34,8 @@ def test_second_motion_speed_ramp_and_start_are_sent(browser: Browser, server: S
     t: Tab = make_tab(browser, server, VIEWPORTS["phone"])
     try:
         page = t.open()
+        # a measured ground (the form's 50 MN/m3): 10 cases, not the class range's 340
+        page.click("#cmode button[data-mode='one']")
         assert page.is_hidden("#speed2") and page.is_hidden("#ramp2")  # out of the way
         _second_luffing(page)
         assert text(page, "label[for=speed2]") == "Speed (rad/s)"

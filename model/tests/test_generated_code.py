@@ -65,9 +65,10 @@ def test_kinetic_energy_quadratic_form_matches_sympy(equations) -> None:  # type
 
 
 @pytest.mark.slow
-def test_generated_code_is_current() -> None:
-    """Regenerate (the build step) and compare with the committed files: like a lock check."""
-    source, layout = generate()
+def test_generated_code_is_current(equations) -> None:  # type: ignore[no-untyped-def]
+    """Regenerate (the build step, from the module's one derivation) and compare with the
+    committed files: like a lock check."""
+    source, layout = generate(equations)
     assert C_FILE.read_text() == source, "generated C is stale: run `python -m model.derivation`"
     assert LAYOUT_FILE.read_text() == layout
     assert inputs_hash() in C_FILE.read_text().splitlines()[2]
