@@ -48,15 +48,32 @@ README_RANGES = replace(
 )
 
 
+def _moved(q: LiftQuery, run: int) -> LiftQuery:
+    """The query with its ground moved by 1e-6 x run (the first run: itself), so that nothing
+    kept from an earlier run (parameter vectors, each ground point's parameter sets) serves it."""
+    f = 1.0 + 1e-6 * run
+    cfg = q.config.with_(
+        compressibility_mn_per_m3=tuple(c * f for c in q.config.compressibility_mn_per_m3)
+    )
+    ranges = q.ground_ranges
+    if ranges is not None:
+        ranges = tuple(GroundRange(r.min_mn_per_m3 * f, r.max_mn_per_m3 * f) for r in ranges)  # type: ignore[assignment]
+    return replace(q, config=cfg, ground_ranges=ranges)
+
+
 def _medians_s(q: LiftQuery, n: int) -> tuple[dict[str, float], int, float]:
-    """p50 (s) on one model thread and on two (CRANE_MODEL_THREADS), interleaved."""
+    """p50 (s) on one model thread and on two (CRANE_MODEL_THREADS), interleaved, each run a
+    query of its own (_moved)."""
     times: dict[str, list[float]] = {"1": [], "2": []}
     sims, answer = 0, 0.0
+    run = 0
     for _ in range(n):
         for threads, out in times.items():
             os.environ["CRANE_MODEL_THREADS"] = threads
+            moved = _moved(q, run)
+            run += 1
             start = time.perf_counter()
-            a = max_load(q)
+            a = max_load(moved)
             out.append(time.perf_counter() - start)
             sims, answer = a.simulations, a.max_load_kg
     os.environ.pop("CRANE_MODEL_THREADS")
@@ -96,10 +113,10 @@ def main() -> None:
             f"{n_sims} simulations, answer {kg:.0f} kg"
         )
     around = {}
-    for threads in ("1", "2"):
+    for run, threads in enumerate(("1", "2")):
         os.environ["CRANE_MODEL_THREADS"] = threads
         start = time.perf_counter()
-        curve = capacity_around(README)
+        curve = capacity_around(_moved(README, 100 + run))
         around[threads] = time.perf_counter() - start
     os.environ.pop("CRANE_MODEL_THREADS")
     print(
