@@ -332,10 +332,10 @@ def _cover_box(
 ) -> tuple[MaxLoadAnswer, int, int, list[CaseAnswer], dict[int, Probe]]:
     """Simulate the answer at every case of the box (side by side, model/parallel.py; in
     stages of 8, 32, 128, ... cases, the statically worst first, the last one up to twice as
-    large); search each case where a
-    support lifts and keep the lowest answer, until the final answer has been
-    simulated at every case and kept every support down (a case shown safe only at a higher
-    load is simulated again at the lower answer: the margin is not assumed monotone in the load).
+    large); search each case where a support lifts and keep the lowest answer, until the final
+    answer has been simulated at every case and kept every support down (a case shown safe only
+    at a higher load is simulated again at the lower answer: the margin is not assumed monotone
+    in the load).
 
     before: a cover of the first cases of this box that ended at best's answer: its checks
     that kept every limit there and their rows stand (not run again while the answer does).
@@ -358,7 +358,7 @@ def _cover_box(
     # The checks at one answer run in stages of growing size, the statically worst cases
     # first (order): a case that lifts at the answer is most often among them, and its search
     # lowers the answer before the rest of the box was simulated at the higher one only to be
-    # simulated again (a mixed-ground slew with a luff: 339 + 339 checks -> 339 + 8). A round
+    # simulated again (a mixed-ground slew with a luff: 339 + 339 checks -> 8 + 339). A round
     # that fails lowers the answer to a case searched in it (at most once per case), and the
     # stages start again; without a failure every case is simulated once either way.
     stage = 0
@@ -459,8 +459,8 @@ def _with_mat_advice(
 
     dynamic: the governing case's values with no static effect. The lift-off box starts from
     them (its search flips each at its own first case all the same, so either start is as
-    safe), so that where it keeps them its cases are the box's own and their checks serve the
-    peaks (a slew with a luff over a ground box: 340 -> 171 simulations for the peaks)."""
+    safe), so that where its flips keep them its cases are the box's own and their checks
+    serve the peaks (where lift-off finds other ends worse, every case is simulated for them)."""
     free_q = replace(q, bearing_limit=False)
     free_box = box_of(free_q, dynamic if q.envelope else None)
     free_queries = [case_query(free_q, c) for c in free_box]
