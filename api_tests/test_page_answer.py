@@ -128,6 +128,7 @@ def test_structure_answer_says_the_strength_limits_it(tab: Tab) -> None:
 
 def test_stale_answer_is_labelled_on_change_and_while_calculating(tab: Tab) -> None:
     page = tab.open()
+    page.click("#cmode button[data-mode='one']")  # a measured 50 MN/m3: 10 cases, not 340
     tab.calculate()
     page.wait_for_selector("#big")
     assert page.is_hidden("#stale")
@@ -219,6 +220,7 @@ def test_unstable_answer_is_a_do_not_lift_banner(tab: Tab) -> None:
 
 def test_planned_load_utilisation(tab: Tab) -> None:
     page = tab.open()
+    page.click("#cmode button[data-mode='one']")  # a measured 50 MN/m3: 10 cases, not 340
     with page.expect_response("**/v1/max-load") as response:
         tab.calculate()
     permitted_t = response.value.json()["max_load_kg"] / 1000

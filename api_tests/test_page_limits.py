@@ -32,6 +32,7 @@ pytestmark = test_page_harness.pytestmark  # skipped without Debian's chromium
 
 def test_mats_are_sent_as_the_area_of_the_square_typed(tab: Tab) -> None:
     page = tab.open()
+    page.click("#cmode button[data-mode='one']")  # a measured 50 MN/m3: 10 cases, not 340
     assert "square mat" in text(page, "label[for=matside]")  # the label says what to type
     page.fill("#matside", "1,5")
     assert tab.calculate()["ground"]["mat_area_m2"] == 2.25
