@@ -39,10 +39,10 @@ from model.motion_band import ESTIMATE, REPLACED, checked_band, estimated_band
 from model.native_job import LANES, run_jobs_now
 from model.operations import Slewing
 from model.parallel import BatchPool, model_threads
-from model.search import box_of, kept_at_every_case, max_load
+from model.search import PAD_TWIN, box_of, kept_at_every_case, max_load
 from model.static_hold import STATIC_STEP_DEG, norm_deg, static_along_path, static_hold
 from model.static_limits import capacity_kg
-from model.types import LiftQuery, MaxLoadAnswer
+from model.types import EnvelopeCase, LiftQuery, MaxLoadAnswer
 
 MOTION_STEPS_DEG = (30.0, 45.0, 60.0, 90.0)  # dynamic samples: the finest that fits the budget
 SAME_ANGLE_DEG = 0.5
@@ -96,16 +96,30 @@ def _sample(
                 if name in DYNAMIC_ONLY
             )
         ),
+        pad_twin=a.governing_case
+        if a.governing_case and a.governing_case.label.endswith(PAD_TWIN)
+        else None,
     )
     return sample, a.versions
+
+
+def _nearest_two(motion: list[MotionSample], angle: float) -> list[MotionSample]:
+    return sorted(motion, key=lambda m: abs(norm_deg(m.slew_start_deg - angle + 180.0) - 180.0))[:2]
 
 
 def _neighbours_ends(motion: list[MotionSample], angle: float) -> list[dict[str, float] | None]:
     """The values with no static effect an estimate at this angle is checked with: those of the
     two samples nearest it (one box each where they differ; the first ends without samples)."""
-    near = sorted(motion, key=lambda m: abs(norm_deg(m.slew_start_deg - angle + 180.0) - 180.0))
-    ends = {m.dynamic_ends for m in near[:2] if m.dynamic_ends}
+    ends = {m.dynamic_ends for m in _nearest_two(motion, angle) if m.dynamic_ends}
     return [dict(e) for e in sorted(ends)] or [None]
+
+
+def _neighbours_twins(motion: list[MotionSample], angle: float) -> list[EnvelopeCase]:
+    """The cases with ends confirmed worse for the pads (model.search.PAD_TWIN) of the two
+    samples nearest this angle: an estimate there is checked with them too (the same parameter
+    set and ground at the estimate's start angle)."""
+    twins = [m.pad_twin for m in _nearest_two(motion, angle) if m.pad_twin is not None]
+    return [c for k, c in enumerate(twins) if c not in twins[:k]]
 
 
 def _grid(step: float) -> list[float]:
@@ -215,6 +229,7 @@ def capacity_around(
     verdicts = kept_at_every_case(
         [(replace(q, slew_start_deg=a.slew_deg), a.max_load_kg) for a in estimates],
         [_neighbours_ends(motion, a.slew_deg) for a in estimates],
+        [_neighbours_twins(motion, a.slew_deg) for a in estimates],
     )
     kept = {a.slew_deg: ok for a, (ok, _) in zip(estimates, verdicts, strict=True)}
 

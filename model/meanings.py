@@ -181,6 +181,10 @@ MOTION_SAMPLE: dict[str, str] = {
         "stiffness: the ends its search found worse); the readings beside it are checked "
         "with them."
     ),
+    "pad_twin": (
+        "Where ground bearing governed and a mass's end was confirmed worse for the pads by "
+        "simulation: that governing case; the readings beside it are checked with it too."
+    ),
 }
 
 # CapacityAround

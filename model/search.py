@@ -112,6 +112,9 @@ def _least_over_box(
     return _with_pad_ends_confirmed(q, box, queries, least)
 
 
+PAD_TWIN = " (worse for the pads in the motion)"  # the label's ending of such a case
+
+
 def _with_pad_ends_confirmed(
     q: LiftQuery, box: list[EnvelopeCase], queries: list[LiftQuery], least: _BoxMinimum
 ) -> tuple[list[EnvelopeCase], list[LiftQuery], _BoxMinimum]:
@@ -133,7 +136,7 @@ def _with_pad_ends_confirmed(
     ends = ", ".join(f"{name} {value:.4g}" for name, value in worse.items())
     twin = replace(
         case,
-        label=f"{case.label}, {ends} (worse for the pads in the motion)",
+        label=f"{case.label}, {ends}{PAD_TWIN}",
         parameters={**case.parameters, **worse},
     )
     both, both_queries = [*box, twin], [*queries, case_query(q, twin)]
@@ -264,21 +267,25 @@ def box_of(q: LiftQuery, dynamic: dict[str, float] | None = None) -> list[Envelo
 def kept_at_every_case(
     asked: Sequence[tuple[LiftQuery, float]],
     dynamics: Sequence[Sequence[dict[str, float] | None]] | None = None,
+    extra: Sequence[Sequence[EnvelopeCase]] | None = None,
 ) -> list[tuple[bool, int]]:
     """For each (query, load_kg): whether the load stays within every limit at every case of
-    the query's box (dynamics: per item, the values with no static effect its box is taken with,
-    one box for each, e.g. those the neighbouring searches found worse; default: the first
-    ends): with the crane standing with an empty hook there (model.bracket.
+    the query's box: with the crane standing with an empty hook there (model.bracket.
     stands_empty_hook), at or under each case's static cap (capacity, strength, the EN 13001
     hoisting floor) and, simulated, with every support down and every pad within its bearing
     through the motion and any hold after it (the same judgement as the search's probes). A
     check, not a search: a False says only that some case breaks a limit there. Every
-    simulation of every item runs in one batch per model thread (lanes kept full). Returns
-    (kept, simulations run) per item."""
+    simulation of every item runs in one batch per model thread (lanes kept full).
+
+    dynamics: per item, the values with no static effect its box is taken with, one box for
+    each (e.g. those the neighbouring searches found worse; default: the first ends). extra:
+    per item, cases added to its box (e.g. a neighbouring search's case with ends confirmed
+    worse for the pads, PAD_TWIN). Returns (kept, simulations run) per item."""
     per_item = dynamics if dynamics is not None else [[None]] * len(asked)
+    added = extra if extra is not None else [[]] * len(asked)
     boxes = [
-        [case_query(q, c) for d in ends for c in box_of(q, d)]
-        for (q, _), ends in zip(asked, per_item, strict=True)
+        [case_query(q, c) for d in ends for c in box_of(q, d)] + [case_query(q, c) for c in more]
+        for (q, _), ends, more in zip(asked, per_item, added, strict=True)
     ]
     flat = [(cq, kg) for cqs, (_, kg) in zip(boxes, asked, strict=True) for cq in cqs]
     caps = map_in_threads(lambda item: static_cap_or_empty_kg(item[0]), flat)
@@ -546,4 +553,4 @@ def _with_envelope(  # what the envelope cost is nominal_max_load_kg, not a warn
     )
 
 
-__all__ = ["box_of", "kept_at_every_case", "max_load"]
+__all__ = ["PAD_TWIN", "box_of", "kept_at_every_case", "max_load"]

@@ -16,12 +16,14 @@ from dataclasses import replace
 import pytest
 
 from model import envelope
+from model.capacity_around import _neighbours_twins
+from model.capacity_types import MotionSample
 from model.configuration import Configuration
 from model.envelope import DYNAMIC_ONLY, GRID, case_query
 from model.operations import Luffing
 from model.probe import probe
-from model.search import max_load
-from model.types import LiftQuery, Quad
+from model.search import PAD_TWIN, kept_at_every_case, max_load
+from model.types import EnvelopeCase, LiftQuery, Quad
 
 # Found by a random scan (seed 5, query 43): bearing-governed, luffing up on mixed ground.
 LUFF_ON_MATS = LiftQuery(
@@ -63,7 +65,7 @@ def test_bearing_governs_this_query_and_its_ends_are_confirmed() -> None:
     assert a.limit == "ground-bearing"
     assert a.max_load_kg > 0.0
     assert a.governing_case is not None
-    assert "worse for the pads in the motion" not in a.governing_case.label
+    assert not a.governing_case.label.endswith(PAD_TWIN)
 
 
 @pytest.mark.slow
@@ -71,10 +73,37 @@ def test_a_wrong_static_sign_for_the_pads_is_found_by_simulation(wrong_pad_signs
     a = max_load(LUFF_ON_MATS, with_nominal=False)
     case = a.governing_case
     assert a.limit == "ground-bearing" and case is not None
-    assert "worse for the pads in the motion" in case.label
+    assert case.label.endswith(PAD_TWIN)
     # the answer holds at the governing ground and grid with the ends that are really worse
     true_ends = _true_pad_ends(LUFF_ON_MATS, case.compressibility_mn_per_m3)
     grid_and_dynamic = {n: v for n, v in case.parameters.items() if n in (*GRID, *DYNAMIC_ONLY)}
     honest = replace(case, parameters={**case.parameters, **true_ends, **grid_and_dynamic})
     check = probe(case_query(LUFF_ON_MATS, honest), a.max_load_kg)
     assert check.permitted, check.reason
+
+
+@pytest.mark.slow
+def test_a_check_beside_a_search_takes_its_case_worse_for_the_pads(wrong_pad_signs: None) -> None:
+    """Capacity around checks its estimates at every case of their boxes; a neighbouring
+    search's case with ends confirmed worse for the pads is one of them (extra). Just above the
+    answer its search found, the box alone passes and that case does not."""
+    a = max_load(LUFF_ON_MATS, with_nominal=False)
+    twin = a.governing_case
+    assert twin is not None and twin.label.endswith(PAD_TWIN)
+    lifting_kg = a.bracket_kg[1]
+    assert lifting_kg is not None
+    ((box_alone, _),) = kept_at_every_case([(LUFF_ON_MATS, lifting_kg)])
+    ((with_twin, _),) = kept_at_every_case([(LUFF_ON_MATS, lifting_kg)], None, [[twin]])
+    assert box_alone and not with_twin
+
+
+def test_an_estimate_takes_the_cases_worse_for_the_pads_of_its_two_nearest_samples() -> None:
+    def sample(angle: float, twin: EnvelopeCase | None) -> MotionSample:
+        return MotionSample(angle, "grid", 1.0, "ground-bearing", 0, (1.0, 2.0), None, None,
+                            1.0, 1, 0.1, pad_twin=twin)  # fmt: skip
+
+    far, near = (EnvelopeCase(f"case {k}{PAD_TWIN}", (50.0,) * 4) for k in range(2))
+    motion = [sample(0.0, far), sample(90.0, near), sample(120.0, None), sample(270.0, near)]
+    assert _neighbours_twins(motion, 100.0) == [near]  # 90 and 120 deg; 0 deg is farther
+    assert _neighbours_twins(motion, 300.0) == [near, far]  # 270 and 0 (= 360) deg
+    assert _neighbours_twins(motion[2:3], 100.0) == []
