@@ -39,7 +39,7 @@ from model.motion_band import ESTIMATE, REPLACED, checked_band, estimated_band
 from model.native_job import LANES, run_jobs_now
 from model.operations import Slewing
 from model.parallel import BatchPool, model_threads
-from model.search import PAD_TWIN, box_of, kept_at_every_case, max_load
+from model.search import MASS_TWIN, box_of, kept_at_every_case, max_load
 from model.static_hold import STATIC_STEP_DEG, norm_deg, static_along_path, static_hold
 from model.static_limits import capacity_kg
 from model.types import EnvelopeCase, LiftQuery, MaxLoadAnswer
@@ -96,8 +96,8 @@ def _sample(
                 if name in DYNAMIC_ONLY
             )
         ),
-        pad_twin=a.governing_case
-        if a.governing_case and a.governing_case.label.endswith(PAD_TWIN)
+        mass_twin=a.governing_case
+        if a.governing_case and a.governing_case.label.endswith(MASS_TWIN)
         else None,
     )
     return sample, a.versions
@@ -115,10 +115,10 @@ def _neighbours_ends(motion: list[MotionSample], angle: float) -> list[dict[str,
 
 
 def _neighbours_twins(motion: list[MotionSample], angle: float) -> list[EnvelopeCase]:
-    """The cases with ends confirmed worse for the pads (model.search.PAD_TWIN) of the two
+    """The cases with masses' ends confirmed worse (model.search.MASS_TWIN) of the two
     samples nearest this angle: an estimate there is checked with them too (the same parameter
     set and ground at the estimate's start angle)."""
-    twins = [m.pad_twin for m in _nearest_two(motion, angle) if m.pad_twin is not None]
+    twins = [m.mass_twin for m in _nearest_two(motion, angle) if m.mass_twin is not None]
     return [c for k, c in enumerate(twins) if c not in twins[:k]]
 
 

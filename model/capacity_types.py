@@ -40,10 +40,10 @@ class MotionSample:
     # the governing case's values with no static effect (model.envelope.DYNAMIC_ONLY): the ends
     # its search found worse, which the estimates beside it are checked with
     dynamic_ends: tuple[tuple[str, float], ...] = ()
-    # where ground bearing governed and a mass's end was confirmed worse for the pads by
-    # simulation (model.search.PAD_TWIN), that governing case: the estimates beside it are
-    # checked with it too
-    pad_twin: EnvelopeCase | None = None
+    # where a mass's or centre of gravity's end was confirmed worse by simulation
+    # (model.search.MASS_TWIN) and that case governs: the estimates beside it are checked
+    # with it too
+    mass_twin: EnvelopeCase | None = None
 
 
 @dataclass(frozen=True)

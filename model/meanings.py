@@ -181,9 +181,9 @@ MOTION_SAMPLE: dict[str, str] = {
         "stiffness: the ends its search found worse); the readings beside it are checked "
         "with them."
     ),
-    "pad_twin": (
-        "Where ground bearing governed and a mass's end was confirmed worse for the pads by "
-        "simulation: that governing case; the readings beside it are checked with it too."
+    "mass_twin": (
+        "Where a mass's or centre of gravity's end was confirmed worse by simulation and that "
+        "case governs: the case; the readings beside it are checked with it too."
     ),
 }
 

@@ -8,9 +8,9 @@
    and the box takes every end that lowers the margin (confirmed again at the governing case).
 3. The answer is simulated at every other case; a case where a support lifts is searched in turn
    and the lower answer kept. No case is skipped on statics alone: the dynamic share of the
-   limit differs between cases by up to 40 points for fast motions (docs/model.md, 8.2). Where
-   ground bearing governs, the masses' and centres of gravity's ends (chosen by a static sign)
-   are flipped at the governing case too, and a worse end adds that case with it to the box.
+   limit differs between cases by up to 40 points for fast motions (docs/model.md, 8.2). The
+   masses' and centres of gravity's ends (chosen by a static sign) are flipped at the governing
+   case too, and a worse end adds that case with it to the box.
 4. The nominal parameter set is searched at the governing ground for comparison (on a point
    ground, beside steps 1-3 from the start, since the governing ground is known then).
 
@@ -103,29 +103,32 @@ def _least_over_box(
     start_kg: float | None,
     q: LiftQuery | None = None,
 ) -> tuple[list[EnvelopeCase], list[LiftQuery], _BoxMinimum]:
-    """Steps 1-3 of the module's docstring (_least_with_dynamic_ends) and, where ground bearing
-    governs an envelope, the masses' ends confirmed at the governing case
-    (_with_pad_ends_confirmed). Returns the box, its queries, the least."""
+    """Steps 1-3 of the module's docstring (_least_with_dynamic_ends) and, for an envelope, the
+    masses' ends confirmed at the governing case (_with_mass_ends_confirmed). Returns the box,
+    its queries, the least."""
     box, queries, least = _least_with_dynamic_ends(box, queries, start_kg, q)
-    if q is None or least.answer.limit != "ground-bearing" or least.answer.max_load_kg <= 0.0:
+    if q is None or least.answer.max_load_kg <= 0.0:
         return box, queries, least
-    return _with_pad_ends_confirmed(q, box, queries, least)
+    return _with_mass_ends_confirmed(q, box, queries, least)
 
 
-PAD_TWIN = " (worse for the pads in the motion)"  # the label's ending of such a case
+MASS_TWIN = " (masses confirmed worse in the motion)"  # the label's ending of such a case
 
 
-def _with_pad_ends_confirmed(
+def _with_mass_ends_confirmed(
     q: LiftQuery, box: list[EnvelopeCase], queries: list[LiftQuery], least: _BoxMinimum
 ) -> tuple[list[EnvelopeCase], list[LiftQuery], _BoxMinimum]:
-    """Ground bearing governs: the ends of the masses and centres of gravity were chosen by a
-    static sign, at the pad with the least room and its pose (model.envelope), but a pad's peak
-    force comes with the motion, at another moment and pose (a slew with a luff: the
-    counterweight's upper end, not the lower one the statics chose, overloaded S3 by 74 N at
-    the answer). At the governing case each is flipped alone at the answer (one batch); where
-    one lowers the margin by more than half the integration allowance, that case with every
-    worse end (its twin) joins the box: searched from the answer, and the box covered again
-    (its checks stand while the answer does)."""
+    """The ends of the masses and centres of gravity were chosen by a static sign, for the
+    support that lifts first or the pad with the least room, at its static worst pose
+    (model.envelope), but the governing support and moment come with the motion. Two random
+    searches found the sign wrong: a fast slew answered 5684.8 kg, governed by S0 in the hold
+    while the statics chose the ends for S2 (the carrier's centre of gravity and the boom's
+    mass moved to their nominal values lowered S0's margin by 1.06 kN); a slew with a luff,
+    bearing-governed, where the counterweight's other end overloaded S3 by 74 N. At the
+    governing case each is flipped alone at the answer (one batch); where one lowers the margin
+    by more than half the integration allowance, that case with every worse end (its twin)
+    joins the box: searched from the answer, and the box covered again (its checks stand while
+    the answer does)."""
     case = box[least.case]
     bands = q.config.crane.bands
     names = [n for n in case.parameters if n in bands and n not in (*DYNAMIC_ONLY, *GRID)]
@@ -136,7 +139,7 @@ def _with_pad_ends_confirmed(
     ends = ", ".join(f"{name} {value:.4g}" for name, value in worse.items())
     twin = replace(
         case,
-        label=f"{case.label}, {ends}{PAD_TWIN}",
+        label=f"{case.label}, {ends}{MASS_TWIN}",
         parameters={**case.parameters, **worse},
     )
     both, both_queries = [*box, twin], [*queries, case_query(q, twin)]
@@ -280,7 +283,7 @@ def kept_at_every_case(
     dynamics: per item, the values with no static effect its box is taken with, one box for
     each (e.g. those the neighbouring searches found worse; default: the first ends). extra:
     per item, cases added to its box (e.g. a neighbouring search's case with ends confirmed
-    worse for the pads, PAD_TWIN). Returns (kept, simulations run) per item."""
+    worse, MASS_TWIN). Returns (kept, simulations run) per item."""
     per_item = dynamics if dynamics is not None else [[None]] * len(asked)
     added = extra if extra is not None else [[]] * len(asked)
     boxes = [
@@ -553,4 +556,4 @@ def _with_envelope(  # what the envelope cost is nominal_max_load_kg, not a warn
     )
 
 
-__all__ = ["PAD_TWIN", "box_of", "kept_at_every_case", "max_load"]
+__all__ = ["MASS_TWIN", "box_of", "kept_at_every_case", "max_load"]

@@ -1,12 +1,15 @@
-"""Where ground bearing governs, the masses' ends are confirmed by simulation at the governing case.
+"""The masses' and centres of gravity's ends are confirmed by simulation at the governing case.
 
 The envelope picks each banded mass, centre of gravity or stiffness at the end a static sign
-says is worse for the pad with the least room (model.envelope._static_worst_ends). A pad's peak
-comes with the motion, at another moment and pose, so the sign can be wrong: a random search
-found a slew with a luff where the counterweight's other end overloaded S3 by 74 N at the
-answer. model.search._with_pad_ends_confirmed flips each at the governing case. These tests make
-the static sign wrong on purpose (every end for the pads reversed) and check that the answer is
-still kept with the ends that are really worse; they fail on the envelope before.
+says is worse (model.envelope._static_worst_ends): for the support that lifts first, or for the
+pad with the least room, at its static worst pose. The governing support and moment come with
+the motion, so the sign can be wrong. A random search found a fast slew answered 5684.8 kg whose
+governing case, with the carrier's centre of gravity and the boom's mass moved to about their
+nominal values, lifts S0 in the hold by 957 N: the statics had chosen those ends for S2. Another
+found a bearing-governed slew with a luff where the counterweight's other end overloaded S3 by
+74 N. model.search._with_mass_ends_confirmed flips each at the governing case. The tests below
+fail on the envelope before; two of them make the static sign wrong on purpose (every end for
+the pads reversed).
 """
 
 from __future__ import annotations
@@ -20,9 +23,9 @@ from model.capacity_around import _neighbours_twins
 from model.capacity_types import MotionSample
 from model.configuration import Configuration
 from model.envelope import DYNAMIC_ONLY, GRID, case_query
-from model.operations import Luffing
+from model.operations import Luffing, Slewing
 from model.probe import probe
-from model.search import PAD_TWIN, kept_at_every_case, max_load
+from model.search import MASS_TWIN, kept_at_every_case, max_load
 from model.types import EnvelopeCase, LiftQuery, Quad
 
 # Found by a random scan (seed 5, query 43): bearing-governed, luffing up on mixed ground.
@@ -34,6 +37,38 @@ LUFF_ON_MATS = LiftQuery(
     boom_length_m=11.0,
     operations=(Luffing(angle_deg=3.76),),
 )
+
+
+# Found by a random search (seed 82, query 257): a fast slew on mixed ground and mats.
+FAST_SLEW = LiftQuery(
+    config=Configuration(
+        compressibility_mn_per_m3=(65.8, 133.6, 33.5, 106.0), mat_area_m2=(0.68, 0.5, 0.55, 1.58)
+    ),
+    radius_m=6.48,
+    boom_length_m=19.53,
+    operations=(Slewing(angle_deg=135.446, speed_rad_per_s=0.10956, ramp_s=0.50937),),
+    slew_start_deg=-90.2,
+)
+
+
+@pytest.mark.slow
+def test_the_answer_holds_with_masses_inside_their_bands_where_the_static_sign_was_wrong() -> None:
+    """The trial that failed: the governing case's grid (k_tor near its upper end) with the
+    carrier's centre of gravity and the boom's mass near their nominal values, at the answer."""
+    a = max_load(FAST_SLEW, with_nominal=False)
+    case = a.governing_case
+    assert a.limit == "lift-off" and case is not None
+    inside = replace(
+        case,
+        parameters={
+            **case.parameters,
+            "carrier_cg_x_m": -1.600661794851424,
+            "boom_mass_kg": 3203.00110616749,
+            "chassis_torsion_stiffness_n_m_per_rad": 23886128.062841807,
+        },
+    )
+    check = probe(case_query(FAST_SLEW, inside), a.max_load_kg)
+    assert check.permitted, check.reason
 
 
 @pytest.fixture
@@ -65,7 +100,7 @@ def test_bearing_governs_this_query_and_its_ends_are_confirmed() -> None:
     assert a.limit == "ground-bearing"
     assert a.max_load_kg > 0.0
     assert a.governing_case is not None
-    assert not a.governing_case.label.endswith(PAD_TWIN)
+    assert not a.governing_case.label.endswith(MASS_TWIN)
 
 
 @pytest.mark.slow
@@ -73,7 +108,7 @@ def test_a_wrong_static_sign_for_the_pads_is_found_by_simulation(wrong_pad_signs
     a = max_load(LUFF_ON_MATS, with_nominal=False)
     case = a.governing_case
     assert a.limit == "ground-bearing" and case is not None
-    assert case.label.endswith(PAD_TWIN)
+    assert case.label.endswith(MASS_TWIN)
     # the answer holds at the governing ground and grid with the ends that are really worse
     true_ends = _true_pad_ends(LUFF_ON_MATS, case.compressibility_mn_per_m3)
     grid_and_dynamic = {n: v for n, v in case.parameters.items() if n in (*GRID, *DYNAMIC_ONLY)}
@@ -89,7 +124,7 @@ def test_a_check_beside_a_search_takes_its_case_worse_for_the_pads(wrong_pad_sig
     answer its search found, the box alone passes and that case does not."""
     a = max_load(LUFF_ON_MATS, with_nominal=False)
     twin = a.governing_case
-    assert twin is not None and twin.label.endswith(PAD_TWIN)
+    assert twin is not None and twin.label.endswith(MASS_TWIN)
     lifting_kg = a.bracket_kg[1]
     assert lifting_kg is not None
     ((box_alone, _),) = kept_at_every_case([(LUFF_ON_MATS, lifting_kg)])
@@ -100,9 +135,9 @@ def test_a_check_beside_a_search_takes_its_case_worse_for_the_pads(wrong_pad_sig
 def test_an_estimate_takes_the_cases_worse_for_the_pads_of_its_two_nearest_samples() -> None:
     def sample(angle: float, twin: EnvelopeCase | None) -> MotionSample:
         return MotionSample(angle, "grid", 1.0, "ground-bearing", 0, (1.0, 2.0), None, None,
-                            1.0, 1, 0.1, pad_twin=twin)  # fmt: skip
+                            1.0, 1, 0.1, mass_twin=twin)  # fmt: skip
 
-    far, near = (EnvelopeCase(f"case {k}{PAD_TWIN}", (50.0,) * 4) for k in range(2))
+    far, near = (EnvelopeCase(f"case {k}{MASS_TWIN}", (50.0,) * 4) for k in range(2))
     motion = [sample(0.0, far), sample(90.0, near), sample(120.0, None), sample(270.0, near)]
     assert _neighbours_twins(motion, 100.0) == [near]  # 90 and 120 deg; 0 deg is farther
     assert _neighbours_twins(motion, 300.0) == [near, far]  # 270 and 0 (= 360) deg
