@@ -4,7 +4,9 @@ from model.layout import INPUTS_SHA256
 
 # The same as pyproject.toml's version (tested). Raised whenever a change can move a number the
 # service gives (integrator, model, search, limits), so an advice record names the code that
-# computed it. 0.4.1: a case that does not stand with an empty hook is answered 0 kg from its
+# computed it. 0.4.2: the mass and centre-of-gravity ends are confirmed by simulation at the
+# governing case (a worse end adds that case to the box); the envelope's checks run worst
+# first in stages; 0.4.1: a case that does not stand with an empty hook is answered 0 kg from its
 # statics; the end pose of a luff along every slew angle; mat advice bears the empty hook too;
 # the mass and centre-of-gravity ends (and the pads' set) are chosen at each ground point;
 # damping and the slewing drive's stiffness are taken at the ends a simulation shows worse;
@@ -18,7 +20,7 @@ from model.layout import INPUTS_SHA256
 # estimate); 0.2.1: an engine drive law
 # with no travel is answered (a standing drive), no longer refused; 0.2.0: the RK4 integrator
 # (docs/model.md 7); 0.1.0: everything before.
-CODE_VERSION = "0.4.1"
+CODE_VERSION = "0.4.2"
 
 
 def versions(crane_id: str, parameter_set_version: str, variant: str) -> dict[str, str]:
