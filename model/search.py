@@ -133,7 +133,7 @@ def _with_mass_ends_confirmed(
     bands = q.config.crane.bands
     names = [n for n in case.parameters if n in bands and n not in (*DYNAMIC_ONLY, *GRID)]
     answer_kg = least.answer.max_load_kg
-    worse, tried = _worse_ends(q, case, answer_kg, names)
+    worse, tried = _worse_values(q, case, answer_kg, names)
     if not worse:
         return box, queries, replace(least, simulations=least.simulations + tried)
     ends = ", ".join(f"{name} {value:.4g}" for name, value in worse.items())
@@ -258,6 +258,69 @@ def _worse_ends(
         if not trial.permitted or trial.margin_n is None or trial.margin_n < kept
     }
     return worse, 1 + len(flipped)
+
+
+def _worse_values(
+    q: LiftQuery, case: EnvelopeCase, load_kg: float, names: list[str]
+) -> tuple[dict[str, float], int]:
+    """Like _worse_ends, for values whose effect through the motion need not be monotone in the
+    value: each also at the middle of its band (one batch with the ends). A mass shifts the
+    frequencies, and what is left swinging after a motion is not monotone in a frequency: a
+    slew with a luff kept S1 down in the hold with the boom's mass at either end of its band
+    (margins +284 and +23 N at the answer) but not at 3200-3320 kg (-38 N at 3240). Per value,
+    the worst of its three margins, or the least of the parabola through them where that lies
+    inside the band and lower (a prediction: the case it gives is searched by simulation);
+    where that lowers the margin by more than half the integration allowance, that value is
+    returned (an end or an interior value). Returns them and the simulations run."""
+    bands = q.config.crane.bands
+    now = {n: case.parameters[n] for n in names}
+    other = {n: bands[n][1] if v == bands[n][0] else bands[n][0] for n, v in now.items()}
+    middle = {n: 0.5 * (bands[n][0] + bands[n][1]) for n in names}
+    trial_cases = [case] + [
+        replace(case, parameters={**case.parameters, n: v})
+        for values in (other, middle)
+        for n, v in values.items()
+    ]
+    base, *trials = _checks([(case_query(q, c), load_kg) for c in trial_cases])
+    if not (base.permitted and base.margin_n is not None and base.result is not None):
+        return other, len(trial_cases)  # not kept at its own answer (cannot happen)
+    kept = base.margin_n - 0.5 * integration_allowance_n(base.result)
+    worse: dict[str, float] = {}
+    for k, n in enumerate(names):
+        at_other, at_middle = trials[k], trials[len(names) + k]
+        points = [
+            (now[n], base.margin_n),
+            (middle[n], _margin(at_middle)),
+            (other[n], _margin(at_other)),
+        ]
+        value, margin = min(points, key=lambda p: p[1])
+        vertex = _parabola_minimum(points)
+        if vertex is not None and vertex[1] < margin:
+            value, margin = vertex
+        if margin < kept and value != now[n]:
+            worse[n] = value
+    return worse, len(trial_cases)
+
+
+def _margin(p: Probe) -> float:
+    return -math.inf if p.margin_n is None else p.margin_n
+
+
+def _parabola_minimum(points: list[tuple[float, float]]) -> tuple[float, float] | None:
+    """(x, y) of the least of the parabola through three points (x ascending or not) where it
+    opens upwards and its vertex lies strictly between the outer two; None otherwise."""
+    if not all(math.isfinite(y) for _, y in points):
+        return None
+    (x0, y0), (x1, y1), (x2, y2) = sorted(points)
+    if not x0 < x1 < x2:
+        return None
+    a, b, c = np.polyfit([x0, x1, x2], [y0, y1, y2], 2)
+    if a <= 0.0:
+        return None
+    x = -b / (2.0 * a)
+    if not x0 < x < x2:
+        return None
+    return float(x), float(a * x * x + b * x + c)
 
 
 def box_of(q: LiftQuery, dynamic: dict[str, float] | None = None) -> list[EnvelopeCase]:

@@ -25,7 +25,7 @@ from model.configuration import Configuration
 from model.envelope import DYNAMIC_ONLY, GRID, case_query
 from model.operations import Luffing, Slewing
 from model.probe import probe
-from model.search import MASS_TWIN, kept_at_every_case, max_load
+from model.search import MASS_TWIN, _parabola_minimum, kept_at_every_case, max_load
 from model.types import EnvelopeCase, LiftQuery, Quad
 
 # Found by a random scan (seed 5, query 43): bearing-governed, luffing up on mixed ground.
@@ -69,6 +69,43 @@ def test_the_answer_holds_with_masses_inside_their_bands_where_the_static_sign_w
     )
     check = probe(case_query(FAST_SLEW, inside), a.max_load_kg)
     assert check.permitted, check.reason
+
+
+# Found by a random search (seed 91, query 93): a slew with a small luff at 9.4 m.
+SLEW_AND_LUFF = LiftQuery(
+    config=Configuration(
+        compressibility_mn_per_m3=(82.9, 197.7, 138.8, 97.7), mat_area_m2=(0.57, 1.1, 0.83, 1.52)
+    ),
+    radius_m=9.4,
+    boom_length_m=18.98,
+    operations=(
+        Slewing(angle_deg=33.60952849674584, speed_rad_per_s=0.1407044134311743),
+        Luffing(angle_deg=0.5805030474804633),
+    ),
+    slew_start_deg=102.4,
+)
+
+
+@pytest.mark.slow
+def test_the_answer_holds_with_a_mass_inside_its_band_where_the_hold_is_not_monotone() -> None:
+    """With the boom's mass at either end of its band the old answer (1293.8 kg) kept S1 down
+    in the hold, at 3224 kg inside it not (-36 N): what is left swinging after the motion is
+    not monotone in a mass. The answer now holds there, at the governing case's grid."""
+    a = max_load(SLEW_AND_LUFF, with_nominal=False)
+    case = a.governing_case
+    assert a.limit == "lift-off" and case is not None
+    inside = replace(case, parameters={**case.parameters, "boom_mass_kg": 3223.8094348701275})
+    check = probe(case_query(SLEW_AND_LUFF, inside), a.max_load_kg)
+    assert check.permitted, check.reason
+
+
+def test_the_least_of_a_parabola_through_three_margins() -> None:
+    """y = 2 (x - 3)^2 - 5 through x = 1, 2, 4 (any order): its least, (3, -5)."""
+    x, y = _parabola_minimum([(4.0, -3.0), (1.0, 3.0), (2.0, -3.0)])  # type: ignore[misc]
+    assert x == pytest.approx(3.0) and y == pytest.approx(-5.0)
+    assert _parabola_minimum([(1.0, -3.0), (2.0, 3.0), (4.0, -3.0)]) is None  # opens downwards
+    assert _parabola_minimum([(1.0, 3.0), (2.0, 1.0), (3.0, 0.0)]) is None  # least beyond 3
+    assert _parabola_minimum([(1.0, 3.0), (2.0, float("-inf")), (3.0, 0.0)]) is None
 
 
 @pytest.fixture
