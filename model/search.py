@@ -33,6 +33,8 @@ from model.emergency import stop_candidates_s
 from model.envelope import (
     DYNAMIC_ONLY,
     GRID,
+    OUTRIGGER,
+    SLEWING_DRIVE,
     case_query,
     cases,
     nominal_case,
@@ -131,24 +133,44 @@ def _with_mass_ends_confirmed(
     the answer does)."""
     case = box[least.case]
     bands = q.config.crane.bands
-    names = [n for n in case.parameters if n in bands and n not in (*DYNAMIC_ONLY, *GRID)]
+    # with them the stiffnesses that move frequencies without a static sign to choose by: the
+    # slewing drive's and the outriggers' (their ends are already cases or confirmed; their
+    # middles are not); the damping values are confirmed at their ends (above), k_tor has its
+    # nominal value as a case and the twist is a preload
+    names = [
+        n
+        for n in case.parameters
+        if n in bands and (n not in (*DYNAMIC_ONLY, *GRID) or n in (SLEWING_DRIVE, OUTRIGGER))
+    ]
     answer_kg = least.answer.max_load_kg
     worse, tried = _worse_values(q, case, answer_kg, names)
     if not worse:
         return box, queries, replace(least, simulations=least.simulations + tried)
-    ends = ", ".join(f"{name} {value:.4g}" for name, value in worse.items())
-    twin = replace(
-        case,
-        label=f"{case.label}, {ends}{MASS_TWIN}",
-        parameters={**case.parameters, **worse},
+    # each worse value alone and, where there are several, all of them together: a frequency
+    # moved by one value shifts where another's dip lies, so together is not always worse
+    changes = [{n: v} for n, v in worse.items()] + ([worse] if len(worse) > 1 else [])
+    twins = [
+        replace(
+            case,
+            label=case.label
+            + ", "
+            + ", ".join(f"{n} {v:.4g}" for n, v in change.items())
+            + MASS_TWIN,
+            parameters={**case.parameters, **change},
+        )
+        for change in changes
+    ]
+    both, both_queries = [*box, *twins], [*queries, *(case_query(q, t) for t in twins)]
+    searched = map_in_threads(
+        lambda cq: search_case(cq, start_kg=answer_kg), both_queries[len(box) :]
     )
-    both, both_queries = [*box, twin], [*queries, case_query(q, twin)]
-    again = search_case(both_queries[-1], start_kg=answer_kg)
+    k_min = min(range(len(twins)), key=lambda k: searched[k].max_load_kg)
+    again = searched[k_min]
     lower = again.max_load_kg < answer_kg
-    first, first_k = (again, len(box)) if lower else (least.answer, least.case)
+    first, first_k = (again, len(box) + k_min) if lower else (least.answer, least.case)
     # the cover counts first's simulations; least's include its answer's
-    spent = least.simulations + tried + again.simulations - first.simulations
-    screens = [*least.screens, case_screen_kg(both_queries[-1])]
+    spent = least.simulations + tried + sum(a.simulations for a in searched) - first.simulations
+    screens = [*least.screens, *(case_screen_kg(cq) for cq in both_queries[len(box) :])]
     rest = [k for k in range(len(both)) if k != first_k]
     best, best_k, simulations, table, kept = _cover_box(
         both, both_queries, screens, [first_k, *rest], first, None if lower else least

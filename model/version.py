@@ -4,10 +4,11 @@ from model.layout import INPUTS_SHA256
 
 # The same as pyproject.toml's version (tested). Raised whenever a change can move a number the
 # service gives (integrator, model, search, limits), so an advice record names the code that
-# computed it. 0.4.2: the mass and centre-of-gravity values are confirmed by simulation at the
-# governing case, at both ends and the middle of each band (a worse value adds that case); the envelope's checks run worst
-# first in stages; 0.4.1: a case that does not stand with an empty hook is answered 0 kg from its
-# statics; the end pose of a luff along every slew angle; mat advice bears the empty hook too;
+# computed it. 0.4.2: the masses', centres of gravity's and drives' stiffness values are
+# confirmed by simulation at the governing case, at both ends and the middle of each band (each
+# worse value adds a case); the envelope's checks run worst first in stages; 0.4.1: a case that
+# does not stand with an empty hook is answered 0 kg from its statics; the end pose of a luff
+# along every slew angle; mat advice bears the empty hook too;
 # the mass and centre-of-gravity ends (and the pads' set) are chosen at each ground point;
 # damping and the slewing drive's stiffness are taken at the ends a simulation shows worse;
 # 0.4.0: a load is permitted only where the crane stands with an empty hook; both

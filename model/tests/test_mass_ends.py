@@ -99,6 +99,40 @@ def test_the_answer_holds_with_a_mass_inside_its_band_where_the_hold_is_not_mono
     assert check.permitted, check.reason
 
 
+# Found by a random search (seed 102, query 8): a long fast slew at 9.36 m.
+LONG_SLEW = LiftQuery(
+    config=Configuration(
+        compressibility_mn_per_m3=(196.3, 50.4, 86.7, 194.9), mat_area_m2=(0.79, 0.58, 1.4, 0.79)
+    ),
+    radius_m=9.36,
+    boom_length_m=19.49,
+    operations=(
+        Slewing(
+            angle_deg=-164.08339372370756,
+            speed_rad_per_s=0.1572850987153142,
+            ramp_s=1.9236964809614017,
+        ),
+    ),
+    slew_start_deg=91.4,
+)
+
+
+@pytest.mark.slow
+def test_the_answer_holds_with_the_slewing_drive_inside_its_band() -> None:
+    """The old answer (2421.6 kg, its governing case with the slewing drive at 6e7 N m/rad)
+    lifted S2 in the hold by 121 N with the drive at 4.85e7: a stiffness moves frequencies too.
+    Each worse value is now a case alone as well as with the others (together, the boom's mass
+    and the drive's middle were less bad than the mass alone)."""
+    a = max_load(LONG_SLEW, with_nominal=False)
+    case = a.governing_case
+    assert a.limit == "lift-off" and case is not None
+    inside = replace(
+        case, parameters={**case.parameters, "slewing_drive_stiffness_n_m_per_rad": 48522815.55}
+    )
+    check = probe(case_query(LONG_SLEW, inside), a.max_load_kg)
+    assert check.permitted, check.reason
+
+
 def test_the_least_of_a_parabola_through_three_margins() -> None:
     """y = 2 (x - 3)^2 - 5 through x = 1, 2, 4 (any order): its least, (3, -5)."""
     x, y = _parabola_minimum([(4.0, -3.0), (1.0, 3.0), (2.0, -3.0)])  # type: ignore[misc]
