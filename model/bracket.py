@@ -16,7 +16,8 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
+from dataclasses import replace
 
 import numpy as np
 
@@ -168,10 +169,38 @@ def search_case(q: LiftQuery, start_kg: float | None = None) -> MaxLoadAnswer:
 
     start_kg: where to probe first (e.g. a neighbouring case's answer scaled by the static
     limits); only where the search starts, never evidence."""
+    return search_case_checked(q, start_kg)[0]
+
+
+def search_case_checked(
+    q: LiftQuery, start_kg: float | None = None, known: Sequence[Probe] = ()
+) -> tuple[MaxLoadAnswer, Probe | None]:
+    """search_case's answer and the probe at it that kept every limit (the bracket's lower
+    end: a check of the answer at this case, the same simulation as any other; None where the
+    answer rests on no simulation, e.g. 0 kg from the statics).
+
+    known: probes of this same query already simulated (a check of a load at this case, in any
+    batch: the same simulation); the search starts from them instead of start_kg, they are its
+    evidence as much as its own, and the answer's simulations count only its own."""
+    answer, lower = _search(q, start_kg, known)
+    kept = lower if lower is not None and lower.load_kg == answer.max_load_kg else None
+    return answer, kept if kept is not None and kept.permitted else None
+
+
+def _search(
+    q: LiftQuery, start_kg: float | None, known: Sequence[Probe]
+) -> tuple[MaxLoadAnswer, Probe | None]:
+    """search_case from the known probes (simulations: its own), and its bracket's lower end
+    (None without one)."""
     started = time.perf_counter()
     solve_for_radius(q.config, q.radius_m, q.boom_length_m)  # geometry errors first, clearly
     cap, cap_limit, limits, sw = static_cap(q)
-    probes: list[Probe] = []
+    # a known load above the cap is no evidence here (the answer never exceeds the cap)
+    probes: list[Probe] = [p for p in known if p.load_kg <= cap]
+    seeded = len(probes)
+
+    def own(answer: MaxLoadAnswer) -> MaxLoadAnswer:
+        return replace(answer, simulations=answer.simulations - seeded) if seeded else answer
 
     def run(*asked: tuple[float, bool]) -> list[Probe]:
         """Probe (load, closing) pairs in one batch (model/probe.probe_many: side by side in
@@ -192,21 +221,35 @@ def search_case(q: LiftQuery, start_kg: float | None = None) -> MaxLoadAnswer:
     unloaded = empty_hook_failure(q, *empty_hook_poses(q, sw))
     if unloaded is not None:  # 0 kg, whatever a load would show: the static evidence decides
         limit = "ground-bearing" if unloaded.limit == "ground-bearing" else "unstable"
-        return answer_from(q, limits, sw, None, unloaded, [], limit, started)
+        return answer_from(q, limits, sw, None, unloaded, [], limit, started), None
     guess = min(cap, limits.lift_off_kg) if math.isfinite(limits.lift_off_kg) else cap
     if bearing_applies(q):
         guess = min(guess, _static_bearing_kg(q, sw))
     # The margin falls with the load about as fast as the governing static support force does:
     # that slope turns a safe margin into an estimate of the limit (fewer rounds).
     slope = _static_slope(sw, limits)
-    if start_kg is None or not (math.isfinite(start_kg) and start_kg > 0):  # no load: no hint
+    hinted = start_kg is not None and math.isfinite(start_kg) and start_kg > 0
+    if start_kg is None or not hinted:  # no load: no hint
         start_kg = 0.9 * guess
-    first = run((min(start_kg, cap), False))[0]
+    # known probes: the start still runs first unless one of them is safe or the start is at
+    # or above the lowest known failure (a failure stopped at its lift-off tells how far)
+    lowest_failed_kg = min((p.load_kg for p in probes if not p.permitted), default=math.inf)
+    start = min(start_kg, cap)
+    if not any(p.permitted for p in probes) and start < lowest_failed_kg:
+        closer = start + _tolerance(q, start)
+        if hinted and closer < min(cap, lowest_failed_kg):
+            # a hint (a neighbouring answer) is often within a bracket's width of this one:
+            # with the load a width above it the bracket can close in the first round
+            run((start, False), (closer, True))
+        else:
+            run((start, False))
     lower, upper = _bracket(probes)
     while upper is None:  # only safe loads so far: aim above the highest
         assert lower is not None
         if lower.load_kg >= cap:
-            return answer_from(q, limits, sw, lower, None, probes, cap_limit, started, cap)
+            return own(
+                answer_from(q, limits, sw, lower, None, probes, cap_limit, started, cap)
+            ), lower
         tol = _tolerance(q, lower.load_kg)
         if slope < 0 and lower.margin_n is not None:
             # both sides of the estimated limit in one round: a bracket if the estimate holds
@@ -216,6 +259,8 @@ def search_case(q: LiftQuery, start_kg: float | None = None) -> MaxLoadAnswer:
         else:
             run((min(cap, lower.load_kg * 1.25 + 50.0), False))
         lower, upper = _bracket(probes)
+    first = upper  # where only failures are known: the lowest
+    assert first is not None
     lo_try = 0.7 * first.load_kg
     if lower is None and slope < 0 and first.margin_n is not None and first.load_kg > 0:
         # the margin's static slope points below the failed probe: aim just under it
@@ -232,7 +277,7 @@ def search_case(q: LiftQuery, start_kg: float | None = None) -> MaxLoadAnswer:
                 )
             # the ground cannot bear the crane itself, or a support lifts off unloaded
             limit = "ground-bearing" if upper.limit == "ground-bearing" else "unstable"
-            return answer_from(q, limits, sw, None, upper, probes, limit, started)
+            return own(answer_from(q, limits, sw, None, upper, probes, limit, started)), None
         tol = _tolerance(q, lo_try)
         if lo_try + tol < upper.load_kg:  # the try and a bracket's width above it
             run((lo_try, False), (lo_try + tol, True))
@@ -273,7 +318,8 @@ def search_case(q: LiftQuery, start_kg: float | None = None) -> MaxLoadAnswer:
             m_lo *= 0.5
         moved = now
     limit = {"integration": "validated-range"}.get(upper.limit or "", upper.limit or "lift-off")
-    return answer_from(q, limits, sw, lower, upper, probes, limit, started, cap, iterations)
+    answer = answer_from(q, limits, sw, lower, upper, probes, limit, started, cap, iterations)
+    return own(answer), lower
 
 
 def _bracket(probes: list[Probe]) -> tuple[Probe | None, Probe | None]:
@@ -293,6 +339,7 @@ __all__ = [
     "empty_hook_failure",
     "probe",
     "search_case",
+    "search_case_checked",
     "stands_empty_hook",
     "static_cap",
     "static_cap_kg",

@@ -22,13 +22,19 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
 from functools import partial
 
 import numpy as np
 
-from model.bracket import Probe, case_screen_kg, search_case, static_cap_or_empty_kg
+from model.bracket import (
+    Probe,
+    case_screen_kg,
+    search_case,
+    search_case_checked,
+    static_cap_or_empty_kg,
+)
 from model.emergency import stop_candidates_s
 from model.envelope import (
     DYNAMIC_ONLY,
@@ -45,7 +51,7 @@ from model.operations import Slewing, profiles
 from model.parallel import map_in_threads, model_threads, start_beside
 from model.probe import allowable_kpa, integration_allowance_n, peak_support_force_n, probe_many
 from model.static_limits import empty_hook_forces_n, static_limits_of
-from model.types import CaseAnswer, EnvelopeCase, LiftQuery, MaxLoadAnswer
+from model.types import CaseAnswer, EnvelopeCase, LiftQuery, MaxLoadAnswer, Quad
 
 
 def max_load(
@@ -96,7 +102,26 @@ class _BoxMinimum:
     simulations: int
     table: list[CaseAnswer]
     screens: list[float]  # each case's static screen, kg
-    kept: dict[int, Probe]  # case index -> its check at the answer that kept every limit
+    # case index -> its check at the answer that kept every limit (the governing case's too,
+    # where its search's lower end is the answer)
+    kept: dict[int, Probe]
+
+
+CaseKey = tuple[Quad, tuple[tuple[str, float], ...], float | None]
+
+
+def _key(case: EnvelopeCase) -> CaseKey:
+    """What a case's simulations depend on (its label aside): ground, values, stop."""
+    return (
+        case.compressibility_mn_per_m3,
+        tuple(sorted(case.parameters.items())),
+        case.emergency_stop_s,
+    )
+
+
+def _kept_by_key(box: list[EnvelopeCase], least: _BoxMinimum) -> dict[CaseKey, Probe]:
+    """The checks at least's answer that kept every limit, by what their cases are."""
+    return {_key(box[k]): p for k, p in least.kept.items()}
 
 
 def _least_over_box(
@@ -127,10 +152,11 @@ def _with_mass_ends_confirmed(
     while the statics chose the ends for S2 (the carrier's centre of gravity and the boom's
     mass moved to their nominal values lowered S0's margin by 1.06 kN); a slew with a luff,
     bearing-governed, where the counterweight's other end overloaded S3 by 74 N. At the
-    governing case each is flipped alone at the answer (one batch); where one lowers the margin
-    by more than half the integration allowance, that case with every worse end (its twin)
-    joins the box: searched from the answer, and the box covered again (its checks stand while
-    the answer does)."""
+    governing case each is tried alone at the answer (one batch, _worse_values); where one
+    lowers the margin by more than half the integration allowance, that case with the worse
+    value (its twin) joins the box, and the box is covered again from the answer: a twin whose
+    trial kept every limit there stands on that trial, any other is simulated at the answer
+    and, where a support lifts, searched (the box's checks stand while the answer does)."""
     case = box[least.case]
     bands = q.config.crane.bands
     # with them the stiffnesses that move frequencies without a static sign to choose by: the
@@ -143,7 +169,7 @@ def _with_mass_ends_confirmed(
         if n in bands and (n not in (*DYNAMIC_ONLY, *GRID) or n in (SLEWING_DRIVE, OUTRIGGER))
     ]
     answer_kg = least.answer.max_load_kg
-    worse, tried = _worse_values(q, case, answer_kg, names)
+    worse, tried, trials = _worse_values(q, case, answer_kg, names, _kept_by_key(box, least))
     if not worse:
         return box, queries, replace(least, simulations=least.simulations + tried)
     # each worse value alone and, where there are several, all of them together: a frequency
@@ -161,21 +187,37 @@ def _with_mass_ends_confirmed(
         for change in changes
     ]
     both, both_queries = [*box, *twins], [*queries, *(case_query(q, t) for t in twins)]
-    searched = map_in_threads(
-        lambda cq: search_case(cq, start_kg=answer_kg), both_queries[len(box) :]
-    )
-    k_min = min(range(len(twins)), key=lambda k: searched[k].max_load_kg)
-    again = searched[k_min]
-    lower = again.max_load_kg < answer_kg
-    first, first_k = (again, len(box) + k_min) if lower else (least.answer, least.case)
-    # the cover counts first's simulations; least's include its answer's
-    spent = least.simulations + tried + sum(a.simulations for a in searched) - first.simulations
     screens = [*least.screens, *(case_screen_kg(cq) for cq in both_queries[len(box) :])]
-    rest = [k for k in range(len(both)) if k != first_k]
+    # a twin tried alone was simulated at the answer already: that check stands (kept or not)
+    known = {len(box) + j: trials[_key(t)] for j, t in enumerate(twins) if _key(t) in trials}
+    return _covered_again(both, both_queries, screens, least, known, tried)
+
+
+def _covered_again(
+    both: list[EnvelopeCase],
+    queries: list[LiftQuery],
+    screens: list[float],
+    least: _BoxMinimum,
+    known: dict[int, Probe],
+    tried: int,
+) -> tuple[list[EnvelopeCase], list[LiftQuery], _BoxMinimum]:
+    """A box covered at least's answer (its first cases) with more cases after them: covered
+    again from that answer, the first cases' checks and rows standing while it does, and known
+    (more cases' checks at the answer, run while trying them: tried simulations) in place of
+    simulating them; the others worst first by their screens."""
+    rest = sorted((k for k in range(len(both)) if k != least.case), key=lambda k: screens[k])
     best, best_k, simulations, table, kept = _cover_box(
-        both, both_queries, screens, [first_k, *rest], first, None if lower else least
+        both,
+        queries,
+        screens,
+        [least.case, *rest],
+        least.answer,
+        known=least.kept | known,
+        rows=dict(enumerate(least.table)),
     )
-    return both, both_queries, _BoxMinimum(best, best_k, spent + simulations, table, screens, kept)
+    # the cover counts the answer's search again (least's simulations include it)
+    spent = least.simulations + tried - least.answer.simulations
+    return both, queries, _BoxMinimum(best, best_k, spent + simulations, table, screens, kept)
 
 
 def _least_with_dynamic_ends(
@@ -190,53 +232,54 @@ def _least_with_dynamic_ends(
     drive's stiffness: model.envelope.DYNAMIC_ONLY) are confirmed by simulation: at the first
     searched case, each flipped to its other end at its answer, one at a time (one batch);
     where that lowers the margin, the whole box takes the worse end, and that case is searched
-    again. Which end is worse depends on the motion: a stiffer or better damped drive passes
-    more of a fast stop to the crane (a fast slew at 13 m lost 2.2 kN of margin with the
-    slewing drive at 6e7 instead of 1.5e7 N m/rad, and its answer 22 %). At the governing case
-    of the covered box they are confirmed again; a worse end there adds the box with it beside
-    the first, and the answer is the least over both. Returns the box, its queries, the least."""
+    again (from the trials that are its own). Which end is worse depends on the motion: a
+    stiffer or better damped drive passes more of a fast stop to the crane (a fast slew at 13 m
+    lost 2.2 kN of margin with the slewing drive at 6e7 instead of 1.5e7 N m/rad, and its
+    answer 22 %). At the governing case of the covered box they are confirmed again; a worse
+    end there adds the box with it beside the first, covered again from the answer (the trial
+    that is its governing case's own stands for that case's check). Returns the box, its
+    queries, the least."""
     if len(box) == 1:  # nothing to rank: the search's own static limits stand for the screen
-        best = search_case(queries[0], start_kg=start_kg)
+        best, check = search_case_checked(queries[0], start_kg=start_kg)
         screens = [best.static_limits.lowest_kg]
         order = [0]
     else:
         screens = map_in_threads(case_screen_kg, queries)
         order = sorted(range(len(box)), key=lambda k: screens[k])
-        best = search_case(queries[order[0]], start_kg=start_kg)
+        best, check = search_case_checked(queries[order[0]], start_kg=start_kg)
     spent = 0  # simulations _cover_box does not count (it counts best's)
     if q is not None and best.max_load_kg > 0.0:
-        worse, spent = _worse_dynamic_ends(q, box[order[0]], best.max_load_kg)
+        first = box[order[0]]
+        own_check = {} if check is None else {_key(first): check}
+        worse, spent, trials = _worse_ends(
+            q, first, best.max_load_kg, list(_dynamic_of(first)), own_check
+        )
         if worse:  # the same cases (the same statics, screens and order) with the worse ends
             spent += best.simulations  # the search before its case took them
-            box = box_of(q, _dynamic_of(box[order[0]]) | worse)
+            box = box_of(q, _dynamic_of(first) | worse)
             queries = [case_query(q, c) for c in box]
-            best = search_case(queries[order[0]], start_kg=best.max_load_kg)
-    best, best_k, simulations, table, kept = _cover_box(box, queries, screens, order, best)
+            own = trials.get(_key(box[order[0]]))  # one end worse: its trial is this case's
+            best, check = search_case_checked(
+                queries[order[0]], start_kg=best.max_load_kg, known=() if own is None else [own]
+            )
+    best, best_k, simulations, table, kept = _cover_box(
+        box, queries, screens, order, best, known={} if check is None else {order[0]: check}
+    )
     least = _BoxMinimum(best, best_k, spent + simulations, table, screens, kept)
     if q is None or best.max_load_kg <= 0.0 or best_k == order[0]:
         return box, queries, least
-    worse, tried = _worse_dynamic_ends(q, box[best_k], best.max_load_kg)
+    governing = box[best_k]
+    worse, tried, trials = _worse_ends(
+        q, governing, best.max_load_kg, list(_dynamic_of(governing)), _kept_by_key(box, least)
+    )
     if not worse:
         return box, queries, replace(least, simulations=least.simulations + tried)
-    # the same cases again with the governing case's worse ends, beside the first box: its
-    # governing case searched first; the first box's checks stand while the answer does
-    both = box + box_of(q, _dynamic_of(box[best_k]) | worse)
-    both_queries = [case_query(q, c) for c in both]
-    twin = len(box) + best_k
-    again = search_case(both_queries[twin], start_kg=best.max_load_kg)
-    lower = again.max_load_kg < best.max_load_kg
-    first, first_k = (again, twin) if lower else (best, best_k)
-    # the cover counts first's simulations; least's include best's
-    spent = least.simulations + tried + again.simulations - first.simulations
-    rest = [k for k in range(len(both)) if k != first_k]
-    best, best_k, simulations, table, kept = _cover_box(
-        both, both_queries, screens + screens, [first_k, *rest], first, None if lower else least
-    )
-    return (
-        both,
-        both_queries,
-        _BoxMinimum(best, best_k, spent + simulations, table, screens + screens, kept),
-    )
+    # the same cases again with the governing case's worse ends, beside the first box
+    more = box_of(q, _dynamic_of(governing) | worse)
+    both = box + more
+    both_queries = queries + [case_query(q, c) for c in more]
+    known = {len(box) + j: trials[_key(c)] for j, c in enumerate(more) if _key(c) in trials}
+    return _covered_again(both, both_queries, screens + screens, least, known, tried)
 
 
 def _dynamic_of(case: EnvelopeCase) -> dict[str, float]:
@@ -244,21 +287,17 @@ def _dynamic_of(case: EnvelopeCase) -> dict[str, float]:
     return {n: v for n, v in case.parameters.items() if n in DYNAMIC_ONLY}
 
 
-def _worse_dynamic_ends(
-    q: LiftQuery, case: EnvelopeCase, load_kg: float
-) -> tuple[dict[str, float], int]:
-    """The values with no static effect whose other end lowers this case's margin at load_kg
-    (each flipped alone, all in one batch, with the case itself) by more than half the
-    integration allowance, and the simulations run (_worse_ends)."""
-    return _worse_ends(q, case, load_kg, list(_dynamic_of(case)))
-
-
 def _worse_ends(
-    q: LiftQuery, case: EnvelopeCase, load_kg: float, names: list[str]
-) -> tuple[dict[str, float], int]:
+    q: LiftQuery,
+    case: EnvelopeCase,
+    load_kg: float,
+    names: list[str],
+    known: Mapping[CaseKey, Probe],
+) -> tuple[dict[str, float], int, dict[CaseKey, Probe]]:
     """Those of the case's banded values (names) whose other end lowers its margin at load_kg
     (each flipped alone, all in one batch, with the case itself) by more than half the
-    integration allowance, and the simulations run.
+    integration allowance, the simulations run and the trials by their cases (_trials_at:
+    known, the checks at load_kg run before, stand for theirs).
 
     Why half: every margin already keeps the integration allowance (model.probe, 2e-4 of the
     largest static support force, ten times the integration's own error) on the safe side, so a
@@ -269,22 +308,40 @@ def _worse_ends(
     now = {n: case.parameters[n] for n in names}
     other = {n: bands[n][1] if v == bands[n][0] else bands[n][0] for n, v in now.items()}
     flipped = [replace(case, parameters={**case.parameters, n: v}) for n, v in other.items()]
-    base, *trials = _checks([(case_query(q, c), load_kg) for c in (case, *flipped)])
+    (base, *probes), run, trials = _trials_at(q, [case, *flipped], load_kg, known)
     if base.permitted and base.margin_n is not None and base.result is not None:
         kept = base.margin_n - 0.5 * integration_allowance_n(base.result)
     else:
         kept = math.inf  # not kept at its own answer (cannot happen): every end is worse
     worse = {
         n: v
-        for (n, v), trial in zip(other.items(), trials, strict=True)
+        for (n, v), trial in zip(other.items(), probes, strict=True)
         if not trial.permitted or trial.margin_n is None or trial.margin_n < kept
     }
-    return worse, 1 + len(flipped)
+    return worse, run, trials
+
+
+def _trials_at(
+    q: LiftQuery, trial_cases: list[EnvelopeCase], load_kg: float, known: Mapping[CaseKey, Probe]
+) -> tuple[list[Probe], int, dict[CaseKey, Probe]]:
+    """Each case's check at load_kg: a known one (a check at this load run before in this
+    query: the same simulation in any batch) stands, the others are simulated in one batch.
+    Returns them in order, how many were simulated and all of them by their cases."""
+    by_key = dict(known)
+    todo = {_key(c): c for c in trial_cases if _key(c) not in by_key}
+    by_key |= dict(
+        zip(todo, _checks([(case_query(q, c), load_kg) for c in todo.values()]), strict=True)
+    )
+    return [by_key[_key(c)] for c in trial_cases], len(todo), by_key
 
 
 def _worse_values(
-    q: LiftQuery, case: EnvelopeCase, load_kg: float, names: list[str]
-) -> tuple[dict[str, float], int]:
+    q: LiftQuery,
+    case: EnvelopeCase,
+    load_kg: float,
+    names: list[str],
+    known: Mapping[CaseKey, Probe],
+) -> tuple[dict[str, float], int, dict[CaseKey, Probe]]:
     """Like _worse_ends, for values whose effect through the motion need not be monotone in the
     value: each also at the middle of its band (one batch with the ends). A mass shifts the
     frequencies, and what is left swinging after a motion is not monotone in a frequency: a
@@ -293,7 +350,8 @@ def _worse_values(
     the worst of its three margins, or the least of the parabola through them where that lies
     inside the band and lower (a prediction: the case it gives is searched by simulation);
     where that lowers the margin by more than half the integration allowance, that value is
-    returned (an end or an interior value). Returns them and the simulations run."""
+    returned (an end or an interior value). Returns them, the simulations run and the trials
+    by their cases (known stand for theirs, as in _worse_ends)."""
     bands = q.config.crane.bands
     now = {n: case.parameters[n] for n in names}
     other = {n: bands[n][1] if v == bands[n][0] else bands[n][0] for n, v in now.items()}
@@ -303,13 +361,13 @@ def _worse_values(
         for values in (other, middle)
         for n, v in values.items()
     ]
-    base, *trials = _checks([(case_query(q, c), load_kg) for c in trial_cases])
+    (base, *probes), run, trials = _trials_at(q, trial_cases, load_kg, known)
     if not (base.permitted and base.margin_n is not None and base.result is not None):
-        return other, len(trial_cases)  # not kept at its own answer (cannot happen)
+        return other, run, trials  # not kept at its own answer (cannot happen)
     kept = base.margin_n - 0.5 * integration_allowance_n(base.result)
     worse: dict[str, float] = {}
     for k, n in enumerate(names):
-        at_other, at_middle = trials[k], trials[len(names) + k]
+        at_other, at_middle = probes[k], probes[len(names) + k]
         points = [
             (now[n], base.margin_n),
             (middle[n], _margin(at_middle)),
@@ -321,7 +379,7 @@ def _worse_values(
             value, margin = vertex
         if margin < kept and value != now[n]:
             worse[n] = value
-    return worse, len(trial_cases)
+    return worse, run, trials
 
 
 def _margin(p: Probe) -> float:
@@ -423,7 +481,8 @@ def _cover_box(
     screens: list[float],
     order: list[int],
     best: MaxLoadAnswer,
-    before: _BoxMinimum | None = None,
+    known: Mapping[int, Probe] | None = None,
+    rows: Mapping[int, CaseAnswer] | None = None,
 ) -> tuple[MaxLoadAnswer, int, int, list[CaseAnswer], dict[int, Probe]]:
     """Simulate the answer at every case of the box (side by side, model/parallel.py; in
     stages of 8, 32, 128, ... cases, the statically worst first, the last one up to twice as
@@ -432,24 +491,34 @@ def _cover_box(
     at a higher load is simulated again at the lower answer: the margin is not assumed monotone
     in the load).
 
-    before: a cover of the first cases of this box that ended at best's answer: its checks
-    that kept every limit there and their rows stand (not run again while the answer does).
+    best: the answer of the first case in order, searched. known: checks at best's answer run
+    before (a case's check is the same simulation in any batch; the first case's own: its
+    search's lower end), which stand for theirs while the answer does; one that failed there is
+    searched without being simulated again. rows: the table's rows of cases done before (a
+    first cover of this box's first cases at best's answer), which stand with their known checks
+    and count on.
 
     Returns the answer, its case's index, the simulations run, the table of cases and, per case
-    index, the check at the answer that kept every limit (not the governing case's: its
-    evidence is its search's)."""
+    index, the check at the answer that kept every limit (the governing case's where its
+    search's lower end is known)."""
     best_k = order[0]
     simulations = best.simulations
-    done = {
-        best_k: CaseAnswer(
-            box[best_k], "searched", screens[best_k], best.max_load_kg, best.limit, best.simulations
-        )
-    }
-    shown_kg = {best_k: best.max_load_kg}  # the load each case was simulated at and kept down
+    shown_kg: dict[int, float] = {}  # the load each case was simulated at and kept down
     kept: dict[int, Probe] = {}  # the check behind shown_kg
-    if before is not None:
-        for k, check in before.kept.items():
-            shown_kg[k], kept[k], done[k] = best.max_load_kg, check, before.table[k]
+    done: dict[int, CaseAnswer] = {}
+    failed_before: dict[int, Probe] = {}  # known checks that broke a limit at best's answer
+    for k, check in (known or {}).items():
+        if not check.permitted:
+            failed_before[k] = check
+            continue
+        shown_kg[k], kept[k] = best.max_load_kg, check
+        done[k] = (rows or {}).get(k) or CaseAnswer(
+            box[k], "kept down at the answer", screens[k], simulations=1
+        )
+    shown_kg[best_k] = best.max_load_kg
+    done[best_k] = CaseAnswer(
+        box[best_k], "searched", screens[best_k], best.max_load_kg, best.limit, best.simulations
+    )
     # The checks at one answer run in stages of growing size, the statically worst cases
     # first (order): a case that lifts at the answer is most often among them, and its search
     # lowers the answer before the rest of the box was simulated at the higher one only to be
@@ -469,11 +538,19 @@ def _cover_box(
         pending = [k for k in order if shown_kg.get(k) != answer_kg]
         size = FIRST_STAGE_CHECKS * STAGE_GROWTH**stage
         todo = pending if len(pending) < 2 * size else pending[:size]  # no short last stage
-        checks = _checks([(queries[k], answer_kg) for k in todo])
-        simulations += len(todo)
+        # known failures at this answer are searched at once (not simulated again), before
+        # any other check at a load they will lower
+        standing = {k: failed_before.pop(k) for k in list(failed_before) if k in pending}
+        if standing:
+            todo = list(standing)
+        fresh = [k for k in todo if k not in standing]
+        checks = standing | dict(
+            zip(fresh, _checks([(queries[k], answer_kg) for k in fresh]), strict=True)
+        )
+        simulations += len(fresh)
         failed = []
-        for k, check in zip(todo, checks, strict=True):
-            prior = done.get(k)
+        for k in todo:
+            check, prior = checks[k], done.get(k)
             if not check.permitted:
                 failed.append(k)
                 continue
@@ -490,9 +567,12 @@ def _cover_box(
             at_answer = {k: p for k, p in kept.items() if shown_kg[k] == answer_kg}
             return best, best_k, simulations, [done[k] for k in range(len(box))], at_answer
         stage = 0
-        for k, other in zip(
-            failed, map_in_threads(lambda k: search_case(queries[k]), failed), strict=True
-        ):
+        failures = [checks[k] for k in failed]
+        searches = map_in_threads(
+            lambda item: search_case_checked(queries[item[0]], known=[item[1]]),
+            list(zip(failed, failures, strict=True)),
+        )
+        for k, (other, its_check) in zip(failed, searches, strict=True):
             simulations += other.simulations
             so_far = done[k].simulations if k in done else 0
             done[k] = CaseAnswer(
@@ -504,6 +584,8 @@ def _cover_box(
                 so_far + 1 + other.simulations,
             )
             shown_kg[k] = other.max_load_kg
+            if its_check is not None:
+                kept[k] = its_check
             if other.max_load_kg >= answer_kg:  # it lifted at the answer, its search held more
                 raise IntegrationError(
                     -2,

@@ -30,12 +30,12 @@ def record(monkeypatch: pytest.MonkeyPatch) -> list[tuple[int, float]]:
         simulated.extend(items)
         return [SimpleNamespace(permitted=load_kg <= LIMIT_KG[k]) for k, load_kg in items]
 
-    def fake_search(k: int) -> SimpleNamespace:
+    def fake_search(k: int, known: list[object] = ()) -> tuple[SimpleNamespace, None]:  # type: ignore[assignment]
         simulated.append((k, LIMIT_KG[k]))
-        return _answer(LIMIT_KG[k])
+        return _answer(LIMIT_KG[k]), None
 
     monkeypatch.setattr(search, "probe_many", fake_probes)
-    monkeypatch.setattr(search, "search_case", fake_search)
+    monkeypatch.setattr(search, "search_case_checked", fake_search)
     return simulated
 
 
@@ -62,7 +62,8 @@ def test_a_lower_answer_found_later_is_simulated_again_at_every_case(record) -> 
 
 
 def test_a_margin_not_monotone_in_the_load_is_an_error(monkeypatch, record) -> None:  # type: ignore[no-untyped-def]
-    monkeypatch.setattr(search, "search_case", lambda k: _answer(1050.0))  # lifts at 1000 kg
+    # lifts at 1000 kg
+    monkeypatch.setattr(search, "search_case_checked", lambda k, known=(): (_answer(1050.0), None))
     with pytest.raises(IntegrationError, match="not monotone"):
         _cover(_answer(1000.0))
 
@@ -73,14 +74,14 @@ def test_checks_a_first_cover_ran_at_the_same_answer_are_not_run_again(record) -
     box = [EnvelopeCase(f"case {k}", (50.0, 50.0, 50.0, 50.0)) for k in range(4)]
     ok = SimpleNamespace(permitted=True)
     rows = [SimpleNamespace(status="kept down at the answer", first=True) for _ in range(4)]
-    first = search._BoxMinimum(_answer(800.0), 2, 0, rows, [0.0] * 4, {0: ok, 1: ok})  # type: ignore[arg-type, dict-item]
     best, best_k, _, table, kept_checks = search._cover_box(
         box,
         list(range(4)),  # type: ignore[arg-type]
         [0.0] * 4,
         [2, 0, 1, 3],
         _answer(800.0),  # type: ignore[arg-type]
-        first,
+        known={0: ok, 1: ok},  # type: ignore[dict-item]
+        rows=dict(enumerate(rows)),  # type: ignore[arg-type]
     )
     assert (best.max_load_kg, best_k) == (800.0, 2)
     assert record == [(3, 800.0)]  # cases 0 and 1 not again, 2 is the searched one
@@ -105,7 +106,9 @@ def test_the_checks_run_worst_first_in_stages(monkeypatch: pytest.MonkeyPatch) -
         return [SimpleNamespace(permitted=load_kg <= limits[k]) for k, load_kg in items]
 
     monkeypatch.setattr(search, "probe_many", fake_probes)
-    monkeypatch.setattr(search, "search_case", lambda k: _answer(limits[k]))
+    monkeypatch.setattr(
+        search, "search_case_checked", lambda k, known=(): (_answer(limits[k]), None)
+    )
     monkeypatch.setattr(search, "model_threads", lambda: 1)
     box = [EnvelopeCase(f"case {k}", (50.0, 50.0, 50.0, 50.0)) for k in range(n)]
     best, best_k, _, _, kept_checks = search._cover_box(
@@ -121,3 +124,40 @@ def test_the_checks_run_worst_first_in_stages(monkeypatch: pytest.MonkeyPatch) -
     assert sorted(k for k, kg in simulated if kg == 850.0) == [k for k in range(n) if k != 3]
     assert batches == [8, 8, 51]  # at 850 kg: 8, then the last 51 (< 2 x 32: no short stage)
     assert sorted(kept_checks) == [k for k in range(n) if k != 3]
+
+
+def test_a_known_check_that_failed_is_searched_from_it_without_running_it_again(
+    record: list[tuple[int, float]], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """A check at the answer run before (a trial of the same case) stands: one that lifts is
+    handed to the case's search as its own evidence, not simulated again, and searched before
+    any other check at the answer it lowers; the governing case's own check (its search's
+    lower end) is handed on with the others."""
+    handed: dict[int, list[object]] = {}
+
+    def fake_search(k: int, known: list[object] = ()) -> tuple[SimpleNamespace, object]:  # type: ignore[assignment]
+        handed[k] = list(known)
+        record.append((k, LIMIT_KG[k]))
+        return _answer(LIMIT_KG[k]), SimpleNamespace(permitted=True, case=k)
+
+    monkeypatch.setattr(search, "search_case_checked", fake_search)
+    box = [EnvelopeCase(f"case {k}", (50.0, 50.0, 50.0, 50.0)) for k in range(4)]
+    lifts = SimpleNamespace(permitted=False)
+    own = SimpleNamespace(permitted=True)
+    best, best_k, simulations, _, kept_checks = search._cover_box(
+        box,
+        list(range(4)),  # type: ignore[arg-type]
+        [0.0] * 4,
+        [0, 1, 2, 3],
+        _answer(1000.0),  # type: ignore[arg-type]
+        known={0: own, 2: lifts},  # type: ignore[dict-item]
+    )
+    assert (best.max_load_kg, best_k) == (800.0, 2)
+    assert handed == {2: [lifts]}
+    # its known failure was searched at once: nothing simulated at 1000 kg, which it lowers
+    assert [kg for _, kg in record if kg == 1000.0] == []
+    assert sorted(k for k, kg in record if kg == 800.0) == [0, 1, 2, 3]  # 2: its search
+    assert kept_checks[2].case == 2  # type: ignore[attr-defined]  # the governing one's own
+    assert sorted(kept_checks) == [0, 1, 2, 3]
+    # 3 (the first search) + 3 (case 2's search) + 3 checks at 800 kg
+    assert simulations == 9

@@ -9,7 +9,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from model.bracket import probe
+from model.bracket import probe, search_case_checked
 from model.configuration import Configuration
 from model.errors import IntegrationError
 from model.operations import Luffing, Slewing, Static
@@ -205,6 +205,54 @@ def test_capacity_governs_at_short_radius() -> None:
     a = max_load(q)
     assert a.limit == "capacity"
     assert a.max_load_kg == pytest.approx(16000.0)
+
+
+def test_a_known_safe_probe_is_evidence_and_is_not_simulated_again(paper_answer) -> None:  # type: ignore[no-untyped-def]
+    """A check of a load at this case run before (a trial of the envelope) is the same
+    simulation as the search's own: the search goes on from it, counts only its own runs and
+    hands back its check at the answer."""
+    q, a = paper_answer
+    known = probe(q, a.max_load_kg, stop_at_liftoff=True)
+    assert known.permitted
+    seeded, check = search_case_checked(q, known=[known])
+    loads = [load for load, _, _ in seeded.probes]
+    assert loads.count(a.max_load_kg) == 1  # the known one, not run again
+    assert seeded.simulations == len(loads) - 1
+    assert a.max_load_kg <= seeded.max_load_kg <= a.max_load_kg + max(10.0, 0.005 * a.max_load_kg)
+    assert check is not None and check.permitted and check.load_kg == seeded.max_load_kg
+    assert seeded.bracket_kg[1] is not None
+    assert not probe(q, seeded.bracket_kg[1], stop_at_liftoff=True).permitted
+
+
+def test_a_known_failure_bounds_the_search_from_above(paper_answer) -> None:  # type: ignore[no-untyped-def]
+    """A check that lifted (stopped at its lift-off: its margin says little) bounds the
+    answer from above; the search's start still runs below it."""
+    q, a = paper_answer
+    lifted = probe(q, round(1.05 * a.max_load_kg, 1), stop_at_liftoff=True)
+    assert not lifted.permitted
+    seeded, check = search_case_checked(q, known=[lifted])
+    assert seeded.max_load_kg < lifted.load_kg
+    assert abs(seeded.max_load_kg - a.max_load_kg) <= max(10.0, 0.005 * a.max_load_kg)
+    assert [load for load, _, _ in seeded.probes].count(lifted.load_kg) == 1
+    assert check is not None and check.load_kg == seeded.max_load_kg
+
+
+def test_a_known_load_above_the_cap_is_no_evidence() -> None:
+    """A safe check above the crane's capacity (from another case's answer) never lifts the
+    answer above the cap."""
+    q = LiftQuery(
+        bearing_limit=False,
+        config=Configuration(compressibility_mn_per_m3=(100.0,) * 4),
+        radius_m=2.9,
+        boom_length_m=8.5,
+        envelope=False,
+    )
+    # a load above the capacity cannot be simulated: a safe check below it, moved above
+    above = replace(probe(q, 15000.0, stop_at_liftoff=True), load_kg=16500.0)
+    assert above.permitted
+    seeded, _ = search_case_checked(q, known=[above])
+    assert seeded.limit == "capacity" and seeded.max_load_kg == pytest.approx(16000.0)
+    assert 16500.0 not in [load for load, _, _ in seeded.probes]
 
 
 def test_pad_pressure_and_allowable_warning(paper_answer) -> None:  # type: ignore[no-untyped-def]
