@@ -47,11 +47,12 @@ from model.envelope import (
     worst_stop_asked,
 )
 from model.errors import IntegrationError
+from model.ledger import Ledger, checks_in_batches
 from model.operations import Slewing, profiles
-from model.parallel import map_in_threads, model_threads, start_beside
-from model.probe import allowable_kpa, integration_allowance_n, peak_support_force_n, probe_many
+from model.parallel import map_in_threads, start_beside
+from model.probe import allowable_kpa, integration_allowance_n, peak_support_force_n
 from model.static_limits import empty_hook_forces_n, static_limits_of
-from model.types import CaseAnswer, EnvelopeCase, LiftQuery, MaxLoadAnswer, Quad
+from model.types import CaseAnswer, EnvelopeCase, LiftQuery, MaxLoadAnswer
 
 
 def max_load(
@@ -107,23 +108,6 @@ class _BoxMinimum:
     kept: dict[int, Probe]
 
 
-CaseKey = tuple[Quad, tuple[tuple[str, float], ...], float | None]
-
-
-def _key(case: EnvelopeCase) -> CaseKey:
-    """What a case's simulations depend on (its label aside): ground, values, stop."""
-    return (
-        case.compressibility_mn_per_m3,
-        tuple(sorted(case.parameters.items())),
-        case.emergency_stop_s,
-    )
-
-
-def _kept_by_key(box: list[EnvelopeCase], least: _BoxMinimum) -> dict[CaseKey, Probe]:
-    """The checks at least's answer that kept every limit, by what their cases are."""
-    return {_key(box[k]): p for k, p in least.kept.items()}
-
-
 def _least_over_box(
     box: list[EnvelopeCase],
     queries: list[LiftQuery],
@@ -131,19 +115,24 @@ def _least_over_box(
     q: LiftQuery | None = None,
 ) -> tuple[list[EnvelopeCase], list[LiftQuery], _BoxMinimum]:
     """Steps 1-3 of the module's docstring (_least_with_dynamic_ends) and, for an envelope, the
-    masses' ends confirmed at the governing case (_with_mass_ends_confirmed). Returns the box,
-    its queries, the least."""
-    box, queries, least = _least_with_dynamic_ends(box, queries, start_kg, q)
+    masses' ends confirmed at the governing case (_with_mass_ends_confirmed), with one ledger
+    of checks (model/ledger.py: none run twice). Returns the box, its queries, the least."""
+    ledger = Ledger()
+    box, queries, least = _least_with_dynamic_ends(box, queries, start_kg, ledger, q)
     if q is None or least.answer.max_load_kg <= 0.0:
         return box, queries, least
-    return _with_mass_ends_confirmed(q, box, queries, least)
+    return _with_mass_ends_confirmed(q, box, queries, least, ledger)
 
 
 MASS_TWIN = " (masses confirmed worse in the motion)"  # the label's ending of such a case
 
 
 def _with_mass_ends_confirmed(
-    q: LiftQuery, box: list[EnvelopeCase], queries: list[LiftQuery], least: _BoxMinimum
+    q: LiftQuery,
+    box: list[EnvelopeCase],
+    queries: list[LiftQuery],
+    least: _BoxMinimum,
+    ledger: Ledger,
 ) -> tuple[list[EnvelopeCase], list[LiftQuery], _BoxMinimum]:
     """The ends of the masses and centres of gravity were chosen by a static sign, for the
     support that lifts first or the pad with the least room, at its static worst pose
@@ -154,9 +143,9 @@ def _with_mass_ends_confirmed(
     bearing-governed, where the counterweight's other end overloaded S3 by 74 N. At the
     governing case each is tried alone at the answer (one batch, _worse_values); where one
     lowers the margin by more than half the integration allowance, that case with the worse
-    value (its twin) joins the box, and the box is covered again from the answer: a twin whose
-    trial kept every limit there stands on that trial, any other is simulated at the answer
-    and, where a support lifts, searched (the box's checks stand while the answer does)."""
+    value (its twin) joins the box, and the box is covered again from the answer: a twin tried
+    alone stands on its trial, any other is simulated at the answer and, where a support
+    lifts, searched (the box's checks stand while the answer does)."""
     case = box[least.case]
     bands = q.config.crane.bands
     # with them the stiffnesses that move frequencies without a static sign to choose by: the
@@ -168,8 +157,7 @@ def _with_mass_ends_confirmed(
         for n in case.parameters
         if n in bands and (n not in (*DYNAMIC_ONLY, *GRID) or n in (SLEWING_DRIVE, OUTRIGGER))
     ]
-    answer_kg = least.answer.max_load_kg
-    worse, tried, trials = _worse_values(q, case, answer_kg, names, _kept_by_key(box, least))
+    worse, tried = _worse_values(q, case, least.answer.max_load_kg, names, ledger)
     if not worse:
         return box, queries, replace(least, simulations=least.simulations + tried)
     # each worse value alone and, where there are several, all of them together: a frequency
@@ -188,9 +176,7 @@ def _with_mass_ends_confirmed(
     ]
     both, both_queries = [*box, *twins], [*queries, *(case_query(q, t) for t in twins)]
     screens = [*least.screens, *(case_screen_kg(cq) for cq in both_queries[len(box) :])]
-    # a twin tried alone was simulated at the answer already: that check stands (kept or not)
-    known = {len(box) + j: trials[_key(t)] for j, t in enumerate(twins) if _key(t) in trials}
-    return _covered_again(both, both_queries, screens, least, known, tried)
+    return _covered_again(both, both_queries, screens, least, ledger, tried)
 
 
 def _covered_again(
@@ -198,13 +184,13 @@ def _covered_again(
     queries: list[LiftQuery],
     screens: list[float],
     least: _BoxMinimum,
-    known: dict[int, Probe],
+    ledger: Ledger,
     tried: int,
 ) -> tuple[list[EnvelopeCase], list[LiftQuery], _BoxMinimum]:
-    """A box covered at least's answer (its first cases) with more cases after them: covered
-    again from that answer, the first cases' checks and rows standing while it does, and known
-    (more cases' checks at the answer, run while trying them: tried simulations) in place of
-    simulating them; the others worst first by their screens."""
+    """A box covered at least's answer (its first cases) with more cases after them, covered
+    again from that answer: the first cases' checks (in the ledger) and rows stand while it
+    does; the others worst first by their screens (tried: simulations run since, not counted
+    in least)."""
     rest = sorted((k for k in range(len(both)) if k != least.case), key=lambda k: screens[k])
     best, best_k, simulations, table, kept = _cover_box(
         both,
@@ -212,7 +198,7 @@ def _covered_again(
         screens,
         [least.case, *rest],
         least.answer,
-        known=least.kept | known,
+        ledger,
         rows=dict(enumerate(least.table)),
     )
     # the cover counts the answer's search again (least's simulations include it)
@@ -224,6 +210,7 @@ def _least_with_dynamic_ends(
     box: list[EnvelopeCase],
     queries: list[LiftQuery],
     start_kg: float | None,
+    ledger: Ledger,
     q: LiftQuery | None = None,
 ) -> tuple[list[EnvelopeCase], list[LiftQuery], _BoxMinimum]:
     """Steps 1-3 of the module's docstring: screen, search the worst case, cover the box.
@@ -232,13 +219,12 @@ def _least_with_dynamic_ends(
     drive's stiffness: model.envelope.DYNAMIC_ONLY) are confirmed by simulation: at the first
     searched case, each flipped to its other end at its answer, one at a time (one batch);
     where that lowers the margin, the whole box takes the worse end, and that case is searched
-    again (from the trials that are its own). Which end is worse depends on the motion: a
-    stiffer or better damped drive passes more of a fast stop to the crane (a fast slew at 13 m
-    lost 2.2 kN of margin with the slewing drive at 6e7 instead of 1.5e7 N m/rad, and its
-    answer 22 %). At the governing case of the covered box they are confirmed again; a worse
-    end there adds the box with it beside the first, covered again from the answer (the trial
-    that is its governing case's own stands for that case's check). Returns the box, its
-    queries, the least."""
+    again (from its checks in the ledger). Which end is worse depends on the motion: a stiffer
+    or better damped drive passes more of a fast stop to the crane (a fast slew at 13 m lost
+    2.2 kN of margin with the slewing drive at 6e7 instead of 1.5e7 N m/rad, and its answer
+    22 %). At the governing case of the covered box they are confirmed again; a worse end
+    there adds the box with it beside the first, covered again from the answer. Returns the
+    box, its queries, the least."""
     if len(box) == 1:  # nothing to rank: the search's own static limits stand for the screen
         best, check = search_case_checked(queries[0], start_kg=start_kg)
         screens = [best.static_limits.lowest_kg]
@@ -247,39 +233,31 @@ def _least_with_dynamic_ends(
         screens = map_in_threads(case_screen_kg, queries)
         order = sorted(range(len(box)), key=lambda k: screens[k])
         best, check = search_case_checked(queries[order[0]], start_kg=start_kg)
+    ledger.add(box[order[0]], check)
     spent = 0  # simulations _cover_box does not count (it counts best's)
     if q is not None and best.max_load_kg > 0.0:
         first = box[order[0]]
-        own_check = {} if check is None else {_key(first): check}
-        worse, spent, trials = _worse_ends(
-            q, first, best.max_load_kg, list(_dynamic_of(first)), own_check
-        )
+        worse, spent = _worse_ends(q, first, best.max_load_kg, list(_dynamic_of(first)), ledger)
         if worse:  # the same cases (the same statics, screens and order) with the worse ends
             spent += best.simulations  # the search before its case took them
             box = box_of(q, _dynamic_of(first) | worse)
             queries = [case_query(q, c) for c in box]
-            own = trials.get(_key(box[order[0]]))  # one end worse: its trial is this case's
             best, check = search_case_checked(
-                queries[order[0]], start_kg=best.max_load_kg, known=() if own is None else [own]
+                queries[order[0]], start_kg=best.max_load_kg, known=ledger.of(box[order[0]])
             )
-    best, best_k, simulations, table, kept = _cover_box(
-        box, queries, screens, order, best, known={} if check is None else {order[0]: check}
-    )
+            ledger.add(box[order[0]], check)
+    best, best_k, simulations, table, kept = _cover_box(box, queries, screens, order, best, ledger)
     least = _BoxMinimum(best, best_k, spent + simulations, table, screens, kept)
     if q is None or best.max_load_kg <= 0.0 or best_k == order[0]:
         return box, queries, least
     governing = box[best_k]
-    worse, tried, trials = _worse_ends(
-        q, governing, best.max_load_kg, list(_dynamic_of(governing)), _kept_by_key(box, least)
-    )
+    worse, tried = _worse_ends(q, governing, best.max_load_kg, list(_dynamic_of(governing)), ledger)
     if not worse:
         return box, queries, replace(least, simulations=least.simulations + tried)
     # the same cases again with the governing case's worse ends, beside the first box
     more = box_of(q, _dynamic_of(governing) | worse)
-    both = box + more
-    both_queries = queries + [case_query(q, c) for c in more]
-    known = {len(box) + j: trials[_key(c)] for j, c in enumerate(more) if _key(c) in trials}
-    return _covered_again(both, both_queries, screens + screens, least, known, tried)
+    both, both_queries = box + more, queries + [case_query(q, c) for c in more]
+    return _covered_again(both, both_queries, screens + screens, least, ledger, tried)
 
 
 def _dynamic_of(case: EnvelopeCase) -> dict[str, float]:
@@ -288,16 +266,11 @@ def _dynamic_of(case: EnvelopeCase) -> dict[str, float]:
 
 
 def _worse_ends(
-    q: LiftQuery,
-    case: EnvelopeCase,
-    load_kg: float,
-    names: list[str],
-    known: Mapping[CaseKey, Probe],
-) -> tuple[dict[str, float], int, dict[CaseKey, Probe]]:
+    q: LiftQuery, case: EnvelopeCase, load_kg: float, names: list[str], ledger: Ledger
+) -> tuple[dict[str, float], int]:
     """Those of the case's banded values (names) whose other end lowers its margin at load_kg
-    (each flipped alone, all in one batch, with the case itself) by more than half the
-    integration allowance, the simulations run and the trials by their cases (_trials_at:
-    known, the checks at load_kg run before, stand for theirs).
+    (each flipped alone, all in one batch, with the case itself; checks in the ledger stand)
+    by more than half the integration allowance, and the simulations run.
 
     Why half: every margin already keeps the integration allowance (model.probe, 2e-4 of the
     largest static support force, ten times the integration's own error) on the safe side, so a
@@ -308,40 +281,23 @@ def _worse_ends(
     now = {n: case.parameters[n] for n in names}
     other = {n: bands[n][1] if v == bands[n][0] else bands[n][0] for n, v in now.items()}
     flipped = [replace(case, parameters={**case.parameters, n: v}) for n, v in other.items()]
-    (base, *probes), run, trials = _trials_at(q, [case, *flipped], load_kg, known)
+    trial_cases = [case, *flipped]
+    (base, *trials), run = ledger.checks([(c, case_query(q, c)) for c in trial_cases], load_kg)
     if base.permitted and base.margin_n is not None and base.result is not None:
         kept = base.margin_n - 0.5 * integration_allowance_n(base.result)
     else:
         kept = math.inf  # not kept at its own answer (cannot happen): every end is worse
     worse = {
         n: v
-        for (n, v), trial in zip(other.items(), probes, strict=True)
+        for (n, v), trial in zip(other.items(), trials, strict=True)
         if not trial.permitted or trial.margin_n is None or trial.margin_n < kept
     }
-    return worse, run, trials
-
-
-def _trials_at(
-    q: LiftQuery, trial_cases: list[EnvelopeCase], load_kg: float, known: Mapping[CaseKey, Probe]
-) -> tuple[list[Probe], int, dict[CaseKey, Probe]]:
-    """Each case's check at load_kg: a known one (a check at this load run before in this
-    query: the same simulation in any batch) stands, the others are simulated in one batch.
-    Returns them in order, how many were simulated and all of them by their cases."""
-    by_key = dict(known)
-    todo = {_key(c): c for c in trial_cases if _key(c) not in by_key}
-    by_key |= dict(
-        zip(todo, _checks([(case_query(q, c), load_kg) for c in todo.values()]), strict=True)
-    )
-    return [by_key[_key(c)] for c in trial_cases], len(todo), by_key
+    return worse, run
 
 
 def _worse_values(
-    q: LiftQuery,
-    case: EnvelopeCase,
-    load_kg: float,
-    names: list[str],
-    known: Mapping[CaseKey, Probe],
-) -> tuple[dict[str, float], int, dict[CaseKey, Probe]]:
+    q: LiftQuery, case: EnvelopeCase, load_kg: float, names: list[str], ledger: Ledger
+) -> tuple[dict[str, float], int]:
     """Like _worse_ends, for values whose effect through the motion need not be monotone in the
     value: each also at the middle of its band (one batch with the ends). A mass shifts the
     frequencies, and what is left swinging after a motion is not monotone in a frequency: a
@@ -350,8 +306,7 @@ def _worse_values(
     the worst of its three margins, or the least of the parabola through them where that lies
     inside the band and lower (a prediction: the case it gives is searched by simulation);
     where that lowers the margin by more than half the integration allowance, that value is
-    returned (an end or an interior value). Returns them, the simulations run and the trials
-    by their cases (known stand for theirs, as in _worse_ends)."""
+    returned (an end or an interior value). Returns them and the simulations run."""
     bands = q.config.crane.bands
     now = {n: case.parameters[n] for n in names}
     other = {n: bands[n][1] if v == bands[n][0] else bands[n][0] for n, v in now.items()}
@@ -361,13 +316,13 @@ def _worse_values(
         for values in (other, middle)
         for n, v in values.items()
     ]
-    (base, *probes), run, trials = _trials_at(q, trial_cases, load_kg, known)
+    (base, *trials), run = ledger.checks([(c, case_query(q, c)) for c in trial_cases], load_kg)
     if not (base.permitted and base.margin_n is not None and base.result is not None):
-        return other, run, trials  # not kept at its own answer (cannot happen)
+        return other, run  # not kept at its own answer (cannot happen)
     kept = base.margin_n - 0.5 * integration_allowance_n(base.result)
     worse: dict[str, float] = {}
     for k, n in enumerate(names):
-        at_other, at_middle = probes[k], probes[len(names) + k]
+        at_other, at_middle = trials[k], trials[len(names) + k]
         points = [
             (now[n], base.margin_n),
             (middle[n], _margin(at_middle)),
@@ -379,7 +334,7 @@ def _worse_values(
             value, margin = vertex
         if margin < kept and value != now[n]:
             worse[n] = value
-    return worse, run, trials
+    return worse, run
 
 
 def _margin(p: Probe) -> float:
@@ -442,24 +397,12 @@ def kept_at_every_case(
     todo = [
         (cq, kg) for ok, cqs, (_, kg) in zip(under, boxes, asked, strict=True) if ok for cq in cqs
     ]
-    probes = iter(_checks(todo))
+    probes = iter(checks_in_batches(todo))
     out = []
     for ok, cqs in zip(under, boxes, strict=True):
         kept = [next(probes).permitted for _ in cqs] if ok else [False]
         out.append((all(kept), len(cqs) if ok else 0))
     return out
-
-
-def _checks(items: list[tuple[LiftQuery, float]]) -> list[Probe]:
-    """Each (query, load) simulated (stopping at a lift-off): one batch of the compiled
-    integrator per thread (model/native_job.py), the same probes as one by one."""
-    if not items:
-        return []
-    threads = min(model_threads(), len(items))
-    share = -(-len(items) // threads)
-    parts = [items[i : i + share] for i in range(0, len(items), share)]
-    done = map_in_threads(lambda part: probe_many(part, stop_at_liftoff=True), parts)
-    return [p for part in done for p in part]
 
 
 FIRST_STAGE_CHECKS = 8  # two batches of four lanes on two threads: one simulation's time
@@ -481,7 +424,7 @@ def _cover_box(
     screens: list[float],
     order: list[int],
     best: MaxLoadAnswer,
-    known: Mapping[int, Probe] | None = None,
+    ledger: Ledger,
     rows: Mapping[int, CaseAnswer] | None = None,
 ) -> tuple[MaxLoadAnswer, int, int, list[CaseAnswer], dict[int, Probe]]:
     """Simulate the answer at every case of the box (side by side, model/parallel.py; in
@@ -491,34 +434,22 @@ def _cover_box(
     at a higher load is simulated again at the lower answer: the margin is not assumed monotone
     in the load).
 
-    best: the answer of the first case in order, searched. known: checks at best's answer run
-    before (a case's check is the same simulation in any batch; the first case's own: its
-    search's lower end), which stand for theirs while the answer does; one that failed there is
-    searched without being simulated again. rows: the table's rows of cases done before (a
-    first cover of this box's first cases at best's answer), which stand with their known checks
-    and count on.
+    best: the answer of the first case in order, searched. ledger: the query's checks (model/
+    ledger.py); one run before at the answer stands, one that broke a limit there is searched
+    at once, and each search goes on from its case's checks. rows: the table's rows of cases
+    done before (a first cover of this box's first cases at best's answer), which stand with
+    their checks and count on.
 
     Returns the answer, its case's index, the simulations run, the table of cases and, per case
     index, the check at the answer that kept every limit (the governing case's where its
     search's lower end is known)."""
     best_k = order[0]
     simulations = best.simulations
-    shown_kg: dict[int, float] = {}  # the load each case was simulated at and kept down
+    first_kg = best.max_load_kg
+    given = dict(rows or {})  # rows of the first answer's checks, counted there
+    done = {best_k: _searched_row(box[best_k], screens[best_k], best, best.simulations)}
+    shown_kg = {best_k: best.max_load_kg}  # the load each case was simulated at and kept down
     kept: dict[int, Probe] = {}  # the check behind shown_kg
-    done: dict[int, CaseAnswer] = {}
-    failed_before: dict[int, Probe] = {}  # known checks that broke a limit at best's answer
-    for k, check in (known or {}).items():
-        if not check.permitted:
-            failed_before[k] = check
-            continue
-        shown_kg[k], kept[k] = best.max_load_kg, check
-        done[k] = (rows or {}).get(k) or CaseAnswer(
-            box[k], "kept down at the answer", screens[k], simulations=1
-        )
-    shown_kg[best_k] = best.max_load_kg
-    done[best_k] = CaseAnswer(
-        box[best_k], "searched", screens[best_k], best.max_load_kg, best.limit, best.simulations
-    )
     # The checks at one answer run in stages of growing size, the statically worst cases
     # first (order): a case that lifts at the answer is most often among them, and its search
     # lowers the answer before the rest of the box was simulated at the higher one only to be
@@ -535,57 +466,50 @@ def _cover_box(
                     )
             return best, best_k, simulations, [done[k] for k in range(len(box))], {}
         answer_kg = best.max_load_kg
-        pending = [k for k in order if shown_kg.get(k) != answer_kg]
-        size = FIRST_STAGE_CHECKS * STAGE_GROWTH**stage
-        todo = pending if len(pending) < 2 * size else pending[:size]  # no short last stage
-        # known failures at this answer are searched at once (not simulated again), before
-        # any other check at a load they will lower
-        standing = {k: failed_before.pop(k) for k in list(failed_before) if k in pending}
-        if standing:
-            todo = list(standing)
-        fresh = [k for k in todo if k not in standing]
-        checks = standing | dict(
-            zip(fresh, _checks([(queries[k], answer_kg) for k in fresh]), strict=True)
-        )
-        simulations += len(fresh)
+        # checks run before at this answer stand: a kept one needs no stage, a failed one is
+        # searched at once (before any other check at a load it lowers)
         failed = []
-        for k in todo:
-            check, prior = checks[k], done.get(k)
+        for k in order:
+            check = ledger.get(box[k], answer_kg)
+            if check is None or shown_kg.get(k) == answer_kg:
+                continue
             if not check.permitted:
                 failed.append(k)
                 continue
-            shown_kg[k] = answer_kg
-            kept[k] = check
-            if prior is None:
-                done[k] = CaseAnswer(box[k], "kept down at the answer", screens[k], simulations=1)
-            else:
-                done[k] = replace(prior, simulations=prior.simulations + 1)
-        if not failed and len(todo) < len(pending):
-            stage += 1
-            continue
+            shown_kg[k], kept[k] = answer_kg, check
+            counted = answer_kg == first_kg and k in given
+            done[k] = _kept_row(box[k], screens[k], given[k] if counted else done.get(k), counted)
+        pending = [k for k in order if shown_kg.get(k) != answer_kg and k not in failed]
+        own = ledger.get(box[best_k], answer_kg)  # the governing case's: its search's lower end
+        if own is not None and own.permitted:
+            kept[best_k] = own
+        if not failed:
+            size = FIRST_STAGE_CHECKS * STAGE_GROWTH**stage
+            todo = pending if len(pending) < 2 * size else pending[:size]  # no short last stage
+            checks, run = ledger.checks([(box[k], queries[k]) for k in todo], answer_kg)
+            simulations += run
+            for k, check in zip(todo, checks, strict=True):
+                if not check.permitted:
+                    failed.append(k)
+                    continue
+                shown_kg[k], kept[k] = answer_kg, check
+                done[k] = _kept_row(box[k], screens[k], done.get(k), counted=False)
+            if not failed and len(todo) < len(pending):
+                stage += 1
+                continue
         if not failed:
             at_answer = {k: p for k, p in kept.items() if shown_kg[k] == answer_kg}
             return best, best_k, simulations, [done[k] for k in range(len(box))], at_answer
         stage = 0
-        failures = [checks[k] for k in failed]
         searches = map_in_threads(
-            lambda item: search_case_checked(queries[item[0]], known=[item[1]]),
-            list(zip(failed, failures, strict=True)),
+            lambda k: search_case_checked(queries[k], known=ledger.of(box[k])), failed
         )
         for k, (other, its_check) in zip(failed, searches, strict=True):
+            ledger.add(box[k], its_check)
             simulations += other.simulations
             so_far = done[k].simulations if k in done else 0
-            done[k] = CaseAnswer(
-                box[k],
-                "searched",
-                screens[k],
-                other.max_load_kg,
-                other.limit,
-                so_far + 1 + other.simulations,
-            )
+            done[k] = _searched_row(box[k], screens[k], other, so_far + 1 + other.simulations)
             shown_kg[k] = other.max_load_kg
-            if its_check is not None:
-                kept[k] = its_check
             if other.max_load_kg >= answer_kg:  # it lifted at the answer, its search held more
                 raise IntegrationError(
                     -2,
@@ -597,6 +521,20 @@ def _cover_box(
             if other.max_load_kg < best.max_load_kg:
                 best, best_k = other, k
     raise IntegrationError(-2, "the envelope did not settle on an answer", 0.0)
+
+
+def _searched_row(case: EnvelopeCase, screen: float, a: MaxLoadAnswer, sims: int) -> CaseAnswer:
+    return CaseAnswer(case, "searched", screen, a.max_load_kg, a.limit, sims)
+
+
+def _kept_row(
+    case: EnvelopeCase, screen: float, prior: CaseAnswer | None, counted: bool
+) -> CaseAnswer:
+    """A case's row once kept at the answer: its prior row with one more simulation (none more
+    where that row counted this check already), or a new row."""
+    if prior is None:
+        return CaseAnswer(case, "kept down at the answer", screen, simulations=1)
+    return prior if counted else replace(prior, simulations=prior.simulations + 1)
 
 
 def _with_stop_moments(q: LiftQuery, box: list[EnvelopeCase]) -> list[EnvelopeCase]:
@@ -657,7 +595,9 @@ def _with_mat_advice(
                 reuse[k] = least.kept[j]
     frees = [replace(cq, bearing_limit=False) for cq in queries]
     todo = [k for k in range(len(box)) if k not in reuse]
-    checks = reuse | dict(zip(todo, _checks([(frees[k], target) for k in todo]), strict=True))
+    checks = reuse | dict(
+        zip(todo, checks_in_batches([(frees[k], target) for k in todo]), strict=True)
+    )
     simulations += len(todo)
     needed_per_case = []
     for k in range(len(box)):

@@ -9,8 +9,10 @@ from types import SimpleNamespace
 
 import pytest
 
+import model.ledger as ledger_module
 import model.search as search
 from model.errors import IntegrationError
+from model.ledger import Ledger
 from model.types import EnvelopeCase
 
 LIMIT_KG = {0: 1000.0, 1: 1200.0, 2: 800.0, 3: 1100.0}  # case 2 governs; 0 is searched first
@@ -18,6 +20,15 @@ LIMIT_KG = {0: 1000.0, 1: 1200.0, 2: 800.0, 3: 1100.0}  # case 2 governs; 0 is s
 
 def _answer(load_kg: float) -> SimpleNamespace:
     return SimpleNamespace(max_load_kg=load_kg, limit="lift-off", simulations=3)
+
+
+def _check(permitted: bool, load_kg: float, **more: object) -> SimpleNamespace:
+    return SimpleNamespace(permitted=permitted, load_kg=load_kg, **more)
+
+
+def _box(n: int) -> list[EnvelopeCase]:
+    """n cases of one ground, told apart by a value (the ledger knows a case by its values)."""
+    return [EnvelopeCase(f"case {k}", (50.0,) * 4, {"case": float(k)}) for k in range(n)]
 
 
 @pytest.fixture
@@ -28,30 +39,35 @@ def record(monkeypatch: pytest.MonkeyPatch) -> list[tuple[int, float]]:
         items: list[tuple[int, float]], stop_at_liftoff: bool = False
     ) -> list[SimpleNamespace]:
         simulated.extend(items)
-        return [SimpleNamespace(permitted=load_kg <= LIMIT_KG[k]) for k, load_kg in items]
+        return [_check(kg <= LIMIT_KG[k], kg) for k, kg in items]
 
     def fake_search(k: int, known: list[object] = ()) -> tuple[SimpleNamespace, None]:  # type: ignore[assignment]
         simulated.append((k, LIMIT_KG[k]))
         return _answer(LIMIT_KG[k]), None
 
-    monkeypatch.setattr(search, "probe_many", fake_probes)
+    monkeypatch.setattr(ledger_module, "probe_many", fake_probes)
     monkeypatch.setattr(search, "search_case_checked", fake_search)
     return simulated
 
 
 def _cover(
-    searched_first: SimpleNamespace,
+    searched_first: SimpleNamespace, ledger: Ledger | None = None
 ) -> tuple[object, int, int, list[object], dict[int, object]]:
-    box = [EnvelopeCase(f"case {k}", (50.0, 50.0, 50.0, 50.0)) for k in range(4)]
-    queries = list(range(4))
-    return search._cover_box(box, queries, [0.0] * 4, [0, 1, 2, 3], searched_first)  # type: ignore[arg-type, return-value]
+    return search._cover_box(  # type: ignore[return-value]
+        _box(4),
+        list(range(4)),  # type: ignore[arg-type]
+        [0.0] * 4,
+        [0, 1, 2, 3],
+        searched_first,  # type: ignore[arg-type]
+        ledger or Ledger(),
+    )
 
 
 def test_a_lower_answer_found_later_is_simulated_again_at_every_case(record) -> None:  # type: ignore[no-untyped-def]
     best, best_k, _, table, kept_checks = _cover(_answer(1000.0))
     assert (best.max_load_kg, best_k) == (800.0, 2)  # type: ignore[attr-defined]
-    # the checks handed on (the mat advice's peaks) are those at the final answer, every case
-    # but the governing one (its evidence is its search's)
+    # the checks handed on (the mat advice's peaks) are those at the final answer (the
+    # governing case's too where its search handed one back: not here)
     assert sorted(kept_checks) == [0, 1, 3]
     assert all(c.permitted for c in kept_checks.values())  # type: ignore[attr-defined]
     for k in range(4):  # cases 0, 1 and 3 were first shown safe at 1000 kg only
@@ -70,9 +86,12 @@ def test_a_margin_not_monotone_in_the_load_is_an_error(monkeypatch, record) -> N
 
 def test_checks_a_first_cover_ran_at_the_same_answer_are_not_run_again(record) -> None:  # type: ignore[no-untyped-def]
     """The box taken again with other ends beside the first: the first box's checks at the
-    answer stand while the answer does; only the other cases are simulated."""
-    box = [EnvelopeCase(f"case {k}", (50.0, 50.0, 50.0, 50.0)) for k in range(4)]
-    ok = SimpleNamespace(permitted=True)
+    answer (in the ledger) and their rows stand while the answer does; only the other cases
+    are simulated."""
+    box = _box(4)
+    ledger = Ledger()
+    ledger.add(box[0], _check(True, 800.0))  # type: ignore[arg-type]
+    ledger.add(box[1], _check(True, 800.0))  # type: ignore[arg-type]
     rows = [SimpleNamespace(status="kept down at the answer", first=True) for _ in range(4)]
     best, best_k, _, table, kept_checks = search._cover_box(
         box,
@@ -80,7 +99,7 @@ def test_checks_a_first_cover_ran_at_the_same_answer_are_not_run_again(record) -
         [0.0] * 4,
         [2, 0, 1, 3],
         _answer(800.0),  # type: ignore[arg-type]
-        known={0: ok, 1: ok},  # type: ignore[dict-item]
+        ledger,
         rows=dict(enumerate(rows)),  # type: ignore[arg-type]
     )
     assert (best.max_load_kg, best_k) == (800.0, 2)
@@ -103,20 +122,20 @@ def test_the_checks_run_worst_first_in_stages(monkeypatch: pytest.MonkeyPatch) -
     ) -> list[SimpleNamespace]:
         simulated.extend(items)
         batches.append(len(items))
-        return [SimpleNamespace(permitted=load_kg <= limits[k]) for k, load_kg in items]
+        return [_check(kg <= limits[k], kg) for k, kg in items]
 
-    monkeypatch.setattr(search, "probe_many", fake_probes)
+    monkeypatch.setattr(ledger_module, "probe_many", fake_probes)
     monkeypatch.setattr(
         search, "search_case_checked", lambda k, known=(): (_answer(limits[k]), None)
     )
-    monkeypatch.setattr(search, "model_threads", lambda: 1)
-    box = [EnvelopeCase(f"case {k}", (50.0, 50.0, 50.0, 50.0)) for k in range(n)]
+    monkeypatch.setattr(ledger_module, "model_threads", lambda: 1)
     best, best_k, _, _, kept_checks = search._cover_box(
-        box,
+        _box(n),
         list(range(n)),  # type: ignore[arg-type]
         [0.0] * n,
         list(range(n)),
         _answer(900.0),  # type: ignore[arg-type]
+        Ledger(),
     )
     assert (best.max_load_kg, best_k) == (850.0, 3)
     at_900 = [k for k, kg in simulated if kg == 900.0]
@@ -138,26 +157,29 @@ def test_a_known_check_that_failed_is_searched_from_it_without_running_it_again(
     def fake_search(k: int, known: list[object] = ()) -> tuple[SimpleNamespace, object]:  # type: ignore[assignment]
         handed[k] = list(known)
         record.append((k, LIMIT_KG[k]))
-        return _answer(LIMIT_KG[k]), SimpleNamespace(permitted=True, case=k)
+        return _answer(LIMIT_KG[k]), _check(True, LIMIT_KG[k], case=k)
 
     monkeypatch.setattr(search, "search_case_checked", fake_search)
-    box = [EnvelopeCase(f"case {k}", (50.0, 50.0, 50.0, 50.0)) for k in range(4)]
-    lifts = SimpleNamespace(permitted=False)
-    own = SimpleNamespace(permitted=True)
+    box = _box(4)
+    lifts = _check(False, 1000.0)
+    ledger = Ledger()
+    ledger.add(box[0], _check(True, 1000.0))  # type: ignore[arg-type]  # its search's own
+    ledger.add(box[2], lifts)  # type: ignore[arg-type]  # a trial of case 2
     best, best_k, simulations, _, kept_checks = search._cover_box(
         box,
         list(range(4)),  # type: ignore[arg-type]
         [0.0] * 4,
         [0, 1, 2, 3],
         _answer(1000.0),  # type: ignore[arg-type]
-        known={0: own, 2: lifts},  # type: ignore[dict-item]
+        ledger,
     )
     assert (best.max_load_kg, best_k) == (800.0, 2)
-    assert handed == {2: [lifts]}
+    assert handed == {2: [lifts]}  # the ledger's checks of that case
     # its known failure was searched at once: nothing simulated at 1000 kg, which it lowers
     assert [kg for _, kg in record if kg == 1000.0] == []
     assert sorted(k for k, kg in record if kg == 800.0) == [0, 1, 2, 3]  # 2: its search
     assert kept_checks[2].case == 2  # type: ignore[attr-defined]  # the governing one's own
+    assert ledger.get(box[2], 800.0) is kept_checks[2]  # kept in the ledger too
     assert sorted(kept_checks) == [0, 1, 2, 3]
     # 3 (the first search) + 3 (case 2's search) + 3 checks at 800 kg
     assert simulations == 9
