@@ -9,7 +9,9 @@ search stops when upper - lower <= max(10 kg, 0.5 %). Loads are probed on a 0.1 
 
 Each round probes its load together with the one a bracket's width above it (or, aiming at
 the limit, both sides of the estimate): the compiled integrator runs them side by side in its
-lanes for about the price of one, and a good estimate closes the bracket in that round.
+lanes for about the price of one, and a good estimate closes the bracket in that round. So does
+the first round from a start hint (a neighbouring answer). A search may go on from probes of
+its query already run (model/ledger.py: the same simulations), which are its evidence too.
 """
 
 from __future__ import annotations

@@ -9,7 +9,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from model.bracket import probe, search_case_checked
+from model.bracket import probe, search_case, search_case_checked
 from model.configuration import Configuration
 from model.errors import IntegrationError
 from model.operations import Luffing, Slewing, Static
@@ -85,6 +85,18 @@ def test_a_start_hint_moves_where_the_search_starts_not_the_answer(paper_answer,
     assert abs(hinted.max_load_kg - a.max_load_kg) <= max(10.0, 0.005 * a.max_load_kg)
     assert any(load == low and ok for load, ok, _ in hinted.probes)
     assert hinted.nominal_max_load_kg is None
+
+
+def test_a_good_hint_closes_the_bracket_in_its_first_round(paper_answer) -> None:  # type: ignore[no-untyped-def]
+    """A hint (a neighbouring answer) is probed with the load a bracket's width above it, side
+    by side: where the hint holds and that load does not, the search ends after one round of
+    two simulations, with the hint as the answer."""
+    q, a = paper_answer
+    hinted = search_case(q, start_kg=a.max_load_kg)
+    assert hinted.max_load_kg == a.max_load_kg
+    assert hinted.simulations == 2
+    low, high = hinted.bracket_kg
+    assert high is not None and high - low <= max(10.0, 0.005 * low)
 
 
 def test_a_motion_that_leaves_the_validated_range_at_any_load_is_an_error_with_its_time() -> None:
