@@ -19,6 +19,7 @@ lowers E). docs/model.md, section 8.1, gives the argument and the allowance for 
 
 from __future__ import annotations
 
+import itertools
 import math
 from dataclasses import dataclass
 
@@ -39,6 +40,14 @@ _STEP = 1e-7
 # Modes this close in frequency (ratio of neighbours) may trade energy through small
 # nonlinearities (the spherical pendulum's turning swing plane): their energy is pooled.
 CLUSTER_RATIO = 1.10
+# Between CLUSTER_RATIO and this ratio a pair of neighbours is pooled in part, its weight
+# falling linearly to 0: the bound is then continuous in the parameters. With a sharp edge a
+# pair at ratio 1.0996 / 1.1004 either side of it moved a support's bound by 600 N, and the
+# envelope's trials of a band (its ends and middle) missed the pooled side inside it
+# (docs/model.md 8.1).
+CLUSTER_RATIO_FREE = 1.15
+# More pairs than this in part: those pooled in full (safe side), not weighted
+MAX_PARTIAL_PAIRS = 8
 SWAY_HINT = "the load would swing too far: move more slowly, with longer ramps, or closer in"
 
 
@@ -147,12 +156,50 @@ def hold_bound(
 def _reach(phi: np.ndarray, amplitude2: np.ndarray, omega: np.ndarray) -> np.ndarray:
     """Largest deviation of each moving coordinate from q* over the hold: per cluster C of
     modes, sqrt(sum_C phi_jk^2) sqrt(sum_C a_k^2) (the cluster's pooled energy in its worst
-    direction), summed over the clusters."""
+    direction), summed over the clusters; where neighbours are pooled in part (pooling_weights),
+    the mean over which of those pairs are pooled, each with its weight (pooling only raises
+    the reach, by Cauchy-Schwarz, so the mean lies between the sharp edges' reaches)."""
+    weights = pooling_weights(omega)
+    partial = [k for k, w in enumerate(weights) if 0.0 < w < 1.0]
+    if len(partial) > MAX_PARTIAL_PAIRS:  # the safe side: every one of them pooled
+        weights = [1.0 if w > 0.0 else 0.0 for w in weights]
+        partial = []
     reach = np.zeros(phi.shape[0])
-    for cluster in clusters(omega):
+    for pooled in itertools.product((False, True), repeat=len(partial)):
+        chance = 1.0
+        joined = [w >= 1.0 for w in weights]
+        for k, on in zip(partial, pooled, strict=True):
+            chance *= weights[k] if on else 1.0 - weights[k]
+            joined[k] = on
+        reach += chance * _reach_of(phi, amplitude2, _groups(joined))
+    return reach
+
+
+def _reach_of(phi: np.ndarray, amplitude2: np.ndarray, groups: list[list[int]]) -> np.ndarray:
+    reach = np.zeros(phi.shape[0])
+    for cluster in groups:
         a = math.sqrt(float(np.sum(amplitude2[cluster])))
         reach += np.sqrt(np.sum(phi[:, cluster] ** 2, axis=1)) * a
     return reach
+
+
+def pooling_weights(omega: np.ndarray) -> list[float]:
+    """Per pair of neighbouring modes (ascending frequency), how far their energy is pooled: 1
+    within CLUSTER_RATIO, 0 beyond CLUSTER_RATIO_FREE, linear between."""
+    ratios = omega[1:] / np.maximum(omega[:-1], 1e-300)
+    span = CLUSTER_RATIO_FREE - CLUSTER_RATIO
+    return [float(np.clip((CLUSTER_RATIO_FREE - r) / span, 0.0, 1.0)) for r in ratios]
+
+
+def _groups(joined: list[bool]) -> list[list[int]]:
+    """Modes grouped where each pair of neighbours k, k + 1 with joined[k] is pooled."""
+    groups: list[list[int]] = [[0]]
+    for k, on in enumerate(joined):
+        if on:
+            groups[-1].append(k + 1)
+        else:
+            groups.append([k + 1])
+    return groups
 
 
 def _leaves_range(
@@ -176,11 +223,6 @@ def _leaves_range(
 
 
 def clusters(omega: np.ndarray) -> list[list[int]]:
-    """Modes (ascending frequency) grouped where neighbours lie within CLUSTER_RATIO."""
-    groups: list[list[int]] = [[0]]
-    for k in range(1, len(omega)):
-        if omega[k] <= CLUSTER_RATIO * omega[k - 1]:
-            groups[-1].append(k)
-        else:
-            groups.append([k])
-    return groups
+    """Modes (ascending frequency) grouped where neighbours lie within CLUSTER_RATIO (pooled in
+    full)."""
+    return _groups([w >= 1.0 for w in pooling_weights(omega)])

@@ -13,6 +13,7 @@ from model.bracket import probe, search_case, search_case_checked
 from model.configuration import Configuration
 from model.errors import IntegrationError
 from model.operations import Luffing, Slewing, Static
+from model.probe import integration_allowance_n
 from model.search import max_load
 from model.simulation import initial_static
 from model.static_limits import slew_angles_deg, static_liftoff, sweep
@@ -49,9 +50,14 @@ def test_bracket_is_honest(paper_answer) -> None:  # type: ignore[no-untyped-def
     above = probe(q, high)
     assert not above.permitted
     assert above.result is not None and above.result.hold is not None
-    # the upper end lifts a support during the motion or, by the bound, during the hold after it
-    worst = np.minimum(above.result.min_support_force_n, above.result.hold.min_support_force_n)
+    # the upper end lifts a support during the motion or, by the bound, during the hold after
+    # it, on the safe side of the monitoring and integration allowances (model.probe)
+    res = above.result
+    numerical = integration_allowance_n(res)
+    during = res.min_support_force_n - res.monitoring_allowance_n - numerical
+    worst = np.minimum(during, res.hold.min_support_force_n - numerical)
     assert np.min(worst) < 0.0
+    assert above.margin_n is not None and above.margin_n == pytest.approx(np.min(worst))
     assert a.governing_support_name == "rear-left"
     assert a.simulations <= 12
 
