@@ -53,6 +53,7 @@ def test_bracket_is_honest(paper_answer) -> None:  # type: ignore[no-untyped-def
     # the upper end lifts a support during the motion or, by the bound, during the hold after
     # it, on the safe side of the monitoring and integration allowances (model.probe)
     res = above.result
+    assert res.hold is not None
     numerical = integration_allowance_n(res)
     during = res.min_support_force_n - res.monitoring_allowance_n - numerical
     worst = np.minimum(during, res.hold.min_support_force_n - numerical)
