@@ -220,9 +220,3 @@ def _leaves_range(
             sway = j in (SWAY_IN_PLANE, SWAY_ACROSS)
             return words + (f"; {SWAY_HINT}" if sway else "")
     return None
-
-
-def clusters(omega: np.ndarray) -> list[list[int]]:
-    """Modes (ascending frequency) grouped where neighbours lie within CLUSTER_RATIO (pooled in
-    full)."""
-    return _groups([w >= 1.0 for w in pooling_weights(omega)])
