@@ -157,12 +157,17 @@ def _with_mass_ends_confirmed(
         for n in case.parameters
         if n in bands and (n not in (*DYNAMIC_ONLY, *GRID) or n in (SLEWING_DRIVE, OUTRIGGER))
     ]
-    worse, tried = _worse_values(q, case, least.answer.max_load_kg, names, ledger)
-    if not worse:
+    alone, tried = _worse_values(q, case, least.answer.max_load_kg, names, ledger)
+    if not alone:
         return box, queries, replace(least, simulations=least.simulations + tried)
-    # each worse value alone and, where there are several, all of them together: a frequency
-    # moved by one value shifts where another's dip lies, so together is not always worse
-    changes = [{n: v} for n, v in worse.items()] + ([worse] if len(worse) > 1 else [])
+    # each worse value alone and, where there are several, all of them together (each at its
+    # first value: its worst simulated one): a frequency moved by one value shifts where
+    # another's dip lies, so together is not always worse
+    together: dict[str, float] = {}
+    for change in alone:
+        for n, v in change.items():
+            together.setdefault(n, v)
+    changes = alone + ([together] if len(together) > 1 else [])
     twins = [
         replace(
             case,
@@ -297,16 +302,17 @@ def _worse_ends(
 
 def _worse_values(
     q: LiftQuery, case: EnvelopeCase, load_kg: float, names: list[str], ledger: Ledger
-) -> tuple[dict[str, float], int]:
+) -> tuple[list[dict[str, float]], int]:
     """Like _worse_ends, for values whose effect through the motion need not be monotone in the
     value: each also at the middle of its band (one batch with the ends). A mass shifts the
     frequencies, and what is left swinging after a motion is not monotone in a frequency: a
     slew with a luff kept S1 down in the hold with the boom's mass at either end of its band
-    (margins +284 and +23 N at the answer) but not at 3200-3320 kg (-38 N at 3240). Per value,
-    the worst of its three margins, or the least of the parabola through them where that lies
-    inside the band and lower (a prediction: the case it gives is searched by simulation);
-    where that lowers the margin by more than half the integration allowance, that value is
-    returned (an end or an interior value). Returns them and the simulations run."""
+    (margins +284 and +23 N at the answer) but not at 3200-3320 kg (-38 N at 3240). A value
+    whose worst of its three margins lowers the margin by more than half the integration
+    allowance is looked at closer (_closer): halfway between its worst point and each
+    neighbour, one more batch. Returns the changes to try as cases, each value alone (its
+    worst simulated value and, where lower, the least of the parabola there: a prediction,
+    the case it gives is then simulated), and the simulations run."""
     bands = q.config.crane.bands
     now = {n: case.parameters[n] for n in names}
     other = {n: bands[n][1] if v == bands[n][0] else bands[n][0] for n, v in now.items()}
@@ -318,23 +324,65 @@ def _worse_values(
     ]
     (base, *trials), run = ledger.checks([(c, case_query(q, c)) for c in trial_cases], load_kg)
     if not (base.permitted and base.margin_n is not None and base.result is not None):
-        return other, run  # not kept at its own answer (cannot happen)
+        return [{n: v} for n, v in other.items()], run  # not kept at its own answer (cannot happen)
     kept = base.margin_n - 0.5 * integration_allowance_n(base.result)
-    worse: dict[str, float] = {}
-    for k, n in enumerate(names):
-        at_other, at_middle = trials[k], trials[len(names) + k]
-        points = [
-            (now[n], base.margin_n),
-            (middle[n], _margin(at_middle)),
-            (other[n], _margin(at_other)),
-        ]
-        value, margin = min(points, key=lambda p: p[1])
-        vertex = _parabola_minimum(points)
-        if vertex is not None and vertex[1] < margin:
-            value, margin = vertex
-        if margin < kept and value != now[n]:
-            worse[n] = value
-    return worse, run
+    points = {
+        n: sorted(
+            [
+                (now[n], base.margin_n),
+                (middle[n], _margin(trials[len(names) + k])),
+                (other[n], _margin(trials[k])),
+            ]
+        )
+        for k, n in enumerate(names)
+    }
+    worse = [n for n in names if _least(points[n])[1] < kept]
+    closer, more = _closer(q, case, load_kg, {n: points[n] for n in worse}, ledger)
+    changes: list[dict[str, float]] = []
+    for n in worse:
+        sampled = min(closer[n], key=lambda p: p[1])
+        value, margin = _least(closer[n])
+        if sampled[1] < kept and sampled[0] != now[n]:
+            changes.append({n: sampled[0]})
+        if margin < min(kept, sampled[1]) and value != now[n]:
+            changes.append({n: value})
+    return changes, run + more
+
+
+def _least(points: list[tuple[float, float]]) -> tuple[float, float]:
+    """(value, margin) of the least of points (ascending), or of the parabola through the
+    least and its neighbours where that lies between them and lower."""
+    k = min(range(len(points)), key=lambda i: points[i][1])
+    value, margin = points[k]
+    around = points[max(0, min(k - 1, len(points) - 3)) :][:3]
+    vertex = _parabola_minimum(around) if len(around) == 3 else None
+    if vertex is not None and vertex[1] < margin:
+        value, margin = vertex
+    return value, margin
+
+
+def _closer(
+    q: LiftQuery,
+    case: EnvelopeCase,
+    load_kg: float,
+    points: dict[str, list[tuple[float, float]]],
+    ledger: Ledger,
+) -> tuple[dict[str, list[tuple[float, float]]], int]:
+    """Each value's points (ascending) with the margins halfway between its worst point and
+    each neighbour added (one batch): a dip between three points is rarely where their
+    parabola puts it (a fast long slew: the slewing drive's band sampled at 1.5e7, 3.75e7 and
+    6e7 N m/rad gave +637, -10 and +317 N, the parabola's least 4.1e7, the least -126 N at
+    2.75e7). Returns them and the simulations run."""
+    asked: list[tuple[str, float]] = []
+    for n, pts in points.items():
+        k = min(range(len(pts)), key=lambda i: pts[i][1])
+        asked += [(n, 0.5 * (pts[k][0] + pts[j][0])) for j in (k - 1, k + 1) if 0 <= j < len(pts)]
+    cases = [replace(case, parameters={**case.parameters, n: v}) for n, v in asked]
+    checks, run = ledger.checks([(c, case_query(q, c)) for c in cases], load_kg)
+    out = {n: list(pts) for n, pts in points.items()}
+    for (n, v), check in zip(asked, checks, strict=True):
+        out[n].append((v, _margin(check)))
+    return {n: sorted(pts) for n, pts in out.items()}, run
 
 
 def _margin(p: Probe) -> float:

@@ -26,7 +26,7 @@ from model.envelope import DYNAMIC_ONLY, GRID, case_query
 from model.operations import Luffing, Slewing
 from model.probe import probe
 from model.search import MASS_TWIN, _parabola_minimum, kept_at_every_case, max_load
-from model.types import EnvelopeCase, LiftQuery, Quad
+from model.types import EnvelopeCase, GroundRange, LiftQuery, Quad
 
 # Found by a random scan (seed 5, query 43): bearing-governed, luffing up on mixed ground.
 LUFF_ON_MATS = LiftQuery(
@@ -213,3 +213,43 @@ def test_an_estimate_takes_the_cases_worse_for_the_pads_of_its_two_nearest_sampl
     assert _neighbours_twins(motion, 100.0) == [near]  # 90 and 120 deg; 0 deg is farther
     assert _neighbours_twins(motion, 300.0) == [near, far]  # 270 and 0 (= 360) deg
     assert _neighbours_twins(motion[2:3], 100.0) == []
+
+
+# Found by a random search (seed 162, query 104): a long fast slew over a ground range.
+LONG_SLEW_OVER_RANGE = LiftQuery(
+    config=Configuration(
+        compressibility_mn_per_m3=(143.3, 114.2, 172.0, 96.3), mat_area_m2=(0.62, 1.59, 0.96, 1.19)
+    ),
+    radius_m=10.02,
+    boom_length_m=20.93,
+    operations=(
+        Slewing(
+            angle_deg=139.3023067917681,
+            speed_rad_per_s=0.15846519617395133,
+            ramp_s=2.0954677600346248,
+        ),
+    ),
+    slew_start_deg=-17.2,
+    ground_ranges=(
+        GroundRange(102.31968511553201, 200.69344405051174),
+        GroundRange(81.54157739144281, 159.93852973181046),
+        GroundRange(122.81218311145503, 240.8881533613958),
+        GroundRange(68.7605420560065, 134.86935563199077),
+    ),
+)
+
+
+@pytest.mark.slow
+def test_a_dip_between_the_bands_three_points_is_looked_at_closer() -> None:
+    """The slewing drive's band sampled at 1.5e7, 3.75e7 and 6e7 N m/rad: the parabola's least
+    lay at 4.1e7 and that case answered 877.6 kg, but the dip is at 2.75e7 (-126 N there), and
+    the trial at 2.91e7 lifted S1 by 111 N. Halfway between the worst point and its neighbours
+    finds it (now 867.2 kg)."""
+    a = max_load(LONG_SLEW_OVER_RANGE, with_nominal=False)
+    case = a.governing_case
+    assert a.limit == "lift-off" and case is not None
+    inside = replace(
+        case, parameters={**case.parameters, "slewing_drive_stiffness_n_m_per_rad": 29083745.7828}
+    )
+    check = probe(case_query(LONG_SLEW_OVER_RANGE, inside), a.max_load_kg)
+    assert check.permitted, check.reason
