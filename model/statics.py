@@ -199,10 +199,12 @@ def solve_for_radius(
     # Fallback: bracket the radius between the elevation limits (at this load) and use Brent.
     r_small, r_large = state(e_max).radius_m, state(e_min).radius_m
     if not r_small <= radius_m <= r_large:
+        # the range stated inwards (to 0.01 m): a radius it names is never one refused here
+        lo_m, hi_m = math.ceil(r_small * 100.0) / 100.0, math.floor(r_large * 100.0) / 100.0
         raise InputRangeError(
             "radius_m",
             radius_m,
-            f"{r_small:.2f} to {r_large:.2f} m at boom_length_m={boom_length_m} with this load",
+            f"{lo_m:.2f} to {hi_m:.2f} m at boom_length_m={boom_length_m} with this load",
             "radius not reachable with this boom length",
         )
     if radius_m in (r_small, r_large):  # at an elevation limit exactly: no root to bracket
