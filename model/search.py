@@ -118,10 +118,23 @@ def _least_over_box(
     masses' ends confirmed at the governing case (_with_mass_ends_confirmed), with one ledger
     of checks (model/ledger.py: none run twice). Returns the box, its queries, the least."""
     ledger = Ledger()
-    box, queries, least = _least_with_dynamic_ends(box, queries, start_kg, ledger, q)
-    if q is None or least.answer.max_load_kg <= 0.0:
+    first = q is not None and len(box) >= CONFIRM_BEFORE_COVER_CASES
+    box, queries, least, confirmed = _least_with_dynamic_ends(
+        box, queries, start_kg, ledger, q, confirm_first=first
+    )
+    if q is None or least.answer.max_load_kg <= 0.0 or confirmed:
         return box, queries, least
     return _with_mass_ends_confirmed(q, box, queries, least, ledger)
+
+
+# Boxes of at least this many cases confirm the masses at the first searched case before the
+# cover, not at the governing case after it. Measured on 86 random queries (seeds 151-152): the
+# confirmation lowered the answer (its case governs) in 15 % of the ground ranges (boxes of
+# 170-341 cases) and 3 % of the point grounds (10-20), another case governed after the cover in
+# 30 % and 15 %. Confirming first saves the cover at the higher answer (one simulation per case)
+# where the confirmation lowers it, and costs the confirmation again (about 22 simulations)
+# where another case governs: worth it above about 44 cases for ground ranges, 110 for points.
+CONFIRM_BEFORE_COVER_CASES = 44
 
 
 MASS_TWIN = " (masses confirmed worse in the motion)"  # the label's ending of such a case
@@ -133,6 +146,7 @@ def _with_mass_ends_confirmed(
     queries: list[LiftQuery],
     least: _BoxMinimum,
     ledger: Ledger,
+    covered: bool = True,
 ) -> tuple[list[EnvelopeCase], list[LiftQuery], _BoxMinimum]:
     """The ends of the masses and centres of gravity were chosen by a static sign, for the
     support that lifts first or the pad with the least room, at its static worst pose
@@ -145,7 +159,10 @@ def _with_mass_ends_confirmed(
     lowers the margin by more than half the integration allowance, that case with the worse
     value (its twin) joins the box, and the box is covered again from the answer: a twin tried
     alone stands on its trial, any other is simulated at the answer and, where a support
-    lifts, searched (the box's checks stand while the answer does)."""
+    lifts, searched (the box's checks stand while the answer does).
+
+    covered: whether least's box was covered at its answer already; if not (the confirmation
+    before the cover: CONFIRM_BEFORE_COVER_CASES), it is covered here with or without twins."""
     case = box[least.case]
     bands = q.config.crane.bands
     # with them the stiffnesses that move frequencies without a static sign to choose by: the
@@ -158,8 +175,10 @@ def _with_mass_ends_confirmed(
         if n in bands and (n not in (*DYNAMIC_ONLY, *GRID) or n in (SLEWING_DRIVE, OUTRIGGER))
     ]
     alone, tried = _worse_values(q, case, least.answer.max_load_kg, names, ledger)
-    if not alone:
+    if not alone and covered:
         return box, queries, replace(least, simulations=least.simulations + tried)
+    if not alone:
+        return _covered_again(box, queries, least.screens, least, ledger, tried)
     # each worse value alone and, where there are several, all of them together (each at its
     # first value: its worst simulated one): a frequency moved by one value shifts where
     # another's dip lies, so together is not always worse
@@ -217,7 +236,8 @@ def _least_with_dynamic_ends(
     start_kg: float | None,
     ledger: Ledger,
     q: LiftQuery | None = None,
-) -> tuple[list[EnvelopeCase], list[LiftQuery], _BoxMinimum]:
+    confirm_first: bool = False,
+) -> tuple[list[EnvelopeCase], list[LiftQuery], _BoxMinimum, bool]:
     """Steps 1-3 of the module's docstring: screen, search the worst case, cover the box.
 
     q (the query of an envelope): the values with no static effect (damping, the slewing
@@ -228,8 +248,12 @@ def _least_with_dynamic_ends(
     or better damped drive passes more of a fast stop to the crane (a fast slew at 13 m lost
     2.2 kN of margin with the slewing drive at 6e7 instead of 1.5e7 N m/rad, and its answer
     22 %). At the governing case of the covered box they are confirmed again; a worse end
-    there adds the box with it beside the first, covered again from the answer. Returns the
-    box, its queries, the least."""
+    there adds the box with it beside the first, covered again from the answer.
+
+    confirm_first: the masses are confirmed at the first searched case before the cover
+    (_with_mass_ends_confirmed, which covers the box with its twins). Returns the box, its
+    queries, the least, and whether the governing case's masses were confirmed so (it is the
+    first case or one of its twins)."""
     if len(box) == 1:  # nothing to rank: the search's own static limits stand for the screen
         best, check = search_case_checked(queries[0], start_kg=start_kg)
         screens = [best.static_limits.lowest_kg]
@@ -251,18 +275,32 @@ def _least_with_dynamic_ends(
                 queries[order[0]], start_kg=best.max_load_kg, known=ledger.of(box[order[0]])
             )
             ledger.add(box[order[0]], check)
-    best, best_k, simulations, table, kept = _cover_box(box, queries, screens, order, best, ledger)
-    least = _BoxMinimum(best, best_k, spent + simulations, table, screens, kept)
-    if q is None or best.max_load_kg <= 0.0 or best_k == order[0]:
-        return box, queries, least
-    governing = box[best_k]
-    worse, tried = _worse_ends(q, governing, best.max_load_kg, list(_dynamic_of(governing)), ledger)
+    base = len(box)
+    if q is not None and confirm_first and best.max_load_kg > 0.0:
+        searched = _BoxMinimum(best, order[0], spent + best.simulations, [], screens, {})
+        box, queries, least = _with_mass_ends_confirmed(
+            q, box, queries, searched, ledger, covered=False
+        )
+        if least.answer.max_load_kg <= 0.0 or least.case == order[0] or least.case >= base:
+            return box, queries, least, True  # the first case or its twin governs
+    else:
+        best, best_k, simulations, table, kept = _cover_box(
+            box, queries, screens, order, best, ledger
+        )
+        least = _BoxMinimum(best, best_k, spent + simulations, table, screens, kept)
+        if q is None or best.max_load_kg <= 0.0 or best_k == order[0]:
+            return box, queries, least, False
+    governing = box[least.case]
+    answer_kg = least.answer.max_load_kg
+    worse, tried = _worse_ends(q, governing, answer_kg, list(_dynamic_of(governing)), ledger)
     if not worse:
-        return box, queries, replace(least, simulations=least.simulations + tried)
-    # the same cases again with the governing case's worse ends, beside the first box
+        return box, queries, replace(least, simulations=least.simulations + tried), False
+    # the same cases again with the governing case's worse ends, beside the first box (and the
+    # first case's twins, where the masses were confirmed there)
     more = box_of(q, _dynamic_of(governing) | worse)
     both, both_queries = box + more, queries + [case_query(q, c) for c in more]
-    return _covered_again(both, both_queries, screens + screens, least, ledger, tried)
+    both_screens = least.screens + screens[:base]
+    return *_covered_again(both, both_queries, both_screens, least, ledger, tried), False
 
 
 def _dynamic_of(case: EnvelopeCase) -> dict[str, float]:

@@ -61,3 +61,26 @@ def test_the_readme_example_simulates_no_check_twice(simulated: Counter[Key]) ->
     twice = {k: n for k, n in simulated.items() if n > 1}
     assert twice == {}
     assert sum(simulated.values()) == a.simulations  # every simulation counted, once
+
+
+def test_confirming_the_masses_before_the_cover_saves_the_cover_at_the_higher_answer(
+    simulated: Counter[Key], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The README example's twin (the slewing drive inside its band) lowers the answer; with
+    the masses confirmed at the first case before the cover (as boxes of ground ranges are),
+    the box is covered once, at the lower answer: the same answer and governing case, fewer
+    simulations, none twice, every one counted."""
+    after = search.max_load(README, with_nominal=False)
+    simulated.clear()
+    monkeypatch.setattr(search, "CONFIRM_BEFORE_COVER_CASES", 1)
+    first = search.max_load(README, with_nominal=False)
+    assert first.max_load_kg == after.max_load_kg
+    assert first.governing_case == after.governing_case
+    assert first.governing_case is not None
+    assert first.governing_case.label.endswith(search.MASS_TWIN)
+    twice = {k: n for k, n in simulated.items() if n > 1}
+    assert twice == {}
+    assert sum(simulated.values()) == first.simulations
+    # the cover at the higher answer is what is saved (56 -> 48 simulations: of its 9 checks,
+    # one is the confirmation's trial of the slewing drive's other end, run either way)
+    assert first.simulations < after.simulations
