@@ -406,3 +406,26 @@ def test_an_emergency_stop_at_the_worst_moment_never_allows_more(client: httpx.C
     refused = client.post(MAX_LOAD, json=bad)
     assert refused.status_code == 422
     assert "emergency_stop.ramp_s" in refused.text
+
+
+def test_near_the_smallest_radius_the_boom_s_reach_governs(client: httpx.Client) -> None:
+    """5 cm above the smallest radius the 20 m boom reaches with an empty hook, a heavier load
+    deflects it beyond the radius: the answer is the reach (limit 'reach', said in words), not
+    a refusal. The radius the boom reaches is the model's statics, computed here directly."""
+    from model.configuration import Configuration
+    from model.statics import smallest_radius_m
+
+    ground = PAPER_SLEWING["ground"]
+    config = Configuration(
+        compressibility_mn_per_m3=(ground["compressibility_mn_per_m3"],) * 4,
+        mat_area_m2=(ground["mat_area_m2"],) * 4,
+    )
+    radius = math.ceil((smallest_radius_m(config, 20.0) + 0.05) * 100) / 100
+    response = client.post(
+        MAX_LOAD, json=with_changes(radius_m=radius, boom_length_m=20.0, envelope=False)
+    )
+    assert response.status_code == 200, response.text
+    answer = response.json()
+    assert answer["limit"] == "reach"
+    assert 0 < answer["max_load_kg"] < answer["static_limits"]["lift_off_kg"]
+    assert "reach" in answer["message"]

@@ -123,6 +123,11 @@ def test_bare_pads_on_soft_ground_say_do_not_lift_and_advise_mats(
             "EN 13001 hoisting factor 1.15 for the jolt as the load leaves the ground",
         ),
         (
+            "reach",
+            "The boom's reach limits the load: with more, the boom bends so far that even fully "
+            "raised it does not reach this radius",
+        ),
+        (
             "validated-range",
             "The model's validated range limits the load: at more, the simulation would leave "
             "the range the model was checked for",

@@ -38,7 +38,7 @@ from model.static_limits import (
     static_screen,
     structural_kg,
 )
-from model.statics import solve_for_radius
+from model.statics import reach_kg, solve_for_radius
 from model.types import LiftQuery, MaxLoadAnswer, StaticLimits
 
 TOLERANCE_KG = 10.0
@@ -135,8 +135,8 @@ def _tolerance(q: LiftQuery, load: float) -> float:
 
 def static_cap(q: LiftQuery) -> tuple[float, str, StaticLimits, StaticSweep]:
     """The highest load the search may answer before any simulation (kg, on the 0.1 kg grid,
-    rounded down), what sets it ('capacity', 'structure' or 'hoisting-factor'), and the static
-    limits and sweep it came from."""
+    rounded down), what sets it ('capacity', 'structure', 'reach' or 'hoisting-factor'), and
+    the static limits and sweep it came from."""
     limits, sw = static_limits_of(q)
     cap, cap_limit = _cap(q, limits.capacity_kg, limits.structural_kg, lambda: limits.lift_off_kg)
     return cap, cap_limit, limits, sw
@@ -157,6 +157,12 @@ def _cap(
     cap, cap_limit = capacity, "capacity"
     if structural < cap:
         cap, cap_limit = structural, "structure"
+    # the boom deflects with the load: above its reach it cannot hold the radius at all (a
+    # load lifted off the ground too: once it hangs, the statics of the answer are solved)
+    slew_rad = math.radians(q.slew_start_deg)
+    reach = reach_kg(q.config, q.radius_m, q.boom_length_m, cap, slew_rad, q.rope_length_m)
+    if reach < cap:
+        cap, cap_limit = reach, "reach"
     phi_2 = hoisting_factor_en13001(q.config, q.operations, q.hoisting_class)
     # EN 13001-2 is the floor for a lift off the ground: at most static lift-off / phi_2
     if load_on_ground(q.operations) is not None and phi_2 is not None:

@@ -33,7 +33,7 @@ from model.operations import Luffing, Slewing
 from model.parallel import map_in_threads
 from model.probe import bearing_applies, bearing_capacity_n
 from model.static_limits import static_limits_of
-from model.statics import solve_for_radius, solve_static
+from model.statics import reach_kg, solve_for_radius, solve_static
 from model.types import EnvelopeCase, LiftQuery, Quad
 
 TORSION = "chassis_torsion_stiffness_n_m_per_rad"
@@ -95,6 +95,8 @@ def _static_worst_ends(q: LiftQuery, cp: Quad, bearing: bool = False) -> dict[st
         at_load, k, pad = np.unravel_index(int(np.argmin(room)), room.shape)
         load, slew_deg, i = (load if at_load else 0.0), float(sw.angles_deg[k]), int(pad)
     slew = math.radians(slew_deg)
+    # near the smallest radius the boom does not reach it with that load: at its reach, then
+    load = min(load, reach_kg(cfg, q.radius_m, q.boom_length_m, load, slew, q.rope_length_m))
     ref = solve_for_radius(
         cfg.with_(load_kg=load), q.radius_m, q.boom_length_m, slew, q.rope_length_m
     )

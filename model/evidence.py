@@ -39,6 +39,12 @@ def _message(
             "(the strength table: a published 22 t chart scaled to 16 t); no support lifts off "
             "and the ground bears it"
         )
+    if limit == "reach":
+        return (
+            f"the boom's reach governs: with more than {cap_kg:.0f} kg it deflects so far that "
+            "even at its highest elevation it does not reach this radius; no support lifts off "
+            "and the ground bears it"
+        )
     if limit == "hoisting-factor":
         return (
             f"lifting off the ground: at most the static lift-off load {limits.lift_off_kg:.0f} kg "

@@ -16,6 +16,9 @@ MAX_LOAD: dict[str, str] = {
     "limit": (
         "What limits the load: 'lift-off' (an outrigger lifts off), 'ground-bearing' (a pad's"
         " peak pressure reaches the allowable), 'capacity' (rated capacity or winch), "
+        "'structure' (the crane's strength at this radius and boom length), 'reach' (with more"
+        " load the boom deflects so far that even at its highest elevation it does not reach "
+        "the radius), "
         "'hoisting-factor' (a lift off the ground: static lift-off / EN 13001-2 phi_2), "
         "'validated-range' (above the answer the simulation leaves the model's validated "
         "range) or 'unstable' (a support lifts off even without load: do not lift)."

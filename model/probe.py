@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from model.errors import IntegrationError
+from model.errors import InputRangeError, IntegrationError
 from model.ground import allowable_from_compressibility_kpa
 from model.layout import SUPPORT_NAMES
 from model.simulation import (
@@ -34,7 +34,8 @@ class Probe:
     margin_n: float | None  # min over limits, supports and time; None: failed
     reason: str
     result: SimulationResult | None
-    limit: str | None = None  # what stopped it: "lift-off", "ground-bearing", "integration"
+    # what stopped it: "lift-off", "ground-bearing", "integration", "reach"
+    limit: str | None = None
     failed_at_s: float | None = None  # simulated time at which an integration failed, s
 
 
@@ -134,6 +135,10 @@ def probe_many(
             )
         except IntegrationError as exc:
             runs.append(_failed(load_kg, exc))
+        except InputRangeError as exc:
+            if exc.field != "radius_m" or load_kg <= 0.0:
+                raise  # the query itself is out of range, not this load
+            runs.append(_out_of_reach(q, load_kg))
     prepared = [r for r in runs if isinstance(r, PreparedRun)]
     results = iter(simulate_many(prepared))
     probes = []
@@ -147,6 +152,14 @@ def probe_many(
         else:
             probes.append(_judged(q, load_kg, res, run.force_threshold_n))
     return probes
+
+
+def _out_of_reach(q: LiftQuery, load_kg: float) -> Probe:
+    """A load with which the boom does not reach the radius (it deflects): never permitted, no
+    simulation (the search's cap, model.statics.reach_kg, keeps its own loads below it; another
+    case of the box, with a heavier boom, may not)."""
+    reason = f"with {load_kg:.0f} kg the boom does not reach {q.radius_m} m (it deflects)"
+    return Probe(load_kg, False, None, reason, None, "reach")
 
 
 def _failed(load_kg: float, exc: IntegrationError) -> Probe:

@@ -26,6 +26,7 @@ from model.static_limits import (
     static_limits_of,
     sweep,
 )
+from model.statics import reach_kg
 from model.types import LiftQuery
 
 SCAN_STEP_DEG = 5.0  # affine scan: troughs and governing cases
@@ -52,9 +53,11 @@ def _exact_at(q: LiftQuery, case_q: LiftQuery, angle: float) -> tuple[float, int
     return float(kg), support
 
 
-def _limited(angle: float, lift_kg: float, support: int, cap: float, source: str) -> AngleLoad:
-    if lift_kg >= cap:
-        return AngleLoad(angle, cap, "capacity", None, source)
+def _limited(
+    angle: float, lift_kg: float, support: int, cap: tuple[float, str], source: str
+) -> AngleLoad:
+    if lift_kg >= cap[0]:
+        return AngleLoad(angle, cap[0], cap[1], None, source)
     if lift_kg <= 0.0:
         return AngleLoad(angle, 0.0, "unstable", support, source)
     return AngleLoad(angle, lift_kg, "lift-off", support, source)
@@ -67,7 +70,10 @@ def static_hold(q: LiftQuery) -> tuple[list[AngleLoad], AngleLoad]:
     scan = np.arange(0.0, 360.0, SCAN_STEP_DEG)
     per_case = np.stack([_affine_lowest(q, cq, scan).min(axis=1) for cq in box])  # (cases, n)
     lowest = per_case.min(axis=0)
-    cap = capacity_kg(q.config)
+    cap = (capacity_kg(q.config), "capacity")
+    reach = reach_kg(q.config, q.radius_m, q.boom_length_m, cap[0], 0.0, q.rope_length_m)
+    if reach < cap[0]:  # near the smallest radius the boom deflects beyond it with more
+        cap = (reach, "reach")
 
     def candidates(k: int) -> list[int]:
         return [c for c in range(len(box)) if per_case[c, k] <= lowest[k] * (1 + CANDIDATE_MARGIN)]
@@ -100,7 +106,7 @@ def static_hold(q: LiftQuery) -> tuple[list[AngleLoad], AngleLoad]:
         assert best is not None
         kg, angle, support = best
         key = round(angle, 3)
-        if key in samples and samples[key].max_load_kg <= min(kg, cap):
+        if key in samples and samples[key].max_load_kg <= min(kg, cap[0]):
             continue
         samples[key] = _limited(key, kg, support, cap, "trough (refined)")
     curve = sorted(samples.values(), key=lambda s: s.slew_deg)

@@ -17,9 +17,10 @@ import numpy as np
 import scipy.optimize
 
 from model.configuration import GRAVITY_M_PER_S2, Configuration
+from model.errors import InputRangeError
 from model.layout import ROPE
 from model.operations import Hoisting, Luffing, Operation, Slewing, Telescoping
-from model.statics import StaticState, solve_for_radius, support_forces_along_n
+from model.statics import StaticState, reach_kg, solve_for_radius, support_forces_along_n
 from model.structure import structural_capacity_along_kg
 from model.types import LiftQuery, StaticLimits, lowest_static_kg
 
@@ -89,6 +90,10 @@ def sweep(
     rope_length_m: float | None = None,
 ) -> StaticSweep:
     m_b = min(1000.0, 0.5 * capacity_kg(cfg))  # a modest second load keeps the boom in range
+    # and within its reach (near the smallest radius the boom deflects beyond it)
+    reach = reach_kg(cfg, radius_m, boom_length_m, m_b, math.radians(slew_deg[0]), rope_length_m)
+    if reach < m_b:
+        m_b = max(1.0, 0.5 * reach)
     rows = []
     refs = []
     for load in (0.0, m_b):
@@ -245,9 +250,12 @@ def static_liftoff(
         m = max(0.0, m)
         if m > ceiling_kg:  # the sweep's estimate: never a limit there, and no equilibrium
             break  # is solved at loads the boom model was not built for
-        f1 = _state(cfg, m, radius_m, boom_length_m, angle, rope_length_m).support_forces_n[i]
-        m2 = m * 1.01 + 1.0
-        f2 = _state(cfg, m2, radius_m, boom_length_m, angle, rope_length_m).support_forces_n[i]
+        try:
+            f1 = _state(cfg, m, radius_m, boom_length_m, angle, rope_length_m).support_forces_n[i]
+            m2 = m * 1.01 + 1.0
+            f2 = _state(cfg, m2, radius_m, boom_length_m, angle, rope_length_m).support_forces_n[i]
+        except InputRangeError:  # the boom does not reach the radius with that load (its reach,
+            break  # model.statics.reach_kg, caps the answer): the sweep's estimate stands
         if f2 == f1:
             break
         step = (reserve_n - f1) * (m2 - m) / (f2 - f1)

@@ -174,8 +174,7 @@ def solve_for_radius(
     foot = c["boom_foot_behind_axis_m"]
 
     def state(e: float) -> StaticState:
-        rope = rope_length_m or default_rope_length_m(config, boom_length_m, e)
-        return solve_static(config, boom_length_m, e, rope, slew_rad, load_on_ground)
+        return _state_at(config, boom_length_m, e, slew_rad, rope_length_m, load_on_ground)
 
     cos_e = (radius_m + foot) / boom_length_m
     e = math.acos(min(1.0, max(0.0, cos_e)))
@@ -213,6 +212,62 @@ def solve_for_radius(
         lambda x: state(x).radius_m - radius_m, e_min, e_max, xtol=1e-9, rtol=1e-12
     )
     return state(e_root)
+
+
+def _state_at(
+    config: Configuration,
+    boom_length_m: float,
+    elevation_rad: float,
+    slew_rad: float,
+    rope_length_m: float | None,
+    load_on_ground: bool,
+) -> StaticState:
+    rope = rope_length_m or default_rope_length_m(config, boom_length_m, elevation_rad)
+    return solve_static(config, boom_length_m, elevation_rad, rope, slew_rad, load_on_ground)
+
+
+def smallest_radius_m(
+    config: Configuration,
+    boom_length_m: float,
+    slew_rad: float = 0.0,
+    rope_length_m: float | None = None,
+    load_on_ground: bool = False,
+) -> float:
+    """The smallest loaded radius the boom reaches (at its highest elevation), m: the one below
+    which solve_for_radius refuses a radius."""
+    e_max = math.radians(config.crane["boom_elevation_max_deg"])
+    return _state_at(config, boom_length_m, e_max, slew_rad, rope_length_m, load_on_ground).radius_m
+
+
+def reach_kg(
+    config: Configuration,
+    radius_m: float,
+    boom_length_m: float,
+    up_to_kg: float,
+    slew_rad: float = 0.0,
+    rope_length_m: float | None = None,
+    load_on_ground: bool = False,
+) -> float:
+    """The largest load (kg, on the 0.1 kg grid, rounded down) with which the boom still reaches
+    radius_m: the loaded radius grows with the load as the boom deflects, and at its highest
+    elevation the boom reaches no closer (smallest_radius_m). math.inf where up_to_kg is
+    reached; 0 where not even the empty hook is. Every load at or below it is reached (the
+    deflection grows with the load), so solve_for_radius solves it."""
+
+    def over_m(load_kg: float) -> float:  # > 0: radius_m not reached with this load
+        cfg = config.with_(load_kg=load_kg)
+        smallest = smallest_radius_m(cfg, boom_length_m, slew_rad, rope_length_m, load_on_ground)
+        return smallest - radius_m
+
+    if over_m(up_to_kg) <= 0.0:
+        return math.inf
+    if over_m(0.0) > 0.0:
+        return 0.0
+    root = float(scipy.optimize.brentq(over_m, 0.0, up_to_kg, xtol=0.01))
+    kg = math.floor(root * 10.0) / 10.0
+    while kg > 0.0 and over_m(kg) > 0.0:  # the safe side of the root, on the grid
+        kg = max(0.0, round(kg - 0.1, 1))
+    return kg
 
 
 def total_weight_n(config: Configuration, with_load: bool = True) -> float:

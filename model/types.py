@@ -15,13 +15,15 @@ from model.operations import Operation, Static
 
 Quad = tuple[float, float, float, float]
 # What limits the answer (docs/model.md, 8): a support lifts off; a pad's peak pressure reaches
-# the allowable; the crane's rated capacity or winch; EN 13001-2 phi_2 for a lift off the
-# ground; above the answer the simulation leaves the validated range; unstable without load.
+# the allowable; the crane's rated capacity or winch; the boom's reach (it deflects with the
+# load); EN 13001-2 phi_2 for a lift off the ground; above the answer the simulation leaves the
+# validated range; unstable without load.
 Limit = Literal[
     "lift-off",
     "ground-bearing",
     "structure",
     "capacity",
+    "reach",
     "hoisting-factor",
     "validated-range",
     "unstable",

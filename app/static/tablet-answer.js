@@ -32,7 +32,7 @@ function limitRows(a, sup) {
 function simsWords(a, sup) {
   const b = a.bracket_kg || [a.max_load_kg, null], w = T(sup === "tyres" ? "wheel" : "padWord"), gb = a.limit === "ground-bearing";
   const gp = a.governing_support ? pad(supIndex(a), sup) : T("firstSupport");
-  const why = T({ structure: "whyStructure", "hoisting-factor": "whyHoist", "validated-range": "whyRange" }[a.limit] || "whyCapacity");
+  const why = T({ structure: "whyStructure", reach: "whyReach", "hoisting-factor": "whyHoist", "validated-range": "whyRange" }[a.limit] || "whyCapacity");
   const head = a.simulations > 0 ? T((a.cases || []).length > 1 ? "simsCases" : "sims", { n: a.simulations, c: (a.cases || []).length }) + " " : ""; // over a box most runs are its cases, not other loads
   if (!(a.max_load_kg > 0) && !(a.probes || []).length) return head + T("simsStatic"); // the empty hook's statics decided: nothing was simulated there
   if (a.limit === "unstable") return head + T("simsUnstable", { w });

@@ -4,7 +4,7 @@
 // progress; DELETE cancels it). Cells in t (rounded down), each with the limit that governs it.
 let chart = null, chartJob = null; // chart: { data, req }; chartJob: { id, stop } while one runs
 const POLL_MS = 500;
-const LIMIT_KEYS = { "lift-off": "cLiftOff", "ground-bearing": "cGround", structure: "cStructure", capacity: "cCapacity",
+const LIMIT_KEYS = { "lift-off": "cLiftOff", "ground-bearing": "cGround", structure: "cStructure", reach: "cReach", capacity: "cCapacity",
   "hoisting-factor": "cHoist", "validated-range": "cRange", unstable: "cUnstable" };
 
 function steps(errs, from, to, step, max, what) { // from, from + step, ... up to to (inclusive), at most max values

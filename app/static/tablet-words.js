@@ -9,6 +9,7 @@ function limitWords(a, sup) {
   const g = supIndex(a), m = ((a.inputs || {}).ground || {}).mat_area_m2 ?? (answer && answer.req.ground.mat_area_m2);
   if (a.limit === "capacity") return T("limCapacity", { kg: L(a.static_limits.capacity_kg) });
   if (a.limit === "structure") return T("limStructure");
+  if (a.limit === "reach") return T("limReach");
   if (a.limit === "hoisting-factor") return T("limHoist", { f: a.hoisting_factor_en13001_hc2 ? " " + fmt(a.hoisting_factor_en13001_hc2) : "" });
   if (a.limit === "validated-range") return T("limRange");
   if (a.limit === "ground-bearing" && g >= 0) return T("limGround", { pad: pad(g, sup), kpa: kPa(a, g) });
