@@ -28,6 +28,7 @@ from model.evidence import answer_from
 from model.layout import SUPPORT_NAMES
 from model.operations import load_on_ground
 from model.probe import Probe, bearing_applies, bearing_capacity_n, probe, probe_many
+from model.reach import query_reach_kg
 from model.static_limits import (
     StaticSweep,
     capacity_kg,
@@ -38,7 +39,7 @@ from model.static_limits import (
     static_screen,
     structural_kg,
 )
-from model.statics import reach_kg, solve_for_radius
+from model.statics import solve_for_radius
 from model.types import LiftQuery, MaxLoadAnswer, StaticLimits
 
 TOLERANCE_KG = 10.0
@@ -159,8 +160,7 @@ def _cap(
         cap, cap_limit = structural, "structure"
     # the boom deflects with the load: above its reach it cannot hold the radius at all (a
     # load lifted off the ground too: once it hangs, the statics of the answer are solved)
-    slew_rad = math.radians(q.slew_start_deg)
-    reach = reach_kg(q.config, q.radius_m, q.boom_length_m, cap, slew_rad, q.rope_length_m)
+    reach = query_reach_kg(q, cap)
     if reach < cap:
         cap, cap_limit = reach, "reach"
     phi_2 = hoisting_factor_en13001(q.config, q.operations, q.hoisting_class)

@@ -32,6 +32,7 @@ from model.emergency import EmergencyStop
 from model.operations import Luffing, Slewing
 from model.parallel import map_in_threads
 from model.probe import bearing_applies, bearing_capacity_n
+from model.reach import reach_bands_of
 from model.static_limits import static_limits_of
 from model.statics import reach_kg, solve_for_radius, solve_static
 from model.types import EnvelopeCase, LiftQuery, Quad
@@ -239,7 +240,15 @@ def case_query(q: LiftQuery, case: EnvelopeCase) -> LiftQuery:
         else op
         for op in q.operations
     )
-    return replace(q, config=cfg, ground_ranges=None, envelope=False, operations=operations)
+    return replace(
+        q,
+        config=cfg,
+        ground_ranges=None,
+        envelope=False,
+        operations=operations,
+        # the nominal comparison (no parameters): its own reach
+        reach_bands=reach_bands_of(q) if case.parameters else (),
+    )
 
 
 def worst_stop_asked(q: LiftQuery) -> Slewing | Luffing | None:

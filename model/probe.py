@@ -2,8 +2,9 @@
 
 A load is permitted only if, through the motion and (by the hold bound, model/hold.py) for any
 hold after it: every support force stays at or above its reserve (lift-off), and every peak pad
-pressure stays at or below the allowable bearing pressure (ground bearing). A failed integration
-is never permitted. The margin (N) is the smaller of the two limits' margins, so the bracket can
+pressure stays at or below the allowable bearing pressure (ground bearing), and the boom reaches
+the radius with the load (its reach, model.statics.reach_kg). A failed integration is never
+permitted. The margin (N) is the smaller of the two limits' margins, so the bracket can
 aim with it.
 """
 
@@ -14,9 +15,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from model.errors import InputRangeError, IntegrationError
+from model.configuration import GRAVITY_M_PER_S2
+from model.errors import IntegrationError
 from model.ground import allowable_from_compressibility_kpa
 from model.layout import SUPPORT_NAMES
+from model.reach import query_reach_kg
 from model.simulation import (
     PreparedRun,
     SimulationResult,
@@ -120,6 +123,10 @@ def probe_many(
     stops = [stop_at_liftoff] * len(items) if isinstance(stop_at_liftoff, bool) else stop_at_liftoff
     runs: list[PreparedRun | Probe] = []
     for (q, load_kg), stop in zip(items, stops, strict=True):
+        reach = query_reach_kg(q, load_kg)
+        if reach < load_kg:
+            runs.append(_out_of_reach(q, load_kg, reach))
+            continue
         sc = scenario_at(q, load_kg)
         try:
             st = initial_static(sc)
@@ -135,10 +142,7 @@ def probe_many(
             )
         except IntegrationError as exc:
             runs.append(_failed(load_kg, exc))
-        except InputRangeError as exc:
-            if exc.field != "radius_m" or load_kg <= 0.0:
-                raise  # the query itself is out of range, not this load
-            runs.append(_out_of_reach(q, load_kg))
+
     prepared = [r for r in runs if isinstance(r, PreparedRun)]
     results = iter(simulate_many(prepared))
     probes = []
@@ -154,12 +158,18 @@ def probe_many(
     return probes
 
 
-def _out_of_reach(q: LiftQuery, load_kg: float) -> Probe:
-    """A load with which the boom does not reach the radius (it deflects): never permitted, no
-    simulation (the search's cap, model.statics.reach_kg, keeps its own loads below it; another
-    case of the box, with a heavier boom, may not)."""
-    reason = f"with {load_kg:.0f} kg the boom does not reach {q.radius_m} m (it deflects)"
-    return Probe(load_kg, False, None, reason, None, "reach")
+def _out_of_reach(q: LiftQuery, load_kg: float, reach: float) -> Probe:
+    """A load above the case's reach (the boom deflects too far to reach the radius): never
+    permitted, no simulation. The search's cap keeps its own loads at or below it; another case
+    of the box (a heavier boom) may not. Its margin, the weight above the reach (N), is
+    continuous in the load and in the parameter values, so the confirmations (model/search.py)
+    find the value that lowers the reach most, and a search aims at it."""
+    reason = (
+        f"with {load_kg:.0f} kg the boom does not reach {q.radius_m} m (it deflects): its reach "
+        f"is {reach:.0f} kg"
+    )
+    margin = -(load_kg - reach) * GRAVITY_M_PER_S2
+    return Probe(load_kg, False, margin, reason, None, "reach")
 
 
 def _failed(load_kg: float, exc: IntegrationError) -> Probe:

@@ -4,8 +4,9 @@ A cheap affine scan (model.static_limits.sweep, every SCAN_STEP_DEG, every case 
 uncertainty box, model/envelope.py) locates the troughs and the cases that can govern; the values
 returned are exact static solves (model.static_limits.static_liftoff at that single angle) every
 STATIC_STEP_DEG, plus every trough refined to a continuous minimum (static_limits_of on the
-trough's neighbourhood), capped by the crane's capacity. Between two samples the curve has no
-trough (they are all samples), so it is monotone there and the LOWER NEIGHBOUR is a safe reading
+trough's neighbourhood), capped by the crane's capacity (and near the smallest radius by its reach
+at that angle: model/reach.py). Between two samples the curve has no trough (they are all
+samples), so it is monotone there and the LOWER NEIGHBOUR is a safe reading
 (docs/capacity_around.md).
 """
 
@@ -19,6 +20,7 @@ import numpy as np
 from model.capacity_types import AngleLoad
 from model.envelope import case_query, cases
 from model.operations import Slewing
+from model.reach import query_reach_kg
 from model.static_limits import (
     affine_lift_off_kg,
     capacity_kg,
@@ -26,7 +28,6 @@ from model.static_limits import (
     static_limits_of,
     sweep,
 )
-from model.statics import reach_kg
 from model.types import LiftQuery
 
 SCAN_STEP_DEG = 5.0  # affine scan: troughs and governing cases
@@ -70,10 +71,13 @@ def static_hold(q: LiftQuery) -> tuple[list[AngleLoad], AngleLoad]:
     scan = np.arange(0.0, 360.0, SCAN_STEP_DEG)
     per_case = np.stack([_affine_lowest(q, cq, scan).min(axis=1) for cq in box])  # (cases, n)
     lowest = per_case.min(axis=0)
-    cap = (capacity_kg(q.config), "capacity")
-    reach = reach_kg(q.config, q.radius_m, q.boom_length_m, cap[0], 0.0, q.rope_length_m)
-    if reach < cap[0]:  # near the smallest radius the boom deflects beyond it with more
-        cap = (reach, "reach")
+    capacity = capacity_kg(q.config)
+
+    def cap(angle: float) -> tuple[float, str]:
+        # near the smallest radius the boom deflects beyond it with more (the carrier's tilt,
+        # and with it the smallest radius, changes with the slew angle)
+        reach = query_reach_kg(replace(q, slew_start_deg=angle), capacity)
+        return (reach, "reach") if reach < capacity else (capacity, "capacity")
 
     def candidates(k: int) -> list[int]:
         return [c for c in range(len(box)) if per_case[c, k] <= lowest[k] * (1 + CANDIDATE_MARGIN)]
@@ -83,7 +87,7 @@ def static_hold(q: LiftQuery) -> tuple[list[AngleLoad], AngleLoad]:
     for k in range(0, len(scan), every):
         found = [_exact_at(q, box[c], float(scan[k])) for c in candidates(k)]
         kg, support = min(found)
-        samples[float(scan[k])] = _limited(float(scan[k]), kg, support, cap, "sample")
+        samples[float(scan[k])] = _limited(float(scan[k]), kg, support, cap(scan[k]), "sample")
     n = len(scan)
     troughs = [
         k
@@ -106,9 +110,9 @@ def static_hold(q: LiftQuery) -> tuple[list[AngleLoad], AngleLoad]:
         assert best is not None
         kg, angle, support = best
         key = round(angle, 3)
-        if key in samples and samples[key].max_load_kg <= min(kg, cap[0]):
+        if key in samples and samples[key].max_load_kg <= min(kg, cap(key)[0]):
             continue
-        samples[key] = _limited(key, kg, support, cap, "trough (refined)")
+        samples[key] = _limited(key, kg, support, cap(key), "trough (refined)")
     curve = sorted(samples.values(), key=lambda s: s.slew_deg)
     minimum = min(curve, key=lambda s: s.max_load_kg)
     return curve, minimum

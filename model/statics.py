@@ -17,6 +17,10 @@ from model.layout import BEARING, ELASTIC, LENGTH, LUFF, ROPE, SLEW, N
 
 _FD_STEP = 1e-7  # central-difference step on the elastic coordinates (rad or m)
 RADIUS_TOLERANCE_M = 1e-4
+# The reach keeps the boom this much closer than the radius asked: the parameter values the
+# envelope's confirmation leaves out as negligible (less than half the integration allowance,
+# about 1 kg of reach) move the smallest radius by far less (docs/model.md 5)
+REACH_MARGIN_M = 1e-3
 
 
 @dataclass(frozen=True)
@@ -249,15 +253,15 @@ def reach_kg(
     load_on_ground: bool = False,
 ) -> float:
     """The largest load (kg, on the 0.1 kg grid, rounded down) with which the boom still reaches
-    radius_m: the loaded radius grows with the load as the boom deflects, and at its highest
-    elevation the boom reaches no closer (smallest_radius_m). math.inf where up_to_kg is
-    reached; 0 where not even the empty hook is. Every load at or below it is reached (the
-    deflection grows with the load), so solve_for_radius solves it."""
+    REACH_MARGIN_M inside radius_m: the loaded radius grows with the load as the boom deflects,
+    and at its highest elevation the boom reaches no closer (smallest_radius_m). math.inf where
+    up_to_kg is reached; 0 where not even the empty hook is. Every load at or below it is
+    reached (the deflection grows with the load), so solve_for_radius solves it."""
 
     def over_m(load_kg: float) -> float:  # > 0: radius_m not reached with this load
         cfg = config.with_(load_kg=load_kg)
         smallest = smallest_radius_m(cfg, boom_length_m, slew_rad, rope_length_m, load_on_ground)
-        return smallest - radius_m
+        return smallest - (radius_m - REACH_MARGIN_M)
 
     if over_m(up_to_kg) <= 0.0:
         return math.inf

@@ -88,6 +88,10 @@ class LiftQuery:
     planned_load_kg: float | None = None
     # EN 13001-2 hoisting class for phi_2 of a lift off the ground (HC1 to HC4)
     hoisting_class: HoistingClass = "HC2"
+    # The parameter bands (name, low, high) the boom's reach is taken over (model/reach.py):
+    # the envelope's cases carry their query's (model.envelope.case_query), whose crane has
+    # lost the bands of the values the case sets; empty: an envelope query's own bands.
+    reach_bands: tuple[tuple[str, float, float], ...] = ()
 
 
 def lowest_static_kg(lift_off_kg: float, capacity_kg: float, structural_kg: float) -> float:

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 import re
+from dataclasses import replace
 
 import pytest
 
@@ -19,7 +20,13 @@ from model.envelope import case_query
 from model.errors import InputRangeError
 from model.operations import Slewing
 from model.search import max_load
-from model.statics import default_rope_length_m, smallest_radius_m, solve_for_radius, solve_static
+from model.statics import (
+    REACH_MARGIN_M,
+    default_rope_length_m,
+    smallest_radius_m,
+    solve_for_radius,
+    solve_static,
+)
 from model.types import LiftQuery
 
 BOOMS_M = [8.5 + 0.37 * k for k in range(34)]  # across the boom's range, 8.5-20.7 m
@@ -58,20 +65,32 @@ def _near_the_smallest_radius() -> LiftQuery:
 
 def test_near_the_smallest_radius_the_boom_s_reach_caps_the_answer() -> None:
     """5 cm above the smallest radius the boom reaches unloaded, a heavier load deflects it so
-    far that even fully raised it hangs farther out. The answer is the heaviest load that
-    still reaches the radius (statically solved, independently of the search: the boom at its
-    highest elevation with a bit more hangs beyond it), simulated and kept down. Before session
-    15 the query was refused: the static lift-off load could not be solved at that radius."""
-    q = _near_the_smallest_radius()
+    far that even fully raised it hangs farther out. The answer (nominal parameters) is the
+    heaviest load that still reaches REACH_MARGIN_M inside the radius (statically solved,
+    independently of the search: with a bit more, the boom at its highest elevation hangs
+    beyond that), simulated and kept down. Before session 15 the query was refused: the static
+    lift-off load could not be solved at that radius."""
+    q = replace(_near_the_smallest_radius(), envelope=False)
     a = search_case(q)
     assert a.limit == "reach"
     assert 0.0 < a.max_load_kg < a.static_limits.lift_off_kg
+    inside = q.radius_m - REACH_MARGIN_M
+    assert smallest_radius_m(FIRM.with_(load_kg=a.max_load_kg), BOOM_M) <= inside
     reached = solve_for_radius(FIRM.with_(load_kg=a.max_load_kg), q.radius_m, BOOM_M)
     assert reached.radius_m == pytest.approx(q.radius_m, abs=2e-4)
     heavier = FIRM.with_(load_kg=a.max_load_kg * 1.002 + 1.0)
-    assert smallest_radius_m(heavier, BOOM_M) > q.radius_m
-    with pytest.raises(InputRangeError):
-        solve_for_radius(heavier, q.radius_m, BOOM_M)
+    assert smallest_radius_m(heavier, BOOM_M) > inside
+
+
+def test_the_envelope_takes_the_reach_at_the_bands_worst_values() -> None:
+    """With the envelope on, the reach is that of the bands' worst values for it (the heaviest
+    boom and hook block, the boom's mass farthest out, the carrier tilted outwards): lower than
+    the nominal set's."""
+    q = _near_the_smallest_radius()
+    own = search_case(replace(q, envelope=False)).max_load_kg
+    over_bands = search_case(q)
+    assert over_bands.limit == "reach"
+    assert over_bands.max_load_kg < own
 
 
 def test_a_load_beyond_the_reach_is_a_failed_probe_not_a_refused_query() -> None:
@@ -91,3 +110,21 @@ def test_the_envelope_near_the_smallest_radius_is_answered_by_the_reach() -> Non
     assert a.nominal_max_load_kg is not None and a.max_load_kg <= a.nominal_max_load_kg
     governing = case_query(q, a.governing_case)
     solve_for_radius(governing.config.with_(load_kg=a.max_load_kg), q.radius_m, BOOM_M)
+
+
+@pytest.mark.parametrize("name", ["boom_mass_kg", "hook_block_mass_kg"])
+def test_the_envelope_s_reach_is_the_least_over_the_masses_bands(name: str) -> None:
+    """A heavier boom or hook block deflects the boom more: its reach is lower. The envelope's
+    answer is within the reach at every value of their bands (its end, its middle, a point
+    near the end), with the governing case's other values. Fails where a failed reach check
+    had no margin to rank by: a random search (seed 191, query 1) found the boom's mass band
+    sampled at 3040 / 3200 / 3360 kg with the two heavier out of reach, the lighter of them
+    taken (3120 kg after the closer look), and the trial at 3355 kg out of reach at the answer."""
+    q = _near_the_smallest_radius()
+    a = max_load(q, with_nominal=False)
+    assert a.governing_case is not None
+    lo, hi, _ = q.config.crane.bands[name]
+    for value in (hi, 0.5 * (lo + hi), lo + 0.97 * (hi - lo)):
+        trial = replace(a.governing_case, parameters={**a.governing_case.parameters, name: value})
+        check = probe(case_query(q, trial), a.max_load_kg)
+        assert check.limit != "reach", (value, check.reason)
