@@ -8,7 +8,9 @@ answer at the reach (limit "reach"), instead of refusing the query."""
 
 from __future__ import annotations
 
+import itertools
 import math
+import random
 import re
 from dataclasses import replace
 
@@ -128,3 +130,32 @@ def test_the_envelope_s_reach_is_the_least_over_the_masses_bands(name: str) -> N
         trial = replace(a.governing_case, parameters={**a.governing_case.parameters, name: value})
         check = probe(case_query(q, trial), a.max_load_kg)
         assert check.limit != "reach", (value, check.reason)
+
+
+def test_every_parameter_set_in_the_bands_reaches_the_radius_with_the_answer() -> None:
+    """The worst corner is found one value at a time (each enters nearly linearly): 60 random
+    sets inside every band, and the corners of the six values that move the smallest radius
+    most, all reach the radius with the envelope's answer (statics: the boom at its highest
+    elevation hangs at or inside it)."""
+    q = replace(_near_the_smallest_radius(), slew_start_deg=35.0)
+    a = max_load(q, with_nominal=False)
+    assert a.limit == "reach"
+    bands = q.config.crane.bands
+    rng = random.Random(15)
+    sets = [{n: rng.uniform(lo, hi) for n, (lo, hi, _) in bands.items()} for _ in range(60)]
+    most = [
+        "boom_section_mass_fraction_base",
+        "carrier_cg_x_m",
+        "carrier_mass_kg",
+        "chassis_torsion_stiffness_n_m_per_rad",
+        "boom_mass_kg",
+        "outrigger_stiffness_n_per_m",
+    ]
+    sets += [
+        {n: float(bands[n][k]) for n, k in zip(most, corner, strict=True)}
+        for corner in itertools.product((0, 1), repeat=len(most))
+    ]
+    slew = math.radians(q.slew_start_deg)
+    for values in sets:
+        config = q.config.with_(crane=q.config.crane.with_values(**values), load_kg=a.max_load_kg)
+        assert smallest_radius_m(config, BOOM_M, slew) <= q.radius_m, values
