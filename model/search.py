@@ -122,9 +122,54 @@ def _least_over_box(
     box, queries, least, confirmed = _least_with_dynamic_ends(
         box, queries, start_kg, ledger, q, confirm_first=first
     )
-    if q is None or least.answer.max_load_kg <= 0.0 or confirmed:
+    if q is None or least.answer.max_load_kg <= 0.0:
         return box, queries, least
-    return _with_mass_ends_confirmed(q, box, queries, least, ledger)
+    if not confirmed:
+        box, queries, least = _with_mass_ends_confirmed(q, box, queries, least, ledger)
+    return _with_new_case_ends_confirmed(q, box, queries, least, ledger)
+
+
+MAX_NEW_CASE_ROUNDS = 4
+
+
+def _with_new_case_ends_confirmed(
+    q: LiftQuery,
+    box: list[EnvelopeCase],
+    queries: list[LiftQuery],
+    least: _BoxMinimum,
+    ledger: Ledger,
+) -> tuple[list[EnvelopeCase], list[LiftQuery], _BoxMinimum]:
+    """Where a case a confirmation added (MASS_TWIN) governs, the values with no static effect
+    (damping, the slewing drive) are confirmed at it too, at the answer (_worse_ends, one
+    batch): its changed values move the frequencies, and with them which end is worse. A worse
+    end adds that case with it (a new case again), and the box is covered again from the
+    answer, until the governing case's ends hold (at most MAX_NEW_CASE_ROUNDS rounds, else an
+    error: never an answer). A random search (seed 181, query 464: a slew with a luff over a
+    ground range) found the case with the outriggers' stiff end governing at 6973.4 kg with
+    the drive damping at 0.1 (the first case's worse end), while at 0.2 S1 lifts in the hold by
+    199 N: the first case, with the soft outriggers, had found 0.2 no worse."""
+    for _ in range(MAX_NEW_CASE_ROUNDS):
+        case = box[least.case]
+        if least.answer.max_load_kg <= 0.0 or not case.label.endswith(MASS_TWIN):
+            return box, queries, least
+        answer_kg = least.answer.max_load_kg
+        worse, tried = _worse_ends(q, case, answer_kg, list(_dynamic_of(case)), ledger)
+        if not worse:
+            return box, queries, replace(least, simulations=least.simulations + tried)
+        stem = case.label.removesuffix(MASS_TWIN)
+        changed = ", ".join(f"{n} {v:.4g}" for n, v in worse.items())
+        new = replace(
+            case,
+            label=f"{stem}, {changed}{MASS_TWIN}",
+            parameters={**case.parameters, **worse},
+        )
+        new_query = case_query(q, new)
+        box, queries = [*box, new], [*queries, new_query]
+        screens = [*least.screens, case_screen_kg(new_query)]
+        box, queries, least = _covered_again(box, queries, screens, least, ledger, tried)
+    raise IntegrationError(
+        -2, "the envelope's confirmations did not settle on a governing case: no answer", 0.0
+    )
 
 
 # Boxes of at least this many cases confirm the masses at the first searched case before the
@@ -137,7 +182,7 @@ def _least_over_box(
 CONFIRM_BEFORE_COVER_CASES = 44
 
 
-MASS_TWIN = " (masses confirmed worse in the motion)"  # the label's ending of such a case
+MASS_TWIN = " (confirmed worse in the motion)"  # the label's ending of such a case
 
 
 def _with_mass_ends_confirmed(

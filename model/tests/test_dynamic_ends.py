@@ -19,10 +19,10 @@ from model.capacity_around import _neighbours_ends
 from model.capacity_types import MotionSample
 from model.configuration import Configuration
 from model.envelope import DYNAMIC_ONLY, SLEWING_DRIVE, case_query, cases, dynamic_ends
-from model.operations import Slewing
+from model.operations import Luffing, Slewing
 from model.probe import probe
 from model.search import kept_at_every_case, max_load
-from model.types import EnvelopeCase, LiftQuery
+from model.types import EnvelopeCase, GroundRange, LiftQuery
 
 FAST_SLEW = LiftQuery(
     config=Configuration(
@@ -108,3 +108,42 @@ def test_an_estimate_takes_the_ends_of_its_two_nearest_samples() -> None:
     assert _neighbours_ends(motion, 10.0) == [{SLEWING_DRIVE: 1.5e7}, {SLEWING_DRIVE: 6e7}]
     assert _neighbours_ends(motion, 350.0) == [{SLEWING_DRIVE: 1.5e7}]  # 0 and 270 (no ends)
     assert _neighbours_ends([sample(0.0, ())], 10.0) == [None]  # the first ends
+
+
+# A random search (seed 181, query 464): a slew with a luff over a ground range, governed by a
+# case the masses' confirmation added (the outriggers' stiff end), answered 6973.4 kg with the
+# drive damping at 0.1, the first case's end; at 0.1445 S1 lifted in the hold by 79.7 N.
+SLEW_LUFF_OVER_A_RANGE = LiftQuery(
+    config=Configuration(
+        compressibility_mn_per_m3=(131.9, 113.4, 115.6, 199.7), mat_area_m2=(1.39, 0.78, 0.98, 1.08)
+    ),
+    radius_m=5.72,
+    boom_length_m=10.68,
+    operations=(
+        Slewing(angle_deg=43.84204830805699, speed_rad_per_s=0.06176824435731327),
+        Luffing(angle_deg=-3.11920882502556),
+    ),
+    slew_start_deg=42.1,
+    ground_ranges=(
+        GroundRange(90.02609947088163, 193.25073620041871),
+        GroundRange(77.39923942379058, 166.1458186893668),
+        GroundRange(78.90081196993113, 169.36910617716757),
+        GroundRange(136.30183521103154, 250.0),
+    ),
+)
+
+
+def test_a_new_case_that_governs_has_its_drives_ends_confirmed() -> None:
+    """The case a confirmation added governs; its damping and slewing drive are confirmed at it
+    (model.search._with_new_case_ends_confirmed): the trial point inside the bands and the
+    drive damping's other end both keep the answer."""
+    a = max_load(SLEW_LUFF_OVER_A_RANGE, with_nominal=False)
+    assert a.max_load_kg < 6973.4 and a.governing_case is not None
+    governing = a.governing_case
+    trials = [
+        _with(governing, drive_damping_ratio=0.1445, outrigger_stiffness_n_per_m=25869793.8),
+        _with(governing, drive_damping_ratio=0.2),
+    ]
+    for trial in trials:
+        check = probe(case_query(SLEW_LUFF_OVER_A_RANGE, trial), a.max_load_kg)
+        assert check.permitted, (trial.parameters, check.margin_n, check.reason)
