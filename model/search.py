@@ -143,11 +143,12 @@ def _with_new_case_ends_confirmed(
     (damping, the slewing drive) are confirmed at it too, at the answer (_worse_ends, one
     batch): its changed values move the frequencies, and with them which end is worse. A worse
     end adds that case with it (a new case again), and the box is covered again from the
-    answer, until the governing case's ends hold (at most MAX_NEW_CASE_ROUNDS rounds, else an
-    error: never an answer). A random search (seed 181, query 464: a slew with a luff over a
-    ground range) found the case with the outriggers' stiff end governing at 6973.4 kg with
-    the drive damping at 0.1 (the first case's worse end), while at 0.2 S1 lifts in the hold by
-    199 N: the first case, with the soft outriggers, had found 0.2 no worse."""
+    answer; where that case lowers the answer, its own ends are confirmed in turn (at most
+    MAX_NEW_CASE_ROUNDS rounds, else an error: never an answer). A random search (seed 181,
+    query 464: a slew with a luff over a ground range) found the case with the outriggers'
+    stiff end governing at 6973.4 kg with the drive damping at 0.1 (the first case's worse
+    end), while at 0.2 S1 lifts in the hold by 199 N: the first case, with the soft
+    outriggers, had found 0.2 no worse."""
     for _ in range(MAX_NEW_CASE_ROUNDS):
         case = box[least.case]
         if least.answer.max_load_kg <= 0.0 or not case.label.endswith(MASS_TWIN):
@@ -167,6 +168,8 @@ def _with_new_case_ends_confirmed(
         box, queries = [*box, new], [*queries, new_query]
         screens = [*least.screens, case_screen_kg(new_query)]
         box, queries, least = _covered_again(box, queries, screens, least, ledger, tried)
+        if least.case != len(box) - 1:  # the new case kept the answer: its ends hold there
+            return box, queries, least
     raise IntegrationError(
         -2, "the envelope's confirmations did not settle on a governing case: no answer", 0.0
     )
