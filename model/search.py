@@ -10,7 +10,9 @@
    and the lower answer kept. No case is skipped on statics alone: the dynamic share of the
    limit differs between cases by up to 40 points for fast motions (docs/model.md, 8.2). The
    masses' and centres of gravity's ends (chosen by a static sign) are flipped at the governing
-   case too, and a worse end adds that case with it to the box.
+   case too (on boxes of CONFIRM_BEFORE_COVER_CASES or more, at the first case before the
+   cover), and a worse end adds that case with it to the box; where such a case governs, its
+   drives' ends are confirmed at it in turn.
 4. The nominal parameter set is searched at the governing ground for comparison (on a point
    ground, beside steps 1-3 from the start, since the governing ground is known then).
 
