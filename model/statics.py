@@ -235,12 +235,11 @@ def smallest_radius_m(
     boom_length_m: float,
     slew_rad: float = 0.0,
     rope_length_m: float | None = None,
-    load_on_ground: bool = False,
 ) -> float:
-    """The smallest loaded radius the boom reaches (at its highest elevation), m: the one below
-    which solve_for_radius refuses a radius."""
+    """The smallest loaded radius the boom reaches (at its highest elevation, the load
+    hanging), m: the one below which solve_for_radius refuses a radius."""
     e_max = math.radians(config.crane["boom_elevation_max_deg"])
-    return _state_at(config, boom_length_m, e_max, slew_rad, rope_length_m, load_on_ground).radius_m
+    return _state_at(config, boom_length_m, e_max, slew_rad, rope_length_m, False).radius_m
 
 
 def reach_kg(
@@ -250,7 +249,6 @@ def reach_kg(
     up_to_kg: float,
     slew_rad: float = 0.0,
     rope_length_m: float | None = None,
-    load_on_ground: bool = False,
 ) -> float:
     """The largest load (kg, on the 0.1 kg grid, rounded down) with which the boom still reaches
     REACH_MARGIN_M inside radius_m: the loaded radius grows with the load as the boom deflects,
@@ -260,7 +258,7 @@ def reach_kg(
 
     def over_m(load_kg: float) -> float:  # > 0: radius_m not reached with this load
         cfg = config.with_(load_kg=load_kg)
-        smallest = smallest_radius_m(cfg, boom_length_m, slew_rad, rope_length_m, load_on_ground)
+        smallest = smallest_radius_m(cfg, boom_length_m, slew_rad, rope_length_m)
         return smallest - (radius_m - REACH_MARGIN_M)
 
     if over_m(up_to_kg) <= 0.0:
