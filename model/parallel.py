@@ -12,6 +12,7 @@ may run on, at most 2; 1 runs everything in the calling thread).
 
 from __future__ import annotations
 
+import math
 import os
 import threading
 import time
@@ -85,12 +86,19 @@ class BatchPool:
     A client's call of run_jobs (model/native_job.py) hands its jobs to the pool and waits. A
     waiting client runs the oldest waiting jobs, a set of lanes' worth, as one batch in its own
     thread, when a runner slot is free (one per model thread) and every other live client is
-    waiting or in a batch, or when the oldest has waited BATCH_WAIT_S. The compiled integrator
+    waiting or in a batch, or when the oldest has waited max_wait_s. The compiled integrator
     runs CRANE_LANES jobs side by side, so searches that each run one simulation at a time share
     the lanes, and with two slots one batch runs while the next gathers."""
 
-    def __init__(self, run: Callable[[list[Any]], None], threads: int, lanes: int) -> None:
+    def __init__(
+        self,
+        run: Callable[[list[Any]], None],
+        threads: int,
+        lanes: int,
+        max_wait_s: float = BATCH_WAIT_S,
+    ) -> None:
         self._run = run
+        self._max_wait_s = max_wait_s
         self._slots = max(1, threads)
         self._lanes = lanes
         self._cond = threading.Condition()
@@ -152,14 +160,15 @@ class BatchPool:
         if self._busy >= self._slots or not self._waiting:
             return False
         everyone = len(self._waiting) + self._in_batches >= self._live
-        return everyone or time.perf_counter() - self._waiting[0].since_s >= BATCH_WAIT_S
+        return everyone or time.perf_counter() - self._waiting[0].since_s >= self._max_wait_s
 
     def _run_waiting(self) -> None:
         """With the lock held: run the oldest waiting tickets' jobs, a set of lanes' worth (at
-        least one ticket; the rest is for the next free slot), the lock released meanwhile."""
+        least one ticket, and more while they fit into the lanes its last round leaves idle;
+        the rest is for the next free slot), the lock released meanwhile."""
         take, jobs = 0, 0
         while take < len(self._waiting) and (
-            take == 0 or jobs + len(self._waiting[take].jobs) <= self._lanes
+            take == 0 or self._rounds(jobs + len(self._waiting[take].jobs)) <= self._rounds(jobs)
         ):
             jobs += len(self._waiting[take].jobs)
             take += 1
@@ -180,8 +189,35 @@ class BatchPool:
             self._in_batches -= len(batch)
             self._cond.notify_all()
 
+    def _rounds(self, jobs: int) -> int:
+        """How many times the lanes fill for this many jobs (at least once)."""
+        return max(1, math.ceil(jobs / self._lanes))
+
 
 def current_pool() -> BatchPool | None:
     """The batch pool this thread is a client of, if any."""
     pool: BatchPool | None = getattr(_local, "pool", None)
     return pool
+
+
+def side_by_side(
+    main: Callable[[], T],
+    beside: Callable[[], R],
+    run: Callable[[list[Any]], None],
+    lanes: int,
+) -> tuple[T, R]:
+    """(main(), beside()), computed at the same time: with more than one model thread, beside
+    in a thread of its own; with one, both as the clients of a batch pool (run, lanes: the
+    compiled integrator's), so that the lanes one leaves idle run the other's simulations (a
+    search's first rounds run one or two). Inside a batch pool already (a search among
+    others), one after the other: that pool shares the lanes. The results are the same
+    either way; the first error (main's before beside's) is re-raised."""
+    if current_pool() is not None:
+        return main(), beside()
+    if model_threads() > 1:
+        wait = start_beside(beside)
+        return main(), wait()
+    # on one core a client's Python runs while the other waits anyway: no batch goes alone
+    pool = BatchPool(run, 1, lanes, max_wait_s=math.inf)
+    first, second = pool.map(lambda task: task(), [main, beside])
+    return first, second  # type: ignore[return-value]

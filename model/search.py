@@ -50,8 +50,9 @@ from model.envelope import (
 )
 from model.errors import IntegrationError
 from model.ledger import Ledger, checks_in_batches
+from model.native_job import LANES, run_jobs_now
 from model.operations import Slewing, profiles
-from model.parallel import map_in_threads, start_beside
+from model.parallel import map_in_threads, side_by_side
 from model.probe import allowable_kpa, integration_allowance_n, peak_support_force_n
 from model.static_limits import empty_hook_forces_n, static_limits_of
 from model.types import CaseAnswer, EnvelopeCase, LiftQuery, MaxLoadAnswer
@@ -67,33 +68,45 @@ def max_load(
     None without it)."""
     started = time.perf_counter()
     box = box_of(q)  # geometry errors surface here, or in search_case
-    queries = [case_query(q, c) for c in box]
-    early_nominal = None
+    envelope = partial(_box_minimum_with_mats, q, box, start_kg)
     if with_nominal and q.envelope and len({c.compressibility_mn_per_m3 for c in box}) == 1:
         # one ground: the nominal comparison is known before the envelope and runs beside it
+        # (on one core in the lanes the envelope's first rounds leave idle)
         nominal_q = case_query(q, nominal_case(q, box[0].compressibility_mn_per_m3))
-        early_nominal = start_beside(partial(search_case, nominal_q, start_kg))
-    box, queries, least = _least_over_box(box, queries, start_kg, q if q.envelope else None)
-    best, simulations, screens = least.answer, least.simulations, least.screens
+        (box, least, best, simulations), beside = side_by_side(
+            envelope, partial(search_case, nominal_q, start_kg), run_jobs_now, LANES
+        )
+        simulations += beside.simulations
+        return _with_envelope(best, box[least.case], beside, least.table, simulations, started)
+    box, least, best, simulations = envelope()
     governing = box[least.case]
-    if best.limit == "ground-bearing":
-        best, more = _with_mat_advice(best, q, box, queries, _dynamic_of(governing))
-        simulations += more
     nominal: MaxLoadAnswer | None = best
     if not with_nominal:
         nominal = None
-    elif early_nominal is not None:
-        nominal = early_nominal()
-        simulations += nominal.simulations
     elif governing.parameters:
         nominal_q = case_query(q, nominal_case(q, governing.compressibility_mn_per_m3))
         # start where the governing answer scaled by the static limits points (a hint only)
-        at = screens[least.case]
+        at = least.screens[least.case]
         scale = case_screen_kg(nominal_q) / at if at > 0 else 1.0
         hint = best.max_load_kg * scale if math.isfinite(scale) and best.max_load_kg > 0 else None
         nominal = search_case(nominal_q, start_kg=hint)
         simulations += nominal.simulations
     return _with_envelope(best, governing, nominal, least.table, simulations, started)
+
+
+def _box_minimum_with_mats(
+    q: LiftQuery, box: list[EnvelopeCase], start_kg: float | None
+) -> tuple[list[EnvelopeCase], _BoxMinimum, MaxLoadAnswer, int]:
+    """The least answer over the box (steps 1-3 of the module's docstring; the box with the
+    cases the confirmations added), with the mat advice where the bearing governs, and the
+    simulations run."""
+    queries = [case_query(q, c) for c in box]
+    box, queries, least = _least_over_box(box, queries, start_kg, q if q.envelope else None)
+    best, simulations = least.answer, least.simulations
+    if best.limit == "ground-bearing":
+        best, more = _with_mat_advice(best, q, box, queries, _dynamic_of(box[least.case]))
+        simulations += more
+    return box, least, best, simulations
 
 
 @dataclass(frozen=True)

@@ -9,7 +9,7 @@ import threading
 
 import pytest
 
-from model.parallel import BatchPool, current_pool, model_threads
+from model.parallel import BatchPool, current_pool, model_threads, side_by_side
 
 
 class Recorder:
@@ -83,3 +83,51 @@ def test_a_client_that_fails_does_not_hold_the_others() -> None:
         pool.map(client, [0, 3, 4])
     assert pool.live_clients == 0
     assert pool.map(client, [2, 3]) == [10 * (200 + 201), 10 * (300 + 301 + 302)]
+
+
+def test_a_ticket_joins_a_batch_where_it_fills_the_last_rounds_idle_lanes() -> None:
+    """9 jobs fill four lanes three times with three idle in the last round: a ticket of 2
+    joins them (still three rounds), one of 4 more would not (a fourth round)."""
+    rec = Recorder()
+    pool = BatchPool(rec.run, threads=1, lanes=4, max_wait_s=float("inf"))
+
+    def client(n: int) -> int:
+        jobs = [[100 * n + k] for k in range(n)]
+        pool.submit(jobs)
+        return sum(job[1] for job in jobs)
+
+    pool.map(client, [9, 2])
+    assert sorted(len(b) for b in rec.batches) == [11]
+    rec.batches.clear()
+    pool.map(client, [9, 4])
+    assert sorted(len(b) for b in rec.batches) == [4, 9]
+
+
+def test_side_by_side_on_one_thread_shares_the_lanes(monkeypatch: pytest.MonkeyPatch) -> None:
+    """With one model thread, two searches run as clients of one pool: their rounds go in the
+    same batches, and the results are those of running them one after the other."""
+    monkeypatch.setenv("CRANE_MODEL_THREADS", "1")
+    rec = Recorder()
+
+    def search(rounds: int) -> list[int]:
+        return _search(rounds)
+
+    first, second = side_by_side(lambda: search(3), lambda: search(2), rec.run, lanes=4)
+    assert first == [10 * (300 + k) for k in range(3)]
+    assert second == [10 * (200 + k) for k in range(2)]
+    assert [sorted(job[0] for job in b) for b in rec.batches] == [[200, 300], [201, 301], [302]]
+    assert current_pool() is None
+
+
+def test_side_by_side_with_two_threads_runs_beside_in_a_thread_of_its_own(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    monkeypatch.setenv("CRANE_MODEL_THREADS", "2")
+    seen: list[str] = []
+
+    def name() -> str:
+        seen.append(threading.current_thread().name)
+        return seen[-1]
+
+    main, beside = side_by_side(name, name, Recorder().run, lanes=4)
+    assert main == threading.current_thread().name and beside != main

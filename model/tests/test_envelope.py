@@ -96,11 +96,14 @@ def test_envelope_answer_is_below_nominal_and_names_its_case(ranged) -> None:  #
     assert {c.status for c in a.cases} <= {"searched", "kept down at the answer"}
 
 
+@pytest.mark.parametrize("ground", ["range", "point"])
 def test_the_answer_does_not_depend_on_how_many_threads_run_it(
-    monkeypatch: pytest.MonkeyPatch,
+    monkeypatch: pytest.MonkeyPatch, ground: str
 ) -> None:
-    """model/parallel.py: cases run side by side, yet every number is the one-thread number."""
-    q = _query(GroundRange(30.0, 45.0))
+    """model/parallel.py: cases run side by side, yet every number is the one-thread number.
+    On a point ground the nominal comparison runs beside the envelope: in a thread of its own
+    with two threads, sharing the integrator's lanes with it with one (side_by_side)."""
+    q = _query(GroundRange(30.0, 45.0)) if ground == "range" else _point((30.0, 80.0, 80.0, 80.0))
     monkeypatch.setenv("CRANE_MODEL_THREADS", "2")
     two = max_load(q)
     monkeypatch.setenv("CRANE_MODEL_THREADS", "1")
