@@ -198,3 +198,47 @@ def _changed(route: Route) -> None:
     for key, value in CHANGED.items():
         crane["parameters"][key]["value"] = value
     route.fulfill(json=crane)
+
+
+LABEL_JS = """() => {
+  const svg = document.getElementById('top-view'), label = document.getElementById('boom-label');
+  const box = (e) => { const b = e.getBBox(); return [b.x, b.y, b.x + b.width, b.y + b.height]; };
+  const vb = svg.viewBox.baseVal;
+  const marks = 'circle.sup, .sup-label, #counterweight, #cw-label, #hook, #scale-bar, .edge-word';
+  return {label: box(label), text: label.textContent,
+    view: [vb.x, vb.y, vb.x + vb.width, vb.y + vb.height],
+    marks: [...svg.querySelectorAll(marks)]
+      .map((e) => [e.id || e.getAttribute('class'), ...box(e)])};
+}"""
+
+
+def _overlap(a: list[float], b: list[float]) -> float:
+    """The area two boxes [x0, y0, x1, y1] share, m^2 of the drawing."""
+    return max(0.0, min(a[2], b[2]) - max(a[0], b[0])) * max(0.0, min(a[3], b[3]) - max(a[1], b[1]))
+
+
+@pytest.mark.parametrize("size", ["tablet", "phone"])
+def test_the_boom_label_covers_no_pad_or_label(browser: Browser, server: Server, size: str) -> None:
+    """The boom's label ("boom / hook at r m") as rendered covers no support ring or support
+    label, the counterweight, the hook, the scale bar or FRONT / REAR, and stays inside the
+    drawing, at short and long radii and around the slew (at 2.7 m over the rear it covered
+    S2's ring and label)."""
+    t = make_tab(browser, server, VIEWPORTS[size])
+    try:
+        page = t.open()
+        for radius in ("2.7", "3.4", "4.5", "7", "12"):
+            for slew0 in ("0", "30", "90", "150", "180", "225", "315"):
+                page.fill("#radius", radius)
+                page.fill("#slew0", slew0)
+                page.dispatch_event("#slew0", "input")
+                d = page.evaluate(LABEL_JS)
+                assert radius in d["text"]
+                where = f"radius {radius} m, slew {slew0} deg"
+                covered = [m[0] for m in d["marks"] if _overlap(d["label"], m[1:]) > 1e-4]
+                assert covered == [], f"{where}: the boom label covers {covered}"
+                x0, y0, x1, y1 = d["label"]
+                vx0, vy0, vx1, vy1 = d["view"]
+                assert vx0 <= x0 and x1 <= vx1 and vy0 <= y0 and y1 <= vy1, where
+        assert t.errors == []
+    finally:
+        t.context.close()

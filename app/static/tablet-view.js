@@ -31,12 +31,49 @@ function chassis(sup, matSide) { // what the data gives: axles with their contac
   return s;
 }
 
-function boomLabel(bx, by, r) { // two short lines beside the boom's end, inside the drawing whichever way it points
+function boomLabel(bx, by, r) { // two short lines beside the boom's end (placeBoomLabel moves them off the marks)
   const side = Math.abs(bx) > Math.abs(by), anchor = side ? (bx > 0 ? "end" : "start") : bx < -0.5 ? "end" : "start";
   const x = side ? bx : bx + (anchor === "end" ? -0.45 : 0.45), y = side ? by - 1.3 : by - 0.3;
   const lines = r ? [T("boomWord"), T("boomTo", { r: fmt(r) })] : [T("boomWord")];
   return "<text id='boom-label' x='" + n3(x) + "' y='" + n3(y) + "' font-size='0.5' text-anchor='" + anchor + "' fill='#111' font-weight='700'>" +
     lines.map((l, k) => "<tspan x='" + n3(x) + "'" + (k ? " dy='0.6'" : "") + ">" + esc(l) + "</tspan>").join("") + "</text>";
+}
+
+// Where the boom's label first covers nothing else drawn (a support ring or its label, the
+// counterweight, the hook, the centre, the scale bar, FRONT and REAR) and stays inside the
+// drawing, measured as rendered: beside the boom's end, on its other side, then around the hook
+// at growing distances; else where it covers least. At a short radius the hook lies between
+// the rear pads, where the first place covered S2's ring and label.
+function placeBoomLabel(bx, by) {
+  const svg = $("top-view"), label = $("boom-label");
+  if (!svg || !label || typeof label.getBBox !== "function") return;
+  const marks = [...svg.querySelectorAll("circle.sup, .sup-label, #counterweight, #cw-label, #hook, #centre, #scale-bar, .edge-word")].map((e) => e.getBBox());
+  const vb = svg.viewBox.baseVal, first = [+label.getAttribute("x"), +label.getAttribute("y"), label.getAttribute("text-anchor")];
+  const lines = label.querySelectorAll("tspan").length, up = 0.6 * lines - 0.2; // the first baseline's height under the label's top
+  const around = (deg, d) => { // the label's near edge d from the hook in the direction deg (0 = right, 90 = down)
+    const cx = Math.cos(deg * Math.PI / 180), cy = Math.sin(deg * Math.PI / 180);
+    return [bx + cx * d, by + cy * d + (cy > 0.5 ? up : cy < -0.5 ? -0.6 * (lines - 1) - 0.1 : up / 2 - 0.3 * (lines - 1)),
+      cx > 0.3 ? "start" : cx < -0.3 ? "end" : "middle"];
+  };
+  const tries = [first, [2 * bx - first[0], first[1], first[2] === "end" ? "start" : first[2] === "start" ? "end" : "middle"]];
+  for (const d of [0.5, 1.1, 1.8]) for (const deg of [0, 180, 90, 270, 45, 135, 225, 315]) tries.push(around(deg, d));
+  const cover = (b) => marks.reduce((sum, m) => sum + Math.max(0, Math.min(b.x + b.width, m.x + m.width) - Math.max(b.x, m.x)) *
+    Math.max(0, Math.min(b.y + b.height, m.y + m.height) - Math.max(b.y, m.y)), 0);
+  const outside = (b) => Math.max(0, vb.x - b.x) + Math.max(0, b.x + b.width - vb.x - vb.width) + Math.max(0, vb.y - b.y) + Math.max(0, b.y + b.height - vb.y - vb.height);
+  const put = ([x, y, anchor]) => {
+    label.setAttribute("x", n3(x)); label.setAttribute("y", n3(y)); label.setAttribute("text-anchor", anchor);
+    label.querySelectorAll("tspan").forEach((t) => t.setAttribute("x", n3(x)));
+  };
+  let best = null;
+  for (const at of tries) {
+    put(at);
+    const b = label.getBBox();
+    if (b.width === 0) { put(first); return; } // not rendered (a hidden view): the first place stays
+    const cost = cover(b) + 10 * outside(b);
+    if (cost === 0) return;
+    if (!best || cost < best[0]) best = [cost, at];
+  }
+  put(best[1]);
 }
 
 function scaleBar(H) { // 1, 2 or 5 m, about a fifth of the drawing's width
@@ -58,20 +95,20 @@ function draw() { // front at the top, the slewing centre at 0,0; the drawing fi
   const title = T("viewTitle", { d: fmt(th0, 0) }) + (amt ? T("viewSlewing", { d: fmt(Math.abs(amt), 0), dir: T(amt > 0 ? "dir_slewing_p" : "dir_slewing_n") }) : "") +
     (gov >= 0 ? T("viewGov", { pad: pad(gov, sup) }) : "");
   let s = "<svg id='top-view' viewBox='" + [-H, -H - 0.2, 2 * H, 2 * H + 0.4].map(n3).join(" ") + "' role='img' aria-labelledby='view-t'><title id='view-t'>" + esc(title) + "</title>" +
-    chassis(sup, side > 0 ? side : null) + "<text x='0' y='" + n3(-H + 0.5) + "' text-anchor='middle' font-size='0.6' font-weight='700' fill='#111'>" + esc(T("front")) + "</text>" +
-    "<text x='0' y='" + n3(H + 0.05) + "' text-anchor='middle' font-size='0.6' font-weight='700' fill='#111'>" + esc(T("rear")) + "</text>" + scaleBar(H);
+    chassis(sup, side > 0 ? side : null) + "<text class='edge-word' x='0' y='" + n3(-H + 0.5) + "' text-anchor='middle' font-size='0.6' font-weight='700' fill='#111'>" + esc(T("front")) + "</text>" +
+    "<text class='edge-word' x='0' y='" + n3(H + 0.05) + "' text-anchor='middle' font-size='0.6' font-weight='700' fill='#111'>" + esc(T("rear")) + "</text>" + scaleBar(H);
   if (cur) s += band();
   P.forEach(([x, y], i) => {
     const hot = i === gov, lx = x < 0 ? -H + 0.1 : H - 0.1, ly = y < 0 ? y - 1.2 : y + 1.1;
     const f = cur && (cur.min_support_force_n || [])[i] != null ? T("minForce", { f: kN(cur.min_support_force_n[i]) }) : "";
     s += "<circle class='sup' cx='" + n3(x) + "' cy='" + n3(y) + "' r='" + RING_M + "' fill='none' stroke='" + (hot ? "#b00020" : "#111") + "' stroke-width='" + (hot ? 0.2 : 0.08) +
-      "'/><text x='" + n3(lx) + "' y='" + n3(ly) + "' font-size='0.5' text-anchor='" + (x < 0 ? "start" : "end") + "' fill='" + (hot ? "#b00020" : "#111") +
+      "'/><text class='sup-label' x='" + n3(lx) + "' y='" + n3(ly) + "' font-size='0.5' text-anchor='" + (x < 0 ? "start" : "end") + "' fill='" + (hot ? "#b00020" : "#111") +
       "' font-weight='" + (hot ? 800 : 600) + "'><tspan x='" + n3(lx) + "'>S" + i + " " + esc(posName(i)) + "</tspan>" +
       (f ? "<tspan x='" + n3(lx) + "' dy='0.6'>" + esc(f) + "</tspan>" : "") + (f && hot ? "<tspan x='" + n3(lx) + "' dy='0.6'>" + esc(T("governs")) + "</tspan>" : "") + "</text>";
   });
   const [kx, ky] = dir(th0 + 180, back), [fx, fy] = dir(th0 + 180, p.boom_foot_behind_axis_m);
   const [wx, wy] = dir(th0 + 180, back + 0.75);
-  s += "<circle id='counterweight' cx='" + n3(kx) + "' cy='" + n3(ky) + "' r='0.3' fill='#555' stroke='#111' stroke-width='0.06'/><text x='" + n3(wx) + "' y='" + n3(wy + 0.15) +
+  s += "<circle id='counterweight' cx='" + n3(kx) + "' cy='" + n3(ky) + "' r='0.3' fill='#555' stroke='#111' stroke-width='0.06'/><text id='cw-label' x='" + n3(wx) + "' y='" + n3(wy + 0.15) +
     "' font-size='0.42' text-anchor='middle' fill='#111'>" + esc(T("cwWord")) + "</text>";
   const R = Math.min(3.6, H - 2), n = Math.max(2, Math.ceil(Math.abs(amt) / 5)), pts = [];
   for (let k = 0; k <= n; k++) pts.push(dir(th0 + amt * k / n, R).map(n3).join(","));
@@ -88,6 +125,7 @@ function draw() { // front at the top, the slewing centre at 0,0; the drawing fi
     "<path id='centre' d='M-0.35 0H0.35M0 -0.35V0.35' stroke='#111' stroke-width='0.1'/><circle r='0.15' fill='none' stroke='#111' stroke-width='0.06'/>" +
     boomLabel(bx, by, r) + "</svg>";
   $("view").innerHTML = "<p class='lbl'>" + esc(T("topView")) + "</p>" + s + "<p class='muted' id='view-note'>" + esc(T("viewData")) + "</p>" + (cur && cur.max_load_kg > 0 ? aroundText() : "");
+  placeBoomLabel(bx, by);
 }
 
 async function loadCrane() { // the first crane of the catalogue and its parameter set
