@@ -202,6 +202,14 @@ CONFIRM_BEFORE_COVER_CASES = 44
 
 MASS_TWIN = " (confirmed worse in the motion)"  # the label's ending of such a case
 
+# Values whose band is also sampled at its quarter points in the confirmation (_worse_values).
+# The slewing drive's band spans a factor of 4 in stiffness (2 in the slewing mode's frequency),
+# and the margin dips where a stop's transient meets that mode: random searches found dips
+# between the end 1.5e7 and the middle 3.75e7 N m/rad that the ends, the middle and the closer
+# look missed: 2.53e7 (-6.9 N, within the half allowance) and 2.23e7 (a pad 38.3 N over its
+# bearing at the answer: 8.1 kg, 1.2 %, too high; seed 212, query 212).
+QUARTER_POINTS = (SLEWING_DRIVE,)
+
 
 def _with_mass_ends_confirmed(
     q: LiftQuery,
@@ -405,7 +413,8 @@ def _worse_values(
     q: LiftQuery, case: EnvelopeCase, load_kg: float, names: list[str], ledger: Ledger
 ) -> tuple[list[dict[str, float]], int]:
     """Like _worse_ends, for values whose effect through the motion need not be monotone in the
-    value: each also at the middle of its band (one batch with the ends). A mass shifts the
+    value: each also at the middle of its band, QUARTER_POINTS also at its quarters (one batch
+    with the ends). A mass shifts the
     frequencies, and what is left swinging after a motion is not monotone in a frequency: a
     slew with a luff kept S1 down in the hold with the boom's mass at either end of its band
     (margins +284 and +23 N at the answer) but not at 3200-3320 kg (-38 N at 3240). A value
@@ -418,25 +427,22 @@ def _worse_values(
     now = {n: case.parameters[n] for n in names}
     other = {n: bands[n][1] if v == bands[n][0] else bands[n][0] for n, v in now.items()}
     middle = {n: 0.5 * (bands[n][0] + bands[n][1]) for n in names}
-    trial_cases = [case] + [
-        replace(case, parameters={**case.parameters, n: v})
-        for values in (other, middle)
-        for n, v in values.items()
+    quarters = [
+        (n, bands[n][0] + f * (bands[n][1] - bands[n][0]))
+        for n in names
+        if n in QUARTER_POINTS
+        for f in (0.25, 0.75)
     ]
+    asked = [*other.items(), *middle.items(), *quarters]
+    trial_cases = [case] + [replace(case, parameters={**case.parameters, n: v}) for n, v in asked]
     (base, *trials), run = ledger.checks([(c, case_query(q, c)) for c in trial_cases], load_kg)
     if not (base.permitted and base.margin_n is not None and base.result is not None):
         return [{n: v} for n, v in other.items()], run  # not kept at its own answer (cannot happen)
     kept = base.margin_n - 0.5 * integration_allowance_n(base.result)
-    points = {
-        n: sorted(
-            [
-                (now[n], base.margin_n),
-                (middle[n], _margin(trials[len(names) + k])),
-                (other[n], _margin(trials[k])),
-            ]
-        )
-        for k, n in enumerate(names)
-    }
+    margins: dict[str, dict[float, float]] = {n: {now[n]: base.margin_n} for n in names}
+    for (n, v), trial in zip(asked, trials, strict=True):
+        margins[n].setdefault(v, _margin(trial))
+    points = {n: sorted(m.items()) for n, m in margins.items()}
     worse = [n for n in names if _least(points[n])[1] < kept]
     closer, more = _closer(q, case, load_kg, {n: points[n] for n in worse}, ledger)
     changes: list[dict[str, float]] = []

@@ -133,6 +133,44 @@ def test_the_answer_holds_with_the_slewing_drive_inside_its_band() -> None:
     assert check.permitted, check.reason
 
 
+# A random search (seed 212, query 212): a slew over a ground range, governed by a pad's bearing
+SLEW_ON_A_RANGE = LiftQuery(
+    config=Configuration(compressibility_mn_per_m3=(123.9, 183.9, 99.0, 177.1)),
+    radius_m=6.48,
+    boom_length_m=8.65,
+    operations=(
+        Slewing(
+            angle_deg=-51.89798404638522,
+            speed_rad_per_s=0.11233958285350581,
+            ramp_s=0.7006630346423351,
+        ),
+    ),
+    ground_ranges=(
+        GroundRange(92.10213971471842, 166.67593225900694),
+        GroundRange(136.70366015768133, 247.3906694304389),
+        GroundRange(73.59250873088881, 133.1793163328627),
+        GroundRange(131.64882117414552, 238.24299921767658),
+    ),
+    slew_start_deg=83.5,
+)
+
+
+@pytest.mark.slow
+def test_the_answer_holds_with_the_slewing_drive_between_its_end_and_middle() -> None:
+    """The old answer (659.3 kg, its governing case with the slewing drive at 6e7 N m/rad) left
+    S2's pad 38.3 N over its bearing with the drive at 2.23e7, between the end 1.5e7 and the
+    middle 3.75e7 that the confirmation sampled (that case's own answer: 651.2 kg). The
+    slewing drive's band is now also sampled at its quarter points (QUARTER_POINTS)."""
+    a = max_load(SLEW_ON_A_RANGE, with_nominal=False)
+    case = a.governing_case
+    assert a.limit == "ground-bearing" and case is not None
+    inside = replace(
+        case, parameters={**case.parameters, "slewing_drive_stiffness_n_m_per_rad": 22339072.0}
+    )
+    check = probe(case_query(SLEW_ON_A_RANGE, inside), a.max_load_kg)
+    assert check.permitted, check.reason
+
+
 def test_the_least_of_a_parabola_through_three_margins() -> None:
     """y = 2 (x - 3)^2 - 5 through x = 1, 2, 4 (any order): its least, (3, -5)."""
     x, y = _parabola_minimum([(4.0, -3.0), (1.0, 3.0), (2.0, -3.0)])  # type: ignore[misc]
