@@ -414,15 +414,14 @@ def _worse_values(
 ) -> tuple[list[dict[str, float]], int]:
     """Like _worse_ends, for values whose effect through the motion need not be monotone in the
     value: each also at the middle of its band, QUARTER_POINTS also at its quarters (one batch
-    with the ends). A mass shifts the
-    frequencies, and what is left swinging after a motion is not monotone in a frequency: a
-    slew with a luff kept S1 down in the hold with the boom's mass at either end of its band
-    (margins +284 and +23 N at the answer) but not at 3200-3320 kg (-38 N at 3240). A value
-    whose worst of its three margins lowers the margin by more than half the integration
-    allowance is looked at closer (_closer): halfway between its worst point and each
-    neighbour, one more batch. Returns the changes to try as cases, each value alone (its
-    worst simulated value and, where lower, the least of the parabola there: a prediction,
-    the case it gives is then simulated), and the simulations run."""
+    with the ends). A mass shifts the frequencies, and what is left swinging after a motion is
+    not monotone in a frequency: a slew with a luff kept S1 down in the hold with the boom's
+    mass at either end of its band (margins +284 and +23 N at the answer) but not at
+    3200-3320 kg (-38 N at 3240). A value whose worst of its margins lowers the margin by more
+    than half the integration allowance is looked at closer (_closer): halfway between its
+    worst point and each neighbour, one more batch. Returns the changes to try as cases, each
+    value alone (its worst simulated value and, where lower, the least of the parabola there:
+    a prediction, the case it gives is then simulated), and the simulations run."""
     bands = q.config.crane.bands
     now = {n: case.parameters[n] for n in names}
     other = {n: bands[n][1] if v == bands[n][0] else bands[n][0] for n, v in now.items()}
