@@ -123,14 +123,7 @@ def test_the_answer_holds_with_the_slewing_drive_inside_its_band() -> None:
     lifted S2 in the hold by 121 N with the drive at 4.85e7: a stiffness moves frequencies too.
     Each worse value is now a case alone as well as with the others (together, the boom's mass
     and the drive's middle were less bad than the mass alone)."""
-    a = max_load(LONG_SLEW, with_nominal=False)
-    case = a.governing_case
-    assert a.limit == "lift-off" and case is not None
-    inside = replace(
-        case, parameters={**case.parameters, "slewing_drive_stiffness_n_m_per_rad": 48522815.55}
-    )
-    check = probe(case_query(LONG_SLEW, inside), a.max_load_kg)
-    assert check.permitted, check.reason
+    _holds_with_the_slewing_drive_at(LONG_SLEW, "lift-off", 48522815.55)
 
 
 # A random search (seed 212, query 212): a slew over a ground range, governed by a pad's bearing
@@ -161,13 +154,19 @@ def test_the_answer_holds_with_the_slewing_drive_between_its_end_and_middle() ->
     S2's pad 38.3 N over its bearing with the drive at 2.23e7, between the end 1.5e7 and the
     middle 3.75e7 that the confirmation sampled (that case's own answer: 651.2 kg). The
     slewing drive's band is now also sampled at its quarter points (QUARTER_POINTS)."""
-    a = max_load(SLEW_ON_A_RANGE, with_nominal=False)
+    _holds_with_the_slewing_drive_at(SLEW_ON_A_RANGE, "ground-bearing", 22339072.0)
+
+
+def _holds_with_the_slewing_drive_at(q: LiftQuery, limit: str, stiffness: float) -> None:
+    """The answer (limited by limit) is permitted at its governing case with the slewing
+    drive's stiffness (N m/rad) moved to a value inside its band."""
+    a = max_load(q, with_nominal=False)
     case = a.governing_case
-    assert a.limit == "ground-bearing" and case is not None
+    assert a.limit == limit and case is not None
     inside = replace(
-        case, parameters={**case.parameters, "slewing_drive_stiffness_n_m_per_rad": 22339072.0}
+        case, parameters={**case.parameters, "slewing_drive_stiffness_n_m_per_rad": stiffness}
     )
-    check = probe(case_query(SLEW_ON_A_RANGE, inside), a.max_load_kg)
+    check = probe(case_query(q, inside), a.max_load_kg)
     assert check.permitted, check.reason
 
 
