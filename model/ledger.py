@@ -50,30 +50,43 @@ class Ledger:
         return [p for (k, _), p in self.by.items() if k == key]
 
     def checks(
-        self, items: Sequence[tuple[EnvelopeCase, LiftQuery]], load_kg: float
+        self,
+        items: Sequence[tuple[EnvelopeCase, LiftQuery]],
+        load_kg: float,
+        full: bool = False,
     ) -> tuple[list[Probe], int]:
         """Each (case, its query)'s check at load_kg: one run before stands, the others are
-        simulated (checks_in_batches). Returns them in order and how many were simulated."""
+        simulated (checks_in_batches). Returns them in order and how many were simulated.
+
+        full: every margin is its whole run's, to be ranked (the confirmations, model/
+        search.py): the simulations do not stop at a lift-off, and a check run before that
+        stopped at one is run again to the end. A stopped run's margin is only an upper bound
+        of the whole run's (model/probe.py); the verdict is the same either way."""
         todo: dict[tuple[CaseKey, float], LiftQuery] = {}
         for case, query in items:
             key = (case_key(case), load_kg)
-            if key not in self.by:
+            if key not in self.by or (full and stopped_at_liftoff(self.by[key])):
                 todo.setdefault(key, query)
-        run = checks_in_batches([(query, load_kg) for query in todo.values()])
+        run = checks_in_batches([(query, load_kg) for query in todo.values()], stop=not full)
         self.by.update(zip(todo, run, strict=True))
         return [self.by[(case_key(case), load_kg)] for case, _ in items], len(todo)
 
 
-def checks_in_batches(items: list[tuple[LiftQuery, float]]) -> list[Probe]:
-    """Each (query, load) simulated (stopping at a lift-off): one batch of the compiled
+def stopped_at_liftoff(p: Probe) -> bool:
+    """Whether the check's simulation ended at a lift-off (its margin the least force before)."""
+    return p.result is not None and p.result.ended == "lift-off"
+
+
+def checks_in_batches(items: list[tuple[LiftQuery, float]], stop: bool = True) -> list[Probe]:
+    """Each (query, load) simulated (stop: ending at a lift-off): one batch of the compiled
     integrator per thread (model/native_job.py), the same probes as one by one."""
     if not items:
         return []
     threads = min(model_threads(), len(items))
     share = -(-len(items) // threads)
     parts = [items[i : i + share] for i in range(0, len(items), share)]
-    done = map_in_threads(lambda part: probe_many(part, stop_at_liftoff=True), parts)
+    done = map_in_threads(lambda part: probe_many(part, stop_at_liftoff=stop), parts)
     return [p for part in done for p in part]
 
 
-__all__ = ["CaseKey", "Ledger", "case_key", "checks_in_batches"]
+__all__ = ["CaseKey", "Ledger", "case_key", "checks_in_batches", "stopped_at_liftoff"]

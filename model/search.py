@@ -421,7 +421,15 @@ def _worse_values(
     than half the integration allowance is looked at closer (_closer): halfway between its
     worst point and each neighbour, one more batch. Returns the changes to try as cases, each
     value alone (its worst simulated value and, where lower, the least of the parabola there:
-    a prediction, the case it gives is then simulated), and the simulations run."""
+    a prediction, the case it gives is then simulated), and the simulations run.
+
+    The margins compared are whole runs' (ledger.checks full): a check stopped at a lift-off
+    keeps only the least force before the stop, a few newtons below the reserve whatever the
+    value, so where several values lift at the load their order was arbitrary (seed 211,
+    query 684: the slewing drive at 2.625e7, 3.75e7 and 4.875e7 N m/rad all lifted at 2762.3
+    kg, 4.875e7 was taken as the worst, and the answer 2755.3 kg still lifted S1 by 9.3 N at
+    2.8e7, the bottom of a dip 1.1e7 N m/rad wide), and where the case's own margin keeps less
+    than half the allowance, a stopped trial could pass as no worse."""
     bands = q.config.crane.bands
     now = {n: case.parameters[n] for n in names}
     other = {n: bands[n][1] if v == bands[n][0] else bands[n][0] for n, v in now.items()}
@@ -434,7 +442,8 @@ def _worse_values(
     ]
     asked = [*other.items(), *middle.items(), *quarters]
     trial_cases = [case] + [replace(case, parameters={**case.parameters, n: v}) for n, v in asked]
-    (base, *trials), run = ledger.checks([(c, case_query(q, c)) for c in trial_cases], load_kg)
+    items = [(c, case_query(q, c)) for c in trial_cases]
+    (base, *trials), run = ledger.checks(items, load_kg, full=True)
     if not (base.permitted and base.margin_n is not None and base.result is not None):
         return [{n: v} for n, v in other.items()], run  # not kept at its own answer (cannot happen)
     kept = base.margin_n - 0.5 * integration_allowance_n(base.result)
@@ -484,7 +493,7 @@ def _closer(
         k = min(range(len(pts)), key=lambda i: pts[i][1])
         asked += [(n, 0.5 * (pts[k][0] + pts[j][0])) for j in (k - 1, k + 1) if 0 <= j < len(pts)]
     cases = [replace(case, parameters={**case.parameters, n: v}) for n, v in asked]
-    checks, run = ledger.checks([(c, case_query(q, c)) for c in cases], load_kg)
+    checks, run = ledger.checks([(c, case_query(q, c)) for c in cases], load_kg, full=True)
     out = {n: list(pts) for n, pts in points.items()}
     for (n, v), check in zip(asked, checks, strict=True):
         out[n].append((v, _margin(check)))

@@ -4,9 +4,10 @@ from model.layout import INPUTS_SHA256
 
 # The same as pyproject.toml's version (tested). Raised whenever a change can move a number the
 # service gives (integrator, model, search, limits), so an advice record names the code that
-# computed it. 0.4.4: the slewing drive's band is also sampled at its quarter points in the
-# confirmation at the governing case (a dip there had left a pad 38 N over its bearing); 0.4.3:
-# the boom's reach caps the answer near the smallest radius (limit "reach", was
+# computed it. 0.4.5: the confirmations compare whole runs' margins (a check stopped at a lift-off
+# had ranked several lifting values arbitrarily); 0.4.4: the slewing drive's band is also sampled at
+# its quarter points in the confirmation at the governing case (a dip there had left a pad 38 N over
+# its bearing); 0.4.3: the boom's reach caps the answer near the smallest radius (limit "reach", was
 # refused); boxes of 44 cases or more confirm the masses before the cover; and (session 14, which
 # left the number unraised) the hold bound's soft pooling edge and the closer look at a value found
 # worse; 0.4.2: the masses', centres of gravity's and drives' stiffness values are confirmed by
@@ -24,7 +25,7 @@ from model.layout import INPUTS_SHA256
 # is the minimum over it (was: the class's one estimate); 0.2.1: an engine drive law with no travel
 # is answered (a standing drive), no longer refused; 0.2.0: the RK4 integrator (docs/model.md 7);
 # 0.1.0: everything before.
-CODE_VERSION = "0.4.4"
+CODE_VERSION = "0.4.5"
 
 
 def versions(crane_id: str, parameter_set_version: str, variant: str) -> dict[str, str]:

@@ -20,6 +20,7 @@ import model.bracket as bracket
 import model.ledger as ledger
 import model.search as search
 from benchmarks.bench_search import README
+from model.envelope import case_query
 from model.probe import Probe, probe_many
 from model.types import LiftQuery
 
@@ -84,3 +85,23 @@ def test_confirming_the_masses_before_the_cover_saves_the_cover_at_the_higher_an
     # the cover at the higher answer is what is saved (56 -> 48 simulations: of its 9 checks,
     # one is the confirmation's trial of the slewing drive's other end, run either way)
     assert first.simulations < after.simulations
+
+
+def test_a_check_stopped_at_a_lift_off_is_run_to_the_end_where_margins_are_ranked() -> None:
+    """A check that stopped at a lift-off keeps the least force before the stop, an upper
+    bound of the whole run's; where the confirmations rank margins (ledger.checks full), it is
+    run again to the end: the same verdict, a margin at most the stopped one, one simulation;
+    asked again, it stands."""
+    book = ledger.Ledger()
+    case = search.box_of(README)[0]
+    q = case_query(README, case)
+    (stopped,), run = book.checks([(case, q)], 6000.0)
+    assert run == 1 and not stopped.permitted and ledger.stopped_at_liftoff(stopped)
+    (whole,), run = book.checks([(case, q)], 6000.0, full=True)
+    assert run == 1 and not whole.permitted and not ledger.stopped_at_liftoff(whole)
+    assert whole.margin_n is not None and stopped.margin_n is not None
+    assert whole.margin_n <= stopped.margin_n
+    assert whole.result is not None and stopped.result is not None
+    assert whole.result.t_final_s > stopped.result.t_final_s
+    (again,), run = book.checks([(case, q)], 6000.0, full=True)
+    assert run == 0 and again is whole

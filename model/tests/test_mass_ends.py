@@ -157,6 +157,35 @@ def test_the_answer_holds_with_the_slewing_drive_between_its_end_and_middle() ->
     _holds_with_the_slewing_drive_at(SLEW_ON_A_RANGE, "ground-bearing", 22339072.0)
 
 
+# A random search (seed 211, query 684): a fast slew on mixed ground and mats
+FAST_SLEW_ON_MATS = LiftQuery(
+    config=Configuration(
+        compressibility_mn_per_m3=(108.4, 97.7, 172.6, 77.0),
+        mat_area_m2=(1.46, 1.43, 1.35, 1.27),
+    ),
+    radius_m=7.04,
+    boom_length_m=16.85,
+    operations=(
+        Slewing(
+            angle_deg=-108.64147843959982,
+            speed_rad_per_s=0.1795373731852877,
+            ramp_s=0.7265700992066814,
+        ),
+    ),
+    slew_start_deg=-153.7,
+)
+
+
+@pytest.mark.slow
+def test_the_answer_holds_where_several_values_of_a_band_lift_in_the_confirmation() -> None:
+    """At the first governing case's answer (2762.3 kg) the slewing drive's band lifted S1 at
+    2.625e7, 3.75e7 and 4.875e7 N m/rad; the confirmation compared the margins of checks that
+    stopped at the lift-off (a few newtons below the reserve whatever the value), took 4.875e7
+    as the worst, and the answer 2755.3 kg lifted S1 by 9.3 N at 2.8e7, the bottom of the dip.
+    Compared by their whole runs, the dip is found (2.625e7 and the parabola's 2.81e7)."""
+    _holds_with_the_slewing_drive_at(FAST_SLEW_ON_MATS, "lift-off", 2.8e7)
+
+
 def _holds_with_the_slewing_drive_at(q: LiftQuery, limit: str, stiffness: float) -> None:
     """The answer (limited by limit) is permitted at its governing case with the slewing
     drive's stiffness (N m/rad) moved to a value inside its band."""
