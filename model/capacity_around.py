@@ -33,13 +33,14 @@ from dataclasses import replace
 import numpy as np
 
 from model.capacity_types import AngleLoad, CapacityAround, MotionSample
+from model.confirm import MASS_TWIN
 from model.envelope import DYNAMIC_ONLY
 from model.errors import InputRangeError
 from model.motion_band import ESTIMATE, REPLACED, checked_band, estimated_band
 from model.native_job import LANES, run_jobs_now
 from model.operations import Slewing
 from model.parallel import BatchPool, model_threads
-from model.search import MASS_TWIN, box_of, kept_at_every_case, max_load
+from model.search import box_of, kept_at_every_case, max_load
 from model.static_hold import STATIC_STEP_DEG, norm_deg, static_along_path, static_hold
 from model.static_limits import capacity_kg
 from model.types import EnvelopeCase, LiftQuery, MaxLoadAnswer
@@ -115,7 +116,7 @@ def _neighbours_ends(motion: list[MotionSample], angle: float) -> list[dict[str,
 
 
 def _neighbours_twins(motion: list[MotionSample], angle: float) -> list[EnvelopeCase]:
-    """The cases with masses' ends confirmed worse (model.search.MASS_TWIN) of the two
+    """The cases with masses' ends confirmed worse (model.confirm.MASS_TWIN) of the two
     samples nearest this angle: an estimate there is checked with them too (the same parameter
     set and ground at the estimate's start angle)."""
     twins = [m.mass_twin for m in _nearest_two(motion, angle) if m.mass_twin is not None]

@@ -41,7 +41,7 @@ class MotionSample:
     # its search found worse, which the estimates beside it are checked with
     dynamic_ends: tuple[tuple[str, float], ...] = ()
     # where a mass's or centre of gravity's end was confirmed worse by simulation
-    # (model.search.MASS_TWIN) and that case governs: the estimates beside it are checked
+    # (model.confirm.MASS_TWIN) and that case governs: the estimates beside it are checked
     # with it too
     mass_twin: EnvelopeCase | None = None
 

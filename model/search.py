@@ -24,8 +24,8 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, replace
+from collections.abc import Sequence
+from dataclasses import replace
 from functools import partial
 
 import numpy as np
@@ -37,23 +37,20 @@ from model.bracket import (
     search_case_checked,
     static_cap_or_empty_kg,
 )
-from model.emergency import stop_candidates_s
-from model.envelope import (
-    DYNAMIC_ONLY,
-    GRID,
-    OUTRIGGER,
-    SLEWING_DRIVE,
-    case_query,
-    cases,
-    nominal_case,
-    worst_stop_asked,
+from model.confirm import (
+    dynamic_of,
+    with_mass_ends_confirmed,
+    with_new_case_ends_confirmed,
+    worse_ends,
 )
-from model.errors import IntegrationError
+from model.cover import BoxMinimum, cover_box, covered_again
+from model.emergency import stop_candidates_s
+from model.envelope import case_query, cases, nominal_case, worst_stop_asked
 from model.ledger import Ledger, checks_in_batches
 from model.native_job import LANES, run_jobs_now
 from model.operations import Slewing, profiles
 from model.parallel import map_in_threads, side_by_side
-from model.probe import allowable_kpa, integration_allowance_n, peak_support_force_n
+from model.probe import allowable_kpa, peak_support_force_n
 from model.static_limits import empty_hook_forces_n, static_limits_of
 from model.types import CaseAnswer, EnvelopeCase, LiftQuery, MaxLoadAnswer
 
@@ -96,7 +93,7 @@ def max_load(
 
 def _box_minimum_with_mats(
     q: LiftQuery, box: list[EnvelopeCase], start_kg: float | None
-) -> tuple[list[EnvelopeCase], _BoxMinimum, MaxLoadAnswer, int]:
+) -> tuple[list[EnvelopeCase], BoxMinimum, MaxLoadAnswer, int]:
     """The least answer over the box (steps 1-3 of the module's docstring; the box with the
     cases the confirmations added), with the mat advice where the bearing governs, and the
     simulations run."""
@@ -104,23 +101,9 @@ def _box_minimum_with_mats(
     box, queries, least = _least_over_box(box, queries, start_kg, q if q.envelope else None)
     best, simulations = least.answer, least.simulations
     if best.limit == "ground-bearing":
-        best, more = _with_mat_advice(best, q, box, queries, _dynamic_of(box[least.case]))
+        best, more = _with_mat_advice(best, q, box, queries, dynamic_of(box[least.case]))
         simulations += more
     return box, least, best, simulations
-
-
-@dataclass(frozen=True)
-class _BoxMinimum:
-    """The least answer over a box and how it was found (model.search._least_over_box)."""
-
-    answer: MaxLoadAnswer
-    case: int  # the governing case's index in the box
-    simulations: int
-    table: list[CaseAnswer]
-    screens: list[float]  # each case's static screen, kg
-    # case index -> its check at the answer that kept every limit (the governing case's too,
-    # where its search's lower end is the answer)
-    kept: dict[int, Probe]
 
 
 def _least_over_box(
@@ -128,9 +111,9 @@ def _least_over_box(
     queries: list[LiftQuery],
     start_kg: float | None,
     q: LiftQuery | None = None,
-) -> tuple[list[EnvelopeCase], list[LiftQuery], _BoxMinimum]:
+) -> tuple[list[EnvelopeCase], list[LiftQuery], BoxMinimum]:
     """Steps 1-3 of the module's docstring (_least_with_dynamic_ends) and, for an envelope, the
-    masses' ends confirmed at the governing case (_with_mass_ends_confirmed), with one ledger
+    masses' ends confirmed at the governing case (with_mass_ends_confirmed), with one ledger
     of checks (model/ledger.py: none run twice). Returns the box, its queries, the least."""
     ledger = Ledger()
     first = q is not None and len(box) >= CONFIRM_BEFORE_COVER_CASES
@@ -140,54 +123,8 @@ def _least_over_box(
     if q is None or least.answer.max_load_kg <= 0.0:
         return box, queries, least
     if not confirmed:
-        box, queries, least = _with_mass_ends_confirmed(q, box, queries, least, ledger)
-    return _with_new_case_ends_confirmed(q, box, queries, least, ledger)
-
-
-MAX_NEW_CASE_ROUNDS = 4
-
-
-def _with_new_case_ends_confirmed(
-    q: LiftQuery,
-    box: list[EnvelopeCase],
-    queries: list[LiftQuery],
-    least: _BoxMinimum,
-    ledger: Ledger,
-) -> tuple[list[EnvelopeCase], list[LiftQuery], _BoxMinimum]:
-    """Where a case a confirmation added (MASS_TWIN) governs, the values with no static effect
-    (damping, the slewing drive) are confirmed at it too, at the answer (_worse_ends, one
-    batch): its changed values move the frequencies, and with them which end is worse. A worse
-    end adds that case with it (a new case again), and the box is covered again from the
-    answer; where that case lowers the answer, its own ends are confirmed in turn (at most
-    MAX_NEW_CASE_ROUNDS rounds, else an error: never an answer). A random search (seed 181,
-    query 464: a slew with a luff over a ground range) found the case with the outriggers'
-    stiff end governing at 6973.4 kg with the drive damping at 0.1 (the first case's worse
-    end), while at 0.2 S1 lifts in the hold by 199 N: the first case, with the soft
-    outriggers, had found 0.2 no worse."""
-    for _ in range(MAX_NEW_CASE_ROUNDS):
-        case = box[least.case]
-        if least.answer.max_load_kg <= 0.0 or not case.label.endswith(MASS_TWIN):
-            return box, queries, least
-        answer_kg = least.answer.max_load_kg
-        worse, tried = _worse_ends(q, case, answer_kg, list(_dynamic_of(case)), ledger)
-        if not worse:
-            return box, queries, replace(least, simulations=least.simulations + tried)
-        stem = case.label.removesuffix(MASS_TWIN)
-        changed = ", ".join(f"{n} {v:.4g}" for n, v in worse.items())
-        new = replace(
-            case,
-            label=f"{stem}, {changed}{MASS_TWIN}",
-            parameters={**case.parameters, **worse},
-        )
-        new_query = case_query(q, new)
-        box, queries = [*box, new], [*queries, new_query]
-        screens = [*least.screens, case_screen_kg(new_query)]
-        box, queries, least = _covered_again(box, queries, screens, least, ledger, tried)
-        if least.case != len(box) - 1:  # the new case kept the answer: its ends hold there
-            return box, queries, least
-    raise IntegrationError(
-        -2, "the envelope's confirmations did not settle on a governing case: no answer", 0.0
-    )
+        box, queries, least = with_mass_ends_confirmed(q, box, queries, least, ledger)
+    return with_new_case_ends_confirmed(q, box, queries, least, ledger)
 
 
 # Boxes of at least this many cases confirm the masses at the first searched case before the
@@ -200,107 +137,6 @@ def _with_new_case_ends_confirmed(
 CONFIRM_BEFORE_COVER_CASES = 44
 
 
-MASS_TWIN = " (confirmed worse in the motion)"  # the label's ending of such a case
-
-# Values whose band is also sampled at its quarter points in the confirmation (_worse_values).
-# The slewing drive's band spans a factor of 4 in stiffness (2 in the slewing mode's frequency),
-# and the margin dips where a stop's transient meets that mode: random searches found dips
-# between the end 1.5e7 and the middle 3.75e7 N m/rad that the ends, the middle and the closer
-# look missed: 2.53e7 (-6.9 N, within the half allowance) and 2.23e7 (a pad 38.3 N over its
-# bearing at the answer: 8.1 kg, 1.2 %, too high; seed 212, query 212).
-QUARTER_POINTS = (SLEWING_DRIVE,)
-
-
-def _with_mass_ends_confirmed(
-    q: LiftQuery,
-    box: list[EnvelopeCase],
-    queries: list[LiftQuery],
-    least: _BoxMinimum,
-    ledger: Ledger,
-    covered: bool = True,
-) -> tuple[list[EnvelopeCase], list[LiftQuery], _BoxMinimum]:
-    """The ends of the masses and centres of gravity were chosen by a static sign, for the
-    support that lifts first or the pad with the least room, at its static worst pose
-    (model.envelope), but the governing support and moment come with the motion. Two random
-    searches found the sign wrong: a fast slew answered 5684.8 kg, governed by S0 in the hold
-    while the statics chose the ends for S2 (the carrier's centre of gravity and the boom's
-    mass moved to their nominal values lowered S0's margin by 1.06 kN); a slew with a luff,
-    bearing-governed, where the counterweight's other end overloaded S3 by 74 N. At the
-    governing case each is tried alone at the answer (one batch, _worse_values); where one
-    lowers the margin by more than half the integration allowance, that case with the worse
-    value (its twin) joins the box, and the box is covered again from the answer: a twin tried
-    alone stands on its trial, any other is simulated at the answer and, where a support
-    lifts, searched (the box's checks stand while the answer does).
-
-    covered: whether least's box was covered at its answer already; if not (the confirmation
-    before the cover: CONFIRM_BEFORE_COVER_CASES), it is covered here with or without twins."""
-    case = box[least.case]
-    bands = q.config.crane.bands
-    # with them the stiffnesses that move frequencies without a static sign to choose by: the
-    # slewing drive's and the outriggers' (their ends are already cases or confirmed; their
-    # middles are not); the damping values are confirmed at their ends (above), k_tor has its
-    # nominal value as a case and the twist is a preload
-    names = [
-        n
-        for n in case.parameters
-        if n in bands and (n not in (*DYNAMIC_ONLY, *GRID) or n in (SLEWING_DRIVE, OUTRIGGER))
-    ]
-    alone, tried = _worse_values(q, case, least.answer.max_load_kg, names, ledger)
-    if not alone and covered:
-        return box, queries, replace(least, simulations=least.simulations + tried)
-    if not alone:
-        return _covered_again(box, queries, least.screens, least, ledger, tried)
-    # each worse value alone and, where there are several, all of them together (each at its
-    # first value: its worst simulated one): a frequency moved by one value shifts where
-    # another's dip lies, so together is not always worse
-    together: dict[str, float] = {}
-    for change in alone:
-        for n, v in change.items():
-            together.setdefault(n, v)
-    changes = alone + ([together] if len(together) > 1 else [])
-    twins = [
-        replace(
-            case,
-            label=case.label
-            + ", "
-            + ", ".join(f"{n} {v:.4g}" for n, v in change.items())
-            + MASS_TWIN,
-            parameters={**case.parameters, **change},
-        )
-        for change in changes
-    ]
-    both, both_queries = [*box, *twins], [*queries, *(case_query(q, t) for t in twins)]
-    screens = [*least.screens, *(case_screen_kg(cq) for cq in both_queries[len(box) :])]
-    return _covered_again(both, both_queries, screens, least, ledger, tried)
-
-
-def _covered_again(
-    both: list[EnvelopeCase],
-    queries: list[LiftQuery],
-    screens: list[float],
-    least: _BoxMinimum,
-    ledger: Ledger,
-    tried: int,
-) -> tuple[list[EnvelopeCase], list[LiftQuery], _BoxMinimum]:
-    """A box covered at least's answer (its first cases) with more cases after them, covered
-    again from that answer: the first cases' checks (in the ledger) and rows stand while it
-    does; the others worst first by their screens (tried: simulations run since, not counted
-    in least)."""
-    rest = sorted((k for k in range(len(both)) if k != least.case), key=lambda k: screens[k])
-    best, best_k, simulations, table, kept = _cover_box(
-        both,
-        queries,
-        screens,
-        [least.case, *rest],
-        least.answer,
-        ledger,
-        rows=dict(enumerate(least.table)),
-    )
-    # the cover counts the answer's search again (least's simulations include it)
-    spent = least.simulations + tried - least.answer.simulations
-    return both, queries, _BoxMinimum(best, best_k, spent + simulations, table, screens, kept)
-
-
 def _least_with_dynamic_ends(
     box: list[EnvelopeCase],
     queries: list[LiftQuery],
@@ -308,7 +144,7 @@ def _least_with_dynamic_ends(
     ledger: Ledger,
     q: LiftQuery | None = None,
     confirm_first: bool = False,
-) -> tuple[list[EnvelopeCase], list[LiftQuery], _BoxMinimum, bool]:
+) -> tuple[list[EnvelopeCase], list[LiftQuery], BoxMinimum, bool]:
     """Steps 1-3 of the module's docstring: screen, search the worst case, cover the box.
 
     q (the query of an envelope): the values with no static effect (damping, the slewing
@@ -322,7 +158,7 @@ def _least_with_dynamic_ends(
     there adds the box with it beside the first, covered again from the answer.
 
     confirm_first: the masses are confirmed at the first searched case before the cover
-    (_with_mass_ends_confirmed, which covers the box with its twins). Returns the box, its
+    (with_mass_ends_confirmed, which covers the box with its twins). Returns the box, its
     queries, the least, and whether the governing case's masses were confirmed so (it is the
     first case or one of its twins)."""
     if len(box) == 1:  # nothing to rank: the search's own static limits stand for the screen
@@ -334,13 +170,13 @@ def _least_with_dynamic_ends(
         order = sorted(range(len(box)), key=lambda k: screens[k])
         best, check = search_case_checked(queries[order[0]], start_kg=start_kg)
     ledger.add(box[order[0]], check)
-    spent = 0  # simulations _cover_box does not count (it counts best's)
+    spent = 0  # simulations cover_box does not count (it counts best's)
     if q is not None and best.max_load_kg > 0.0:
         first = box[order[0]]
-        worse, spent = _worse_ends(q, first, best.max_load_kg, list(_dynamic_of(first)), ledger)
+        worse, spent = worse_ends(q, first, best.max_load_kg, list(dynamic_of(first)), ledger)
         if worse:  # the same cases (the same statics, screens and order) with the worse ends
             spent += best.simulations  # the search before its case took them
-            box = box_of(q, _dynamic_of(first) | worse)
+            box = box_of(q, dynamic_of(first) | worse)
             queries = [case_query(q, c) for c in box]
             best, check = search_case_checked(
                 queries[order[0]], start_kg=best.max_load_kg, known=ledger.of(box[order[0]])
@@ -348,177 +184,30 @@ def _least_with_dynamic_ends(
             ledger.add(box[order[0]], check)
     base = len(box)
     if q is not None and confirm_first and best.max_load_kg > 0.0:
-        searched = _BoxMinimum(best, order[0], spent + best.simulations, [], screens, {})
-        box, queries, least = _with_mass_ends_confirmed(
+        searched = BoxMinimum(best, order[0], spent + best.simulations, [], screens, {})
+        box, queries, least = with_mass_ends_confirmed(
             q, box, queries, searched, ledger, covered=False
         )
         if least.answer.max_load_kg <= 0.0 or least.case == order[0] or least.case >= base:
             return box, queries, least, True  # the first case or its twin governs
     else:
-        best, best_k, simulations, table, kept = _cover_box(
+        best, best_k, simulations, table, kept = cover_box(
             box, queries, screens, order, best, ledger
         )
-        least = _BoxMinimum(best, best_k, spent + simulations, table, screens, kept)
+        least = BoxMinimum(best, best_k, spent + simulations, table, screens, kept)
         if q is None or best.max_load_kg <= 0.0 or best_k == order[0]:
             return box, queries, least, False
     governing = box[least.case]
     answer_kg = least.answer.max_load_kg
-    worse, tried = _worse_ends(q, governing, answer_kg, list(_dynamic_of(governing)), ledger)
+    worse, tried = worse_ends(q, governing, answer_kg, list(dynamic_of(governing)), ledger)
     if not worse:
         return box, queries, replace(least, simulations=least.simulations + tried), False
     # the same cases again with the governing case's worse ends, beside the first box (and the
     # first case's twins, where the masses were confirmed there)
-    more = box_of(q, _dynamic_of(governing) | worse)
+    more = box_of(q, dynamic_of(governing) | worse)
     both, both_queries = box + more, queries + [case_query(q, c) for c in more]
     both_screens = least.screens + screens[:base]
-    return *_covered_again(both, both_queries, both_screens, least, ledger, tried), False
-
-
-def _dynamic_of(case: EnvelopeCase) -> dict[str, float]:
-    """A case's values with no static effect."""
-    return {n: v for n, v in case.parameters.items() if n in DYNAMIC_ONLY}
-
-
-def _worse_ends(
-    q: LiftQuery, case: EnvelopeCase, load_kg: float, names: list[str], ledger: Ledger
-) -> tuple[dict[str, float], int]:
-    """Those of the case's banded values (names) whose other end lowers its margin at load_kg
-    (each flipped alone, all in one batch, with the case itself; checks in the ledger stand)
-    by more than half the integration allowance, and the simulations run.
-
-    Why half: every margin already keeps the integration allowance (model.probe, 2e-4 of the
-    largest static support force, ten times the integration's own error) on the safe side, so a
-    value whose other end costs less than half of it leaves the exact solution's supports down
-    and pads within their bearing there all the same; such values (a slewing drive that only
-    holds still while hoisting: a few newtons either way) would otherwise double the box."""
-    bands = q.config.crane.bands
-    now = {n: case.parameters[n] for n in names}
-    other = {n: bands[n][1] if v == bands[n][0] else bands[n][0] for n, v in now.items()}
-    flipped = [replace(case, parameters={**case.parameters, n: v}) for n, v in other.items()]
-    trial_cases = [case, *flipped]
-    (base, *trials), run = ledger.checks([(c, case_query(q, c)) for c in trial_cases], load_kg)
-    if base.permitted and base.margin_n is not None and base.result is not None:
-        kept = base.margin_n - 0.5 * integration_allowance_n(base.result)
-    else:
-        kept = math.inf  # not kept at its own answer (cannot happen): every end is worse
-    worse = {
-        n: v
-        for (n, v), trial in zip(other.items(), trials, strict=True)
-        if not trial.permitted or trial.margin_n is None or trial.margin_n < kept
-    }
-    return worse, run
-
-
-def _worse_values(
-    q: LiftQuery, case: EnvelopeCase, load_kg: float, names: list[str], ledger: Ledger
-) -> tuple[list[dict[str, float]], int]:
-    """Like _worse_ends, for values whose effect through the motion need not be monotone in the
-    value: each also at the middle of its band, QUARTER_POINTS also at its quarters (one batch
-    with the ends). A mass shifts the frequencies, and what is left swinging after a motion is
-    not monotone in a frequency: a slew with a luff kept S1 down in the hold with the boom's
-    mass at either end of its band (margins +284 and +23 N at the answer) but not at
-    3200-3320 kg (-38 N at 3240). A value whose worst of its margins lowers the margin by more
-    than half the integration allowance is looked at closer (_closer): halfway between its
-    worst point and each neighbour, one more batch. Returns the changes to try as cases, each
-    value alone (its worst simulated value and, where lower, the least of the parabola there:
-    a prediction, the case it gives is then simulated), and the simulations run.
-
-    The margins compared are whole runs' (ledger.checks full): a check stopped at a lift-off
-    keeps only the least force before the stop, a few newtons below the reserve whatever the
-    value, so where several values lift at the load their order was arbitrary (seed 211,
-    query 684: the slewing drive at 2.625e7, 3.75e7 and 4.875e7 N m/rad all lifted at 2762.3
-    kg, 4.875e7 was taken as the worst, and the answer 2755.3 kg still lifted S1 by 9.3 N at
-    2.8e7, the bottom of a dip 1.1e7 N m/rad wide), and where the case's own margin keeps less
-    than half the allowance, a stopped trial could pass as no worse."""
-    bands = q.config.crane.bands
-    now = {n: case.parameters[n] for n in names}
-    other = {n: bands[n][1] if v == bands[n][0] else bands[n][0] for n, v in now.items()}
-    middle = {n: 0.5 * (bands[n][0] + bands[n][1]) for n in names}
-    quarters = [
-        (n, bands[n][0] + f * (bands[n][1] - bands[n][0]))
-        for n in names
-        if n in QUARTER_POINTS
-        for f in (0.25, 0.75)
-    ]
-    asked = [*other.items(), *middle.items(), *quarters]
-    trial_cases = [case] + [replace(case, parameters={**case.parameters, n: v}) for n, v in asked]
-    items = [(c, case_query(q, c)) for c in trial_cases]
-    (base, *trials), run = ledger.checks(items, load_kg, full=True)
-    if not (base.permitted and base.margin_n is not None and base.result is not None):
-        return [{n: v} for n, v in other.items()], run  # not kept at its own answer (cannot happen)
-    kept = base.margin_n - 0.5 * integration_allowance_n(base.result)
-    margins: dict[str, dict[float, float]] = {n: {now[n]: base.margin_n} for n in names}
-    for (n, v), trial in zip(asked, trials, strict=True):
-        margins[n].setdefault(v, _margin(trial))
-    points = {n: sorted(m.items()) for n, m in margins.items()}
-    worse = [n for n in names if _least(points[n])[1] < kept]
-    closer, more = _closer(q, case, load_kg, {n: points[n] for n in worse}, ledger)
-    changes: list[dict[str, float]] = []
-    for n in worse:
-        sampled = min(closer[n], key=lambda p: p[1])
-        value, margin = _least(closer[n])
-        if sampled[1] < kept and sampled[0] != now[n]:
-            changes.append({n: sampled[0]})
-        if margin < min(kept, sampled[1]) and value != now[n]:
-            changes.append({n: value})
-    return changes, run + more
-
-
-def _least(points: list[tuple[float, float]]) -> tuple[float, float]:
-    """(value, margin) of the least of points (ascending), or of the parabola through the
-    least and its neighbours where that lies between them and lower."""
-    k = min(range(len(points)), key=lambda i: points[i][1])
-    value, margin = points[k]
-    around = points[max(0, min(k - 1, len(points) - 3)) :][:3]
-    vertex = _parabola_minimum(around) if len(around) == 3 else None
-    if vertex is not None and vertex[1] < margin:
-        value, margin = vertex
-    return value, margin
-
-
-def _closer(
-    q: LiftQuery,
-    case: EnvelopeCase,
-    load_kg: float,
-    points: dict[str, list[tuple[float, float]]],
-    ledger: Ledger,
-) -> tuple[dict[str, list[tuple[float, float]]], int]:
-    """Each value's points (ascending) with the margins halfway between its worst point and
-    each neighbour added (one batch): a dip between three points is rarely where their
-    parabola puts it (a fast long slew: the slewing drive's band sampled at 1.5e7, 3.75e7 and
-    6e7 N m/rad gave +637, -10 and +317 N, the parabola's least 4.1e7, the least -126 N at
-    2.75e7). Returns them and the simulations run."""
-    asked: list[tuple[str, float]] = []
-    for n, pts in points.items():
-        k = min(range(len(pts)), key=lambda i: pts[i][1])
-        asked += [(n, 0.5 * (pts[k][0] + pts[j][0])) for j in (k - 1, k + 1) if 0 <= j < len(pts)]
-    cases = [replace(case, parameters={**case.parameters, n: v}) for n, v in asked]
-    checks, run = ledger.checks([(c, case_query(q, c)) for c in cases], load_kg, full=True)
-    out = {n: list(pts) for n, pts in points.items()}
-    for (n, v), check in zip(asked, checks, strict=True):
-        out[n].append((v, _margin(check)))
-    return {n: sorted(pts) for n, pts in out.items()}, run
-
-
-def _margin(p: Probe) -> float:
-    return -math.inf if p.margin_n is None else p.margin_n
-
-
-def _parabola_minimum(points: list[tuple[float, float]]) -> tuple[float, float] | None:
-    """(x, y) of the least of the parabola through three points (x ascending or not) where it
-    opens upwards and its vertex lies strictly between the outer two; None otherwise."""
-    if not all(math.isfinite(y) for _, y in points):
-        return None
-    (x0, y0), (x1, y1), (x2, y2) = sorted(points)
-    if not x0 < x1 < x2:
-        return None
-    a, b, c = np.polyfit([x0, x1, x2], [y0, y1, y2], 2)
-    if a <= 0.0:
-        return None
-    x = -b / (2.0 * a)
-    if not x0 < x < x2:
-        return None
-    return float(x), float(a * x * x + b * x + c)
+    return *covered_again(both, both_queries, both_screens, least, ledger, tried), False
 
 
 def box_of(q: LiftQuery, dynamic: dict[str, float] | None = None) -> list[EnvelopeCase]:
@@ -566,138 +255,6 @@ def kept_at_every_case(
         kept = [next(probes).permitted for _ in cqs] if ok else [False]
         out.append((all(kept), len(cqs) if ok else 0))
     return out
-
-
-FIRST_STAGE_CHECKS = 8  # two batches of four lanes on two threads: one simulation's time
-STAGE_GROWTH = 4
-
-
-def _stages(cases: int) -> int:
-    """How many stages of _cover_box's checks cover this many cases at one answer."""
-    stages, covered = 1, FIRST_STAGE_CHECKS
-    while covered < cases:
-        covered += FIRST_STAGE_CHECKS * STAGE_GROWTH**stages
-        stages += 1
-    return stages
-
-
-def _cover_box(
-    box: list[EnvelopeCase],
-    queries: list[LiftQuery],
-    screens: list[float],
-    order: list[int],
-    best: MaxLoadAnswer,
-    ledger: Ledger,
-    rows: Mapping[int, CaseAnswer] | None = None,
-) -> tuple[MaxLoadAnswer, int, int, list[CaseAnswer], dict[int, Probe]]:
-    """Simulate the answer at every case of the box (side by side, model/parallel.py; in
-    stages of 8, 32, 128, ... cases, the statically worst first, the last one up to twice as
-    large); search each case where a support lifts and keep the lowest answer, until the final
-    answer has been simulated at every case and kept every support down (a case shown safe only
-    at a higher load is simulated again at the lower answer: the margin is not assumed monotone
-    in the load).
-
-    best: the answer of the first case in order, searched. ledger: the query's checks (model/
-    ledger.py); one run before at the answer stands, one that broke a limit there is searched
-    at once, and each search goes on from its case's checks. rows: the table's rows of cases
-    done before (a first cover of this box's first cases at best's answer), which stand with
-    their checks and count on.
-
-    Returns the answer, its case's index, the simulations run, the table of cases and, per case
-    index, the check at the answer that kept every limit (the governing case's where its
-    search's lower end is known)."""
-    best_k = order[0]
-    simulations = best.simulations
-    first_kg = best.max_load_kg
-    given = dict(rows or {})  # rows of the first answer's checks, counted there
-    done = {best_k: _searched_row(box[best_k], screens[best_k], best, best.simulations)}
-    shown_kg = {best_k: best.max_load_kg}  # the load each case was simulated at and kept down
-    kept: dict[int, Probe] = {}  # the check behind shown_kg
-    # The checks at one answer run in stages of growing size, the statically worst cases
-    # first (order): a case that lifts at the answer is most often among them, and its search
-    # lowers the answer before the rest of the box was simulated at the higher one only to be
-    # simulated again (a mixed-ground slew with a luff: 339 + 339 checks -> 8 + 339). A round
-    # that fails lowers the answer to a case searched in it (at most once per case), and the
-    # stages start again; without a failure every case is simulated once either way.
-    stage = 0
-    for _ in range((len(box) + 1) * _stages(len(box))):
-        if best.max_load_kg <= 0.0:  # "unstable" already: nothing can lower it
-            for k in order:
-                if k not in done:
-                    done[k] = CaseAnswer(
-                        box[k], "not needed: the answer is already zero", screens[k]
-                    )
-            return best, best_k, simulations, [done[k] for k in range(len(box))], {}
-        answer_kg = best.max_load_kg
-        # checks run before at this answer stand: a kept one needs no stage, a failed one is
-        # searched at once (before any other check at a load it lowers)
-        failed = []
-        for k in order:
-            check = ledger.get(box[k], answer_kg)
-            if check is None or shown_kg.get(k) == answer_kg:
-                continue
-            if not check.permitted:
-                failed.append(k)
-                continue
-            shown_kg[k], kept[k] = answer_kg, check
-            counted = answer_kg == first_kg and k in given
-            done[k] = _kept_row(box[k], screens[k], given[k] if counted else done.get(k), counted)
-        pending = [k for k in order if shown_kg.get(k) != answer_kg and k not in failed]
-        own = ledger.get(box[best_k], answer_kg)  # the governing case's: its search's lower end
-        if own is not None and own.permitted:
-            kept[best_k] = own
-        if not failed:
-            size = FIRST_STAGE_CHECKS * STAGE_GROWTH**stage
-            todo = pending if len(pending) < 2 * size else pending[:size]  # no short last stage
-            checks, run = ledger.checks([(box[k], queries[k]) for k in todo], answer_kg)
-            simulations += run
-            for k, check in zip(todo, checks, strict=True):
-                if not check.permitted:
-                    failed.append(k)
-                    continue
-                shown_kg[k], kept[k] = answer_kg, check
-                done[k] = _kept_row(box[k], screens[k], done.get(k), counted=False)
-            if not failed and len(todo) < len(pending):
-                stage += 1
-                continue
-        if not failed:
-            at_answer = {k: p for k, p in kept.items() if shown_kg[k] == answer_kg}
-            return best, best_k, simulations, [done[k] for k in range(len(box))], at_answer
-        stage = 0
-        searches = map_in_threads(
-            lambda k: search_case_checked(queries[k], known=ledger.of(box[k])), failed
-        )
-        for k, (other, its_check) in zip(failed, searches, strict=True):
-            ledger.add(box[k], its_check)
-            simulations += other.simulations
-            so_far = done[k].simulations if k in done else 0
-            done[k] = _searched_row(box[k], screens[k], other, so_far + 1 + other.simulations)
-            shown_kg[k] = other.max_load_kg
-            if other.max_load_kg >= answer_kg:  # it lifted at the answer, its search held more
-                raise IntegrationError(
-                    -2,
-                    f"the support margin is not monotone in the load at {box[k].label}: a "
-                    f"support lifts at {answer_kg:.1f} kg, but {other.max_load_kg:.1f} kg was "
-                    "kept down; no answer is given",
-                    0.0,
-                )
-            if other.max_load_kg < best.max_load_kg:
-                best, best_k = other, k
-    raise IntegrationError(-2, "the envelope did not settle on an answer", 0.0)
-
-
-def _searched_row(case: EnvelopeCase, screen: float, a: MaxLoadAnswer, sims: int) -> CaseAnswer:
-    return CaseAnswer(case, "searched", screen, a.max_load_kg, a.limit, sims)
-
-
-def _kept_row(
-    case: EnvelopeCase, screen: float, prior: CaseAnswer | None, counted: bool
-) -> CaseAnswer:
-    """A case's row once kept at the answer: its prior row with one more simulation (none more
-    where that row counted this check already), or a new row."""
-    if prior is None:
-        return CaseAnswer(case, "kept down at the answer", screen, simulations=1)
-    return prior if counted else replace(prior, simulations=prior.simulations + 1)
 
 
 def _with_stop_moments(q: LiftQuery, box: list[EnvelopeCase]) -> list[EnvelopeCase]:
@@ -826,4 +383,4 @@ def _with_envelope(  # what the envelope cost is nominal_max_load_kg, not a warn
     )
 
 
-__all__ = ["MASS_TWIN", "box_of", "kept_at_every_case", "max_load"]
+__all__ = ["box_of", "kept_at_every_case", "max_load"]

@@ -20,6 +20,7 @@ import model.bracket as bracket
 import model.ledger as ledger
 import model.search as search
 from benchmarks.bench_search import README
+from model.confirm import MASS_TWIN
 from model.envelope import case_query
 from model.probe import Probe, probe_many
 from model.types import LiftQuery
@@ -58,7 +59,7 @@ def test_the_readme_example_simulates_no_check_twice(simulated: Counter[Key]) ->
     """The README example takes the worse drive ends at its first case and adds a case with
     the slewing drive inside its band (a parabola's vertex): every path that hands checks on."""
     a = search.max_load(README)
-    assert any(row.case.label.endswith(search.MASS_TWIN) for row in a.cases)
+    assert any(row.case.label.endswith(MASS_TWIN) for row in a.cases)
     twice = {k: n for k, n in simulated.items() if n > 1}
     assert twice == {}
     assert sum(simulated.values()) == a.simulations  # every simulation counted, once
@@ -78,7 +79,7 @@ def test_confirming_the_masses_before_the_cover_saves_the_cover_at_the_higher_an
     assert first.max_load_kg == after.max_load_kg
     assert first.governing_case == after.governing_case
     assert first.governing_case is not None
-    assert first.governing_case.label.endswith(search.MASS_TWIN)
+    assert first.governing_case.label.endswith(MASS_TWIN)
     twice = {k: n for k, n in simulated.items() if n > 1}
     assert twice == {}
     assert sum(simulated.values()) == first.simulations

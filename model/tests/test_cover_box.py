@@ -1,4 +1,4 @@
-"""The envelope's final answer is simulated at every case (model/search.py, _cover_box).
+"""The envelope's final answer is simulated at every case (model/cover.py, cover_box).
 
 The orchestration alone, with stand-in probes and searches whose limits are known: which loads
 were simulated at which case. The physics of the same loop is tested in test_envelope.py."""
@@ -9,8 +9,8 @@ from types import SimpleNamespace
 
 import pytest
 
+import model.cover as cover
 import model.ledger as ledger_module
-import model.search as search
 from model.errors import IntegrationError
 from model.ledger import Ledger
 from model.types import EnvelopeCase
@@ -46,14 +46,14 @@ def record(monkeypatch: pytest.MonkeyPatch) -> list[tuple[int, float]]:
         return _answer(LIMIT_KG[k]), None
 
     monkeypatch.setattr(ledger_module, "probe_many", fake_probes)
-    monkeypatch.setattr(search, "search_case_checked", fake_search)
+    monkeypatch.setattr(cover, "search_case_checked", fake_search)
     return simulated
 
 
 def _cover(
     searched_first: SimpleNamespace, ledger: Ledger | None = None
 ) -> tuple[object, int, int, list[object], dict[int, object]]:
-    return search._cover_box(  # type: ignore[return-value]
+    return cover.cover_box(  # type: ignore[return-value]
         _box(4),
         list(range(4)),  # type: ignore[arg-type]
         [0.0] * 4,
@@ -79,7 +79,7 @@ def test_a_lower_answer_found_later_is_simulated_again_at_every_case(record) -> 
 
 def test_a_margin_not_monotone_in_the_load_is_an_error(monkeypatch, record) -> None:  # type: ignore[no-untyped-def]
     # lifts at 1000 kg
-    monkeypatch.setattr(search, "search_case_checked", lambda k, known=(): (_answer(1050.0), None))
+    monkeypatch.setattr(cover, "search_case_checked", lambda k, known=(): (_answer(1050.0), None))
     with pytest.raises(IntegrationError, match="not monotone"):
         _cover(_answer(1000.0))
 
@@ -93,7 +93,7 @@ def test_checks_a_first_cover_ran_at_the_same_answer_are_not_run_again(record) -
     ledger.add(box[0], _check(True, 800.0))  # type: ignore[arg-type]
     ledger.add(box[1], _check(True, 800.0))  # type: ignore[arg-type]
     rows = [SimpleNamespace(status="kept down at the answer", first=True) for _ in range(4)]
-    best, best_k, _, table, kept_checks = search._cover_box(
+    best, best_k, _, table, kept_checks = cover.cover_box(
         box,
         list(range(4)),  # type: ignore[arg-type]
         [0.0] * 4,
@@ -126,10 +126,10 @@ def test_the_checks_run_worst_first_in_stages(monkeypatch: pytest.MonkeyPatch) -
 
     monkeypatch.setattr(ledger_module, "probe_many", fake_probes)
     monkeypatch.setattr(
-        search, "search_case_checked", lambda k, known=(): (_answer(limits[k]), None)
+        cover, "search_case_checked", lambda k, known=(): (_answer(limits[k]), None)
     )
     monkeypatch.setattr(ledger_module, "model_threads", lambda: 1)
-    best, best_k, _, _, kept_checks = search._cover_box(
+    best, best_k, _, _, kept_checks = cover.cover_box(
         _box(n),
         list(range(n)),  # type: ignore[arg-type]
         [0.0] * n,
@@ -159,13 +159,13 @@ def test_a_known_check_that_failed_is_searched_from_it_without_running_it_again(
         record.append((k, LIMIT_KG[k]))
         return _answer(LIMIT_KG[k]), _check(True, LIMIT_KG[k], case=k)
 
-    monkeypatch.setattr(search, "search_case_checked", fake_search)
+    monkeypatch.setattr(cover, "search_case_checked", fake_search)
     box = _box(4)
     lifts = _check(False, 1000.0)
     ledger = Ledger()
     ledger.add(box[0], _check(True, 1000.0))  # type: ignore[arg-type]  # its search's own
     ledger.add(box[2], lifts)  # type: ignore[arg-type]  # a trial of case 2
-    best, best_k, simulations, _, kept_checks = search._cover_box(
+    best, best_k, simulations, _, kept_checks = cover.cover_box(
         box,
         list(range(4)),  # type: ignore[arg-type]
         [0.0] * 4,

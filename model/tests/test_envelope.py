@@ -10,11 +10,12 @@ import pytest
 from model.boom import cg_fraction
 from model.bracket import case_screen_kg, probe
 from model.configuration import Configuration
+from model.confirm import MASS_TWIN
 from model.crane import get_crane
 from model.envelope import TORSION, case_query, cases
 from model.operations import Slewing
 from model.probe import bearing_capacity_n
-from model.search import MASS_TWIN, max_load
+from model.search import max_load
 from model.static_limits import static_limits_of, static_screen, sweep
 from model.types import GroundRange, LiftQuery
 
@@ -87,7 +88,7 @@ def test_envelope_answer_is_below_nominal_and_names_its_case(ranged) -> None:  #
     # the evidence: the governing case, re-run at the answer, keeps every support down
     again = probe(case_query(q, a.governing_case), a.max_load_kg)
     assert again.permitted
-    # the box's cases, then those the masses' confirmation added (model.search.MASS_TWIN)
+    # the box's cases, then those the masses' confirmation added (model.confirm.MASS_TWIN)
     labels = [row.case.label for row in a.cases]
     box = len(cases(q))
     assert not any(label.endswith(MASS_TWIN) for label in labels[:box])

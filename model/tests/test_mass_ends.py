@@ -7,7 +7,7 @@ the motion, so the sign can be wrong. A random search found a fast slew answered
 governing case, with the carrier's centre of gravity and the boom's mass moved to about their
 nominal values, lifts S0 in the hold by 957 N: the statics had chosen those ends for S2. Another
 found a bearing-governed slew with a luff where the counterweight's other end overloaded S3 by
-74 N. model.search._with_mass_ends_confirmed flips each at the governing case. The tests below
+74 N. model.confirm.with_mass_ends_confirmed flips each at the governing case. The tests below
 fail on the envelope before; two of them make the static sign wrong on purpose (every end for
 the pads reversed).
 """
@@ -22,10 +22,11 @@ from model import envelope
 from model.capacity_around import _neighbours_twins
 from model.capacity_types import MotionSample
 from model.configuration import Configuration
+from model.confirm import MASS_TWIN, _parabola_minimum
 from model.envelope import DYNAMIC_ONLY, GRID, case_query
 from model.operations import Luffing, Slewing
 from model.probe import probe
-from model.search import MASS_TWIN, _parabola_minimum, kept_at_every_case, max_load
+from model.search import kept_at_every_case, max_load
 from model.types import EnvelopeCase, GroundRange, LiftQuery, Quad
 
 # Found by a random scan (seed 5, query 43): bearing-governed, luffing up on mixed ground.

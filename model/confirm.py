@@ -1,0 +1,302 @@
+"""Values the statics cannot choose, confirmed by simulation at a case (model/search.py).
+
+The envelope takes each banded value at the end a static sign says is worse (model/envelope.py).
+The values with no static effect (damping, the slewing drive's stiffness) have no sign, and for
+the masses and centres of gravity the governing support and moment come with the motion. So at
+the first searched case and at the governing case each is simulated at the answer at its other
+end (worse_ends) or, where the margin need not be monotone in the value, also inside its band
+(worse_values: the middle, the slewing drive's quarter points, a closer look around the worst);
+a value that lowers the margin by more than half the integration allowance makes a case of its
+own (its label ends MASS_TWIN), and the box is covered again with it (model/cover.py).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+
+import numpy as np
+
+from model.bracket import Probe, case_screen_kg
+from model.cover import BoxMinimum, covered_again
+from model.envelope import DYNAMIC_ONLY, GRID, OUTRIGGER, SLEWING_DRIVE, case_query
+from model.errors import IntegrationError
+from model.ledger import Ledger
+from model.probe import integration_allowance_n
+from model.types import EnvelopeCase, LiftQuery
+
+MASS_TWIN = " (confirmed worse in the motion)"  # the label's ending of such a case
+
+# Values whose band is also sampled at its quarter points in the confirmation (_worse_values).
+# The slewing drive's band spans a factor of 4 in stiffness (2 in the slewing mode's frequency),
+# and the margin dips where a stop's transient meets that mode: random searches found dips
+# between the end 1.5e7 and the middle 3.75e7 N m/rad that the ends, the middle and the closer
+# look missed: 2.53e7 (-6.9 N, within the half allowance) and 2.23e7 (a pad 38.3 N over its
+# bearing at the answer: 8.1 kg, 1.2 %, too high; seed 212, query 212).
+QUARTER_POINTS = (SLEWING_DRIVE,)
+
+
+def with_mass_ends_confirmed(
+    q: LiftQuery,
+    box: list[EnvelopeCase],
+    queries: list[LiftQuery],
+    least: BoxMinimum,
+    ledger: Ledger,
+    covered: bool = True,
+) -> tuple[list[EnvelopeCase], list[LiftQuery], BoxMinimum]:
+    """The ends of the masses and centres of gravity were chosen by a static sign, for the
+    support that lifts first or the pad with the least room, at its static worst pose
+    (model.envelope), but the governing support and moment come with the motion. Two random
+    searches found the sign wrong: a fast slew answered 5684.8 kg, governed by S0 in the hold
+    while the statics chose the ends for S2 (the carrier's centre of gravity and the boom's
+    mass moved to their nominal values lowered S0's margin by 1.06 kN); a slew with a luff,
+    bearing-governed, where the counterweight's other end overloaded S3 by 74 N. At the
+    governing case each is tried alone at the answer (one batch, _worse_values); where one
+    lowers the margin by more than half the integration allowance, that case with the worse
+    value (its twin) joins the box, and the box is covered again from the answer: a twin tried
+    alone stands on its trial, any other is simulated at the answer and, where a support
+    lifts, searched (the box's checks stand while the answer does).
+
+    covered: whether least's box was covered at its answer already; if not (the confirmation
+    before the cover: CONFIRM_BEFORE_COVER_CASES), it is covered here with or without twins."""
+    case = box[least.case]
+    bands = q.config.crane.bands
+    # with them the stiffnesses that move frequencies without a static sign to choose by: the
+    # slewing drive's and the outriggers' (their ends are already cases or confirmed; their
+    # middles are not); the damping values are confirmed at their ends (above), k_tor has its
+    # nominal value as a case and the twist is a preload
+    names = [
+        n
+        for n in case.parameters
+        if n in bands and (n not in (*DYNAMIC_ONLY, *GRID) or n in (SLEWING_DRIVE, OUTRIGGER))
+    ]
+    alone, tried = _worse_values(q, case, least.answer.max_load_kg, names, ledger)
+    if not alone and covered:
+        return box, queries, replace(least, simulations=least.simulations + tried)
+    if not alone:
+        return covered_again(box, queries, least.screens, least, ledger, tried)
+    # each worse value alone and, where there are several, all of them together (each at its
+    # first value: its worst simulated one): a frequency moved by one value shifts where
+    # another's dip lies, so together is not always worse
+    together: dict[str, float] = {}
+    for change in alone:
+        for n, v in change.items():
+            together.setdefault(n, v)
+    changes = alone + ([together] if len(together) > 1 else [])
+    twins = [
+        replace(
+            case,
+            label=case.label
+            + ", "
+            + ", ".join(f"{n} {v:.4g}" for n, v in change.items())
+            + MASS_TWIN,
+            parameters={**case.parameters, **change},
+        )
+        for change in changes
+    ]
+    both, both_queries = [*box, *twins], [*queries, *(case_query(q, t) for t in twins)]
+    screens = [*least.screens, *(case_screen_kg(cq) for cq in both_queries[len(box) :])]
+    return covered_again(both, both_queries, screens, least, ledger, tried)
+
+
+MAX_NEW_CASE_ROUNDS = 4
+
+
+def with_new_case_ends_confirmed(
+    q: LiftQuery,
+    box: list[EnvelopeCase],
+    queries: list[LiftQuery],
+    least: BoxMinimum,
+    ledger: Ledger,
+) -> tuple[list[EnvelopeCase], list[LiftQuery], BoxMinimum]:
+    """Where a case a confirmation added (MASS_TWIN) governs, the values with no static effect
+    (damping, the slewing drive) are confirmed at it too, at the answer (worse_ends, one
+    batch): its changed values move the frequencies, and with them which end is worse. A worse
+    end adds that case with it (a new case again), and the box is covered again from the
+    answer; where that case lowers the answer, its own ends are confirmed in turn (at most
+    MAX_NEW_CASE_ROUNDS rounds, else an error: never an answer). A random search (seed 181,
+    query 464: a slew with a luff over a ground range) found the case with the outriggers'
+    stiff end governing at 6973.4 kg with the drive damping at 0.1 (the first case's worse
+    end), while at 0.2 S1 lifts in the hold by 199 N: the first case, with the soft
+    outriggers, had found 0.2 no worse."""
+    for _ in range(MAX_NEW_CASE_ROUNDS):
+        case = box[least.case]
+        if least.answer.max_load_kg <= 0.0 or not case.label.endswith(MASS_TWIN):
+            return box, queries, least
+        answer_kg = least.answer.max_load_kg
+        worse, tried = worse_ends(q, case, answer_kg, list(dynamic_of(case)), ledger)
+        if not worse:
+            return box, queries, replace(least, simulations=least.simulations + tried)
+        stem = case.label.removesuffix(MASS_TWIN)
+        changed = ", ".join(f"{n} {v:.4g}" for n, v in worse.items())
+        new = replace(
+            case,
+            label=f"{stem}, {changed}{MASS_TWIN}",
+            parameters={**case.parameters, **worse},
+        )
+        new_query = case_query(q, new)
+        box, queries = [*box, new], [*queries, new_query]
+        screens = [*least.screens, case_screen_kg(new_query)]
+        box, queries, least = covered_again(box, queries, screens, least, ledger, tried)
+        if least.case != len(box) - 1:  # the new case kept the answer: its ends hold there
+            return box, queries, least
+    raise IntegrationError(
+        -2, "the envelope's confirmations did not settle on a governing case: no answer", 0.0
+    )
+
+
+def dynamic_of(case: EnvelopeCase) -> dict[str, float]:
+    """A case's values with no static effect."""
+    return {n: v for n, v in case.parameters.items() if n in DYNAMIC_ONLY}
+
+
+def worse_ends(
+    q: LiftQuery, case: EnvelopeCase, load_kg: float, names: list[str], ledger: Ledger
+) -> tuple[dict[str, float], int]:
+    """Those of the case's banded values (names) whose other end lowers its margin at load_kg
+    (each flipped alone, all in one batch, with the case itself; checks in the ledger stand)
+    by more than half the integration allowance, and the simulations run.
+
+    Why half: every margin already keeps the integration allowance (model.probe, 2e-4 of the
+    largest static support force, ten times the integration's own error) on the safe side, so a
+    value whose other end costs less than half of it leaves the exact solution's supports down
+    and pads within their bearing there all the same; such values (a slewing drive that only
+    holds still while hoisting: a few newtons either way) would otherwise double the box."""
+    bands = q.config.crane.bands
+    now = {n: case.parameters[n] for n in names}
+    other = {n: bands[n][1] if v == bands[n][0] else bands[n][0] for n, v in now.items()}
+    flipped = [replace(case, parameters={**case.parameters, n: v}) for n, v in other.items()]
+    trial_cases = [case, *flipped]
+    (base, *trials), run = ledger.checks([(c, case_query(q, c)) for c in trial_cases], load_kg)
+    if base.permitted and base.margin_n is not None and base.result is not None:
+        kept = base.margin_n - 0.5 * integration_allowance_n(base.result)
+    else:
+        kept = math.inf  # not kept at its own answer (cannot happen): every end is worse
+    worse = {
+        n: v
+        for (n, v), trial in zip(other.items(), trials, strict=True)
+        if not trial.permitted or trial.margin_n is None or trial.margin_n < kept
+    }
+    return worse, run
+
+
+def _worse_values(
+    q: LiftQuery, case: EnvelopeCase, load_kg: float, names: list[str], ledger: Ledger
+) -> tuple[list[dict[str, float]], int]:
+    """Like worse_ends, for values whose effect through the motion need not be monotone in the
+    value: each also at the middle of its band, QUARTER_POINTS also at its quarters (one batch
+    with the ends). A mass shifts the frequencies, and what is left swinging after a motion is
+    not monotone in a frequency: a slew with a luff kept S1 down in the hold with the boom's
+    mass at either end of its band (margins +284 and +23 N at the answer) but not at
+    3200-3320 kg (-38 N at 3240). A value whose worst of its margins lowers the margin by more
+    than half the integration allowance is looked at closer (_closer): halfway between its
+    worst point and each neighbour, one more batch. Returns the changes to try as cases, each
+    value alone (its worst simulated value and, where lower, the least of the parabola there:
+    a prediction, the case it gives is then simulated), and the simulations run.
+
+    The margins compared are whole runs' (ledger.checks full): a check stopped at a lift-off
+    keeps only the least force before the stop, a few newtons below the reserve whatever the
+    value, so where several values lift at the load their order was arbitrary (seed 211,
+    query 684: the slewing drive at 2.625e7, 3.75e7 and 4.875e7 N m/rad all lifted at 2762.3
+    kg, 4.875e7 was taken as the worst, and the answer 2755.3 kg still lifted S1 by 9.3 N at
+    2.8e7, the bottom of a dip 1.1e7 N m/rad wide), and where the case's own margin keeps less
+    than half the allowance, a stopped trial could pass as no worse."""
+    bands = q.config.crane.bands
+    now = {n: case.parameters[n] for n in names}
+    other = {n: bands[n][1] if v == bands[n][0] else bands[n][0] for n, v in now.items()}
+    middle = {n: 0.5 * (bands[n][0] + bands[n][1]) for n in names}
+    quarters = [
+        (n, bands[n][0] + f * (bands[n][1] - bands[n][0]))
+        for n in names
+        if n in QUARTER_POINTS
+        for f in (0.25, 0.75)
+    ]
+    asked = [*other.items(), *middle.items(), *quarters]
+    trial_cases = [case] + [replace(case, parameters={**case.parameters, n: v}) for n, v in asked]
+    items = [(c, case_query(q, c)) for c in trial_cases]
+    (base, *trials), run = ledger.checks(items, load_kg, full=True)
+    if not (base.permitted and base.margin_n is not None and base.result is not None):
+        return [{n: v} for n, v in other.items()], run  # not kept at its own answer (cannot happen)
+    kept = base.margin_n - 0.5 * integration_allowance_n(base.result)
+    margins: dict[str, dict[float, float]] = {n: {now[n]: base.margin_n} for n in names}
+    for (n, v), trial in zip(asked, trials, strict=True):
+        margins[n].setdefault(v, _margin(trial))
+    points = {n: sorted(m.items()) for n, m in margins.items()}
+    worse = [n for n in names if _least(points[n])[1] < kept]
+    closer, more = _closer(q, case, load_kg, {n: points[n] for n in worse}, ledger)
+    changes: list[dict[str, float]] = []
+    for n in worse:
+        sampled = min(closer[n], key=lambda p: p[1])
+        value, margin = _least(closer[n])
+        if sampled[1] < kept and sampled[0] != now[n]:
+            changes.append({n: sampled[0]})
+        if margin < min(kept, sampled[1]) and value != now[n]:
+            changes.append({n: value})
+    return changes, run + more
+
+
+def _least(points: list[tuple[float, float]]) -> tuple[float, float]:
+    """(value, margin) of the least of points (ascending), or of the parabola through the
+    least and its neighbours where that lies between them and lower."""
+    k = min(range(len(points)), key=lambda i: points[i][1])
+    value, margin = points[k]
+    around = points[max(0, min(k - 1, len(points) - 3)) :][:3]
+    vertex = _parabola_minimum(around) if len(around) == 3 else None
+    if vertex is not None and vertex[1] < margin:
+        value, margin = vertex
+    return value, margin
+
+
+def _closer(
+    q: LiftQuery,
+    case: EnvelopeCase,
+    load_kg: float,
+    points: dict[str, list[tuple[float, float]]],
+    ledger: Ledger,
+) -> tuple[dict[str, list[tuple[float, float]]], int]:
+    """Each value's points (ascending) with the margins halfway between its worst point and
+    each neighbour added (one batch): a dip between three points is rarely where their
+    parabola puts it (a fast long slew: the slewing drive's band sampled at 1.5e7, 3.75e7 and
+    6e7 N m/rad gave +637, -10 and +317 N, the parabola's least 4.1e7, the least -126 N at
+    2.75e7). Returns them and the simulations run."""
+    asked: list[tuple[str, float]] = []
+    for n, pts in points.items():
+        k = min(range(len(pts)), key=lambda i: pts[i][1])
+        asked += [(n, 0.5 * (pts[k][0] + pts[j][0])) for j in (k - 1, k + 1) if 0 <= j < len(pts)]
+    cases = [replace(case, parameters={**case.parameters, n: v}) for n, v in asked]
+    checks, run = ledger.checks([(c, case_query(q, c)) for c in cases], load_kg, full=True)
+    out = {n: list(pts) for n, pts in points.items()}
+    for (n, v), check in zip(asked, checks, strict=True):
+        out[n].append((v, _margin(check)))
+    return {n: sorted(pts) for n, pts in out.items()}, run
+
+
+def _margin(p: Probe) -> float:
+    return -math.inf if p.margin_n is None else p.margin_n
+
+
+def _parabola_minimum(points: list[tuple[float, float]]) -> tuple[float, float] | None:
+    """(x, y) of the least of the parabola through three points (x ascending or not) where it
+    opens upwards and its vertex lies strictly between the outer two; None otherwise."""
+    if not all(math.isfinite(y) for _, y in points):
+        return None
+    (x0, y0), (x1, y1), (x2, y2) = sorted(points)
+    if not x0 < x1 < x2:
+        return None
+    a, b, c = np.polyfit([x0, x1, x2], [y0, y1, y2], 2)
+    if a <= 0.0:
+        return None
+    x = -b / (2.0 * a)
+    if not x0 < x < x2:
+        return None
+    return float(x), float(a * x * x + b * x + c)
+
+
+__all__ = [
+    "MASS_TWIN",
+    "QUARTER_POINTS",
+    "dynamic_of",
+    "with_mass_ends_confirmed",
+    "with_new_case_ends_confirmed",
+    "worse_ends",
+]
