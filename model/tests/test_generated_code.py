@@ -2,6 +2,10 @@
 
 from __future__ import annotations
 
+import functools
+from collections.abc import Iterator
+from typing import Any
+
 import numpy as np
 import pytest
 import sympy as sp
@@ -14,15 +18,56 @@ from model.evaluate import mass_forcing
 
 
 @pytest.fixture(scope="module")
+def cse_once() -> Iterator[Any]:
+    """sympy's cse, kept for this module: generate() eliminates the same mass-and-forcing
+    list for its scalar and its lane function, and the plain evaluation below starts from it
+    too (an exact rewrite; what the tests compare is the printing and compiling of the C).
+    Each took about 45 s, three times over (CI's slowest tests)."""
+    original = sp.cse
+
+    @functools.cache
+    def once(exprs: tuple[sp.Expr, ...], order: str) -> Any:
+        return original(list(exprs), symbols=sp.numbered_symbols("t"), order=order)
+
+    def cse(exprs: Any, symbols: Any = None, order: str = "canonical", **kwargs: Any) -> Any:
+        if kwargs or not isinstance(exprs, list | tuple):
+            return original(exprs, symbols=symbols, order=order, **kwargs)
+        return once(tuple(exprs), order)
+
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(sp, "cse", cse)
+        yield cse
+
+
+@pytest.fixture(scope="module")
 def equations():  # type: ignore[no-untyped-def]
     return derive()
 
 
 @pytest.mark.slow
-def test_compiled_mass_and_forcing_match_sympy(equations) -> None:  # type: ignore[no-untyped-def]
+def test_compiled_mass_and_forcing_match_sympy(equations, cse_once) -> None:  # type: ignore[no-untyped-def]
+    """The compiled M and f against sympy's own numpy printing of the same expressions (in
+    the order the generator lists them: M's lower triangle row-major, f, 2 Phi)."""
     args = [*q, *u, *p_vector]
-    mass_fn = sp.lambdify(args, equations.mass_matrix, modules="numpy", cse=True)
-    force_fn = sp.lambdify(args, equations.forcing, modules="numpy", cse=True)
+    n = len(q)
+    mass = equations.mass_matrix
+    exprs = [mass[i, j] for i in range(n) for j in range(i + 1)]
+    exprs += [*equations.forcing, equations.dissipation_power]
+    lower = [(i, j) for i in range(n) for j in range(i + 1)]
+    everything = sp.lambdify(
+        args, exprs, modules="numpy", cse=lambda es: cse_once(es, order="none")
+    )
+
+    def mass_fn(*values: float) -> np.ndarray:
+        out = everything(*values)
+        m = np.zeros((n, n))
+        for (i, j), v in zip(lower, out, strict=False):
+            m[i, j] = m[j, i] = v
+        return m
+
+    def force_fn(*values: float) -> np.ndarray:
+        return np.array(everything(*values)[len(lower) : len(lower) + n], dtype=float)
+
     rng = np.random.default_rng(7)
     base = Configuration(load_kg=2500.0, slope_longitudinal_deg=1.0, slope_transverse_deg=-0.7)
     p = base.parameter_vector()
@@ -65,7 +110,7 @@ def test_kinetic_energy_quadratic_form_matches_sympy(equations) -> None:  # type
 
 
 @pytest.mark.slow
-def test_generated_code_is_current(equations) -> None:  # type: ignore[no-untyped-def]
+def test_generated_code_is_current(equations, cse_once) -> None:  # type: ignore[no-untyped-def]
     """Regenerate (the build step, from the module's one derivation) and compare with the
     committed files: like a lock check."""
     source, layout = generate(equations)
