@@ -5,7 +5,7 @@ The values with no static effect (damping, the slewing drive's stiffness) have n
 the masses and centres of gravity the governing support and moment come with the motion. So at
 the first searched case and at the governing case each is simulated at the answer at its other
 end (worse_ends) or, where the margin need not be monotone in the value, also inside its band
-(worse_values: the middle, the slewing drive's quarter points, a closer look around the worst);
+(_worse_values: the middle, the slewing drive's quarter points, a closer look around the worst);
 a value that lowers the margin by more than half the integration allowance makes a case of its
 own (its label ends MASS_TWIN), and the box is covered again with it (model/cover.py).
 """
