@@ -5,7 +5,7 @@ The values with no static effect (damping, the slewing drive's stiffness) have n
 the masses and centres of gravity the governing support and moment come with the motion. So at
 the first searched case and at the governing case each is simulated at the answer at its other
 end (worse_ends) or, where the margin need not be monotone in the value, also inside its band
-(_worse_values: the middle, the slewing drive's quarter points, a closer look around the worst);
+(_worse_values: the middle, the slewing drive's frequency steps, a closer look at the worst);
 a value that lowers the margin by more than half the integration allowance makes a case of its
 own (its label ends MASS_TWIN), and the box is covered again with it (model/cover.py).
 """
@@ -27,13 +27,19 @@ from model.types import EnvelopeCase, LiftQuery
 
 MASS_TWIN = " (confirmed worse in the motion)"  # the label's ending of such a case
 
-# Values whose band is also sampled at its quarter points in the confirmation (_worse_values).
-# The slewing drive's band spans a factor of 4 in stiffness (2 in the slewing mode's frequency),
-# and the margin dips where a stop's transient meets that mode: random searches found dips
-# between the end 1.5e7 and the middle 3.75e7 N m/rad that the ends, the middle and the closer
-# look missed: 2.53e7 (-6.9 N, within the half allowance) and 2.23e7 (a pad 38.3 N over its
-# bearing at the answer: 8.1 kg, 1.2 %, too high; seed 212, query 212).
-QUARTER_POINTS = (SLEWING_DRIVE,)
+# Values that set a mode's frequency over a wide band, sampled inside it in this many equal steps
+# of the frequency (of the square root of the stiffness) in the confirmation (_worse_values); the
+# others at the middle. The slewing drive's band spans a factor of 4 in stiffness, 2 in the
+# slewing mode's frequency (about 1.1-2.3 Hz with 1 t at 10 m, estimated from the inertia about
+# the slewing axis, 3e5 kg m2), and the margin dips where what
+# a ramped stop leaves swinging peaks: the residual of a ramp of T s at f Hz goes as
+# sin(pi f T) / (pi f T), so the dips repeat every 1 / T Hz and are about a third of that wide.
+# Random searches found dips 0.17-0.27 of the lowest frequency wide (ramps of 0.7-1.5 s): 1.6e7 to
+# 2.35e7 N m/rad, -145.9 N at 1.875e7, between the end 1.5e7 and the quarter 2.625e7 (seed 231,
+# query 15, a band audit); 2.23e7 (a pad 38.3 N over its bearing; seed 212, query 212); 2.3e7 to
+# 3.4e7 (seed 211, query 684). Eighths of the frequency put a point in each of them (1.898e7,
+# 2.344e7, 2.836e7, ...). Longer ramps give narrower dips, but shallower by the same factor.
+FREQUENCY_STEPS = {SLEWING_DRIVE: 8}
 
 
 def with_mass_ends_confirmed(
@@ -184,8 +190,8 @@ def _worse_values(
     q: LiftQuery, case: EnvelopeCase, load_kg: float, names: list[str], ledger: Ledger
 ) -> tuple[list[dict[str, float]], int]:
     """Like worse_ends, for values whose effect through the motion need not be monotone in the
-    value: each also at the middle of its band, QUARTER_POINTS also at its quarters (one batch
-    with the ends). A mass shifts the frequencies, and what is left swinging after a motion is
+    value: each also inside its band (_inside: the middle, or FREQUENCY_STEPS; one batch with
+    the ends). A mass shifts the frequencies, and what is left swinging after a motion is
     not monotone in a frequency: a slew with a luff kept S1 down in the hold with the boom's
     mass at either end of its band (margins +284 and +23 N at the answer) but not at
     3200-3320 kg (-38 N at 3240). A value whose worst of its margins lowers the margin by more
@@ -204,14 +210,8 @@ def _worse_values(
     bands = q.config.crane.bands
     now = {n: case.parameters[n] for n in names}
     other = {n: bands[n][1] if v == bands[n][0] else bands[n][0] for n, v in now.items()}
-    middle = {n: 0.5 * (bands[n][0] + bands[n][1]) for n in names}
-    quarters = [
-        (n, bands[n][0] + f * (bands[n][1] - bands[n][0]))
-        for n in names
-        if n in QUARTER_POINTS
-        for f in (0.25, 0.75)
-    ]
-    asked = [*other.items(), *middle.items(), *quarters]
+    inside = [(n, v) for n in names for v in _inside(n, bands[n][0], bands[n][1])]
+    asked = [*other.items(), *inside]
     trial_cases = [case] + [replace(case, parameters={**case.parameters, n: v}) for n, v in asked]
     items = [(c, case_query(q, c)) for c in trial_cases]
     (base, *trials), run = ledger.checks(items, load_kg, full=True)
@@ -233,6 +233,16 @@ def _worse_values(
         if margin < min(kept, sampled[1]) and value != now[n]:
             changes.append({n: value})
     return changes, run + more
+
+
+def _inside(name: str, low: float, high: float) -> list[float]:
+    """The values inside a band the confirmation samples: FREQUENCY_STEPS' equal steps of the
+    square root (a mode's frequency goes as the root of its stiffness), else the middle."""
+    steps = FREQUENCY_STEPS.get(name)
+    if steps is None:
+        return [0.5 * (low + high)]
+    root_low, root_high = math.sqrt(low), math.sqrt(high)
+    return [(root_low + k / steps * (root_high - root_low)) ** 2 for k in range(1, steps)]
 
 
 def _least(points: list[tuple[float, float]]) -> tuple[float, float]:
@@ -293,8 +303,8 @@ def _parabola_minimum(points: list[tuple[float, float]]) -> tuple[float, float] 
 
 
 __all__ = [
+    "FREQUENCY_STEPS",
     "MASS_TWIN",
-    "QUARTER_POINTS",
     "dynamic_of",
     "with_mass_ends_confirmed",
     "with_new_case_ends_confirmed",

@@ -154,7 +154,7 @@ def test_the_answer_holds_with_the_slewing_drive_between_its_end_and_middle() ->
     """The old answer (659.3 kg, its governing case with the slewing drive at 6e7 N m/rad) left
     S2's pad 38.3 N over its bearing with the drive at 2.23e7, between the end 1.5e7 and the
     middle 3.75e7 that the confirmation sampled (that case's own answer: 651.2 kg). The
-    slewing drive's band is now also sampled at its quarter points (QUARTER_POINTS)."""
+    slewing drive's band is now sampled inside in steps of its frequency (FREQUENCY_STEPS)."""
     _holds_with_the_slewing_drive_at(SLEW_ON_A_RANGE, "ground-bearing", 22339072.0)
 
 
@@ -185,6 +185,34 @@ def test_the_answer_holds_where_several_values_of_a_band_lift_in_the_confirmatio
     as the worst, and the answer 2755.3 kg lifted S1 by 9.3 N at 2.8e7, the bottom of the dip.
     Compared by their whole runs, the dip is found (2.625e7 and the parabola's 2.81e7)."""
     _holds_with_the_slewing_drive_at(FAST_SLEW_ON_MATS, "lift-off", 2.8e7)
+
+
+# A band audit (seed 231, query 15): a fast slew on mixed ground and mats
+SLEW_AT_LONG_RADIUS = LiftQuery(
+    config=Configuration(
+        compressibility_mn_per_m3=(102.9, 83.2, 25.3, 169.9),
+        mat_area_m2=(1.55, 1.39, 0.94, 0.58),
+    ),
+    radius_m=10.38,
+    boom_length_m=14.89,
+    operations=(
+        Slewing(
+            angle_deg=111.56836523752789,
+            speed_rad_per_s=0.1843777346691265,
+            ramp_s=1.5287068810949658,
+        ),
+    ),
+    slew_start_deg=125.3,
+)
+
+
+@pytest.mark.slow
+def test_the_answer_holds_in_a_narrow_dip_of_the_slewing_drives_band() -> None:
+    """The old answer (1052.2 kg, its governing case with the slewing drive at 1.5e7 N m/rad)
+    lifted S2 in the hold by 145.9 N with the drive at 1.875e7: a dip from 1.6e7 to 2.35e7,
+    between the end and the quarter point 2.625e7 (+23.8 and +221 N), so no sampled point
+    showed it. Sampled in eighths of the frequency, 1.898e7 lies in it."""
+    _holds_with_the_slewing_drive_at(SLEW_AT_LONG_RADIUS, "lift-off", 1.875e7)
 
 
 def _holds_with_the_slewing_drive_at(q: LiftQuery, limit: str, stiffness: float) -> None:
