@@ -59,7 +59,7 @@ class Ledger:
         simulated (checks_in_batches). Returns them in order and how many were simulated.
 
         full: every margin is its whole run's, to be ranked (the confirmations, model/
-        search.py): the simulations do not stop at a lift-off, and a check run before that
+        confirm.py): the simulations do not stop at a lift-off, and a check run before that
         stopped at one is run again to the end. A stopped run's margin is only an upper bound
         of the whole run's (model/probe.py); the verdict is the same either way."""
         todo: dict[tuple[CaseKey, float], LiftQuery] = {}
