@@ -16,8 +16,9 @@
 4. The nominal parameter set is searched at the governing ground for comparison (on a point
    ground, beside steps 1-3 from the start, since the governing ground is known then).
 
-Independent simulations run side by side in threads (model/parallel.py); the answer does not
-depend on how many.
+The cover of step 3 is model/cover.py; the confirmations by simulation (steps 2 and 3) are
+model/confirm.py. Independent simulations run side by side in threads (model/parallel.py); the
+answer does not depend on how many.
 """
 
 from __future__ import annotations
