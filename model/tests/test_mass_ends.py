@@ -183,7 +183,7 @@ def test_the_answer_holds_where_several_values_of_a_band_lift_in_the_confirmatio
     2.625e7, 3.75e7 and 4.875e7 N m/rad; the confirmation compared the margins of checks that
     stopped at the lift-off (a few newtons below the reserve whatever the value), took 4.875e7
     as the worst, and the answer 2755.3 kg lifted S1 by 9.3 N at 2.8e7, the bottom of the dip.
-    Compared by their whole runs, the dip is found (2.625e7 and the parabola's 2.81e7)."""
+    Compared by their whole runs, the dip is found."""
     _holds_with_the_slewing_drive_at(FAST_SLEW_ON_MATS, "lift-off", 2.8e7)
 
 
