@@ -32,13 +32,13 @@ MASS_TWIN = " (confirmed worse in the motion)"  # the label's ending of such a c
 # others at the middle. The slewing drive's band spans a factor of 4 in stiffness, 2 in the slewing
 # mode's frequency (about 1.1-2.3 Hz with 1 t at 10 m, estimated from the inertia about the slewing
 # axis, 3e5 kg m2), and the margin dips where what a ramped stop leaves swinging peaks: the residual
-# of a ramp of T s at f Hz goes as sin(pi f T) / (pi f T), so the dips repeat every 1 / T Hz and are
-# about a third of that wide. Random searches found dips 0.17-0.27 of the lowest frequency wide
-# (ramps of 0.7-1.5 s): 1.6e7 to 2.35e7 N m/rad, -145.9 N at 1.875e7, between the end 1.5e7 and the
-# quarter 2.625e7 (seed 231, query 15, a band audit); 2.23e7 (a pad 38.3 N over its bearing; seed
-# 212, query 212); 2.3e7 to 3.4e7 (seed 211, query 684). Eighths of the frequency put a point in
-# each of them (1.898e7, 2.344e7, 2.836e7, ...). Longer ramps give narrower dips, but shallower by
-# the same factor.
+# of a ramp of T s at f Hz goes as sin(pi f T) / (pi f T), so dips would repeat every 1 / T Hz,
+# about a third of that wide (an explanation, not a bound). Random searches found dips 0.17-0.27 of
+# the lowest frequency wide (ramps of 0.7-1.5 s): 1.6e7 to 2.35e7 N m/rad, -145.9 N at 1.875e7,
+# between the end 1.5e7 and the quarter 2.625e7 (seed 231, query 15, a band audit); 2.23e7 (a pad
+# 38.3 N over its bearing; seed 212, query 212); 2.3e7 to 3.4e7 (seed 211, query 684). Eighths of
+# the frequency put a point in each of them (1.898e7, 2.344e7, 2.836e7, ...). Narrower dips exist (a
+# band audit found one 0.4e7 wide at 0.42 s ramps, -18.4 N): docs/model.md 11.
 FREQUENCY_STEPS = {SLEWING_DRIVE: 8}
 
 
