@@ -146,9 +146,43 @@ def with_new_case_ends_confirmed(
         box, queries, least = covered_again(box, queries, screens, least, ledger, tried)
         if least.case != len(box) - 1:  # the new case kept the answer: its ends hold there
             return box, queries, least
+        box, queries, least = _with_inside_confirmed(q, box, queries, least, ledger)
     raise IntegrationError(
         -2, "the envelope's confirmations did not settle on a governing case: no answer", 0.0
     )
+
+
+def _with_inside_confirmed(
+    q: LiftQuery,
+    box: list[EnvelopeCase],
+    queries: list[LiftQuery],
+    least: BoxMinimum,
+    ledger: Ledger,
+) -> tuple[list[EnvelopeCase], list[LiftQuery], BoxMinimum]:
+    """The governing case, new with other dynamic ends, has the values sampled inside their
+    bands (FREQUENCY_STEPS) confirmed at it too (_worse_values): the ends moved the frequencies
+    and the damping, and with them the dips inside a band. A band audit (seed 234, query 36)
+    found the slewing drive sampled inside at the first governing case with the drive damping
+    at 0.1, the case that then governed with 0.2, and at 0.2 a dip from 1.6e7 to 3.1e7 N m/rad
+    that left a pad 61.1 N over its bearing (1.5 % too high). A worse value adds the case with
+    it, and the box is covered again from the answer."""
+    case = box[least.case]
+    names = [n for n in FREQUENCY_STEPS if n in case.parameters]
+    changes, tried = _worse_values(q, case, least.answer.max_load_kg, names, ledger)
+    if not changes:
+        return box, queries, replace(least, simulations=least.simulations + tried)
+    stem = case.label.removesuffix(MASS_TWIN)
+    twins = [
+        replace(
+            case,
+            label=stem + ", " + ", ".join(f"{n} {v:.4g}" for n, v in c.items()) + MASS_TWIN,
+            parameters={**case.parameters, **c},
+        )
+        for c in changes
+    ]
+    both, both_queries = [*box, *twins], [*queries, *(case_query(q, t) for t in twins)]
+    screens = [*least.screens, *(case_screen_kg(cq) for cq in both_queries[len(box) :])]
+    return covered_again(both, both_queries, screens, least, ledger, tried)
 
 
 def dynamic_of(case: EnvelopeCase) -> dict[str, float]:

@@ -215,6 +215,31 @@ def test_the_answer_holds_in_a_narrow_dip_of_the_slewing_drives_band() -> None:
     _holds_with_the_slewing_drive_at(SLEW_AT_LONG_RADIUS, "lift-off", 1.875e7)
 
 
+# A band audit (seed 234, query 36): a long slew on bare pads, their bearing governing
+LONG_SLEW_ON_PADS = LiftQuery(
+    config=Configuration(compressibility_mn_per_m3=(84.6, 148.8, 82.3, 151.7)),
+    radius_m=8.04,
+    boom_length_m=20.89,
+    operations=(
+        Slewing(
+            angle_deg=150.35033945996733,
+            speed_rad_per_s=0.11925746640861812,
+            ramp_s=1.2995068181662173,
+        ),
+    ),
+    slew_start_deg=14.7,
+)
+
+
+@pytest.mark.slow
+def test_the_inside_of_a_band_is_confirmed_at_a_case_added_with_other_drive_ends() -> None:
+    """The old answer (854.7 kg) left a pad 61.1 N over its bearing with the slewing drive at
+    2.25e7 N m/rad: the band's inside was sampled at the first governing case (drive damping
+    0.1), the case that governed took 0.2 from the ends confirmed at it, and at 0.2 a dip lies
+    from 1.6e7 to 3.1e7."""
+    _holds_with_the_slewing_drive_at(LONG_SLEW_ON_PADS, "ground-bearing", 2.25e7)
+
+
 def _holds_with_the_slewing_drive_at(q: LiftQuery, limit: str, stiffness: float) -> None:
     """The answer (limited by limit) is permitted at its governing case with the slewing
     drive's stiffness (N m/rad) moved to a value inside its band."""
