@@ -89,20 +89,7 @@ def with_mass_ends_confirmed(
         for n, v in change.items():
             together.setdefault(n, v)
     changes = alone + ([together] if len(together) > 1 else [])
-    twins = [
-        replace(
-            case,
-            label=case.label
-            + ", "
-            + ", ".join(f"{n} {v:.4g}" for n, v in change.items())
-            + MASS_TWIN,
-            parameters={**case.parameters, **change},
-        )
-        for change in changes
-    ]
-    both, both_queries = [*box, *twins], [*queries, *(case_query(q, t) for t in twins)]
-    screens = [*least.screens, *(case_screen_kg(cq) for cq in both_queries[len(box) :])]
-    return covered_again(both, both_queries, screens, least, ledger, tried)
+    return _covered_with_twins(q, box, queries, least, ledger, case.label, changes, tried)
 
 
 MAX_NEW_CASE_ROUNDS = 4
@@ -134,16 +121,9 @@ def with_new_case_ends_confirmed(
         if not worse:
             return box, queries, replace(least, simulations=least.simulations + tried)
         stem = case.label.removesuffix(MASS_TWIN)
-        changed = ", ".join(f"{n} {v:.4g}" for n, v in worse.items())
-        new = replace(
-            case,
-            label=f"{stem}, {changed}{MASS_TWIN}",
-            parameters={**case.parameters, **worse},
+        box, queries, least = _covered_with_twins(
+            q, box, queries, least, ledger, stem, [worse], tried
         )
-        new_query = case_query(q, new)
-        box, queries = [*box, new], [*queries, new_query]
-        screens = [*least.screens, case_screen_kg(new_query)]
-        box, queries, least = covered_again(box, queries, screens, least, ledger, tried)
         if least.case != len(box) - 1:  # the new case kept the answer: its ends hold there
             return box, queries, least
         box, queries, least = _with_inside_confirmed(q, box, queries, least, ledger)
@@ -172,6 +152,23 @@ def _with_inside_confirmed(
     if not changes:
         return box, queries, replace(least, simulations=least.simulations + tried)
     stem = case.label.removesuffix(MASS_TWIN)
+    return _covered_with_twins(q, box, queries, least, ledger, stem, changes, tried)
+
+
+def _covered_with_twins(
+    q: LiftQuery,
+    box: list[EnvelopeCase],
+    queries: list[LiftQuery],
+    least: BoxMinimum,
+    ledger: Ledger,
+    stem: str,
+    changes: list[dict[str, float]],
+    tried: int,
+) -> tuple[list[EnvelopeCase], list[LiftQuery], BoxMinimum]:
+    """The box with the governing case's twins (one per change, labelled stem, the changed
+    values and MASS_TWIN) added, covered again from the answer (tried: the simulations the
+    confirmation ran)."""
+    case = box[least.case]
     twins = [
         replace(
             case,
