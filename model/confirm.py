@@ -5,9 +5,11 @@ The values with no static effect (damping, the slewing drive's stiffness) have n
 the masses and centres of gravity the governing support and moment come with the motion. So at
 the first searched case and at the governing case each is simulated at the answer at its other
 end (worse_ends) or, where the margin need not be monotone in the value, also inside its band
-(_worse_values: the middle, the slewing drive's frequency steps, a closer look at the worst);
-a value that lowers the margin by more than half the integration allowance makes a case of its
-own (its label ends MASS_TWIN), and the box is covered again with it (model/cover.py).
+(_worse_values: the middle, or the frequency steps of model/band_points.py, and a closer look
+at the worst); a value that lowers the margin by more than half the integration allowance makes
+a case of its own (its label ends MASS_TWIN), and the box is covered again with it
+(model/cover.py). Where such a case governs at a lower answer, the values next to its own are
+simulated again there (with_dips_followed): a dip moves with the load.
 """
 
 from __future__ import annotations
@@ -15,8 +17,14 @@ from __future__ import annotations
 import math
 from dataclasses import replace
 
-import numpy as np
-
+from model.band_points import (
+    CLOSER_ROUNDS,
+    FREQUENCY_STEPS,
+    closer_values,
+    inside_values,
+    least_of,
+    nearby_values,
+)
 from model.bracket import Probe, case_screen_kg
 from model.cover import BoxMinimum, covered_again
 from model.envelope import DYNAMIC_ONLY, GRID, OUTRIGGER, SLEWING_DRIVE, case_query
@@ -26,20 +34,6 @@ from model.probe import integration_allowance_n
 from model.types import EnvelopeCase, LiftQuery
 
 MASS_TWIN = " (confirmed worse in the motion)"  # the label's ending of such a case
-
-# Values that set a mode's frequency over a wide band, sampled inside it in this many equal steps of
-# the frequency (of the square root of the stiffness) in the confirmation (_worse_values); the
-# others at the middle. The slewing drive's band spans a factor of 4 in stiffness, 2 in the slewing
-# mode's frequency (about 1.1-2.3 Hz with 1 t at 10 m, estimated from the inertia about the slewing
-# axis, 3e5 kg m2), and the margin dips where what a ramped stop leaves swinging peaks: the residual
-# of a ramp of T s at f Hz goes as sin(pi f T) / (pi f T), so dips would repeat every 1 / T Hz,
-# about a third of that wide (an explanation, not a bound). Random searches found dips 0.17-0.27 of
-# the lowest frequency wide (ramps of 0.7-1.5 s): 1.6e7 to 2.35e7 N m/rad, -145.9 N at 1.875e7,
-# between the end 1.5e7 and the quarter 2.625e7 (seed 231, query 15, a band audit); 2.23e7 (a pad
-# 38.3 N over its bearing; seed 212, query 212); 2.3e7 to 3.4e7 (seed 211, query 684). Eighths of
-# the frequency put a point in each of them (1.898e7, 2.344e7, 2.836e7, ...). Narrower dips exist (a
-# band audit found one 0.4e7 wide at 0.42 s ramps, -18.4 N): docs/model.md 11.
-FREQUENCY_STEPS = {SLEWING_DRIVE: 8}
 
 
 def with_mass_ends_confirmed(
@@ -155,6 +149,52 @@ def _with_inside_confirmed(
     return _covered_with_twins(q, box, queries, least, ledger, stem, changes, tried)
 
 
+MAX_FOLLOW_ROUNDS = 4
+
+
+def with_dips_followed(
+    q: LiftQuery,
+    box: list[EnvelopeCase],
+    queries: list[LiftQuery],
+    least: BoxMinimum,
+    ledger: Ledger,
+) -> tuple[list[EnvelopeCase], list[LiftQuery], BoxMinimum]:
+    """Where a case the confirmations added governs with a value inside its band
+    (FREQUENCY_STEPS), the values next to it are simulated at the answer (nearby_values, one
+    batch): the dip that value was taken from was found at a higher load, and a dip moves with
+    the load. A band audit (seed 234, query 18) found the slewing drive's cusp at 2.149e7
+    N m/rad at 1550.2 kg and the case with it answering 1469.9 kg, where the cusp lies at
+    2.225e7 and lifts S2 in the hold by 13.3 N. A worse value adds the case with it, and the box
+    is covered again from the answer; where that case lowers the answer, its values are followed
+    in turn (at most MAX_FOLLOW_ROUNDS rounds, else an error: never an answer)."""
+    bands = q.config.crane.bands
+    for _ in range(MAX_FOLLOW_ROUNDS):
+        case = box[least.case]
+        if least.answer.max_load_kg <= 0.0 or not case.label.endswith(MASS_TWIN):
+            return box, queries, least
+        names = [
+            n
+            for n in FREQUENCY_STEPS
+            if n in case.parameters and bands[n][0] < case.parameters[n] < bands[n][1]
+        ]
+        if not names:
+            return box, queries, least
+        answer_kg = least.answer.max_load_kg
+        changes, tried = _worse_values(q, case, answer_kg, names, ledger, nearby=True)
+        if not changes:
+            return box, queries, replace(least, simulations=least.simulations + tried)
+        known = len(box)
+        stem = case.label.removesuffix(MASS_TWIN)
+        box, queries, least = _covered_with_twins(
+            q, box, queries, least, ledger, stem, changes, tried
+        )
+        if least.case < known:  # the new cases kept the answer
+            return box, queries, least
+    raise IntegrationError(
+        -2, "the envelope's confirmations did not settle on a governing case: no answer", 0.0
+    )
+
+
 def _covered_with_twins(
     q: LiftQuery,
     box: list[EnvelopeCase],
@@ -170,16 +210,18 @@ def _covered_with_twins(
     confirmation ran)."""
     case = box[least.case]
     twins = [
-        replace(
-            case,
-            label=stem + ", " + ", ".join(f"{n} {v:.4g}" for n, v in c.items()) + MASS_TWIN,
-            parameters={**case.parameters, **c},
-        )
+        replace(case, label=_twin_label(stem, c), parameters={**case.parameters, **c})
         for c in changes
     ]
     both, both_queries = [*box, *twins], [*queries, *(case_query(q, t) for t in twins)]
     screens = [*least.screens, *(case_screen_kg(cq) for cq in both_queries[len(box) :])]
     return covered_again(both, both_queries, screens, least, ledger, tried)
+
+
+def _twin_label(stem: str, change: dict[str, float]) -> str:
+    """stem with the changed values (a value stem names already: its new one) and MASS_TWIN."""
+    kept = [part for part in stem.split(", ") if part.split(" ")[0] not in change]
+    return ", ".join([*kept, *(f"{n} {v:.4g}" for n, v in change.items())]) + MASS_TWIN
 
 
 def dynamic_of(case: EnvelopeCase) -> dict[str, float]:
@@ -218,18 +260,23 @@ def worse_ends(
 
 
 def _worse_values(
-    q: LiftQuery, case: EnvelopeCase, load_kg: float, names: list[str], ledger: Ledger
+    q: LiftQuery,
+    case: EnvelopeCase,
+    load_kg: float,
+    names: list[str],
+    ledger: Ledger,
+    nearby: bool = False,
 ) -> tuple[list[dict[str, float]], int]:
     """Like worse_ends, for values whose effect through the motion need not be monotone in the
-    value: each also inside its band (_inside: the middle, or FREQUENCY_STEPS; one batch with
-    the ends). A mass shifts the frequencies, and what is left swinging after a motion is
-    not monotone in a frequency: a slew with a luff kept S1 down in the hold with the boom's
-    mass at either end of its band (margins +284 and +23 N at the answer) but not at
-    3200-3320 kg (-38 N at 3240). A value whose worst of its margins lowers the margin by more
-    than half the integration allowance is looked at closer (_closer): halfway between its
-    worst point and each neighbour, one more batch. Returns the changes to try as cases, each
-    value alone (its worst simulated value and, where lower, the least of the parabola there:
-    a prediction, the case it gives is then simulated), and the simulations run.
+    value: each also inside its band (band_points.inside_values: the middle, or FREQUENCY_STEPS'
+    steps; one batch with the ends). A mass shifts the frequencies, and what is left swinging after
+    a motion is not monotone in a frequency: a slew with a luff kept S1 down in the hold with the
+    boom's mass at either end of its band (margins +284 and +23 N at the answer) but not at
+    3200-3320 kg (-38 N at 3240). A value whose worst of its margins lowers the margin by more than
+    half the integration allowance is looked at closer (_closer: CLOSER_ROUNDS batches between its
+    worst point and each neighbour). Returns the changes to try as cases, each value alone (its
+    worst simulated value and, where lower, the least of the parabola there: a prediction, the case
+    it gives is then simulated), and the simulations run.
 
     The margins compared are whole runs' (ledger.checks full): a check stopped at a lift-off
     keeps only the least force before the stop, a few newtons below the reserve whatever the
@@ -237,55 +284,40 @@ def _worse_values(
     query 684: the slewing drive at 2.625e7, 3.75e7 and 4.875e7 N m/rad all lifted at 2762.3
     kg, 4.875e7 was taken as the worst, and the answer 2755.3 kg still lifted S1 by 9.3 N at
     2.8e7, the bottom of a dip 1.1e7 N m/rad wide), and where the case's own margin keeps less
-    than half the allowance, a stopped trial could pass as no worse."""
+    than half the allowance, a stopped trial could pass as no worse.
+
+    nearby: the values sampled are those next to each value's own (nearby_values), not its
+    band's other end and inside (with_dips_followed)."""
     bands = q.config.crane.bands
     now = {n: case.parameters[n] for n in names}
     other = {n: bands[n][1] if v == bands[n][0] else bands[n][0] for n, v in now.items()}
-    inside = [(n, v) for n in names for v in _inside(n, bands[n][0], bands[n][1])]
-    asked = [*other.items(), *inside]
+    if nearby:
+        other = {}
+        asked = [(n, v) for n in names for v in nearby_values(n, now[n], *bands[n][:2])]
+    else:
+        inside = [(n, v) for n in names for v in inside_values(n, bands[n][0], bands[n][1])]
+        asked = [*other.items(), *inside]
     trial_cases = [case] + [replace(case, parameters={**case.parameters, n: v}) for n, v in asked]
     items = [(c, case_query(q, c)) for c in trial_cases]
     (base, *trials), run = ledger.checks(items, load_kg, full=True)
     if not (base.permitted and base.margin_n is not None and base.result is not None):
-        return [{n: v} for n, v in other.items()], run  # not kept at its own answer (cannot happen)
+        return [{n: v} for n, v in (asked if nearby else other.items())], run  # (cannot happen)
     kept = base.margin_n - 0.5 * integration_allowance_n(base.result)
     margins: dict[str, dict[float, float]] = {n: {now[n]: base.margin_n} for n in names}
     for (n, v), trial in zip(asked, trials, strict=True):
         margins[n].setdefault(v, _margin(trial))
     points = {n: sorted(m.items()) for n, m in margins.items()}
-    worse = [n for n in names if _least(points[n])[1] < kept]
+    worse = [n for n in names if least_of(points[n])[1] < kept]
     closer, more = _closer(q, case, load_kg, {n: points[n] for n in worse}, ledger)
     changes: list[dict[str, float]] = []
     for n in worse:
         sampled = min(closer[n], key=lambda p: p[1])
-        value, margin = _least(closer[n])
+        value, margin = least_of(closer[n])
         if sampled[1] < kept and sampled[0] != now[n]:
             changes.append({n: sampled[0]})
         if margin < min(kept, sampled[1]) and value != now[n]:
             changes.append({n: value})
     return changes, run + more
-
-
-def _inside(name: str, low: float, high: float) -> list[float]:
-    """The values inside a band the confirmation samples: FREQUENCY_STEPS' equal steps of the
-    square root (a mode's frequency goes as the root of its stiffness), else the middle."""
-    steps = FREQUENCY_STEPS.get(name)
-    if steps is None:
-        return [0.5 * (low + high)]
-    root_low, root_high = math.sqrt(low), math.sqrt(high)
-    return [(root_low + k / steps * (root_high - root_low)) ** 2 for k in range(1, steps)]
-
-
-def _least(points: list[tuple[float, float]]) -> tuple[float, float]:
-    """(value, margin) of the least of points (ascending), or of the parabola through the
-    least and its neighbours where that lies between them and lower."""
-    k = min(range(len(points)), key=lambda i: points[i][1])
-    value, margin = points[k]
-    around = points[max(0, min(k - 1, len(points) - 3)) :][:3]
-    vertex = _parabola_minimum(around) if len(around) == 3 else None
-    if vertex is not None and vertex[1] < margin:
-        value, margin = vertex
-    return value, margin
 
 
 def _closer(
@@ -295,48 +327,38 @@ def _closer(
     points: dict[str, list[tuple[float, float]]],
     ledger: Ledger,
 ) -> tuple[dict[str, list[tuple[float, float]]], int]:
-    """Each value's points (ascending) with the margins halfway between its worst point and
-    each neighbour added (one batch): a dip between three points is rarely where their
-    parabola puts it (a fast long slew: the slewing drive's band sampled at 1.5e7, 3.75e7 and
-    6e7 N m/rad gave +637, -10 and +317 N, the parabola's least 4.1e7, the least -126 N at
-    2.75e7). Returns them and the simulations run."""
-    asked: list[tuple[str, float]] = []
-    for n, pts in points.items():
-        k = min(range(len(pts)), key=lambda i: pts[i][1])
-        asked += [(n, 0.5 * (pts[k][0] + pts[j][0])) for j in (k - 1, k + 1) if 0 <= j < len(pts)]
-    cases = [replace(case, parameters={**case.parameters, n: v}) for n, v in asked]
-    checks, run = ledger.checks([(c, case_query(q, c)) for c in cases], load_kg, full=True)
-    out = {n: list(pts) for n, pts in points.items()}
-    for (n, v), check in zip(asked, checks, strict=True):
-        out[n].append((v, _margin(check)))
-    return {n: sorted(pts) for n, pts in out.items()}, run
+    """Each value's points (ascending) with the margins a quarter and half of the way from its worst
+    point to each neighbour added (band_points.closer_values), CLOSER_ROUNDS times (one batch each),
+    so the bracket around the worst narrows to a sixteenth: a dip between three points is rarely
+    where their parabola puts it (a fast long slew: the slewing drive's band sampled at 1.5e7,
+    3.75e7 and 6e7 N m/rad gave +637, -10 and +317 N, the parabola's least 4.1e7, the least -126 N
+    at 2.75e7), and a dip can be a cusp no parabola fits (seed 234, query 18: +40.4 N at 2.115e7,
+    -20.1 N at 2.228e7, +34.4 N at 2.344e7; one round took 2.121e7). Returns them and the
+    simulations run."""
+    out = {n: sorted(pts) for n, pts in points.items()}
+    run = 0
+    for _ in range(CLOSER_ROUNDS):
+        asked: list[tuple[str, float]] = []
+        for n, pts in out.items():
+            asked += [(n, v) for v in closer_values(pts)]
+        cases = [replace(case, parameters={**case.parameters, n: v}) for n, v in asked]
+        checks, more = ledger.checks([(c, case_query(q, c)) for c in cases], load_kg, full=True)
+        run += more
+        for (n, v), check in zip(asked, checks, strict=True):
+            out[n].append((v, _margin(check)))
+        out = {n: sorted(pts) for n, pts in out.items()}
+    return out, run
 
 
 def _margin(p: Probe) -> float:
     return -math.inf if p.margin_n is None else p.margin_n
 
 
-def _parabola_minimum(points: list[tuple[float, float]]) -> tuple[float, float] | None:
-    """(x, y) of the least of the parabola through three points (x ascending or not) where it
-    opens upwards and its vertex lies strictly between the outer two; None otherwise."""
-    if not all(math.isfinite(y) for _, y in points):
-        return None
-    (x0, y0), (x1, y1), (x2, y2) = sorted(points)
-    if not x0 < x1 < x2:
-        return None
-    a, b, c = np.polyfit([x0, x1, x2], [y0, y1, y2], 2)
-    if a <= 0.0:
-        return None
-    x = -b / (2.0 * a)
-    if not x0 < x < x2:
-        return None
-    return float(x), float(a * x * x + b * x + c)
-
-
 __all__ = [
     "FREQUENCY_STEPS",
     "MASS_TWIN",
     "dynamic_of",
+    "with_dips_followed",
     "with_mass_ends_confirmed",
     "with_new_case_ends_confirmed",
     "worse_ends",

@@ -22,7 +22,7 @@ from model import envelope
 from model.capacity_around import _neighbours_twins
 from model.capacity_types import MotionSample
 from model.configuration import Configuration
-from model.confirm import MASS_TWIN, _parabola_minimum
+from model.confirm import MASS_TWIN
 from model.envelope import DYNAMIC_ONLY, GRID, case_query
 from model.operations import Luffing, Slewing
 from model.probe import probe
@@ -240,26 +240,83 @@ def test_the_inside_of_a_band_is_confirmed_at_a_case_added_with_other_drive_ends
     _holds_with_the_slewing_drive_at(LONG_SLEW_ON_PADS, "ground-bearing", 2.25e7)
 
 
+# Found by a band audit (seed 234, query 18): a short slew with short ramps.
+SHORT_SLEW_ON_MATS = LiftQuery(
+    config=Configuration(
+        compressibility_mn_per_m3=(171.3, 103.8, 50.9, 151.5), mat_area_m2=(0.71, 0.7, 1.04, 0.67)
+    ),
+    radius_m=9.59,
+    boom_length_m=13.55,
+    operations=(
+        Slewing(
+            angle_deg=35.20267787456392,
+            speed_rad_per_s=0.13261870134763737,
+            ramp_s=0.42294937063746474,
+        ),
+    ),
+    slew_start_deg=-133.7,
+)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("stiffness", [2.2e7, 2.228e7, 2.25e7])
+def test_the_answer_holds_at_the_bottom_of_a_cusp_in_the_slewing_drives_band(
+    stiffness: float,
+) -> None:
+    """The old answer (1470.5 kg) lifted S2 in the hold by 20.1 N with the slewing drive at
+    2.228e7 N m/rad, the bottom of a cusp 0.23e7 wide (+40.4 N at 2.115e7, +34.4 N at
+    2.344e7): one round of the closer look took 2.121e7, and no parabola fits a cusp. Closer
+    rounds alone found it at 2.149e7 at the first case's answer (1550.2 kg), but that case
+    answered 1469.9 kg, where the cusp lies at 2.225e7 (-13.3 N; -9.3 N at 2.2e7, -11.7 N at
+    2.25e7): the dip is followed to the answer (with_dips_followed)."""
+    _holds_with_the_slewing_drive_at(SHORT_SLEW_ON_MATS, "lift-off", stiffness)
+
+
+# Found by a band audit (seed 233, query 46): a long slew with short ramps at 8.96 m.
+LONG_SLEW_SHORT_RAMPS = LiftQuery(
+    config=Configuration(
+        compressibility_mn_per_m3=(120.6, 191.2, 127.9, 30.6), mat_area_m2=(1.03, 1.3, 0.57, 1.56)
+    ),
+    radius_m=8.96,
+    boom_length_m=17.18,
+    operations=(
+        Slewing(
+            angle_deg=159.37347096727254,
+            speed_rad_per_s=0.11970832254505737,
+            ramp_s=0.33100859190980847,
+        ),
+    ),
+    slew_start_deg=118.8,
+)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("boom_mass_kg", [3320.0, 3330.0])
+def test_the_answer_holds_with_the_boom_mass_just_inside_its_worse_end(boom_mass_kg: float) -> None:
+    """The old answer (1913.8 kg) had the boom's mass at the end 3360 kg (+3.2 N), while at
+    3300-3350 kg S2 lifts in the hold (-49.6 N at 3320, -52.9 N at 3330): the swing the motion
+    leaves grows inside the band faster than the statics gain there. The band's middle
+    (3200 kg, +653 N) and the other end (+1471 N) showed nothing."""
+    _holds_with_at(LONG_SLEW_SHORT_RAMPS, "lift-off", "boom_mass_kg", boom_mass_kg)
+
+
 def _holds_with_the_slewing_drive_at(q: LiftQuery, limit: str, stiffness: float) -> None:
     """The answer (limited by limit) is permitted at its governing case with the slewing
     drive's stiffness (N m/rad) moved to a value inside its band."""
+    _holds_with_at(q, limit, "slewing_drive_stiffness_n_m_per_rad", stiffness)
+
+
+def _holds_with_at(q: LiftQuery, limit: str, name: str, value: float) -> None:
+    """The answer (limited by limit) is permitted at its governing case with the banded value
+    name moved to value, inside its band."""
     a = max_load(q, with_nominal=False)
     case = a.governing_case
     assert a.limit == limit and case is not None
-    inside = replace(
-        case, parameters={**case.parameters, "slewing_drive_stiffness_n_m_per_rad": stiffness}
-    )
+    low, high, _ = q.config.crane.bands[name]
+    assert low <= value <= high
+    inside = replace(case, parameters={**case.parameters, name: value})
     check = probe(case_query(q, inside), a.max_load_kg)
     assert check.permitted, check.reason
-
-
-def test_the_least_of_a_parabola_through_three_margins() -> None:
-    """y = 2 (x - 3)^2 - 5 through x = 1, 2, 4 (any order): its least, (3, -5)."""
-    x, y = _parabola_minimum([(4.0, -3.0), (1.0, 3.0), (2.0, -3.0)])  # type: ignore[misc]
-    assert x == pytest.approx(3.0) and y == pytest.approx(-5.0)
-    assert _parabola_minimum([(1.0, -3.0), (2.0, 3.0), (4.0, -3.0)]) is None  # opens downwards
-    assert _parabola_minimum([(1.0, 3.0), (2.0, 1.0), (3.0, 0.0)]) is None  # least beyond 3
-    assert _parabola_minimum([(1.0, 3.0), (2.0, float("-inf")), (3.0, 0.0)]) is None
 
 
 @pytest.fixture
