@@ -290,18 +290,17 @@ def _worse_values(
     band's other end and inside (with_dips_followed)."""
     bands = q.config.crane.bands
     now = {n: case.parameters[n] for n in names}
-    other = {n: bands[n][1] if v == bands[n][0] else bands[n][0] for n, v in now.items()}
     if nearby:
-        other = {}
         asked = [(n, v) for n in names for v in nearby_values(n, now[n], *bands[n][:2])]
     else:
-        inside = [(n, v) for n in names for v in inside_values(n, bands[n][0], bands[n][1])]
-        asked = [*other.items(), *inside]
+        other = [(n, bands[n][1] if v == bands[n][0] else bands[n][0]) for n, v in now.items()]
+        inside = [(n, v) for n in names for v in inside_values(n, *bands[n][:2])]
+        asked = [*other, *inside]
     trial_cases = [case] + [replace(case, parameters={**case.parameters, n: v}) for n, v in asked]
     items = [(c, case_query(q, c)) for c in trial_cases]
     (base, *trials), run = ledger.checks(items, load_kg, full=True)
     if not (base.permitted and base.margin_n is not None and base.result is not None):
-        return [{n: v} for n, v in (asked if nearby else other.items())], run  # (cannot happen)
+        return [{n: v} for n, v in asked], run  # not kept at its own answer (cannot happen)
     kept = base.margin_n - 0.5 * integration_allowance_n(base.result)
     margins: dict[str, dict[float, float]] = {n: {now[n]: base.margin_n} for n in names}
     for (n, v), trial in zip(asked, trials, strict=True):
