@@ -45,10 +45,11 @@ def inside_values(name: str, low: float, high: float) -> list[float]:
 
 
 def nearby_values(name: str, value: float, low: float, high: float) -> list[float]:
-    """The values a quarter and a half of a FREQUENCY_STEPS step either side of value (in the
-    square root), those inside the band: where a dip found at one load lies at another."""
+    """The values CLOSER_FRACTIONS of a sampled step (FREQUENCY_STEPS', else half the band)
+    either side of value (in the square root), those inside the band: where a dip found at one
+    load lies at another."""
     root_low, root_high = math.sqrt(low), math.sqrt(high)
-    step = (root_high - root_low) / FREQUENCY_STEPS[name]
+    step = (root_high - root_low) / FREQUENCY_STEPS.get(name, 2)
     roots = [math.sqrt(value) + s * f * step for s in (-1.0, 1.0) for f in CLOSER_FRACTIONS]
     return [r * r for r in roots if root_low <= r <= root_high]
 

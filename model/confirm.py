@@ -27,7 +27,15 @@ from model.band_points import (
 )
 from model.bracket import Probe, case_screen_kg
 from model.cover import BoxMinimum, covered_again
-from model.envelope import DYNAMIC_ONLY, GRID, OUTRIGGER, SLEWING_DRIVE, case_query
+from model.envelope import (
+    DYNAMIC_ONLY,
+    GRID,
+    OUTRIGGER,
+    SLEWING_DRIVE,
+    TORSION,
+    TWIST,
+    case_query,
+)
 from model.errors import IntegrationError
 from model.ledger import Ledger
 from model.probe import integration_allowance_n
@@ -159,10 +167,11 @@ def with_dips_followed(
     least: BoxMinimum,
     ledger: Ledger,
 ) -> tuple[list[EnvelopeCase], list[LiftQuery], BoxMinimum]:
-    """Where a case the confirmations added governs with a value inside its band
-    (FREQUENCY_STEPS), the values next to it are simulated at the answer (nearby_values, one
-    batch): the dip that value was taken from was found at a higher load, and a dip moves with
-    the load. A band audit (seed 234, query 18) found the slewing drive's cusp at 2.149e7
+    """Where a case the confirmations added governs with a value strictly inside its band (one
+    the confirmation sampled there: not k_tor's nominal or the twist's zero, which are the
+    box's own), the values next to it are simulated at the answer (nearby_values, one batch):
+    the dip that value was taken from was found at a higher load, and a dip moves with the
+    load. A band audit (seed 234, query 18) found the slewing drive's cusp at 2.149e7
     N m/rad at 1550.2 kg and the case with it answering 1469.9 kg, where the cusp lies at
     2.225e7 and lifts S2 in the hold by 13.3 N. A worse value adds the case with it, and the box
     is covered again from the answer; where that case lowers the answer, its values are followed
@@ -174,8 +183,8 @@ def with_dips_followed(
             return box, queries, least
         names = [
             n
-            for n in FREQUENCY_STEPS
-            if n in case.parameters and bands[n][0] < case.parameters[n] < bands[n][1]
+            for n, v in case.parameters.items()
+            if n in bands and n not in (TORSION, TWIST) and bands[n][0] < v < bands[n][1]
         ]
         if not names:
             return box, queries, least
@@ -354,7 +363,6 @@ def _margin(p: Probe) -> float:
 
 
 __all__ = [
-    "FREQUENCY_STEPS",
     "MASS_TWIN",
     "dynamic_of",
     "with_dips_followed",

@@ -56,6 +56,12 @@ def test_nearby_values_lie_a_quarter_and_a_half_step_either_side_inside_the_band
     offsets = sorted(math.sqrt(v) - math.sqrt(value) for v in near)
     expected = sorted(s * f * step for s in (-1, 1) for f in CLOSER_FRACTIONS)
     assert offsets == pytest.approx(expected)
+    # a value sampled at the middle of its band: steps of half the band
+    mass = nearby_values("counterweight_mass_kg", 2500.0, 2450.0, 2550.0)
+    half = (math.sqrt(2550.0) - math.sqrt(2450.0)) / 2
+    assert sorted(math.sqrt(v) - math.sqrt(2500.0) for v in mass) == pytest.approx(
+        sorted(s * f * half for s in (-1, 1) for f in CLOSER_FRACTIONS)
+    )
     # next to the band's end only the values inside it
     at_end = nearby_values(SLEWING_DRIVE, (math.sqrt(low) + 0.3 * step) ** 2, low, high)
     assert len(at_end) == 3 and all(low <= v <= high for v in at_end)
