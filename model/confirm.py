@@ -157,9 +157,6 @@ def _with_inside_confirmed(
     return _covered_with_twins(q, box, queries, least, ledger, stem, changes, tried)
 
 
-MAX_FOLLOW_ROUNDS = 4
-
-
 def with_dips_followed(
     q: LiftQuery,
     box: list[EnvelopeCase],
@@ -175,9 +172,9 @@ def with_dips_followed(
     N m/rad at 1550.2 kg and the case with it answering 1469.9 kg, where the cusp lies at
     2.225e7 and lifts S2 in the hold by 13.3 N. A worse value adds the case with it, and the box
     is covered again from the answer; where that case lowers the answer, its values are followed
-    in turn (at most MAX_FOLLOW_ROUNDS rounds, else an error: never an answer)."""
+    in turn (at most MAX_NEW_CASE_ROUNDS rounds, else an error: never an answer)."""
     bands = q.config.crane.bands
-    for _ in range(MAX_FOLLOW_ROUNDS):
+    for _ in range(MAX_NEW_CASE_ROUNDS):
         case = box[least.case]
         if least.answer.max_load_kg <= 0.0 or not case.label.endswith(MASS_TWIN):
             return box, queries, least
