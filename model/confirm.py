@@ -8,8 +8,9 @@ end (worse_ends) or, where the margin need not be monotone in the value, also in
 (_worse_values: the middle, or the frequency steps of model/band_points.py, and a closer look
 at the worst); a value that lowers the margin by more than half the integration allowance makes
 a case of its own (its label ends MASS_TWIN), and the box is covered again with it
-(model/cover.py). Where such a case governs at a lower answer, the values next to its own are
-simulated again there (with_dips_followed): a dip moves with the load.
+(model/cover.py). Where such a case governs, it is confirmed in turn at its own answer
+(with_twins_confirmed), with the values next to those it took inside a band: a dip moves with
+the load.
 """
 
 from __future__ import annotations
@@ -19,7 +20,6 @@ from dataclasses import replace
 
 from model.band_points import (
     CLOSER_ROUNDS,
-    FREQUENCY_STEPS,
     closer_values,
     inside_values,
     least_of,
@@ -32,8 +32,6 @@ from model.envelope import (
     GRID,
     OUTRIGGER,
     SLEWING_DRIVE,
-    TORSION,
-    TWIST,
     case_query,
 )
 from model.errors import IntegrationError
@@ -68,125 +66,78 @@ def with_mass_ends_confirmed(
     covered: whether least's box was covered at its answer already; if not (the confirmation
     before the cover: CONFIRM_BEFORE_COVER_CASES), it is covered here with or without twins."""
     case = box[least.case]
+    changes, tried = _value_changes(q, case, least.answer.max_load_kg, ledger)
+    if not changes and covered:
+        return box, queries, replace(least, simulations=least.simulations + tried)
+    if not changes:
+        return covered_again(box, queries, least.screens, least, ledger, tried)
+    return _covered_with_twins(q, box, queries, least, ledger, case.label, changes, tried)
+
+
+def _value_changes(
+    q: LiftQuery, case: EnvelopeCase, load_kg: float, ledger: Ledger
+) -> tuple[list[dict[str, float]], int]:
+    """The case's banded values tried at load_kg (_worse_values): the changes to add as twins,
+    each worse value alone and, where there are several, all of them together (each at its
+    first value: its worst simulated one; a frequency moved by one value shifts where another's
+    dip lies, so together is not always worse), and the simulations run."""
     bands = q.config.crane.bands
-    # with them the stiffnesses that move frequencies without a static sign to choose by: the
-    # slewing drive's and the outriggers' (their ends are already cases or confirmed; their
-    # middles are not); the damping values are confirmed at their ends (above), k_tor has its
-    # nominal value as a case and the twist is a preload
+    # with the masses the stiffnesses that move frequencies without a static sign to choose by:
+    # the slewing drive's and the outriggers' (their ends are already cases or confirmed; their
+    # middles are not); the damping values are confirmed at their ends (worse_ends), k_tor has
+    # its nominal value as a case and the twist is a preload
     names = [
         n
         for n in case.parameters
         if n in bands and (n not in (*DYNAMIC_ONLY, *GRID) or n in (SLEWING_DRIVE, OUTRIGGER))
     ]
-    alone, tried = _worse_values(q, case, least.answer.max_load_kg, names, ledger)
-    if not alone and covered:
-        return box, queries, replace(least, simulations=least.simulations + tried)
-    if not alone:
-        return covered_again(box, queries, least.screens, least, ledger, tried)
-    # each worse value alone and, where there are several, all of them together (each at its
-    # first value: its worst simulated one): a frequency moved by one value shifts where
-    # another's dip lies, so together is not always worse
+    alone, tried = _worse_values(q, case, load_kg, names, ledger)
     together: dict[str, float] = {}
     for change in alone:
         for n, v in change.items():
             together.setdefault(n, v)
-    changes = alone + ([together] if len(together) > 1 else [])
-    return _covered_with_twins(q, box, queries, least, ledger, case.label, changes, tried)
+    return alone + ([together] if len(together) > 1 else []), tried
 
 
 MAX_NEW_CASE_ROUNDS = 4
 
 
-def with_new_case_ends_confirmed(
+def with_twins_confirmed(
     q: LiftQuery,
     box: list[EnvelopeCase],
     queries: list[LiftQuery],
     least: BoxMinimum,
     ledger: Ledger,
 ) -> tuple[list[EnvelopeCase], list[LiftQuery], BoxMinimum]:
-    """Where a case a confirmation added (MASS_TWIN) governs, the values with no static effect
-    (damping, the slewing drive) are confirmed at it too, at the answer (worse_ends, one
-    batch): its changed values move the frequencies, and with them which end is worse. A worse
-    end adds that case with it (a new case again), and the box is covered again from the
-    answer; where that case lowers the answer, its own ends are confirmed in turn (at most
-    MAX_NEW_CASE_ROUNDS rounds, else an error: never an answer). A random search (seed 181,
-    query 464: a slew with a luff over a ground range) found the case with the outriggers'
-    stiff end governing at 6973.4 kg with the drive damping at 0.1 (the first case's worse
-    end), while at 0.2 S1 lifts in the hold by 199 N: the first case, with the soft
-    outriggers, had found 0.2 no worse."""
+    """Where a case a confirmation added (MASS_TWIN) governs, it is confirmed at its own answer
+    as the case it came from was at its: the values with no static effect at their other ends
+    (worse_ends, one batch), then every banded value at its other end, inside its band and
+    next to a value it took inside (_value_changes). Its changed values move the frequencies
+    and the pads' loads, and its answer is lower than the load the values were tried at, and a
+    dip moves with the load. A worse value adds that case with it (a new case again), and the
+    box is covered again from the answer; where that case lowers the answer, it is confirmed in
+    turn (at most MAX_NEW_CASE_ROUNDS rounds, else an error: never an answer).
+
+    What random searches and band audits found before each step was there: the case with the
+    outriggers' stiff end governing at 6973.4 kg with the drive damping at 0.1, while at 0.2 S1
+    lifts in the hold by 199 N (seed 181, query 464); the slewing drive sampled inside its band
+    only at the first case, with the drive damping at 0.1, where the case that governed took
+    0.2 and a dip from 1.6e7 to 3.1e7 N m/rad left a pad 61.1 N over its bearing (seed 234,
+    query 36); a cusp found at 2.149e7 N m/rad at 1550.2 kg that lies at 2.225e7 at the answer
+    of the case with it, 1469.9 kg, lifting S2 in the hold by 13.3 N (seed 234, query 18); and
+    the two mass ends together governing for the pads at 4403.0 kg, 17 % below the load at
+    which the values had been tried, where the outriggers' other end left a pad 21.8 N over its
+    bearing (seed 251, query 144)."""
     for _ in range(MAX_NEW_CASE_ROUNDS):
         case = box[least.case]
         if least.answer.max_load_kg <= 0.0 or not case.label.endswith(MASS_TWIN):
             return box, queries, least
         answer_kg = least.answer.max_load_kg
         worse, tried = worse_ends(q, case, answer_kg, list(dynamic_of(case)), ledger)
-        if not worse:
-            return box, queries, replace(least, simulations=least.simulations + tried)
-        stem = case.label.removesuffix(MASS_TWIN)
-        box, queries, least = _covered_with_twins(
-            q, box, queries, least, ledger, stem, [worse], tried
-        )
-        if least.case != len(box) - 1:  # the new case kept the answer: its ends hold there
-            return box, queries, least
-        box, queries, least = _with_inside_confirmed(q, box, queries, least, ledger)
-    raise IntegrationError(
-        -2, "the envelope's confirmations did not settle on a governing case: no answer", 0.0
-    )
-
-
-def _with_inside_confirmed(
-    q: LiftQuery,
-    box: list[EnvelopeCase],
-    queries: list[LiftQuery],
-    least: BoxMinimum,
-    ledger: Ledger,
-) -> tuple[list[EnvelopeCase], list[LiftQuery], BoxMinimum]:
-    """The governing case, new with other dynamic ends, has the values sampled inside their
-    bands (FREQUENCY_STEPS) confirmed at it too (_worse_values): the ends moved the frequencies
-    and the damping, and with them the dips inside a band. A band audit (seed 234, query 36)
-    found the slewing drive sampled inside at the first governing case with the drive damping
-    at 0.1, the case that then governed with 0.2, and at 0.2 a dip from 1.6e7 to 3.1e7 N m/rad
-    that left a pad 61.1 N over its bearing (1.5 % too high). A worse value adds the case with
-    it, and the box is covered again from the answer."""
-    case = box[least.case]
-    names = [n for n in FREQUENCY_STEPS if n in case.parameters]
-    changes, tried = _worse_values(q, case, least.answer.max_load_kg, names, ledger)
-    if not changes:
-        return box, queries, replace(least, simulations=least.simulations + tried)
-    stem = case.label.removesuffix(MASS_TWIN)
-    return _covered_with_twins(q, box, queries, least, ledger, stem, changes, tried)
-
-
-def with_dips_followed(
-    q: LiftQuery,
-    box: list[EnvelopeCase],
-    queries: list[LiftQuery],
-    least: BoxMinimum,
-    ledger: Ledger,
-) -> tuple[list[EnvelopeCase], list[LiftQuery], BoxMinimum]:
-    """Where a case the confirmations added governs with a value strictly inside its band (one
-    the confirmation sampled there: not k_tor's nominal or the twist's zero, which are the
-    box's own), the values next to it are simulated at the answer (nearby_values, one batch):
-    the dip that value was taken from was found at a higher load, and a dip moves with the
-    load. A band audit (seed 234, query 18) found the slewing drive's cusp at 2.149e7
-    N m/rad at 1550.2 kg and the case with it answering 1469.9 kg, where the cusp lies at
-    2.225e7 and lifts S2 in the hold by 13.3 N. A worse value adds the case with it, and the box
-    is covered again from the answer; where that case lowers the answer, its values are followed
-    in turn (at most MAX_NEW_CASE_ROUNDS rounds, else an error: never an answer)."""
-    bands = q.config.crane.bands
-    for _ in range(MAX_NEW_CASE_ROUNDS):
-        case = box[least.case]
-        if least.answer.max_load_kg <= 0.0 or not case.label.endswith(MASS_TWIN):
-            return box, queries, least
-        names = [
-            n
-            for n, v in case.parameters.items()
-            if n in bands and n not in (TORSION, TWIST) and bands[n][0] < v < bands[n][1]
-        ]
-        if not names:
-            return box, queries, least
-        answer_kg = least.answer.max_load_kg
-        changes, tried = _worse_values(q, case, answer_kg, names, ledger, nearby=True)
+        changes = [worse] if worse else []
+        if not changes:
+            changes, more = _value_changes(q, case, answer_kg, ledger)
+            tried += more
         if not changes:
             return box, queries, replace(least, simulations=least.simulations + tried)
         known = len(box)
@@ -271,7 +222,6 @@ def _worse_values(
     load_kg: float,
     names: list[str],
     ledger: Ledger,
-    nearby: bool = False,
 ) -> tuple[list[dict[str, float]], int]:
     """Like worse_ends, for values whose effect through the motion need not be monotone in the
     value: each also inside its band (band_points.inside_values: the middle, or FREQUENCY_STEPS'
@@ -292,16 +242,19 @@ def _worse_values(
     2.8e7, the bottom of a dip 1.1e7 N m/rad wide), and where the case's own margin keeps less
     than half the allowance, a stopped trial could pass as no worse.
 
-    nearby: the values sampled are those next to each value's own (nearby_values), not its
-    band's other end and inside (with_dips_followed)."""
+    A value the case took inside its band (a twin's) is also tried next to it (nearby_values):
+    the dip it was taken from was found at another load, and a dip moves with the load."""
     bands = q.config.crane.bands
     now = {n: case.parameters[n] for n in names}
-    if nearby:
-        asked = [(n, v) for n in names for v in nearby_values(n, now[n], *bands[n][:2])]
-    else:
-        other = [(n, bands[n][1] if v == bands[n][0] else bands[n][0]) for n, v in now.items()]
-        inside = [(n, v) for n in names for v in inside_values(n, *bands[n][:2])]
-        asked = [*other, *inside]
+    other = [(n, bands[n][1] if v == bands[n][0] else bands[n][0]) for n, v in now.items()]
+    inside = [(n, v) for n in names for v in inside_values(n, *bands[n][:2])]
+    nearby = [
+        (n, v)
+        for n, value in now.items()
+        if bands[n][0] < value < bands[n][1]
+        for v in nearby_values(n, value, *bands[n][:2])
+    ]
+    asked = [*other, *inside, *nearby]
     trial_cases = [case] + [replace(case, parameters={**case.parameters, n: v}) for n, v in asked]
     items = [(c, case_query(q, c)) for c in trial_cases]
     (base, *trials), run = ledger.checks(items, load_kg, full=True)
@@ -362,8 +315,7 @@ def _margin(p: Probe) -> float:
 __all__ = [
     "MASS_TWIN",
     "dynamic_of",
-    "with_dips_followed",
     "with_mass_ends_confirmed",
-    "with_new_case_ends_confirmed",
+    "with_twins_confirmed",
     "worse_ends",
 ]

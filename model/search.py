@@ -12,8 +12,7 @@
    masses' and centres of gravity's ends (chosen by a static sign) are flipped at the governing
    case too (on boxes of CONFIRM_BEFORE_COVER_CASES or more, at the first case before the
    cover), and a worse end adds that case with it to the box; where such a case governs, its
-   drives' ends are confirmed at it in turn, and the values next to those taken inside a band
-   (model.confirm.with_dips_followed).
+   values are confirmed at it in turn, at its answer (model.confirm.with_twins_confirmed).
 4. The nominal parameter set is searched at the governing ground for comparison (on a point
    ground, beside steps 1-3 from the start, since the governing ground is known then).
 
@@ -41,9 +40,8 @@ from model.bracket import (
 )
 from model.confirm import (
     dynamic_of,
-    with_dips_followed,
     with_mass_ends_confirmed,
-    with_new_case_ends_confirmed,
+    with_twins_confirmed,
     worse_ends,
 )
 from model.cover import BoxMinimum, cover_box, covered_again
@@ -127,8 +125,7 @@ def _least_over_box(
         return box, queries, least
     if not confirmed:
         box, queries, least = with_mass_ends_confirmed(q, box, queries, least, ledger)
-    box, queries, least = with_new_case_ends_confirmed(q, box, queries, least, ledger)
-    return with_dips_followed(q, box, queries, least, ledger)
+    return with_twins_confirmed(q, box, queries, least, ledger)
 
 
 # Boxes of at least this many cases confirm the masses at the first searched case before the

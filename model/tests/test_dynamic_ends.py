@@ -135,7 +135,7 @@ SLEW_LUFF_OVER_A_RANGE = LiftQuery(
 
 def test_a_new_case_that_governs_has_its_drives_ends_confirmed() -> None:
     """The case a confirmation added governs; its damping and slewing drive are confirmed at it
-    (model.confirm.with_new_case_ends_confirmed): the trial point inside the bands and the
+    (model.confirm.with_twins_confirmed): the trial point inside the bands and the
     drive damping's other end both keep the answer."""
     a = max_load(SLEW_LUFF_OVER_A_RANGE, with_nominal=False)
     assert a.max_load_kg < 6973.4 and a.governing_case is not None

@@ -268,7 +268,7 @@ def test_the_answer_holds_at_the_bottom_of_a_cusp_in_the_slewing_drives_band(
     2.344e7): one round of the closer look took 2.121e7, and no parabola fits a cusp. Closer
     rounds alone found it at 2.149e7 at the first case's answer (1550.2 kg), but that case
     answered 1469.9 kg, where the cusp lies at 2.225e7 (-13.3 N; -9.3 N at 2.2e7, -11.7 N at
-    2.25e7): the dip is followed to the answer (with_dips_followed)."""
+    2.25e7): the case taken from a dip is confirmed at its own answer (with_twins_confirmed)."""
     _holds_with_the_slewing_drive_at(SHORT_SLEW_ON_MATS, "lift-off", stiffness)
 
 
@@ -298,6 +298,34 @@ def test_the_answer_holds_with_the_boom_mass_just_inside_its_worse_end(boom_mass
     leaves grows inside the band faster than the statics gain there. The band's middle
     (3200 kg, +653 N) and the other end (+1471 N) showed nothing."""
     _holds_with_at(LONG_SLEW_SHORT_RAMPS, "lift-off", "boom_mass_kg", boom_mass_kg)
+
+
+# Found by a band audit (seed 251, query 144): a slew with a luff down, bare pads at 6.68 m.
+SLEW_AND_LUFF_ON_PADS = LiftQuery(
+    config=Configuration(compressibility_mn_per_m3=(89.9, 145.2, 139.8, 126.7)),
+    radius_m=6.68,
+    boom_length_m=9.56,
+    operations=(
+        Slewing(angle_deg=54.51627998369021, speed_rad_per_s=0.06462274025958262),
+        Luffing(angle_deg=-3.279787906695061),
+    ),
+    slew_start_deg=-58.4,
+)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    ("name", "value"),
+    [("outrigger_stiffness_n_per_m", 2.6e7), ("slewing_drive_stiffness_n_m_per_rad", 2.115e7)],
+)
+def test_a_case_the_confirmation_added_is_confirmed_at_its_own_answer(
+    name: str, value: float
+) -> None:
+    """The two mass ends together (carrier's centre of gravity -1.75 m, counterweight 2550 kg)
+    governed for the pads at 4403.0 kg, 17 % below the first case's answer 5284.8 kg, where the
+    values had been tried; at 4403.0 kg that case with the outriggers' other end left a pad
+    21.8 N over its bearing, with the slewing drive at 2.115e7 N m/rad 14.1 N."""
+    _holds_with_at(SLEW_AND_LUFF_ON_PADS, "ground-bearing", name, value)
 
 
 def _holds_with_the_slewing_drive_at(q: LiftQuery, limit: str, stiffness: float) -> None:
