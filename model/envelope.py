@@ -44,9 +44,8 @@ GRID = (TORSION, TWIST, OUTRIGGER)  # both ends (and the nominal k_tor) are case
 FOR_PADS = ", masses worst for the pads"  # the label's ending of the second parameter set
 DAMPING = ("drive_damping_ratio", "ground_damping_ratio", "chassis_damping_s", "boom_damping_s")
 SLEWING_DRIVE = "slewing_drive_stiffness_n_m_per_rad"
-BOOM_MASS = (
-    "boom_mass_kg"  # sets the boom's and the slewing inertia's frequencies (model/confirm.py)
-)
+# sets the boom's and the slewing inertia's frequencies (model/band_points.py)
+BOOM_MASS = "boom_mass_kg"
 # No static effect: first taken at the lower end (damping: no credit for it; the slewing drive:
 # the end the sensitivity table, docs/sensitivity.md, shows lowers the reference answer); which
 # end is worse depends on the motion (a stiffer or better damped drive passes more of a fast
