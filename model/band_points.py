@@ -34,6 +34,12 @@ CLOSER_ROUNDS = 2
 CLOSER_FRACTIONS = (0.25, 0.5)
 
 
+def other_ends(value: float, low: float, high: float) -> list[float]:
+    """The ends of a band a value does not take: the other end, or both for a value inside the
+    band (a twin's, taken from a dip: its band's ends were tried at another case and load)."""
+    return [end for end in (low, high) if end != value]
+
+
 def inside_values(name: str, low: float, high: float) -> list[float]:
     """The values inside a band the confirmation samples: FREQUENCY_STEPS' equal steps of the
     square root, else the middle."""

@@ -24,6 +24,7 @@ from model.band_points import (
     inside_values,
     least_of,
     nearby_values,
+    other_ends,
 )
 from model.bracket import Probe, case_screen_kg
 from model.cover import BoxMinimum, covered_again
@@ -111,12 +112,13 @@ def with_twins_confirmed(
 ) -> tuple[list[EnvelopeCase], list[LiftQuery], BoxMinimum]:
     """Where a case a confirmation added (MASS_TWIN) governs, it is confirmed at its own answer
     as the case it came from was at its: the values with no static effect at their other ends
-    (worse_ends, one batch), then every banded value at its other end, inside its band and
-    next to a value it took inside (_value_changes). Its changed values move the frequencies
-    and the pads' loads, and its answer is lower than the load the values were tried at, and a
-    dip moves with the load. A worse value adds that case with it (a new case again), and the
-    box is covered again from the answer; where that case lowers the answer, it is confirmed in
-    turn (at most MAX_NEW_CASE_ROUNDS rounds, else an error: never an answer).
+    (worse_ends, one batch), then every banded value at its other end (both ends, for a value it
+    took inside its band), inside its band and next to a value it took inside (_value_changes).
+    Its changed values move the frequencies and the pads' loads, and its answer is lower than
+    the load the values were tried at, and a dip moves with the load. A worse value adds that
+    case with it (a new case again), and the box is covered again from the answer; where that
+    case lowers the answer, it is confirmed in turn (at most MAX_NEW_CASE_ROUNDS rounds, else
+    an error: never an answer).
 
     What random searches and band audits found before each step was there: the case with the
     outriggers' stiff end governing at 6973.4 kg with the drive damping at 0.1, while at 0.2 S1
@@ -189,9 +191,10 @@ def dynamic_of(case: EnvelopeCase) -> dict[str, float]:
 def worse_ends(
     q: LiftQuery, case: EnvelopeCase, load_kg: float, names: list[str], ledger: Ledger
 ) -> tuple[dict[str, float], int]:
-    """Those of the case's banded values (names) whose other end lowers its margin at load_kg
-    (each flipped alone, all in one batch, with the case itself; checks in the ledger stand)
-    by more than half the integration allowance, and the simulations run.
+    """Those of the case's banded values (names) whose other end (band_points.other_ends: both,
+    for a value inside its band; the lower margin's) lowers its margin at load_kg (each flipped
+    alone, all in one batch, with the case itself; checks in the ledger stand) by more than half
+    the integration allowance, and the simulations run.
 
     Why half: every margin already keeps the integration allowance (model.probe, 2e-4 of the
     largest static support force, ten times the integration's own error) on the safe side, so a
@@ -199,21 +202,20 @@ def worse_ends(
     and pads within their bearing there all the same; such values (a slewing drive that only
     holds still while hoisting: a few newtons either way) would otherwise double the box."""
     bands = q.config.crane.bands
-    now = {n: case.parameters[n] for n in names}
-    other = {n: bands[n][1] if v == bands[n][0] else bands[n][0] for n, v in now.items()}
-    flipped = [replace(case, parameters={**case.parameters, n: v}) for n, v in other.items()]
+    other = [(n, v) for n in names for v in other_ends(case.parameters[n], *bands[n][:2])]
+    flipped = [replace(case, parameters={**case.parameters, n: v}) for n, v in other]
     trial_cases = [case, *flipped]
     (base, *trials), run = ledger.checks([(c, case_query(q, c)) for c in trial_cases], load_kg)
     if base.permitted and base.margin_n is not None and base.result is not None:
         kept = base.margin_n - 0.5 * integration_allowance_n(base.result)
     else:
         kept = math.inf  # not kept at its own answer (cannot happen): every end is worse
-    worse = {
-        n: v
-        for (n, v), trial in zip(other.items(), trials, strict=True)
-        if not trial.permitted or trial.margin_n is None or trial.margin_n < kept
-    }
-    return worse, run
+    worse: dict[str, tuple[float, float]] = {}  # name: (value, its margin), the least kept
+    for (n, v), trial in zip(other, trials, strict=True):
+        margin = _margin(trial) if trial.permitted else -math.inf
+        if margin < kept and margin < worse.get(n, (v, math.inf))[1]:
+            worse[n] = (v, margin)
+    return {n: v for n, (v, _) in worse.items()}, run
 
 
 def _worse_values(
@@ -246,7 +248,7 @@ def _worse_values(
     the dip it was taken from was found at another load, and a dip moves with the load."""
     bands = q.config.crane.bands
     now = {n: case.parameters[n] for n in names}
-    other = [(n, bands[n][1] if v == bands[n][0] else bands[n][0]) for n, v in now.items()]
+    other = [(n, v) for n, value in now.items() for v in other_ends(value, *bands[n][:2])]
     inside = [(n, v) for n in names for v in inside_values(n, *bands[n][:2])]
     nearby = [
         (n, v)

@@ -14,6 +14,7 @@ from model.band_points import (
     inside_values,
     least_of,
     nearby_values,
+    other_ends,
     parabola_minimum,
 )
 from model.envelope import BOOM_MASS, SLEWING_DRIVE
@@ -71,3 +72,9 @@ def test_the_closer_look_goes_from_the_worst_point_towards_each_neighbour() -> N
     points = [(1.0, 5.0), (2.0, -1.0), (4.0, 3.0)]
     assert sorted(closer_values(points)) == pytest.approx([1.5, 1.75, 2.5, 3.0])
     assert sorted(closer_values([(1.0, -2.0), (3.0, 1.0)])) == pytest.approx([1.5, 2.0])
+
+
+def test_the_other_ends_of_a_band_are_both_ends_for_a_value_inside_it() -> None:
+    assert other_ends(1.5e7, 1.5e7, 6e7) == [6e7]
+    assert other_ends(6e7, 1.5e7, 6e7) == [1.5e7]
+    assert other_ends(2.5e7, 1.5e7, 6e7) == [1.5e7, 6e7]

@@ -18,7 +18,9 @@ import pytest
 from model.capacity_around import _neighbours_ends
 from model.capacity_types import MotionSample
 from model.configuration import Configuration
+from model.confirm import worse_ends
 from model.envelope import DYNAMIC_ONLY, SLEWING_DRIVE, case_query, cases, dynamic_ends
+from model.ledger import Ledger
 from model.operations import Luffing, Slewing
 from model.probe import probe
 from model.search import kept_at_every_case, max_load
@@ -147,3 +149,18 @@ def test_a_new_case_that_governs_has_its_drives_ends_confirmed() -> None:
     for trial in trials:
         check = probe(case_query(SLEW_LUFF_OVER_A_RANGE, trial), a.max_load_kg)
         assert check.permitted, (trial.parameters, check.margin_n, check.reason)
+
+
+def test_a_value_inside_its_band_has_both_ends_tried() -> None:
+    """A twin takes a value from inside a band (a dip found at another load); at its own
+    answer both ends of that band are tried (band_points.other_ends), not only the lower: the
+    ledger holds the case's checks at each end after worse_ends, and at neither before it."""
+    first = cases(FAST_SLEW)[0]
+    lo, hi, _ = FAST_SLEW.config.crane.bands[SLEWING_DRIVE]
+    twin = _with(first, **{SLEWING_DRIVE: 2.5e7})
+    ledger = Ledger()
+    load_kg = 300.0
+    _, run = worse_ends(FAST_SLEW, twin, load_kg, [SLEWING_DRIVE], ledger)
+    assert run == 3  # the twin itself and both ends
+    for end in (lo, hi):
+        assert ledger.get(_with(twin, **{SLEWING_DRIVE: end}), load_kg) is not None, end
