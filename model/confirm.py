@@ -34,6 +34,8 @@ from model.envelope import (
     OUTRIGGER,
     SLEWING_DRIVE,
     case_query,
+    label_words,
+    names_value,
 )
 from model.errors import IntegrationError
 from model.ledger import Ledger
@@ -179,8 +181,8 @@ def _covered_with_twins(
 
 def _twin_label(stem: str, change: dict[str, float]) -> str:
     """stem with the changed values (a value stem names already: its new one) and MASS_TWIN."""
-    kept = [part for part in stem.split(", ") if part.split(" ")[0] not in change]
-    return ", ".join([*kept, *(f"{n} {v:.4g}" for n, v in change.items())]) + MASS_TWIN
+    kept = [p for p in stem.split(", ") if not any(names_value(p, n) for n in change)]
+    return ", ".join([*kept, *(label_words(n, v) for n, v in change.items())]) + MASS_TWIN
 
 
 def dynamic_of(case: EnvelopeCase) -> dict[str, float]:

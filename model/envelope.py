@@ -186,15 +186,31 @@ DYNAMIC_WORDS = {
     "boom_damping_s": "boom damping {:.3g} s",
     SLEWING_DRIVE: "slewing drive {:.3g} N m/rad",
 }
+# How a case's label names each value it names (the grid's, the dynamic ones'; any other by
+# its parameter name)
+LABEL_WORDS = {
+    TORSION: "k_tor {:.3g} N m/rad",
+    TWIST: "twist {:+.1e} rad",
+    OUTRIGGER: "outrigger {:.3g} N/m",
+    **DYNAMIC_WORDS,
+}
+
+
+def label_words(name: str, value: float) -> str:
+    """How a case's label names a parameter's value (LABEL_WORDS, else 'name value')."""
+    return LABEL_WORDS.get(name, name + " {:.4g}").format(value)
+
+
+def names_value(part: str, name: str) -> bool:
+    """Whether a part of a case's label (between commas) names this parameter's value."""
+    return part.startswith(LABEL_WORDS.get(name, name + " {:.4g}").split("{")[0])
 
 
 def dynamic_label(q: LiftQuery, dynamic: dict[str, float]) -> str:
     """A case label's ending naming the values with no static effect not at their first ends."""
     first = dynamic_ends(q)
     moved = [
-        DYNAMIC_WORDS.get(name, name + " {:.3g}").format(value)
-        for name, value in dynamic.items()
-        if first.get(name) != value
+        label_words(name, value) for name, value in dynamic.items() if first.get(name) != value
     ]
     return (", " + ", ".join(moved)) if moved else ""
 
@@ -222,8 +238,8 @@ def cases(q: LiftQuery, dynamic: dict[str, float] | None = None) -> list[Envelop
                     for c_h in sorted({c_lo, c_hi}):
                         grid = {TORSION: k_tor, TWIST: twist, OUTRIGGER: c_h}
                         params = base | dynamic | grid
-                        name = f"{label}, k_tor {k_tor:.3g} N m/rad, twist {twist:+.1e} rad"
-                        name += f", outrigger {c_h:.3g} N/m{suffix}{ending}"
+                        name = ", ".join([label, *(label_words(n, v) for n, v in grid.items())])
+                        name += f"{suffix}{ending}"
                         out.append(EnvelopeCase(name, cp, params))
     return out
 

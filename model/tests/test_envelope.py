@@ -7,17 +7,26 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
+from benchmarks.bench_search import README
 from model.boom import cg_fraction
 from model.bracket import case_screen_kg, probe
 from model.configuration import Configuration
-from model.confirm import MASS_TWIN
+from model.confirm import MASS_TWIN, _twin_label
 from model.crane import get_crane
-from model.envelope import TORSION, case_query, cases
+from model.envelope import (
+    OUTRIGGER,
+    SLEWING_DRIVE,
+    TORSION,
+    case_query,
+    cases,
+    label_words,
+    names_value,
+)
 from model.operations import Slewing
 from model.probe import bearing_capacity_n
 from model.search import max_load
 from model.static_limits import static_limits_of, static_screen, sweep
-from model.types import GroundRange, LiftQuery
+from model.types import GroundRange, LiftQuery, MaxLoadAnswer
 
 SLEW = (Slewing(angle_deg=120.0, speed_rad_per_s=0.0675),)
 
@@ -95,6 +104,39 @@ def test_envelope_answer_is_below_nominal_and_names_its_case(ranged) -> None:  #
     assert all(label.endswith(MASS_TWIN) for label in labels[box:])
     # every case was simulated at the answer, or searched
     assert {c.status for c in a.cases} <= {"searched", "kept down at the answer"}
+    _assert_labels_name_their_values(a)
+
+
+def _assert_labels_name_their_values(a: MaxLoadAnswer) -> None:
+    """Each value a case's label names is the case's own, named once."""
+    for row in a.cases:
+        parts = row.case.label.removesuffix(MASS_TWIN).split(", ")
+        for name, value in row.case.parameters.items():
+            named = [part for part in parts if names_value(part, name)]
+            assert named in ([], [label_words(name, value)]), (row.case.label, name, value)
+
+
+def test_the_readme_examples_labels_name_their_values_once() -> None:
+    """The README example's governing twin took the slewing drive inside its band, from a case
+    that named its end: its label had named both (6e+07 and 3.521e+07 N m/rad)."""
+    a = max_load(README)
+    assert a.governing_case is not None and a.governing_case.label.endswith(MASS_TWIN)
+    drive = a.governing_case.parameters[SLEWING_DRIVE]
+    assert a.governing_case.label.count("slewing") == 1
+    assert label_words(SLEWING_DRIVE, drive) in a.governing_case.label
+    _assert_labels_name_their_values(a)
+
+
+def test_a_twins_label_names_its_changed_value_once() -> None:
+    """A twin of a case that named the slewing drive at its end names the value it took instead
+    (it had named both: 'slewing drive 6e+07 N m/rad, slewing_drive_... 3.521e+07')."""
+    stem = "given ground, k_tor 2.4e+07 N m/rad, outrigger 2.6e+07 N/m, slewing drive 6e+07 N m/rad"
+    label = _twin_label(stem, {SLEWING_DRIVE: 3.521e7, "boom_mass_kg": 3320.0})
+    assert label == (
+        "given ground, k_tor 2.4e+07 N m/rad, outrigger 2.6e+07 N/m, "
+        "slewing drive 3.52e+07 N m/rad, boom_mass_kg 3320" + MASS_TWIN
+    )
+    assert _twin_label(label.removesuffix(MASS_TWIN), {OUTRIGGER: 1.4e7}).count("outrigger") == 1
 
 
 @pytest.mark.parametrize("ground", ["range", "point"])
