@@ -4,7 +4,9 @@ from model.layout import INPUTS_SHA256
 
 # The same as pyproject.toml's version (tested). Raised whenever a change can move a number the
 # service gives (integrator, model, search, limits), so an advice record names the code that
-# computed it. 0.4.6: the boom's mass is sampled in eighths of its band too, the closer look at a
+# computed it. 0.4.7: a value a governing twin took inside its band has both of the band's ends
+# tried at the twin's answer (only the lower before), and a twin's label names a changed value
+# once; 0.4.6: the boom's mass is sampled in eighths of its band too, the closer look at a
 # worse value narrows in two rounds of four points, and a dip is followed to the lower answer of the
 # case taken from it (an audit had found two answers 0.17 % and 0.53 % too high); 0.4.5: the
 # confirmations compare whole runs' margins (a check stopped at a lift-off had ranked several
@@ -29,7 +31,7 @@ from model.layout import INPUTS_SHA256
 # is the minimum over it (was: the class's one estimate); 0.2.1: an engine drive law with no travel
 # is answered (a standing drive), no longer refused; 0.2.0: the RK4 integrator (docs/model.md 7);
 # 0.1.0: everything before.
-CODE_VERSION = "0.4.6"
+CODE_VERSION = "0.4.7"
 
 
 def versions(crane_id: str, parameter_set_version: str, variant: str) -> dict[str, str]:
