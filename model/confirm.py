@@ -32,7 +32,6 @@ from model.envelope import (
     DYNAMIC_ONLY,
     GRID,
     OUTRIGGER,
-    SLEWING_DRIVE,
     case_query,
     label_words,
     names_value,
@@ -85,15 +84,15 @@ def _value_changes(
     first value: its worst simulated one; a frequency moved by one value shifts where another's
     dip lies, so together is not always worse), and the simulations run."""
     bands = q.config.crane.bands
-    # with the masses the stiffnesses that move frequencies without a static sign to choose by:
-    # the slewing drive's and the outriggers' (their ends are already cases or confirmed; their
-    # middles are not); the damping values are confirmed at their ends (worse_ends), k_tor has
-    # its nominal value as a case and the twist is a preload
-    names = [
-        n
-        for n in case.parameters
-        if n in bands and (n not in (*DYNAMIC_ONLY, *GRID) or n in (SLEWING_DRIVE, OUTRIGGER))
-    ]
+    # every banded value but k_tor's and the twist's (their ends and k_tor's nominal are cases of
+    # their own, and the twist is a preload): the masses, the outriggers' stiffness (its ends are
+    # cases, its middle is not) and the values with no static effect, the damping too. Their
+    # ends were confirmed one at a time (worse_ends) at another case: a band audit found the
+    # governing case with the slewing drive at 1.5e7 and the drive damping at 0.2, each worse
+    # alone at the case before, while with the damping at 0.1 and the drive at 1.5e7 S2 lifted
+    # in the hold by 196 N (seed 291, query 93); and with the slewing drive at 3.11e7 (kept,
+    # 14 N) and the damping at 0.2 (kept, 99.6 N) together, by 34 N (query 62)
+    names = [n for n in case.parameters if n in bands and (n not in GRID or n == OUTRIGGER)]
     alone, tried = _worse_values(q, case, load_kg, names, ledger)
     together: dict[str, float] = {}
     for change in alone:

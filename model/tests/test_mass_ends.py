@@ -24,6 +24,7 @@ from model.capacity_types import MotionSample
 from model.configuration import Configuration
 from model.confirm import MASS_TWIN
 from model.envelope import DYNAMIC_ONLY, GRID, case_query
+from model.ledger import checks_in_batches
 from model.operations import Luffing, Slewing
 from model.probe import probe
 from model.search import kept_at_every_case, max_load
@@ -458,3 +459,70 @@ def test_a_dip_between_the_bands_three_points_is_looked_at_closer() -> None:
     )
     check = probe(case_query(LONG_SLEW_OVER_RANGE, inside), a.max_load_kg)
     assert check.permitted, check.reason
+
+
+# Found by an audit of combinations (seed 291): at the answer, the governing case with each
+# banded value alone at its ends and inside its band, then those that lowered the margin together.
+# Query 93, a slew with a luff down: the first case's drive ends were confirmed one at a time
+# (the slewing drive flipped to 6e7), the governing case's two worse ends (drive damping 0.2,
+# slewing drive 1.5e7) were taken together, and with the damping at 0.1 and the drive at 1.5e7
+# S2 lifted in the hold by 196 N at the answer 2530.2 kg.
+SLEW_AND_LUFF_DRIVE_ENDS = LiftQuery(
+    config=Configuration(
+        compressibility_mn_per_m3=(148.8, 165.9, 118.5, 188.7), mat_area_m2=(0.61, 0.68, 0.6, 0.96)
+    ),
+    radius_m=8.37,
+    boom_length_m=17.66,
+    operations=(
+        Slewing(angle_deg=42.899995306087916, speed_rad_per_s=0.08489372865688716),
+        Luffing(angle_deg=-3.76084745632058),
+    ),
+    slew_start_deg=152.0,
+)
+# Query 62, a fast long slew: the first case governed (slewing drive 6e7, damping 0.1); its twin
+# with the slewing drive at 3.11e7 was kept at the answer 4645.7 kg (14 N), the damping at 0.2
+# alone too (99.6 N), and the two together lifted S1 by 34 N.
+FAST_LONG_SLEW_DAMPING = LiftQuery(
+    config=Configuration(
+        compressibility_mn_per_m3=(106.7, 100.0, 168.7, 193.0), mat_area_m2=(0.76, 0.42, 1.6, 0.89)
+    ),
+    radius_m=5.6,
+    boom_length_m=12.55,
+    operations=(
+        Slewing(
+            angle_deg=-149.15084319297395,
+            speed_rad_per_s=0.11684916677744972,
+            ramp_s=0.34288354907179097,
+        ),
+    ),
+    slew_start_deg=-101.6,
+)
+DAMPING, SLEWING_DRIVE = "drive_damping_ratio", "slewing_drive_stiffness_n_m_per_rad"
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    ("q", "drives"),
+    [(SLEW_AND_LUFF_DRIVE_ENDS, (1.5e7,)), (FAST_LONG_SLEW_DAMPING, (3.1055e7, 3.107e7))],
+    ids=["drive-ends-taken-together", "damping-with-a-twins-drive"],
+)
+def test_the_answer_holds_with_the_drive_damping_at_either_end_beside_the_slewing_drive(
+    q: LiftQuery, drives: tuple[float, ...]
+) -> None:
+    """The governing case keeps the answer with the drive damping at either end of its band,
+    with the slewing drive at its own value and at the values the audit found worse together
+    with the damping (the damping is confirmed like every banded value now, model.confirm
+    _value_changes, and a worse value's twin together with the others')."""
+    a = max_load(q, with_nominal=False)
+    case = a.governing_case
+    assert a.limit == "lift-off" and case is not None
+    low, high, _ = q.config.crane.bands[DAMPING]
+    own = case.parameters[SLEWING_DRIVE]
+    trials = [
+        replace(case, parameters={**case.parameters, DAMPING: damping, SLEWING_DRIVE: drive})
+        for damping in (low, high)
+        for drive in (own, *drives)
+    ]
+    checks = checks_in_batches([(case_query(q, t), a.max_load_kg) for t in trials], stop=False)
+    for trial, check in zip(trials, checks, strict=True):
+        assert check.permitted, (trial.parameters, check.margin_n, check.reason)
