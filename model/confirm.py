@@ -96,9 +96,10 @@ def _value_changes(
     alone, tried = _worse_values(q, case, load_kg, names, ledger)
     together: dict[str, float] = {}
     for change in alone:
-        for n, v in change.items():
-            together.setdefault(n, v)
-    return alone + ([together] if len(together) > 1 else []), tried
+        if len(change) == 1:
+            for n, v in change.items():
+                together.setdefault(n, v)
+    return alone + ([together] if len(together) > 1 and together not in alone else []), tried
 
 
 MAX_NEW_CASE_ROUNDS = 4
@@ -269,7 +270,16 @@ def _worse_values(
         margins[n].setdefault(v, _margin(trial))
     points = {n: sorted(m.items()) for n, m in margins.items()}
     worse = [n for n in names if least_of(points[n])[1] < kept]
-    closer, more = _closer(q, case, load_kg, {n: points[n] for n in worse}, ledger)
+    # every value that lowered the margin at all, each at its least sampled point, together:
+    # costs each within half the allowance can add up (seed 292, query 106: the slewing drive,
+    # the drive's and the boom's damping 1.9, 1.3 and 4.6 N lower alone, together 24.5 N, S1
+    # lifting in the hold by 23.8 N with a half allowance of 11.0 N)
+    lowered = {
+        n: v for n in names for v, m in [min(points[n], key=lambda p: p[1])] if m < base.margin_n
+    }
+    together = replace(case, parameters={**case.parameters, **lowered})
+    beside = [together] if len(lowered) > 1 else []
+    closer, checked, more = _closer(q, case, load_kg, {n: points[n] for n in worse}, ledger, beside)
     changes: list[dict[str, float]] = []
     for n in worse:
         sampled = min(closer[n], key=lambda p: p[1])
@@ -278,6 +288,8 @@ def _worse_values(
             changes.append({n: sampled[0]})
         if margin < min(kept, sampled[1]) and value != now[n]:
             changes.append({n: value})
+    if checked and _margin(checked[0]) < kept:
+        changes.append(lowered)
     return changes, run + more
 
 
@@ -287,28 +299,34 @@ def _closer(
     load_kg: float,
     points: dict[str, list[tuple[float, float]]],
     ledger: Ledger,
-) -> tuple[dict[str, list[tuple[float, float]]], int]:
+    beside: list[EnvelopeCase],
+) -> tuple[dict[str, list[tuple[float, float]]], list[Probe], int]:
     """Each value's points (ascending) with the margins a quarter and half of the way from its worst
     point to each neighbour added (band_points.closer_values), CLOSER_ROUNDS times (one batch each),
     so the bracket around the worst narrows to a sixteenth: a dip between three points is rarely
     where their parabola puts it (a fast long slew: the slewing drive's band sampled at 1.5e7,
     3.75e7 and 6e7 N m/rad gave +637, -10 and +317 N, the parabola's least 4.1e7, the least -126 N
     at 2.75e7), and a dip can be a cusp no parabola fits (seed 234, query 18: +40.4 N at 2.115e7,
-    -20.1 N at 2.228e7, +34.4 N at 2.344e7; one round took 2.121e7). Returns them and the
-    simulations run."""
+    -20.1 N at 2.228e7, +34.4 N at 2.344e7; one round took 2.121e7). The beside cases are
+    checked in the first round's batch (its lanes). Returns the points, the beside checks and
+    the simulations run."""
     out = {n: sorted(pts) for n, pts in points.items()}
     run = 0
-    for _ in range(CLOSER_ROUNDS):
+    beside_checks: list[Probe] = []
+    for round_ in range(CLOSER_ROUNDS):
         asked: list[tuple[str, float]] = []
         for n, pts in out.items():
             asked += [(n, v) for v in closer_values(pts)]
         cases = [replace(case, parameters={**case.parameters, n: v}) for n, v in asked]
-        checks, more = ledger.checks([(c, case_query(q, c)) for c in cases], load_kg, full=True)
+        extra = beside if round_ == 0 else []
+        items = [(c, case_query(q, c)) for c in [*cases, *extra]]
+        checks, more = ledger.checks(items, load_kg, full=True)
         run += more
-        for (n, v), check in zip(asked, checks, strict=True):
+        for (n, v), check in zip(asked, checks[: len(asked)], strict=True):
             out[n].append((v, _margin(check)))
+        beside_checks += checks[len(asked) :]
         out = {n: sorted(pts) for n, pts in out.items()}
-    return out, run
+    return out, beside_checks, run
 
 
 def _margin(p: Probe) -> float:

@@ -526,3 +526,44 @@ def test_the_answer_holds_with_the_drive_damping_at_either_end_beside_the_slewin
     checks = checks_in_batches([(case_query(q, t), a.max_load_kg) for t in trials], stop=False)
     for trial, check in zip(trials, checks, strict=True):
         assert check.permitted, (trial.parameters, check.margin_n, check.reason)
+
+
+# Query 106 of seed 292, a 97 deg slew at 0.057 rad/s with 2.2 s ramps, at 6.63 m on the
+# 15.72 m boom, on mats: at the answer 4217.5 kg the slewing drive at 2.836e7 and the drive's,
+# the ground's, the chassis' and the boom's damping at their other ends each lowered S1's margin
+# by 0-4.6 N alone, within the half allowance (11.0 N); together S1 lifted in the hold by 23.8 N.
+SLOW_SLEW_SMALL_COSTS = LiftQuery(
+    config=Configuration(
+        compressibility_mn_per_m3=(90.2, 101.6, 192.5, 128.6), mat_area_m2=(0.96, 0.81, 1.51, 0.84)
+    ),
+    radius_m=6.63,
+    boom_length_m=15.72,
+    operations=(
+        Slewing(
+            angle_deg=97.21354364640247,
+            speed_rad_per_s=0.05692397790693343,
+            ramp_s=2.2060418853844888,
+        ),
+    ),
+    slew_start_deg=86.6,
+)
+
+
+@pytest.mark.slow
+def test_the_answer_holds_with_values_whose_small_costs_add_up() -> None:
+    """Every value that lowered the margin at all, together (model.confirm._worse_values): the
+    answer is kept at the governing case with the values the audit found, and with its own."""
+    a = max_load(SLOW_SLEW_SMALL_COSTS, with_nominal=False)
+    case = a.governing_case
+    assert a.limit == "lift-off" and case is not None
+    found = {
+        SLEWING_DRIVE: 2.8359375e7,
+        DAMPING: 0.1,
+        "ground_damping_ratio": 0.08,
+        "chassis_damping_s": 0.003,
+        "boom_damping_s": 0.005,
+    }
+    trials = [case, replace(case, parameters={**case.parameters, **found})]
+    items = [(case_query(SLOW_SLEW_SMALL_COSTS, t), a.max_load_kg) for t in trials]
+    for trial, check in zip(trials, checks_in_batches(items, stop=False), strict=True):
+        assert check.permitted, (trial.parameters, check.margin_n, check.reason)
