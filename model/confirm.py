@@ -236,7 +236,8 @@ def _worse_values(
     half the integration allowance is looked at closer (_closer: CLOSER_ROUNDS batches between its
     worst point and each neighbour). Returns the changes to try as cases, each value alone (its
     worst simulated value and, where lower, the least of the parabola there: a prediction, the case
-    it gives is then simulated), and the simulations run.
+    it gives is then simulated) and, where they lower the margin so, every value that lowered it
+    at all together (each at its least sampled point), and the simulations run.
 
     The margins compared are whole runs' (ledger.checks full): a check stopped at a lift-off
     keeps only the least force before the stop, a few newtons below the reserve whatever the
