@@ -113,9 +113,12 @@ def with_twins_confirmed(
     ledger: Ledger,
 ) -> tuple[list[EnvelopeCase], list[LiftQuery], BoxMinimum]:
     """Where a case a confirmation added (MASS_TWIN) governs, it is confirmed at its own answer
-    as the case it came from was at its: the values with no static effect at their other ends
-    (worse_ends, one batch), then every banded value at its other end (both ends, for a value it
-    took inside its band), inside its band and next to a value it took inside (_value_changes).
+    as the case it came from was at its: every banded value, those with no static effect too, at
+    its other end (both ends, for a value it took inside its band), inside its band and next to
+    a value it took inside (_value_changes), in one batch. (A first batch of the drives' ends
+    alone, whose worse end skipped the rest, let a dip inside the slewing drive's band pass:
+    the end's twin kept the answer, and at the governing twin 2.836e7 N m/rad left a pad 36.2 N
+    over its bearing; seed 282, query 103.)
     Its changed values move the frequencies and the pads' loads, and its answer is lower than
     the load the values were tried at, and a dip moves with the load. A worse value adds that
     case with it (a new case again), and the box is covered again from the answer; where that
@@ -136,12 +139,7 @@ def with_twins_confirmed(
         case = box[least.case]
         if least.answer.max_load_kg <= 0.0 or not case.label.endswith(MASS_TWIN):
             return box, queries, least
-        answer_kg = least.answer.max_load_kg
-        worse, tried = worse_ends(q, case, answer_kg, list(dynamic_of(case)), ledger)
-        changes = [worse] if worse else []
-        if not changes:
-            changes, more = _value_changes(q, case, answer_kg, ledger)
-            tried += more
+        changes, tried = _value_changes(q, case, least.answer.max_load_kg, ledger)
         if not changes:
             return box, queries, replace(least, simulations=least.simulations + tried)
         known = len(box)

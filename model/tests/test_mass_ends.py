@@ -567,3 +567,28 @@ def test_the_answer_holds_with_values_whose_small_costs_add_up() -> None:
     items = [(case_query(SLOW_SLEW_SMALL_COSTS, t), a.max_load_kg) for t in trials]
     for trial, check in zip(trials, checks_in_batches(items, stop=False), strict=True):
         assert check.permitted, (trial.parameters, check.margin_n, check.reason)
+
+
+# Query 103 of a band audit (seed 282): a 167 deg slew at 0.16 rad/s with 0.52 s ramps at 4.03 m
+# on the 10.19 m boom, bare pads. The governing case was a twin (the carrier's centre of gravity
+# at -1.75 m, masses worst for the pads) at 3539.7 kg; its confirmation tried the drives' ends
+# first, found the slewing drive's other end worse, and that twin kept the answer, so the band's
+# inside was not tried there: at 2.836e7 N m/rad a pad was 36.2 N over its bearing.
+LONG_FAST_SLEW_ON_PADS = LiftQuery(
+    config=Configuration(compressibility_mn_per_m3=(112.6, 108.6, 97.9, 99.1)),
+    radius_m=4.03,
+    boom_length_m=10.19,
+    operations=(
+        Slewing(
+            angle_deg=167.20388873202205,
+            speed_rad_per_s=0.1599693638048017,
+            ramp_s=0.5235781846710756,
+        ),
+    ),
+    slew_start_deg=-74.7,
+)
+
+
+@pytest.mark.slow
+def test_a_governing_twin_has_its_bands_inside_tried_even_where_a_drive_end_is_worse() -> None:
+    _holds_with_at(LONG_FAST_SLEW_ON_PADS, "ground-bearing", SLEWING_DRIVE, 2.8359375e7)
