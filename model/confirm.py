@@ -115,15 +115,11 @@ def with_twins_confirmed(
     """Where a case a confirmation added (MASS_TWIN) governs, it is confirmed at its own answer
     as the case it came from was at its: every banded value, those with no static effect too, at
     its other end (both ends, for a value it took inside its band), inside its band and next to
-    a value it took inside (_value_changes), in one batch. (A first batch of the drives' ends
-    alone, whose worse end skipped the rest, let a dip inside the slewing drive's band pass:
-    the end's twin kept the answer, and at the governing twin 2.836e7 N m/rad left a pad 36.2 N
-    over its bearing; seed 282, query 103.)
-    Its changed values move the frequencies and the pads' loads, and its answer is lower than
-    the load the values were tried at, and a dip moves with the load. A worse value adds that
-    case with it (a new case again), and the box is covered again from the answer; where that
-    case lowers the answer, it is confirmed in turn (at most MAX_NEW_CASE_ROUNDS rounds, else
-    an error: never an answer).
+    a value it took inside (_value_changes), in one batch. Its changed values move the
+    frequencies and the pads' loads, and its answer is lower than the load the values were
+    tried at, and a dip moves with the load. A worse value adds that case with it (a new case
+    again), and the box is covered again from the answer; where that case lowers the answer, it
+    is confirmed in turn (at most MAX_NEW_CASE_ROUNDS rounds, else an error: never an answer).
 
     What random searches and band audits found before each step was there: the case with the
     outriggers' stiff end governing at 6973.4 kg with the drive damping at 0.1, while at 0.2 S1
@@ -134,7 +130,10 @@ def with_twins_confirmed(
     of the case with it, 1469.9 kg, lifting S2 in the hold by 13.3 N (seed 234, query 18); and
     the two mass ends together governing for the pads at 4403.0 kg, 17 % below the load at
     which the values had been tried, where the outriggers' other end left a pad 21.8 N over its
-    bearing (seed 251, query 144)."""
+    bearing (seed 251, query 144). And a first batch of the drives' ends alone, whose worse end
+    skipped the rest, let a dip inside the slewing drive's band pass: the end's twin kept the
+    answer, and at the governing twin 2.836e7 N m/rad left a pad 36.2 N over its bearing (seed
+    282, query 103)."""
     for _ in range(MAX_NEW_CASE_ROUNDS):
         case = box[least.case]
         if least.answer.max_load_kg <= 0.0 or not case.label.endswith(MASS_TWIN):
