@@ -7,9 +7,9 @@ from model.layout import INPUTS_SHA256
 # computed it. 0.4.7: the damping values are confirmed like every banded value (other end and
 # middle, and with the other worse values together), every value that lowered the margin is also
 # tried together with the others, a governing twin is confirmed in one batch of all its values (a
-# worse drive end had skipped the inside of its bands), a value a twin took inside its band has
-# both ends tried (four answers an audit found 0.3-0.9 % too high), and a twin's label names a
-# changed value once; 0.4.6: the boom's mass is sampled in eighths of its band too, the closer look at a
+# worse drive end had skipped the inside of its bands), a value a twin took inside its band has both
+# ends tried (four answers an audit found 0.3-0.9 % too high), and a twin's label names a changed
+# value once; 0.4.6: the boom's mass is sampled in eighths of its band too, the closer look at a
 # worse value narrows in two rounds of four points, and a dip is followed to the lower answer of the
 # case taken from it (an audit had found two answers 0.17 % and 0.53 % too high); 0.4.5: the
 # confirmations compare whole runs' margins (a check stopped at a lift-off had ranked several
