@@ -4,41 +4,25 @@ The envelope takes each banded value at the end a static sign says is worse (mod
 The values with no static effect (damping, the slewing drive's stiffness) have no sign, and for
 the masses and centres of gravity the governing support and moment come with the motion. So at
 the first searched case and at the governing case each is simulated at the answer at its other
-end (worse_ends) or, where the margin need not be monotone in the value, also inside its band
-(_worse_values: the middle, or the frequency steps of model/band_points.py, and a closer look
-at the worst); a value that lowers the margin by more than half the integration allowance makes
-a case of its own (its label ends MASS_TWIN), and the box is covered again with it
-(model/cover.py). Where such a case governs, it is confirmed in turn at its own answer
-(with_twins_confirmed), with the values next to those it took inside a band: a dip moves with
-the load.
+end (model/band_trials.py: worse_ends) or, where the margin need not be monotone in the value,
+also inside its band (worse_values: the middle, or the frequency steps of model/band_points.py,
+and a closer look at the worst); a value that lowers the margin by more than half the
+integration allowance makes a case of its own (its label ends MASS_TWIN), and the box is covered
+again with it (model/cover.py). Where such a case governs, it is confirmed in turn at its own
+answer (with_twins_confirmed), with the values next to those it took inside a band: a dip moves
+with the load.
 """
 
 from __future__ import annotations
 
-import math
 from dataclasses import replace
 
-from model.band_points import (
-    CLOSER_ROUNDS,
-    closer_values,
-    inside_values,
-    least_of,
-    nearby_values,
-    other_ends,
-)
-from model.bracket import Probe, case_screen_kg
+from model.band_trials import worse_values
+from model.bracket import case_screen_kg
 from model.cover import BoxMinimum, covered_again
-from model.envelope import (
-    DYNAMIC_ONLY,
-    GRID,
-    OUTRIGGER,
-    case_query,
-    label_words,
-    names_value,
-)
+from model.envelope import DYNAMIC_ONLY, GRID, OUTRIGGER, case_query, label_words, names_value
 from model.errors import IntegrationError
 from model.ledger import Ledger
-from model.probe import integration_allowance_n
 from model.types import EnvelopeCase, LiftQuery
 
 MASS_TWIN = " (confirmed worse in the motion)"  # the label's ending of such a case
@@ -59,7 +43,7 @@ def with_mass_ends_confirmed(
     while the statics chose the ends for S2 (the carrier's centre of gravity and the boom's
     mass moved to their nominal values lowered S0's margin by 1.06 kN); a slew with a luff,
     bearing-governed, where the counterweight's other end overloaded S3 by 74 N. At the
-    governing case each is tried alone at the answer (one batch, _worse_values); where one
+    governing case each is tried alone at the answer (one batch, worse_values); where one
     lowers the margin by more than half the integration allowance, that case with the worse
     value (its twin) joins the box, and the box is covered again from the answer: a twin tried
     alone stands on its trial, any other is simulated at the answer and, where a support
@@ -79,7 +63,7 @@ def with_mass_ends_confirmed(
 def _value_changes(
     q: LiftQuery, case: EnvelopeCase, load_kg: float, ledger: Ledger
 ) -> tuple[list[dict[str, float]], int]:
-    """The case's banded values tried at load_kg (_worse_values): the changes to add as twins,
+    """The case's banded values tried at load_kg (worse_values): the changes to add as twins,
     each worse value alone and, where there are several, all of them together (each at its
     first value: its worst simulated one; a frequency moved by one value shifts where another's
     dip lies, so together is not always worse), and the simulations run."""
@@ -93,7 +77,7 @@ def _value_changes(
     # in the hold by 196 N (seed 291, query 93); and with the slewing drive at 3.11e7 (kept,
     # 14 N) and the damping at 0.2 (kept, 99.6 N) together, by 34 N (query 62)
     names = [n for n in case.parameters if n in bands and (n not in GRID or n == OUTRIGGER)]
-    alone, tried = _worse_values(q, case, load_kg, names, ledger)
+    alone, tried = worse_values(q, case, load_kg, names, ledger)
     together: dict[str, float] = {}
     for change in alone:
         if len(change) == 1:
@@ -187,154 +171,9 @@ def dynamic_of(case: EnvelopeCase) -> dict[str, float]:
     return {n: v for n, v in case.parameters.items() if n in DYNAMIC_ONLY}
 
 
-def worse_ends(
-    q: LiftQuery, case: EnvelopeCase, load_kg: float, names: list[str], ledger: Ledger
-) -> tuple[dict[str, float], int]:
-    """Those of the case's banded values (names) whose other end (band_points.other_ends: both,
-    for a value inside its band; the lower margin's) lowers its margin at load_kg (each flipped
-    alone, all in one batch, with the case itself; checks in the ledger stand) by more than half
-    the integration allowance, and the simulations run.
-
-    Why half: every margin already keeps the integration allowance (model.probe, 2e-4 of the
-    largest static support force, ten times the integration's own error) on the safe side, so a
-    value whose other end costs less than half of it leaves the exact solution's supports down
-    and pads within their bearing there all the same; such values (a slewing drive that only
-    holds still while hoisting: a few newtons either way) would otherwise double the box."""
-    bands = q.config.crane.bands
-    other = [(n, v) for n in names for v in other_ends(case.parameters[n], *bands[n][:2])]
-    flipped = [replace(case, parameters={**case.parameters, n: v}) for n, v in other]
-    trial_cases = [case, *flipped]
-    (base, *trials), run = ledger.checks([(c, case_query(q, c)) for c in trial_cases], load_kg)
-    if base.permitted and base.margin_n is not None and base.result is not None:
-        kept = base.margin_n - 0.5 * integration_allowance_n(base.result)
-    else:
-        kept = math.inf  # not kept at its own answer (cannot happen): every end is worse
-    worse: dict[str, tuple[float, float]] = {}  # name: (value, its margin), the least kept
-    for (n, v), trial in zip(other, trials, strict=True):
-        margin = _margin(trial) if trial.permitted else -math.inf
-        if margin < kept and margin < worse.get(n, (v, math.inf))[1]:
-            worse[n] = (v, margin)
-    return {n: v for n, (v, _) in worse.items()}, run
-
-
-def _worse_values(
-    q: LiftQuery,
-    case: EnvelopeCase,
-    load_kg: float,
-    names: list[str],
-    ledger: Ledger,
-) -> tuple[list[dict[str, float]], int]:
-    """Like worse_ends, for values whose effect through the motion need not be monotone in the
-    value: each also inside its band (band_points.inside_values: the middle, or FREQUENCY_STEPS'
-    steps; one batch with the ends). A mass shifts the frequencies, and what is left swinging after
-    a motion is not monotone in a frequency: a slew with a luff kept S1 down in the hold with the
-    boom's mass at either end of its band (margins +284 and +23 N at the answer) but not at
-    3200-3320 kg (-38 N at 3240). A value whose worst of its margins lowers the margin by more than
-    half the integration allowance is looked at closer (_closer: CLOSER_ROUNDS batches between its
-    worst point and each neighbour). Returns the changes to try as cases, each value alone (its
-    worst simulated value and, where lower, the least of the parabola there: a prediction, the case
-    it gives is then simulated) and, where they lower the margin so, every value that lowered it
-    at all together (each at its least sampled point), and the simulations run.
-
-    The margins compared are whole runs' (ledger.checks full): a check stopped at a lift-off
-    keeps only the least force before the stop, a few newtons below the reserve whatever the
-    value, so where several values lift at the load their order was arbitrary (seed 211,
-    query 684: the slewing drive at 2.625e7, 3.75e7 and 4.875e7 N m/rad all lifted at 2762.3
-    kg, 4.875e7 was taken as the worst, and the answer 2755.3 kg still lifted S1 by 9.3 N at
-    2.8e7, the bottom of a dip 1.1e7 N m/rad wide), and where the case's own margin keeps less
-    than half the allowance, a stopped trial could pass as no worse.
-
-    A value the case took inside its band (a twin's) is also tried next to it (nearby_values):
-    the dip it was taken from was found at another load, and a dip moves with the load."""
-    bands = q.config.crane.bands
-    now = {n: case.parameters[n] for n in names}
-    other = [(n, v) for n, value in now.items() for v in other_ends(value, *bands[n][:2])]
-    inside = [(n, v) for n in names for v in inside_values(n, *bands[n][:2])]
-    nearby = [
-        (n, v)
-        for n, value in now.items()
-        if bands[n][0] < value < bands[n][1]
-        for v in nearby_values(n, value, *bands[n][:2])
-    ]
-    asked = [*other, *inside, *nearby]
-    trial_cases = [case] + [replace(case, parameters={**case.parameters, n: v}) for n, v in asked]
-    items = [(c, case_query(q, c)) for c in trial_cases]
-    (base, *trials), run = ledger.checks(items, load_kg, full=True)
-    if not (base.permitted and base.margin_n is not None and base.result is not None):
-        return [{n: v} for n, v in asked], run  # not kept at its own answer (cannot happen)
-    kept = base.margin_n - 0.5 * integration_allowance_n(base.result)
-    margins: dict[str, dict[float, float]] = {n: {now[n]: base.margin_n} for n in names}
-    for (n, v), trial in zip(asked, trials, strict=True):
-        margins[n].setdefault(v, _margin(trial))
-    points = {n: sorted(m.items()) for n, m in margins.items()}
-    worse = [n for n in names if least_of(points[n])[1] < kept]
-    # every value that lowered the margin at all, each at its least sampled point, together:
-    # costs each within half the allowance can add up (seed 292, query 106: the slewing drive,
-    # the drive's and the boom's damping 1.9, 1.3 and 4.6 N lower alone, together 24.5 N, S1
-    # lifting in the hold by 23.8 N with a half allowance of 11.0 N)
-    lowered = {
-        n: v for n in names for v, m in [min(points[n], key=lambda p: p[1])] if m < base.margin_n
-    }
-    together = replace(case, parameters={**case.parameters, **lowered})
-    beside = [together] if len(lowered) > 1 else []
-    closer, checked, more = _closer(q, case, load_kg, {n: points[n] for n in worse}, ledger, beside)
-    changes: list[dict[str, float]] = []
-    for n in worse:
-        sampled = min(closer[n], key=lambda p: p[1])
-        value, margin = least_of(closer[n])
-        if sampled[1] < kept and sampled[0] != now[n]:
-            changes.append({n: sampled[0]})
-        if margin < min(kept, sampled[1]) and value != now[n]:
-            changes.append({n: value})
-    if checked and _margin(checked[0]) < kept:
-        changes.append(lowered)
-    return changes, run + more
-
-
-def _closer(
-    q: LiftQuery,
-    case: EnvelopeCase,
-    load_kg: float,
-    points: dict[str, list[tuple[float, float]]],
-    ledger: Ledger,
-    beside: list[EnvelopeCase],
-) -> tuple[dict[str, list[tuple[float, float]]], list[Probe], int]:
-    """Each value's points (ascending) with the margins a quarter and half of the way from its worst
-    point to each neighbour added (band_points.closer_values), CLOSER_ROUNDS times (one batch each),
-    so the bracket around the worst narrows to a sixteenth: a dip between three points is rarely
-    where their parabola puts it (a fast long slew: the slewing drive's band sampled at 1.5e7,
-    3.75e7 and 6e7 N m/rad gave +637, -10 and +317 N, the parabola's least 4.1e7, the least -126 N
-    at 2.75e7), and a dip can be a cusp no parabola fits (seed 234, query 18: +40.4 N at 2.115e7,
-    -20.1 N at 2.228e7, +34.4 N at 2.344e7; one round took 2.121e7). The beside cases are
-    checked in the first round's batch (its lanes). Returns the points, the beside checks and
-    the simulations run."""
-    out = {n: sorted(pts) for n, pts in points.items()}
-    run = 0
-    beside_checks: list[Probe] = []
-    for round_ in range(CLOSER_ROUNDS):
-        asked: list[tuple[str, float]] = []
-        for n, pts in out.items():
-            asked += [(n, v) for v in closer_values(pts)]
-        cases = [replace(case, parameters={**case.parameters, n: v}) for n, v in asked]
-        extra = beside if round_ == 0 else []
-        items = [(c, case_query(q, c)) for c in [*cases, *extra]]
-        checks, more = ledger.checks(items, load_kg, full=True)
-        run += more
-        for (n, v), check in zip(asked, checks[: len(asked)], strict=True):
-            out[n].append((v, _margin(check)))
-        beside_checks += checks[len(asked) :]
-        out = {n: sorted(pts) for n, pts in out.items()}
-    return out, beside_checks, run
-
-
-def _margin(p: Probe) -> float:
-    return -math.inf if p.margin_n is None else p.margin_n
-
-
 __all__ = [
     "MASS_TWIN",
     "dynamic_of",
     "with_mass_ends_confirmed",
     "with_twins_confirmed",
-    "worse_ends",
 ]

@@ -196,14 +196,20 @@ LABEL_WORDS = {
 }
 
 
+def _label_template(name: str) -> str:
+    """The words a case's label names this parameter's value with (LABEL_WORDS, else 'name
+    value'), its value as a format field."""
+    return LABEL_WORDS.get(name, name + " {:.4g}")
+
+
 def label_words(name: str, value: float) -> str:
-    """How a case's label names a parameter's value (LABEL_WORDS, else 'name value')."""
-    return LABEL_WORDS.get(name, name + " {:.4g}").format(value)
+    """How a case's label names a parameter's value."""
+    return _label_template(name).format(value)
 
 
 def names_value(part: str, name: str) -> bool:
     """Whether a part of a case's label (between commas) names this parameter's value."""
-    return part.startswith(LABEL_WORDS.get(name, name + " {:.4g}").split("{")[0])
+    return part.startswith(_label_template(name).split("{")[0])
 
 
 def dynamic_label(q: LiftQuery, dynamic: dict[str, float]) -> str:

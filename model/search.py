@@ -31,6 +31,7 @@ from functools import partial
 
 import numpy as np
 
+from model.band_trials import worse_ends
 from model.bracket import (
     Probe,
     case_screen_kg,
@@ -42,7 +43,6 @@ from model.confirm import (
     dynamic_of,
     with_mass_ends_confirmed,
     with_twins_confirmed,
-    worse_ends,
 )
 from model.cover import BoxMinimum, cover_box, covered_again
 from model.emergency import stop_candidates_s

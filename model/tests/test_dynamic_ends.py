@@ -15,10 +15,10 @@ from dataclasses import replace
 
 import pytest
 
+from model.band_trials import worse_ends
 from model.capacity_around import _neighbours_ends
 from model.capacity_types import MotionSample
 from model.configuration import Configuration
-from model.confirm import worse_ends
 from model.envelope import DYNAMIC_ONLY, SLEWING_DRIVE, case_query, cases, dynamic_ends
 from model.ledger import Ledger
 from model.operations import Luffing, Slewing

@@ -551,7 +551,7 @@ SLOW_SLEW_SMALL_COSTS = LiftQuery(
 
 @pytest.mark.slow
 def test_the_answer_holds_with_values_whose_small_costs_add_up() -> None:
-    """Every value that lowered the margin at all, together (model.confirm._worse_values): the
+    """Every value that lowered the margin at all, together (model.band_trials.worse_values): the
     answer is kept at the governing case with the values the audit found, and with its own."""
     a = max_load(SLOW_SLEW_SMALL_COSTS, with_nominal=False)
     case = a.governing_case
