@@ -51,6 +51,12 @@ def without(body: dict[str, Any], *keys: str) -> dict[str, Any]:
     return {k: v for k, v in body.items() if k not in keys}
 
 
+def job_cells(view: dict[str, Any]) -> list[tuple[Any, ...]]:
+    """A finished chart job's cells as (radius, boom length, max load, limit, error) rows."""
+    keys = ("radius_m", "boom_length_m", "max_load_kg", "limit", "error")
+    return [tuple(c[k] for k in keys) for c in view["result"]["cells"]]
+
+
 FINISHED = ("done", "done_with_errors", "failed", "cancelled", "interrupted")
 
 

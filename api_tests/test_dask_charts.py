@@ -22,7 +22,15 @@ import httpx
 import pytest
 from distributed import LocalCluster
 
-from api_tests.conftest import PAPER_SLEWING, Server, poll_job, start_server, stop, without
+from api_tests.conftest import (
+    PAPER_SLEWING,
+    Server,
+    job_cells,
+    poll_job,
+    start_server,
+    stop,
+    without,
+)
 from api_tests.real_components import loopback_cluster
 from app.core.cache import ResultCache
 from app.core.dask_cells import DaskCellFailed, DaskCells, DaskWorkerLost
@@ -57,11 +65,6 @@ def dask_server(cluster: LocalCluster, log_dir: Path) -> Iterator[Server]:
         yield server
     finally:
         stop(server.process)
-
-
-def cells(view: dict[str, Any]) -> list[tuple[Any, ...]]:
-    keys = ("radius_m", "boom_length_m", "max_load_kg", "limit", "error")
-    return [tuple(c[k] for k in keys) for c in view["result"]["cells"]]
 
 
 def kill_a_busy_worker(cluster: LocalCluster, within_s: float = 30.0) -> int:
@@ -99,11 +102,11 @@ def test_chart_job_on_dask_equals_local_pool_even_with_a_killed_worker(
         on_pool = poll_job(local, reference.headers["location"])
     assert on_dask["status"] == "done", on_dask
     assert on_pool["status"] == "done", on_pool
-    assert cells(on_dask) == cells(on_pool)
-    assert all(c[2] is not None for c in cells(on_dask))
+    assert job_cells(on_dask) == job_cells(on_pool)
+    assert all(c[2] is not None for c in job_cells(on_dask))
     scheduler: Any = cluster.scheduler
     counts = dict(scheduler.task_prefixes["crane-cell"].state_counts)
-    assert sum(counts.values()) >= len(cells(on_dask)) + 1, counts  # on the cluster, 1 retry
+    assert sum(counts.values()) >= len(job_cells(on_dask)) + 1, counts  # on the cluster, 1 retry
     retried = [r for r in dask_server.log_records() if "worker died, retrying" in str(r.get("msg"))]
     assert retried, "the killed worker's cell was not retried"
 

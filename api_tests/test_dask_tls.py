@@ -22,7 +22,15 @@ import pytest
 from distributed import LocalCluster
 from distributed.security import Security
 
-from api_tests.conftest import PAPER_SLEWING, Server, poll_job, start_server, stop, without
+from api_tests.conftest import (
+    PAPER_SLEWING,
+    Server,
+    job_cells,
+    poll_job,
+    start_server,
+    stop,
+    without,
+)
 from api_tests.real_components import loopback_cluster
 from app.core.dask_cells import DaskCells
 
@@ -115,11 +123,6 @@ def tls_server(
         stop(server.process)
 
 
-def cells(view: dict[str, Any]) -> list[tuple[Any, ...]]:
-    keys = ("radius_m", "boom_length_m", "max_load_kg", "limit", "error")
-    return [tuple(c[k] for k in keys) for c in view["result"]["cells"]]
-
-
 @pytest.mark.slow
 def test_a_chart_job_runs_on_a_tls_cluster_with_the_local_pools_cells(
     tls_cluster: LocalCluster, tls_server: Server, server: Server
@@ -134,11 +137,11 @@ def test_a_chart_job_runs_on_a_tls_cluster_with_the_local_pools_cells(
         on_pool = poll_job(local, reference.headers["location"])
     assert on_dask["status"] == "done", on_dask
     assert on_pool["status"] == "done", on_pool
-    assert cells(on_dask) == cells(on_pool)
-    assert all(c[2] is not None for c in cells(on_dask))
+    assert job_cells(on_dask) == job_cells(on_pool)
+    assert all(c[2] is not None for c in job_cells(on_dask))
     # the cells ran on the cluster (a service that cannot connect does not start at all)
     done = scheduler.task_prefixes["crane-cell"].state_counts
-    assert sum(done.values()) >= len(cells(on_dask)), dict(done)
+    assert sum(done.values()) >= len(job_cells(on_dask)), dict(done)
 
 
 def _connects(address: str, environment: dict[str, str]) -> bool:
