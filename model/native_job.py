@@ -11,7 +11,7 @@ from typing import Any
 import numpy as np
 
 from model.hold import SWAY_HINT
-from model.layout import COORDINATES, NY, SAMPLE_STRIDE, SWAY_ACROSS, SWAY_IN_PLANE, N
+from model.layout import COORDINATES, LUFF, NY, SAMPLE_STRIDE, SWAY_ACROSS, SWAY_IN_PLANE, N
 from model.native.loader import FFI, LIB
 from model.parallel import current_pool
 
@@ -27,6 +27,13 @@ _STATUS = {
 
 
 LANES: int = LIB.crane_lane_count()  # simulations the compiled integrator runs side by side
+# The coordinate whose servo damping the integrator takes exactly (exponential RK4, native/src/
+# rk4.c): the luffing drive's overdamped mode set the explicit step (docs/model.md, section 7).
+# None: classical RK4 (the tests' reference).
+DAMPER_COORDINATE: int | None = LUFF
+# Only where that mode relaxes faster than this, 1/s (slower, the exponential form's cost per
+# step outweighs the steps it saves: measured, docs/model.md section 7)
+FAST_MODE_MIN_RATE_PER_S = 450.0
 
 
 def tolerances(rtol: float) -> np.ndarray:
@@ -86,6 +93,8 @@ def native_job(
     bounds: tuple[np.ndarray, np.ndarray],
 ) -> NativeJob:
     cfg = FFI.new("SimConfig *")
+    cfg.damper_coordinate = -1 if DAMPER_COORDINATE is None else DAMPER_COORDINATE
+    cfg.fast_mode_min_rate = FAST_MODE_MIN_RATE_PER_S
     cfg.t_end = t_end_s
     cfg.rtol = rtol
     for i, a in enumerate(tolerances(rtol)):

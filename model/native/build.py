@@ -23,7 +23,7 @@ GENERATED = HERE / "generated"
 CDEF = (SRC / "simulator.h").read_text()
 # hand-written C beside the generated model: drive laws, the lane-wise right-hand side,
 # monitoring, the batched integration loop, the Runge-Kutta step, the static Newton
-C_SOURCES = ("drives", "simulator", "monitor", "integrate", "rk4", "statics")
+C_SOURCES = ("drives", "simulator", "monitor", "integrate", "rk4", "fastmode", "statics")
 
 
 def _cdef() -> str:

@@ -16,6 +16,9 @@
 #define NQ CRANE_NQ
 #define NY CRANE_NY
 #define LANES CRANE_LANES
+/* Accepted steps between refreshes of the fast mode (fastmode.c): one inverse-iteration step
+ * (an 18 x 18 factorisation) costs about a third of a step; M moves little in 8 steps. */
+#define FAST_MODE_REFRESH_STEPS 8
 
 enum { EVAL_START, EVAL_STAGE, EVAL_RELEASE }; /* what a lane's pending evaluation is for */
 
@@ -27,6 +30,8 @@ typedef struct {
     double t, t_eval, h, err_old, fac, next_sample;
     int pending, stage, n_samples;
     long n_rhs;
+    FastMode fm;
+    double m_eval[NQ * NQ]; /* M at the last step's end, when the fast mode is refreshed there */
 } Lane;
 
 static const double *support_stiffness(const SimJob *job)
@@ -59,6 +64,25 @@ static void lane_request_stage(Lane *ln, int s)
     lane_evaluate(ln, EVAL_STAGE, s, rk4_stage_time(ln->t, ln->h, s), ln->ys);
 }
 
+/* The integrator's exact linear part from the fast mode's projector at M (or none). */
+static void lane_set_exact_part(Lane *ln, const double *m_lower)
+{
+    double dir[NY], left[NY];
+    if (!ln->fm.active) {
+        rk4_clear_exact_part(&ln->w);
+        return;
+    }
+    crane_fast_mode_projector(&ln->fm, ln->t, ln->y, ln->job->drives, m_lower, dir, left);
+    rk4_set_exact_part(&ln->w, ln->fm.lam, dir, left);
+}
+
+/* Whether the pending evaluation (a step's last stage) is where the fast mode is refreshed. */
+static int lane_refreshes_at(const Lane *ln)
+{
+    return ln->fm.active && ln->pending == EVAL_STAGE && ln->stage == RK_LAST &&
+           ln->fm.since + 1 >= FAST_MODE_REFRESH_STEPS;
+}
+
 static void lane_begin_step(Lane *ln)
 {
     const SimConfig *cfg = ln->job->cfg;
@@ -77,6 +101,7 @@ static void lane_begin_step(Lane *ln)
         lane_finish(ln, STATUS_STEP_TOO_SMALL);
         return;
     }
+    rk4_set_step(&ln->w, ln->h);
     lane_request_stage(ln, 1);
 }
 
@@ -113,6 +138,15 @@ static void lane_start(Lane *ln, const SimJob *job)
     if (st) {
         lane_finish(ln, st);
         return;
+    }
+    crane_fast_mode_start(&ln->fm, cfg->damper_coordinate, 0.0, ln->y, job->p, job->drives,
+                          job->contact, cfg->fast_mode_min_rate);
+    if (ln->fm.active) {
+        double mf[CRANE_MF_SIZE];
+        crane_mass_forcing(ln->y, ln->y + NQ, job->p, mf);
+        lane_set_exact_part(ln, mf);
+    } else {
+        rk4_clear_exact_part(&ln->w);
     }
     lane_evaluate(ln, EVAL_START, 0, 0.0, ln->y);
 }
@@ -159,6 +193,11 @@ static void lane_accept(Lane *ln, double err)
     ln->t = t_new;
     memcpy(ln->y, w->y_new, sizeof(ln->y));
     memcpy(w->k[0], w->k[RK_LAST], sizeof(w->k[0]));
+    if (ln->fm.active && ++ln->fm.since >= FAST_MODE_REFRESH_STEPS) {
+        ln->fm.since = 0;
+        crane_fast_mode_refresh(&ln->fm, ln->t, ln->y, job->drives, ln->m_eval);
+        lane_set_exact_part(ln, ln->m_eval);
+    }
     res->n_steps++;
     if ((st = crane_monitor(cfg, res, ct, job->drives, ln->t, ln->y))) {
         lane_finish(ln, st);
@@ -264,7 +303,8 @@ int crane_simulate_batch(SimJob *jobs, int count)
             running = 1;
             double *dy = ln->pending == EVAL_STAGE ? ln->w.k[ln->stage] : ln->w.k[0];
             eval[l] = (RhsLane){ln->t_eval, ln->ys, ln->job->p, ln->job->drives,
-                                ln->job->contact, dy, NULL, 0};
+                                ln->job->contact, dy, NULL, 0,
+                                lane_refreshes_at(ln) ? ln->m_eval : NULL};
         }
         if (!running) return 0;
         crane_rhs_lanes(eval, &buf);

@@ -21,6 +21,7 @@ typedef struct {
     double *dy;
     double *extra;
     int status;
+    double *m_out; /* optional: M there (lower triangle, row-major, CRANE_NQ^2) */
 } RhsLane;
 
 /* The lanes' inputs as vectors (structure of arrays) and M, f, 2 Phi of the last evaluation.
@@ -37,6 +38,38 @@ void crane_lane_parameters(LaneBuffers *buf, int lane, const double *p);
 
 /* The right-hand side of every lane with y != NULL, in one evaluation of the generated code. */
 void crane_rhs_lanes(RhsLane *lanes, LaneBuffers *buf);
+
+/* The luffing drive's fast overdamped mode (fastmode.c): the real eigenvalue lam < 0 and
+ * shape x of lam^2 M + lam C + K over the free coordinates, tracked along a simulation: the
+ * structure's part of K and C from the simulation's start, the drives' part and M where it
+ * was last refreshed. */
+typedef struct {
+    int active; /* 0: no such mode (classical RK4) */
+    int constrained[CRANE_NQ];
+    double K[CRANE_NQ * CRANE_NQ], C[CRANE_NQ * CRANE_NQ]; /* the structure's, symmetric */
+    double k_drive[CRANE_NQ], c_drive[CRANE_NQ];             /* the drives' (diagonal) */
+    double x[CRANE_NQ];
+    double lam;
+    int since; /* accepted steps since the last refresh */
+} FastMode;
+
+/* Starts tracking at the simulation's initial state (t, y) (fm->active says whether a fast
+ * real mode was found); none where the load touches the ground or the boom telescopes, whose
+ * stiffness the start would not follow. */
+void crane_fast_mode_start(FastMode *fm, int coordinate, double t, const double *y,
+                           const double *p, const Drive *drives, const LoadContact *contact,
+                           double min_rate);
+
+/* One inverse-iteration step at the state (t, y) with M (lower triangle, as generated) there;
+ * clears fm->active if the mode is lost (no real fast root, a singular matrix). */
+void crane_fast_mode_refresh(FastMode *fm, double t, const double *y, const Drive *drives,
+                             const double *m_lower);
+
+/* The mode's spectral projector at the state (t, y) with M there: dir = (x, lam x, its energy
+ * rows), left = ((lam M + C) x, M x, 0) / (2 lam x.Mx + x.Cx), left . dir = 1. */
+void crane_fast_mode_projector(const FastMode *fm, double t, const double *y,
+                               const Drive *drives, const double *m_lower, double *dir,
+                               double *left);
 
 /* Generalized force of a servo drive (before the rope's unilateral clip), N or N m. */
 double crane_servo_force(const Drive *d, double t, double q, double u);

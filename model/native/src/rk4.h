@@ -14,11 +14,35 @@
 
 typedef int (*rhs_fn)(void *ctx, double t, const double *y, double *dy);
 
+/* The linear part L = lam P that a step integrates exactly (exponential Runge-Kutta): one real
+ * mode relaxing at rate lam < 0, P x = dir (left . x) with left . dir = 1 (its right and left
+ * eigenvectors: P is the mode's spectral projector). lam = 0: none, and the step is classical
+ * RK4 bit for bit. */
+typedef struct {
+    double lam;
+    double dir[RK_MAX_N];
+    double left[RK_MAX_N];
+    /* coefficients for the step size h they were set for (rk4_set_step) */
+    double z, a1, e2m1, qc, e1m1, g1, g2, g3;
+} ExactPart;
+
 typedef struct {
     int n;
     double k[RK_LAST + 1][RK_MAX_N]; /* k[0] = f(t, y); k[1..3] stages; k[4] = f(t + h, y_new) */
     double y_new[RK_MAX_N];
+    ExactPart x;
+    double ya[RK_MAX_N];     /* the first stage's state (the exponential third stage uses it) */
+    double yj[RK_LAST + 1];  /* left . (each stage's state) */
 } StepWork;
+
+/* Sets the step's linear part (none where lam is not negative or anything is not finite). */
+void rk4_set_exact_part(StepWork *w, double lam, const double *dir, const double *left);
+
+/* No linear part: classical RK4. */
+void rk4_clear_exact_part(StepWork *w);
+
+/* The linear part's coefficients for a step of size h (before its first stage). */
+void rk4_set_step(StepWork *w, double h);
 
 /* The state at which stage s (1..RK_LAST) of a step of size h from y is evaluated, into ys: the
  * derivative there goes to w->k[s]. Stage RK_LAST is the new state (also written to w->y_new). */

@@ -138,6 +138,9 @@ void crane_rhs_lanes(RhsLane *lanes, LaneBuffers *buf)
     for (int l = 0; l < CRANE_LANES; l++) {
         RhsLane *ln = &lanes[l];
         if (!ln->y) continue;
+        if (ln->m_out) /* M as generated, before the constraints and the factorisation */
+            for (int i = 0; i < NQ; i++)
+                for (int k = 0; k <= i; k++) ln->m_out[i * NQ + k] = m[i * NQ + k][l];
         AppliedForces *a = &applied[l];
         double fl[NQ], ek = 0.0;
         const double *u = ln->y + NQ;
@@ -231,7 +234,7 @@ int crane_rhs(double t, const double *y, const double *p, const Drive *drives,
     LaneBuffers buf;
     RhsLane lanes[CRANE_LANES] = {{0}};
     crane_lane_buffers_fill(&buf, y, p);
-    lanes[0] = (RhsLane){t, y, p, drives, contact, dy, extra, 0};
+    lanes[0] = (RhsLane){t, y, p, drives, contact, dy, extra, 0, NULL};
     crane_rhs_lanes(lanes, &buf);
     return lanes[0].status;
 }

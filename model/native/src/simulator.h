@@ -73,6 +73,12 @@ typedef struct {
     double force_threshold[4]; /* lift-off when c_t,i xi_i < threshold, N */
     double q_min[CRANE_NQ];    /* validated range */
     double q_max[CRANE_NQ];
+    /* The coordinate whose servo damping each step integrates exactly (exponential RK4,
+     * rk4.c; the luffing drive, whose overdamped mode set the step); -1: classical RK4. Only
+     * where that mode relaxes faster than fast_mode_min_rate (1/s): slower, the exponential
+     * form's cost per step outweighs the steps it saves (docs/model.md, section 7). */
+    int damper_coordinate;
+    double fast_mode_min_rate;
 } SimConfig;
 
 #define STATUS_END 0
