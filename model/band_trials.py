@@ -61,7 +61,7 @@ def worse_values(
     load_kg: float,
     names: list[str],
     ledger: Ledger,
-) -> tuple[list[dict[str, float]], int]:
+) -> tuple[list[dict[str, float]], int, dict[str, float]]:
     """Like worse_ends, for values whose effect through the motion need not be monotone in the
     value: each also inside its band (band_points.inside_values: the middle, or FREQUENCY_STEPS'
     steps; one batch with the ends). A mass shifts the frequencies, and what is left swinging after
@@ -72,8 +72,8 @@ def worse_values(
     between its worst point and each neighbour). Returns the changes to try as cases, each value
     alone (its worst simulated value and, where lower, the least of the parabola there: a
     prediction, the case it gives is then simulated) and, where they lower the margin so, every
-    value that lowered it at all together (each at its least sampled point), and the simulations
-    run.
+    value that lowered it at all together (each at its least sampled point), the simulations
+    run, and what each value that lowered it at all cost at its least sampled point (N).
 
     The margins compared are whole runs' (ledger.checks full): a check stopped at a lift-off
     keeps only the least force before the stop, a few newtons below the reserve whatever the
@@ -100,7 +100,7 @@ def worse_values(
     items = [(c, case_query(q, c)) for c in trial_cases]
     (base, *trials), run = ledger.checks(items, load_kg, full=True)
     if not (base.permitted and base.margin_n is not None and base.result is not None):
-        return [{n: v} for n, v in asked], run  # not kept at its own answer (cannot happen)
+        return [{n: v} for n, v in asked], run, {}  # not kept at its own answer (cannot happen)
     kept = base.margin_n - 0.5 * integration_allowance_n(base.result)
     margins: dict[str, dict[float, float]] = {n: {now[n]: base.margin_n} for n in names}
     for (n, v), trial in zip(asked, trials, strict=True):
@@ -128,7 +128,8 @@ def worse_values(
             changes.append({n: value})
     if checked and margin_of(checked[0]) < kept:
         changes.append(lowered)
-    return changes, run + more
+    least = {n: min(m for _, m in closer.get(n, points[n])) for n in lowered}
+    return changes, run + more, {n: base.margin_n - m for n, m in least.items()}
 
 
 def closer_look(

@@ -18,11 +18,12 @@ from __future__ import annotations
 from dataclasses import replace
 
 from model.band_trials import worse_values
-from model.bracket import case_screen_kg
+from model.bracket import Probe, case_screen_kg
 from model.cover import BoxMinimum, covered_again
 from model.envelope import DYNAMIC_ONLY, GRID, OUTRIGGER, case_query, label_words, names_value
 from model.errors import IntegrationError
-from model.ledger import Ledger
+from model.ledger import Ledger, case_key
+from model.probe import integration_allowance_n
 from model.types import EnvelopeCase, LiftQuery
 
 MASS_TWIN = " (confirmed worse in the motion)"  # the label's ending of such a case
@@ -52,21 +53,22 @@ def with_mass_ends_confirmed(
     covered: whether least's box was covered at its answer already; if not (the confirmation
     before the cover: CONFIRM_BEFORE_COVER_CASES), it is covered here with or without twins."""
     case = box[least.case]
-    changes, tried = _value_changes(q, case, least.answer.max_load_kg, ledger)
+    changes, tried, lowered = _value_changes(q, case, least.answer.max_load_kg, ledger)
     if not changes and covered:
         return box, queries, replace(least, simulations=least.simulations + tried)
     if not changes:
         return covered_again(box, queries, least.screens, least, ledger, tried)
-    return _covered_with_twins(q, box, queries, least, ledger, case.label, changes, tried)
+    return _covered_with_twins(q, box, queries, least, ledger, case.label, changes, tried, lowered)
 
 
 def _value_changes(
     q: LiftQuery, case: EnvelopeCase, load_kg: float, ledger: Ledger
-) -> tuple[list[dict[str, float]], int]:
+) -> tuple[list[dict[str, float]], int, dict[str, float]]:
     """The case's banded values tried at load_kg (worse_values): the changes to add as twins,
     each worse value alone and, where there are several, all of them together (each at its
     first value: its worst simulated one; a frequency moved by one value shifts where another's
-    dip lies, so together is not always worse), and the simulations run."""
+    dip lies, so together is not always worse), the simulations run and what each value that
+    lowered the margin at all cost (N)."""
     bands = q.config.crane.bands
     # every banded value but k_tor's and the twist's (their ends and k_tor's nominal are cases of
     # their own, and the twist is a preload): the masses, the outriggers' stiffness (its ends are
@@ -77,13 +79,14 @@ def _value_changes(
     # in the hold by 196 N (seed 291, query 93); and with the slewing drive at 3.11e7 (kept,
     # 14 N) and the damping at 0.2 (kept, 99.6 N) together, by 34 N (query 62)
     names = [n for n in case.parameters if n in bands and (n not in GRID or n == OUTRIGGER)]
-    alone, tried = worse_values(q, case, load_kg, names, ledger)
+    alone, tried, lowered = worse_values(q, case, load_kg, names, ledger)
     together: dict[str, float] = {}
     for change in alone:
         if len(change) == 1:
             for n, v in change.items():
                 together.setdefault(n, v)
-    return alone + ([together] if len(together) > 1 and together not in alone else []), tried
+    changes = alone + ([together] if len(together) > 1 and together not in alone else [])
+    return changes, tried, lowered
 
 
 MAX_NEW_CASE_ROUNDS = 4
@@ -122,13 +125,13 @@ def with_twins_confirmed(
         case = box[least.case]
         if least.answer.max_load_kg <= 0.0 or not case.label.endswith(MASS_TWIN):
             return box, queries, least
-        changes, tried = _value_changes(q, case, least.answer.max_load_kg, ledger)
+        changes, tried, lowered = _value_changes(q, case, least.answer.max_load_kg, ledger)
         if not changes:
             return box, queries, replace(least, simulations=least.simulations + tried)
         known = len(box)
         stem = case.label.removesuffix(MASS_TWIN)
         box, queries, least = _covered_with_twins(
-            q, box, queries, least, ledger, stem, changes, tried
+            q, box, queries, least, ledger, stem, changes, tried, lowered
         )
         if least.case < known:  # the new cases kept the answer
             return box, queries, least
@@ -146,24 +149,107 @@ def _covered_with_twins(
     stem: str,
     changes: list[dict[str, float]],
     tried: int,
+    lowered: dict[str, float],
 ) -> tuple[list[EnvelopeCase], list[LiftQuery], BoxMinimum]:
     """The box with the governing case's twins (one per change, labelled stem, the changed
     values and MASS_TWIN) added, covered again from the answer (tried: the simulations the
-    confirmation ran)."""
-    case = box[least.case]
-    twins = [
+    confirmation ran), and the twins that do not govern then tried in turn in the values that
+    lowered the governing case's margin (lowered: _beside_twins_confirmed)."""
+    known = len(box)
+    twins = _twins(box[least.case], stem, changes)
+    box, queries, least = _with_cases(q, box, queries, least, ledger, twins, tried)
+    return _beside_twins_confirmed(q, box, queries, least, ledger, known, lowered)
+
+
+def _twins(case: EnvelopeCase, stem: str, changes: list[dict[str, float]]) -> list[EnvelopeCase]:
+    """The case with each change (labelled stem, the changed values and MASS_TWIN)."""
+    return [
         replace(case, label=_twin_label(stem, c), parameters={**case.parameters, **c})
         for c in changes
     ]
-    both, both_queries = [*box, *twins], [*queries, *(case_query(q, t) for t in twins)]
+
+
+def _with_cases(
+    q: LiftQuery,
+    box: list[EnvelopeCase],
+    queries: list[LiftQuery],
+    least: BoxMinimum,
+    ledger: Ledger,
+    cases: list[EnvelopeCase],
+    tried: int,
+) -> tuple[list[EnvelopeCase], list[LiftQuery], BoxMinimum]:
+    """The box with cases added, covered again from the answer."""
+    both, both_queries = [*box, *cases], [*queries, *(case_query(q, c) for c in cases)]
     screens = [*least.screens, *(case_screen_kg(cq) for cq in both_queries[len(box) :])]
     return covered_again(both, both_queries, screens, least, ledger, tried)
+
+
+def _beside_twins_confirmed(
+    q: LiftQuery,
+    box: list[EnvelopeCase],
+    queries: list[LiftQuery],
+    least: BoxMinimum,
+    ledger: Ledger,
+    first_new: int,
+    lowered: dict[str, float],
+) -> tuple[list[EnvelopeCase], list[LiftQuery], BoxMinimum]:
+    """Each twin added (box[first_new:]) that does not govern, tried at the answer in the
+    values that lowered the margin of the case it came from (worse_values: their other ends,
+    inside their bands, a closer look at the worst); a worse value adds that twin with it (a
+    twin of the twin), and the box is covered again from the answer. A governing twin is
+    confirmed in full instead (with_twins_confirmed).
+
+    A twin keeps the answer with less margin than the case it came from (it is a twin because
+    its value cost more than half the allowance there), and a value it changed moves where
+    another value's dip lies: a combinations audit found the governing case of a slew on
+    ground ranges (seed 301, query 236: 3024.5 kg) kept with 38.8 N, its twin with the boom's
+    damping at 0.005 s with 23.8 N, and that twin with the slewing drive at 2.836e7 N m/rad
+    (26.5 N the worst of the drive's band at the governing case, at 1.5e7) lifted S1 in the
+    hold by 13.5 N, with the drive damping at 0.1 as well by 38.6 N."""
+    answer_kg = least.answer.max_load_kg
+    if answer_kg <= 0.0:
+        return box, queries, least
+    added: list[EnvelopeCase] = []
+    tried = 0
+    for k in range(first_new, len(box)):
+        twin = box[k]
+        names = [n for n in lowered if n in twin.parameters]
+        if k == least.case or not names or _far(ledger.get(twin, answer_kg), lowered):
+            continue
+        changes, run, _ = worse_values(q, twin, answer_kg, names, ledger)
+        tried += run
+        added += _twins(twin, twin.label.removesuffix(MASS_TWIN), changes)
+    known = {case_key(c) for c in box}  # a twin's twin can be a twin of the first case already
+    added = [
+        c
+        for i, c in enumerate(added)
+        if case_key(c) not in known | {case_key(a) for a in added[:i]}
+    ]
+    if not added:
+        return box, queries, replace(least, simulations=least.simulations + tried)
+    return _with_cases(q, box, queries, least, ledger, added, tried)
 
 
 def _twin_label(stem: str, change: dict[str, float]) -> str:
     """stem with the changed values (a value stem names already: its new one) and MASS_TWIN."""
     kept = [p for p in stem.split(", ") if not any(names_value(p, n) for n in change)]
     return ", ".join([*kept, *(label_words(n, v) for n, v in change.items())]) + MASS_TWIN
+
+
+# A twin is tried in turn where its margin at the answer is below this many times the largest
+# cost of a value at the case it came from, plus half the allowance: measured, the costs at a
+# twin were up to 1.4 times those there (seed 301, query 236: 37.2 N against 26.5 N)
+BESIDE_COST_FACTOR = 2.0
+
+
+def _far(check: Probe | None, costs: dict[str, float]) -> bool:
+    """Whether a twin's check at the answer keeps so much margin that no value change of the
+    costs seen where it came from (BESIDE_COST_FACTOR of the largest) brings it below minus
+    half the allowance; never for a twin not checked there, or not kept."""
+    if check is None or not check.permitted or check.margin_n is None or check.result is None:
+        return False
+    reach = BESIDE_COST_FACTOR * max(costs.values(), default=0.0)
+    return check.margin_n - reach > -0.5 * integration_allowance_n(check.result)
 
 
 def dynamic_of(case: EnvelopeCase) -> dict[str, float]:

@@ -592,3 +592,48 @@ LONG_FAST_SLEW_ON_PADS = LiftQuery(
 @pytest.mark.slow
 def test_a_governing_twin_has_its_bands_inside_tried_even_where_a_drive_end_is_worse() -> None:
     _holds_with_at(LONG_FAST_SLEW_ON_PADS, "ground-bearing", SLEWING_DRIVE, 2.8359375e7)
+
+
+# Query 236 of a combinations audit at the box's next case (seed 301): a 147 deg slew at 0.092
+# rad/s on ground given as ranges, mats. The governing case kept 3024.5 kg with 38.8 N; its twin
+# with the boom's damping at 0.005 s with 23.8 N, and that twin with the slewing drive at
+# 2.836e7 N m/rad (inside its band) lifted S1 in the hold by 13.5 N, with the drive damping at
+# 0.1 as well by 38.6 N: a twin that does not govern was not tried in turn.
+SLEW_ON_RANGES_BESIDE_TWIN = LiftQuery(
+    config=Configuration(
+        compressibility_mn_per_m3=(192.5, 168.0, 85.4, 152.5), mat_area_m2=(0.61, 1.59, 1.19, 1.38)
+    ),
+    radius_m=7.42,
+    boom_length_m=16.17,
+    operations=(
+        Slewing(
+            angle_deg=-146.626895278191,
+            speed_rad_per_s=0.09198658710773952,
+            ramp_s=1.6583729587681164,
+        ),
+    ),
+    slew_start_deg=-37.5,
+    ground_ranges=(
+        GroundRange(134.6072106935316, 250.0),
+        GroundRange(117.47538387799123, 240.2545883937112),
+        GroundRange(59.71665347131221, 122.1294157668032),
+        GroundRange(106.6368811987718, 218.08824244072),
+    ),
+)
+
+
+@pytest.mark.slow
+def test_a_twin_beside_the_governing_case_is_tried_in_turn() -> None:
+    """The twin's values the audit found, alone and together, keep the answer (model.confirm.
+    _beside_twins_confirmed)."""
+    q = SLEW_ON_RANGES_BESIDE_TWIN
+    a = max_load(q, with_nominal=False)
+    case = a.governing_case
+    assert a.limit == "lift-off" and case is not None
+    twin = {"boom_damping_s": 0.005, SLEWING_DRIVE: 2.8359375e7}
+    trials = [
+        replace(case, parameters={**case.parameters, **c}) for c in (twin, {**twin, DAMPING: 0.1})
+    ]
+    items = [(case_query(q, t), a.max_load_kg) for t in trials]
+    for trial, check in zip(trials, checks_in_batches(items, stop=False), strict=True):
+        assert check.permitted, (trial.parameters, check.margin_n, check.reason)
