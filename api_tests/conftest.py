@@ -51,6 +51,21 @@ def without(body: dict[str, Any], *keys: str) -> dict[str, Any]:
     return {k: v for k, v in body.items() if k not in keys}
 
 
+def finished_job(client: httpx.Client, path: str, body: dict[str, Any]) -> Any:
+    """POST a job (202 asserted) and its last view once it has ended (poll_job)."""
+    started = client.post(path, json=body)
+    assert started.status_code == 202, started.text
+    return poll_job(client, started.headers["location"])
+
+
+def assert_same_cells(view: dict[str, Any], reference: dict[str, Any]) -> None:
+    """Two chart jobs done with the same cells, every one computed."""
+    assert view["status"] == "done", view
+    assert reference["status"] == "done", reference
+    assert job_cells(view) == job_cells(reference)
+    assert all(c[2] is not None for c in job_cells(view))
+
+
 def job_cells(view: dict[str, Any]) -> list[tuple[Any, ...]]:
     """A finished chart job's cells as (radius, boom length, max load, limit, error) rows."""
     keys = ("radius_m", "boom_length_m", "max_load_kg", "limit", "error")

@@ -25,6 +25,8 @@ from distributed import LocalCluster
 from api_tests.conftest import (
     PAPER_SLEWING,
     Server,
+    assert_same_cells,
+    finished_job,
     job_cells,
     poll_job,
     start_server,
@@ -97,13 +99,8 @@ def test_chart_job_on_dask_equals_local_pool_even_with_a_killed_worker(
             time.sleep(0.05)
         kill_a_busy_worker(cluster)
         on_dask = poll_job(remote, location)
-        reference = local.post(CHART, json=BODY)
-        assert reference.status_code == 202, reference.text
-        on_pool = poll_job(local, reference.headers["location"])
-    assert on_dask["status"] == "done", on_dask
-    assert on_pool["status"] == "done", on_pool
-    assert job_cells(on_dask) == job_cells(on_pool)
-    assert all(c[2] is not None for c in job_cells(on_dask))
+        on_pool = finished_job(local, CHART, BODY)
+    assert_same_cells(on_dask, on_pool)
     scheduler: Any = cluster.scheduler
     counts = dict(scheduler.task_prefixes["crane-cell"].state_counts)
     assert sum(counts.values()) >= len(job_cells(on_dask)) + 1, counts  # on the cluster, 1 retry

@@ -25,8 +25,9 @@ from distributed.security import Security
 from api_tests.conftest import (
     PAPER_SLEWING,
     Server,
+    assert_same_cells,
+    finished_job,
     job_cells,
-    poll_job,
     start_server,
     stop,
     without,
@@ -129,16 +130,9 @@ def test_a_chart_job_runs_on_a_tls_cluster_with_the_local_pools_cells(
 ) -> None:
     scheduler: Any = tls_cluster.scheduler
     with tls_server.client() as remote, server.client() as local:
-        started = remote.post(CHART, json=BODY)
-        assert started.status_code == 202, started.text
-        on_dask = poll_job(remote, started.headers["location"])
-        reference = local.post(CHART, json=BODY)
-        assert reference.status_code == 202, reference.text
-        on_pool = poll_job(local, reference.headers["location"])
-    assert on_dask["status"] == "done", on_dask
-    assert on_pool["status"] == "done", on_pool
-    assert job_cells(on_dask) == job_cells(on_pool)
-    assert all(c[2] is not None for c in job_cells(on_dask))
+        on_dask = finished_job(remote, CHART, BODY)
+        on_pool = finished_job(local, CHART, BODY)
+    assert_same_cells(on_dask, on_pool)
     # the cells ran on the cluster (a service that cannot connect does not start at all)
     done = scheduler.task_prefixes["crane-cell"].state_counts
     assert sum(done.values()) >= len(job_cells(on_dask)), dict(done)
