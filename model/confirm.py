@@ -219,15 +219,14 @@ def _beside_twins_confirmed(
         changes, run, _ = worse_values(q, twin, answer_kg, names, ledger)
         tried += run
         added += _twins(twin, twin.label.removesuffix(MASS_TWIN), changes)
-    known = {case_key(c) for c in box}  # a twin's twin can be a twin of the first case already
-    added = [
-        c
-        for i, c in enumerate(added)
-        if case_key(c) not in known | {case_key(a) for a in added[:i]}
-    ]
-    if not added:
+    seen, fresh = {case_key(c) for c in box}, []  # a twin's twin can be in the box already
+    for case in added:
+        if case_key(case) not in seen:
+            seen.add(case_key(case))
+            fresh.append(case)
+    if not fresh:
         return box, queries, replace(least, simulations=least.simulations + tried)
-    return _with_cases(q, box, queries, least, ledger, added, tried)
+    return _with_cases(q, box, queries, least, ledger, fresh, tried)
 
 
 def _twin_label(stem: str, change: dict[str, float]) -> str:
