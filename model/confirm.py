@@ -140,6 +140,51 @@ def with_twins_confirmed(
     )
 
 
+def with_next_case_confirmed(
+    q: LiftQuery,
+    box: list[EnvelopeCase],
+    queries: list[LiftQuery],
+    least: BoxMinimum,
+    ledger: Ledger,
+) -> tuple[list[EnvelopeCase], list[LiftQuery], BoxMinimum]:
+    """The case that keeps the answer with the least margin after the governing case (its next
+    case) confirmed at the answer as the governing case is (_value_changes: every banded value
+    at its other end(s) and inside its band, the worse ones together); a worse value adds that
+    case with it, and the box is covered again from the answer; where such a case then governs
+    it is confirmed in turn (with_twins_confirmed).
+
+    The values are confirmed where they were found (the first case, the governing case and its
+    twins), but what a mass does through the motion depends on the drives: a combinations audit
+    of the next case (seed 302, query 21: an 85 deg slew at 0.147 rad/s with 0.39 s ramps at
+    10.04 m on the 18.79 m boom) found the governing case (the slewing drive at 1.5e7 N m/rad)
+    answering 2554.9 kg, no mass's other end worse there, while at its sibling with the drive at
+    6e7 (kept with 244.7 N) the middle boom section's mass fraction at 0.36 lifted S0 in the hold
+    by 868 N, and that case answers 2493.4 kg (2.5 % lower)."""
+    answer_kg = least.answer.max_load_kg
+    if answer_kg <= 0.0 or len(box) < 2:
+        return box, queries, least
+    margins = {
+        k: check.margin_n
+        for k, case in enumerate(box)
+        if k != least.case
+        and (check := ledger.get(case, answer_kg)) is not None
+        and check.permitted
+        and check.margin_n is not None
+    }
+    if not margins:
+        return box, queries, least
+    nearest = min(margins, key=lambda k: margins[k])
+    case = box[nearest]
+    changes, tried, lowered = _value_changes(q, case, answer_kg, ledger)
+    if not changes:
+        return box, queries, replace(least, simulations=least.simulations + tried)
+    known = len(box)
+    twins = _twins(case, case.label.removesuffix(MASS_TWIN), changes)
+    box, queries, least = _with_cases(q, box, queries, least, ledger, twins, tried)
+    box, queries, least = _beside_twins_confirmed(q, box, queries, least, ledger, known, lowered)
+    return with_twins_confirmed(q, box, queries, least, ledger)
+
+
 def _covered_with_twins(
     q: LiftQuery,
     box: list[EnvelopeCase],
@@ -260,5 +305,6 @@ __all__ = [
     "MASS_TWIN",
     "dynamic_of",
     "with_mass_ends_confirmed",
+    "with_next_case_confirmed",
     "with_twins_confirmed",
 ]

@@ -637,3 +637,39 @@ def test_a_twin_beside_the_governing_case_is_tried_in_turn() -> None:
     items = [(case_query(q, t), a.max_load_kg) for t in trials]
     for trial, check in zip(trials, checks_in_batches(items, stop=False), strict=True):
         assert check.permitted, (trial.parameters, check.margin_n, check.reason)
+
+
+# Query 21 of a combinations audit at the box's next case (seed 302): an 85 deg slew at 0.147
+# rad/s with 0.39 s ramps at 10.04 m on the 18.79 m boom, mats. The governing case (the slewing
+# drive at 1.5e7 N m/rad) answered 2554.9 kg with no mass's other end worse there; its sibling
+# with the drive at 6e7 kept that load with 244.7 N, and with the middle boom section's mass
+# fraction at 0.36 (its other end) S0 lifted in the hold by 868 N (that case: 2493.4 kg).
+FAST_SLEW_STIFF_DRIVE_MASSES = LiftQuery(
+    config=Configuration(
+        compressibility_mn_per_m3=(82.0, 118.3, 26.5, 169.0), mat_area_m2=(0.52, 0.77, 1.37, 1.03)
+    ),
+    radius_m=10.04,
+    boom_length_m=18.79,
+    operations=(
+        Slewing(
+            angle_deg=85.26409944454167,
+            speed_rad_per_s=0.1474488409269631,
+            ramp_s=0.3912032958812071,
+        ),
+    ),
+    slew_start_deg=-70.0,
+)
+
+
+@pytest.mark.slow
+def test_the_next_case_is_confirmed_as_the_governing_case_is() -> None:
+    """At the answer, the sibling the audit found (the stiff slewing drive) with the middle
+    section's other end keeps every support down (model.confirm.with_next_case_confirmed)."""
+    q = FAST_SLEW_STIFF_DRIVE_MASSES
+    a = max_load(q, with_nominal=False)
+    case = a.governing_case
+    assert a.limit == "lift-off" and case is not None
+    found = {SLEWING_DRIVE: 6e7, "boom_section_mass_fraction_middle": 0.36}
+    trial = replace(case, parameters={**case.parameters, **found})
+    check = probe(case_query(q, trial), a.max_load_kg)
+    assert check.permitted, (check.margin_n, check.reason)
