@@ -147,8 +147,9 @@ def with_next_case_confirmed(
     least: BoxMinimum,
     ledger: Ledger,
 ) -> tuple[list[EnvelopeCase], list[LiftQuery], BoxMinimum]:
-    """The case that keeps the answer with the least margin after the governing case (its next
-    case) confirmed at the answer as the governing case is (_value_changes: every banded value
+    """The governing case's sibling (the same statics, other values with no static effect: the
+    box taken again with other drive ends) that keeps the answer with the least margin
+    confirmed at the answer as the governing case is (_value_changes: every banded value
     at its other end(s) and inside its band, the worse ones together); a worse value adds that
     case with it, and the box is covered again from the answer; where such a case then governs
     it is confirmed in turn (with_twins_confirmed).
@@ -163,10 +164,12 @@ def with_next_case_confirmed(
     answer_kg = least.answer.max_load_kg
     if answer_kg <= 0.0 or len(box) < 2:
         return box, queries, least
+    governing = box[least.case]
     margins = {
         k: check.margin_n
         for k, case in enumerate(box)
         if k != least.case
+        and _sibling(case, governing)
         and (check := ledger.get(case, answer_kg)) is not None
         and check.permitted
         and check.margin_n is not None
@@ -183,6 +186,17 @@ def with_next_case_confirmed(
     box, queries, least = _with_cases(q, box, queries, least, ledger, twins, tried)
     box, queries, least = _beside_twins_confirmed(q, box, queries, least, ledger, known, lowered)
     return with_twins_confirmed(q, box, queries, least, ledger)
+
+
+def _sibling(case: EnvelopeCase, other: EnvelopeCase) -> bool:
+    """Whether two cases differ only in values with no static effect (the same statics: the box
+    taken again with other drive ends, model.search)."""
+    if case_key(replace(case, parameters={})) != case_key(replace(other, parameters={})):
+        return False
+    names = set(case.parameters) | set(other.parameters)
+    return all(
+        case.parameters.get(n) == other.parameters.get(n) for n in names if n not in DYNAMIC_ONLY
+    )
 
 
 def _covered_with_twins(

@@ -5,7 +5,7 @@ from model.layout import INPUTS_SHA256
 # The same as pyproject.toml's version (tested). Raised whenever a change can move a number the
 # service gives (integrator, model, search, limits), so an advice record names the code that
 # computed it. 0.4.8: a twin beside the governing case is tried in turn in the values that lowered
-# the margin where it came from, and the next case is confirmed like the governing case (an audit
+# the margin where it came from, and its sibling is confirmed like the governing case (an audit
 # found answers 0.25 % and 2.5 % too high), and the luffing drive's fast
 # overdamped mode is integrated exactly where it relaxes faster than 450 1/s (heavy loads on short
 # booms: support forces within 1 N, fewer steps); 0.4.7: the damping values are confirmed like
