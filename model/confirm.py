@@ -140,7 +140,7 @@ def with_twins_confirmed(
     )
 
 
-def with_next_case_confirmed(
+def with_sibling_confirmed(
     q: LiftQuery,
     box: list[EnvelopeCase],
     queries: list[LiftQuery],
@@ -319,6 +319,6 @@ __all__ = [
     "MASS_TWIN",
     "dynamic_of",
     "with_mass_ends_confirmed",
-    "with_next_case_confirmed",
+    "with_sibling_confirmed",
     "with_twins_confirmed",
 ]

@@ -42,7 +42,7 @@ from model.bracket import (
 from model.confirm import (
     dynamic_of,
     with_mass_ends_confirmed,
-    with_next_case_confirmed,
+    with_sibling_confirmed,
     with_twins_confirmed,
 )
 from model.cover import BoxMinimum, cover_box, covered_again
@@ -127,7 +127,7 @@ def _least_over_box(
     if not confirmed:
         box, queries, least = with_mass_ends_confirmed(q, box, queries, least, ledger)
     box, queries, least = with_twins_confirmed(q, box, queries, least, ledger)
-    return with_next_case_confirmed(q, box, queries, least, ledger)
+    return with_sibling_confirmed(q, box, queries, least, ledger)
 
 
 # Boxes of at least this many cases confirm the masses at the first searched case before the

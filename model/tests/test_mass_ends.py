@@ -664,7 +664,7 @@ FAST_SLEW_STIFF_DRIVE_MASSES = LiftQuery(
 @pytest.mark.slow
 def test_the_governing_cases_sibling_is_confirmed_as_it_is() -> None:
     """At the answer, the sibling the audit found (the stiff slewing drive) with the middle
-    section's other end keeps every support down (model.confirm.with_next_case_confirmed)."""
+    section's other end keeps every support down (model.confirm.with_sibling_confirmed)."""
     q = FAST_SLEW_STIFF_DRIVE_MASSES
     a = max_load(q, with_nominal=False)
     case = a.governing_case
