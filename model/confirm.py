@@ -58,7 +58,7 @@ def with_mass_ends_confirmed(
         return box, queries, replace(least, simulations=least.simulations + tried)
     if not changes:
         return covered_again(box, queries, least.screens, least, ledger, tried)
-    return _covered_with_twins(q, box, queries, least, ledger, case.label, changes, tried, lowered)
+    return _covered_with_twins(q, box, queries, least, ledger, case, changes, tried, lowered)
 
 
 def _value_changes(
@@ -129,9 +129,8 @@ def with_twins_confirmed(
         if not changes:
             return box, queries, replace(least, simulations=least.simulations + tried)
         known = len(box)
-        stem = case.label.removesuffix(MASS_TWIN)
         box, queries, least = _covered_with_twins(
-            q, box, queries, least, ledger, stem, changes, tried, lowered
+            q, box, queries, least, ledger, case, changes, tried, lowered
         )
         if least.case < known:  # the new cases kept the answer
             return box, queries, least
@@ -181,10 +180,9 @@ def with_sibling_confirmed(
     changes, tried, lowered = _value_changes(q, case, answer_kg, ledger)
     if not changes:
         return box, queries, replace(least, simulations=least.simulations + tried)
-    known = len(box)
-    twins = _twins(case, case.label.removesuffix(MASS_TWIN), changes)
-    box, queries, least = _with_cases(q, box, queries, least, ledger, twins, tried)
-    box, queries, least = _beside_twins_confirmed(q, box, queries, least, ledger, known, lowered)
+    box, queries, least = _covered_with_twins(
+        q, box, queries, least, ledger, case, changes, tried, lowered
+    )
     return with_twins_confirmed(q, box, queries, least, ledger)
 
 
@@ -205,17 +203,18 @@ def _covered_with_twins(
     queries: list[LiftQuery],
     least: BoxMinimum,
     ledger: Ledger,
-    stem: str,
+    base: EnvelopeCase,
     changes: list[dict[str, float]],
     tried: int,
     lowered: dict[str, float],
 ) -> tuple[list[EnvelopeCase], list[LiftQuery], BoxMinimum]:
-    """The box with the governing case's twins (one per change, labelled stem, the changed
-    values and MASS_TWIN) added, covered again from the answer (tried: the simulations the
-    confirmation ran), and the twins that do not govern then tried in turn in the values that
-    lowered the governing case's margin (lowered: _beside_twins_confirmed)."""
+    """The box with the base case's twins (the governing case's, or its sibling's: one per
+    change, labelled as the base without MASS_TWIN, with the changed values and MASS_TWIN)
+    added, covered again from the answer (tried: the simulations the confirmation ran), and the
+    twins that do not govern then tried in turn in the values that lowered the base case's
+    margin (lowered: _beside_twins_confirmed)."""
     known = len(box)
-    twins = _twins(box[least.case], stem, changes)
+    twins = _twins(base, base.label.removesuffix(MASS_TWIN), changes)
     box, queries, least = _with_cases(q, box, queries, least, ledger, twins, tried)
     return _beside_twins_confirmed(q, box, queries, least, ledger, known, lowered)
 
