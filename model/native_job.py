@@ -33,7 +33,11 @@ LANES: int = LIB.crane_lane_count()  # simulations the compiled integrator runs 
 DAMPER_COORDINATE: int | None = LUFF
 # Only where that mode relaxes faster than this, 1/s (slower, the exponential form's cost per
 # step outweighs the steps it saves: measured, docs/model.md section 7)
-FAST_MODE_MIN_RATE_PER_S = 450.0
+FAST_MODE_MIN_RATE_PER_S = 250.0
+# Accepted steps that two rejections of about the same size cap the step for, just under that
+# size (native/src/integrate.c; 0: never): the step at a stability bound, measured in docs/
+# model.md section 7
+STABILITY_CAP_STEPS = 256
 
 
 def tolerances(rtol: float) -> np.ndarray:
@@ -95,6 +99,7 @@ def native_job(
     cfg = FFI.new("SimConfig *")
     cfg.damper_coordinate = -1 if DAMPER_COORDINATE is None else DAMPER_COORDINATE
     cfg.fast_mode_min_rate = FAST_MODE_MIN_RATE_PER_S
+    cfg.stability_cap_steps = STABILITY_CAP_STEPS
     cfg.t_end = t_end_s
     cfg.rtol = rtol
     for i, a in enumerate(tolerances(rtol)):

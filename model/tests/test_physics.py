@@ -49,7 +49,10 @@ def test_support_forces_along_the_slew_are_the_static_solves() -> None:
 def test_static_equilibrium_is_a_fixed_point() -> None:
     sc = Scenario(config=Configuration(load_kg=3000.0), boom_length_m=14.0, elevation_deg=45.0)
     res = simulate(sc, duration_s=10.0, sample_dt_s=0.05, stop_on_liftoff=False, rtol=1e-8)
-    assert np.max(np.abs(res.u)) < 1e-9
+    # the integration's own error at rest: with the luffing drive's mode taken exactly (docs/
+    # model.md 7) the chassis beams' velocities stay within 2e-9 m/s (1e-11 m of swing); a
+    # start 1 um off the equilibrium in one beam (xi_4) moves the crane at 7e-6 m/s
+    assert np.max(np.abs(res.u)) < 1e-8
     np.testing.assert_allclose(res.q[-1], res.q[0], rtol=0, atol=1e-10)
 
 
@@ -145,7 +148,9 @@ def test_paper_slewing_amplitude_ratios(paper_slewing: Scenario) -> None:
 def test_static_operation_keeps_support_forces(paper_slewing: Scenario) -> None:
     sc = Scenario(**{**paper_slewing.__dict__, "operations": (Static(),)})
     res = simulate(sc, duration_s=5.0, sample_dt_s=0.1)
-    np.testing.assert_allclose(res.max_support_force_n, res.static.support_forces_n, rtol=1e-9)
+    # within the integration's error at the search's rtol 1e-6 (2e-3 N with the exact luffing
+    # mode; it falls a hundredfold per hundredfold tighter rtol), 1e-4 of the allowance
+    np.testing.assert_allclose(res.max_support_force_n, res.static.support_forces_n, rtol=1e-7)
     assert not res.lifted_off
 
 

@@ -19,6 +19,17 @@
 /* Accepted steps between refreshes of the fast mode (fastmode.c): one inverse-iteration step
  * (an 18 x 18 factorisation) costs about a third of a step; M moves little in 8 steps. */
 #define FAST_MODE_REFRESH_STEPS 8
+/* The step at a stability bound (docs/model.md, section 7): step control grows the step past
+ * the bound of a lightly damped mode, the mode grows until the error rejects the step, and
+ * again a few steps later (every rejection costs a whole step). So a rejection within
+ * CAP_WINDOW_STEPS accepted steps of one at a size within CAP_SAME_SIZE of it caps the next
+ * cfg->stability_cap_steps accepted steps at CAP_FRACTION of the smaller; rejected again under
+ * the cap, the cap falls again, so it settles just under the bound. A one-off rejection (a
+ * drive's ramp starting) sets no cap. A cap only makes steps smaller; the error control is the
+ * same. */
+#define CAP_FRACTION 0.97
+#define CAP_SAME_SIZE 0.1
+#define CAP_WINDOW_STEPS 64
 
 enum { EVAL_START, EVAL_STAGE, EVAL_RELEASE }; /* what a lane's pending evaluation is for */
 
@@ -28,6 +39,10 @@ typedef struct {
     double y[NY];  /* state at t (the last accepted step's end) */
     double ys[NY]; /* the state of the pending evaluation, at t_eval */
     double t, t_eval, h, err_old, fac, next_sample;
+    double h_cap;  /* the step's cap after a rejection, s */
+    double h_rejected;  /* the size of the last step rejected for its error, s (0: none) */
+    int since_rejected; /* accepted steps since */
+    int cap_steps; /* accepted steps the cap still holds for */
     int pending, stage, n_samples;
     long n_rhs;
     FastMode fm;
@@ -96,6 +111,7 @@ static void lane_begin_step(Lane *ln)
         return;
     }
     if (ln->h > cfg->h_max) ln->h = cfg->h_max;
+    if (ln->cap_steps > 0 && ln->h > ln->h_cap) ln->h = ln->h_cap;
     if (ln->t + ln->h > cfg->t_end) ln->h = cfg->t_end - ln->t;
     if (ln->h < cfg->h_min) {
         lane_finish(ln, STATUS_STEP_TOO_SMALL);
@@ -120,6 +136,9 @@ static void lane_start(Lane *ln, const SimJob *job)
     ln->t = 0.0;
     ln->h = cfg->h_init;
     ln->err_old = 1e-4;
+    ln->cap_steps = 0;
+    ln->h_rejected = 0.0;
+    ln->since_rejected = 0;
     ln->n_rhs = 0;
     ln->n_samples = 0;
     ln->next_sample = 0.0;
@@ -166,6 +185,8 @@ static void lane_accept(Lane *ln, double err)
     if (err == 0.0) fac = 5.0;
     fac = fmin(5.0, fmax(0.2, fac));
     ln->err_old = fmax(err, 1e-4);
+    if (ln->cap_steps > 0) ln->cap_steps--;
+    ln->since_rejected++;
     int st = crane_monitor_midpoint(cfg, res, ct, job->drives, w, ln->y, ln->t, h);
     if (st) { /* stopped at a lift-off between the step's ends: end there */
         double ymid[NY];
@@ -266,6 +287,14 @@ static void lane_deliver(Lane *ln, int st)
             lane_accept(ln, err);
             return;
         }
+        if (cfg->stability_cap_steps > 0 && ln->h_rejected > 0.0 &&
+            ln->since_rejected <= CAP_WINDOW_STEPS &&
+            fabs(ln->h / ln->h_rejected - 1.0) < CAP_SAME_SIZE) {
+            ln->h_cap = CAP_FRACTION * fmin(ln->h, ln->h_rejected);
+            ln->cap_steps = cfg->stability_cap_steps;
+        }
+        ln->h_rejected = ln->h;
+        ln->since_rejected = 0;
         lane_reject(ln, fmax(0.2, 0.9 * pow(err, -0.25)));
         return;
     }

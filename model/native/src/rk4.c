@@ -17,7 +17,7 @@
  * with f1 = phi1 - 3 phi2 + 4 phi3, f2 = phi2 - 2 phi3, f3 = -phi2 + 4 phi3 (each 1/6 at 0), and
  * the estimate h f3(hL) (N(c) - N(y_new)). P is a projector (P^2 = P), so g(hL) = g(0) +
  * (g(h lam) - g(0)) P: each formula is the RK4 one plus a correction along dir (with N's
- * projections left . N = left . f - lam left . y). At lam = 0 they are RK4's, and the code
+ * projections left . N = left . f - lam left . (y - y_n): exact_correction). At lam = 0 they are RK4's, and the code
  * takes RK4's own lines (the same numbers bit for bit). The linear part is the overdamped mode
  * of the luffing drive's damper (about -350 1/s at drive damping 0.2), which set the explicit
  * step (fastmode.c; docs/model.md, section 7). */
@@ -75,6 +75,14 @@ static double left_dot(const ExactPart *x, const double *v, int n)
     return s;
 }
 
+/* left . (v - y), summed from the differences: the stages' projections from the step's start */
+static double left_dot_from(const ExactPart *x, const double *v, const double *y, int n)
+{
+    double s = 0.0;
+    for (int i = 0; i < n; i++) s += x->left[i] * (v[i] - y[i]);
+    return s;
+}
+
 void rk4_set_step(StepWork *w, double h)
 {
     ExactPart *x = &w->x;
@@ -92,14 +100,18 @@ void rk4_set_step(StepWork *w, double h)
     x->g3 = h * (-p2 + 4.0 * p3);
 }
 
-/* The correction along dir that the exponential form adds to RK4's stage s (yj[0] = left .
- * y; the projection of each N(.) is left . k[.] - lam yj[.]). */
+/* The correction along dir that the exponential form adds to RK4's stage s. The linear part
+ * acts on the state's deviation from the step's start y_n (y' = L (y - y_n) + N, N = f -
+ * L (y - y_n): as exact a rewrite as L y + (f - L y)), so yj[s] = left . (stage s - y_n),
+ * yj[0] = 0, and the projection of each N(.) is left . k[.] - lam yj[.]. Projections of the
+ * whole state would cancel: at rest (f = 0) the step moved the state by the rounding of left .
+ * y (1.8e-9 rad/s on a crane standing still). */
 static double exact_correction(StepWork *w, const double *y, int s)
 {
     const ExactPart *x = &w->x;
     const int n = w->n;
     const double lam = x->lam, z = x->z, *yj = w->yj;
-    if (s == 1) w->yj[0] = left_dot(x, y, n);
+    if (s == 1) w->yj[0] = 0.0;
     double y0 = yj[0], n0 = left_dot(x, w->k[0], n) - lam * y0;
     switch (s) {
     case 1:
@@ -165,7 +177,7 @@ void rk4_stage_state(StepWork *w, const double *y, double h, int s, double *ys)
         for (int i = 0; i < n; i++) ys[i] = out[i];
         break;
     }
-    w->yj[s < RK_LAST ? s : RK_LAST] = left_dot(x, out, n);
+    w->yj[s < RK_LAST ? s : RK_LAST] = left_dot_from(x, out, y, n);
 }
 
 double rk4_stage_time(double t, double h, int s)

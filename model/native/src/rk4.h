@@ -32,7 +32,7 @@ typedef struct {
     double y_new[RK_MAX_N];
     ExactPart x;
     double ya[RK_MAX_N];     /* the first stage's state (the exponential third stage uses it) */
-    double yj[RK_LAST + 1];  /* left . (each stage's state) */
+    double yj[RK_LAST + 1];  /* left . (each stage's state - the step's start) */
 } StepWork;
 
 /* Sets the step's linear part (none where lam is not negative or anything is not finite). */

@@ -79,6 +79,11 @@ typedef struct {
      * form's cost per step outweighs the steps it saves (docs/model.md, section 7). */
     int damper_coordinate;
     double fast_mode_min_rate;
+    /* Where steps of about the same size are rejected for their error twice in a row, the
+     * next this many accepted steps are capped just under that size (0: never; integrate.c):
+     * where a lightly damped mode's stability sets the step, step control otherwise grows the
+     * step past that bound again and again, and every rejection costs a whole step. */
+    int stability_cap_steps;
 } SimConfig;
 
 #define STATUS_END 0
