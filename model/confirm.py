@@ -210,13 +210,60 @@ def _covered_with_twins(
 ) -> tuple[list[EnvelopeCase], list[LiftQuery], BoxMinimum]:
     """The box with the base case's twins (the governing case's, or its sibling's: one per
     change, labelled as the base without MASS_TWIN, with the changed values and MASS_TWIN)
-    added, covered again from the answer (tried: the simulations the confirmation ran), and the
+    added, covered again from the answer (tried: the simulations the confirmation ran), the
     twins that do not govern then tried in turn in the values that lowered the base case's
-    margin (lowered: _beside_twins_confirmed)."""
+    margin (lowered: _beside_twins_confirmed), and the changes taken by the box's other cases
+    that keep the answer with little margin (_near_cases_with_changes)."""
     known = len(box)
     twins = _twins(base, base.label.removesuffix(MASS_TWIN), changes)
     box, queries, least = _with_cases(q, box, queries, least, ledger, twins, tried)
-    return _beside_twins_confirmed(q, box, queries, least, ledger, known, lowered)
+    box, queries, least = _beside_twins_confirmed(q, box, queries, least, ledger, known, lowered)
+    return _near_cases_with_changes(q, box, queries, least, ledger, changes, lowered)
+
+
+def _near_cases_with_changes(
+    q: LiftQuery,
+    box: list[EnvelopeCase],
+    queries: list[LiftQuery],
+    least: BoxMinimum,
+    ledger: Ledger,
+    changes: list[dict[str, float]],
+    lowered: dict[str, float],
+) -> tuple[list[EnvelopeCase], list[LiftQuery], BoxMinimum]:
+    """Each change a confirmation found worse at a case (a twin's values) taken by every other
+    case of the box that keeps the answer with less margin than it could cost there
+    (BESIDE_COST_FACTOR times its cost at that case, the sum of its values' lowered, less half
+    the allowance: _far), as a twin of that case; the box is covered again from the answer, and
+    a twin that then governs is confirmed in full (with_twins_confirmed).
+
+    A value's dip lies where the motion puts it, so much the same at every case of a box, while
+    the case it shows at first is only the one the confirmations looked at: a band audit (seed
+    401, query 204: a 20.5 deg slew at 0.204 rad/s on ground given as ranges, 7.5 m on the 13.4
+    m boom) found the governing ground corner's twin with the slewing drive at 4.57e7 N m/rad
+    (102 N below the drive at 6e7) kept 3982.6 kg, while at another ground corner, kept there
+    with 29.1 N and never tried inside the drive's band, 4.3e7-4.9e7 N m/rad lifted S3 in the
+    hold by up to 65.2 N."""
+    answer_kg = least.answer.max_load_kg
+    if answer_kg <= 0.0 or not changes:
+        return box, queries, least
+    seen, fresh = {case_key(c) for c in box}, []
+    for k, case in enumerate(box):
+        if k == least.case:
+            continue
+        check = ledger.get(case, answer_kg)
+        for change in changes:
+            if not all(n in case.parameters for n in change):
+                continue
+            cost = sum(lowered.get(n, 0.0) for n in change)
+            if _far(check, {"change": cost}):
+                continue
+            twin = _twins(case, case.label.removesuffix(MASS_TWIN), [change])[0]
+            if case_key(twin) not in seen:
+                seen.add(case_key(twin))
+                fresh.append(twin)
+    if not fresh:
+        return box, queries, least
+    return _with_cases(q, box, queries, least, ledger, fresh, 0)
 
 
 def _twins(case: EnvelopeCase, stem: str, changes: list[dict[str, float]]) -> list[EnvelopeCase]:

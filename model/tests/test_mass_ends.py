@@ -673,3 +673,74 @@ def test_the_governing_cases_sibling_is_confirmed_as_it_is() -> None:
     trial = replace(case, parameters={**case.parameters, **found})
     check = probe(case_query(q, trial), a.max_load_kg)
     assert check.permitted, (check.margin_n, check.reason)
+
+
+# Query 204 of a band audit (benchmarks/audit_bands.py, seed 401): a 20.5 deg slew at 0.204
+# rad/s with 1.18 s ramps at 7.51 m on the 13.39 m boom, on ground given as ranges, mats. The
+# governing ground corner's twin with the slewing drive at 4.57e7 N m/rad kept 3982.6 kg, while
+# the corner +-+- (kept there with 29.1 N, the drive at 6e7) with the drive at 4.3e7-4.9e7
+# lifted S3 in the hold by up to 65.2 N.
+SHORT_FAST_SLEW_ON_RANGES = LiftQuery(
+    config=Configuration(
+        compressibility_mn_per_m3=(
+            165.2990381850923,
+            178.1192323003945,
+            46.3899694051849,
+            151.93634177129695,
+        ),
+        mat_area_m2=(
+            0.8034581390508063,
+            1.1443349710304607,
+            1.4988521862291107,
+            0.6588280777755708,
+        ),
+    ),
+    radius_m=7.50581441791569,
+    boom_length_m=13.38833656181788,
+    operations=(
+        Slewing(
+            angle_deg=-20.535909963499073,
+            speed_rad_per_s=0.2042333960382622,
+            ramp_s=1.1775670775130658,
+        ),
+    ),
+    slew_start_deg=-24.959909624518076,
+    ground_ranges=(
+        GroundRange(165.2990381850923, 250.0),
+        GroundRange(178.1192323003945, 250.0),
+        GroundRange(46.3899694051849, 61.83886887333533),
+        GroundRange(151.93634177129695, 250.0),
+    ),
+)
+
+
+# the corner's values the audit tried the drive's band at (the rest: the static worst ends)
+AUDITED_CORNER = {
+    "chassis_torsion_stiffness_n_m_per_rad": 2.4e7,
+    "levelling_twist_rad": 0.002,
+    "outrigger_stiffness_n_per_m": 2.6e7,
+    DAMPING: 0.2,
+    SLEWING_DRIVE: 6e7,
+}
+
+
+@pytest.mark.slow
+def test_a_change_found_worse_at_one_case_is_taken_by_the_near_cases() -> None:
+    """At the answer, the other ground corner with the slewing drive inside its band, where the
+    audit found the dip, keeps every support down (model.confirm._near_cases_with_changes)."""
+    q = SHORT_FAST_SLEW_ON_RANGES
+    a = max_load(q, with_nominal=False)
+    assert a.limit == "lift-off" and a.governing_case is not None
+    corner = next(
+        row.case
+        for row in a.cases
+        if row.case.label.startswith("ground corner +-+-")
+        and row.case.parameters.items() >= AUDITED_CORNER.items()
+    )
+    trials = [
+        replace(corner, parameters={**corner.parameters, SLEWING_DRIVE: v})
+        for v in (4.3125e7, 4.575e7, 4.875e7, 5.4375e7)
+    ]
+    items = [(case_query(q, t), a.max_load_kg) for t in trials]
+    for trial, check in zip(trials, checks_in_batches(items, stop=False), strict=True):
+        assert check.permitted, (trial.parameters[SLEWING_DRIVE], check.margin_n, check.reason)
