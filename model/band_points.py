@@ -9,7 +9,7 @@ import math
 
 import numpy as np
 
-from model.envelope import BOOM_MASS, SLEWING_DRIVE
+from model.envelope import BOOM_MASS, OUTRIGGER, SLEWING_DRIVE
 
 # Values that set a mode's frequency, sampled inside their band in this many equal steps of the
 # square root of the value (a frequency goes as the root of a stiffness, and as one over the root
@@ -25,7 +25,7 @@ from model.envelope import BOOM_MASS, SLEWING_DRIVE
 # frequencies: a band audit (seed 233, query 46) found S2 lifting in the hold at 3300-3350 kg
 # (-52.9 N at 3330) while the end 3360 kg (+3.2 N), the middle 3200 kg (+653 N) and the other
 # end (+1471 N) showed nothing: eighths (40 kg) put a point at 3320.
-FREQUENCY_STEPS = {SLEWING_DRIVE: 8, BOOM_MASS: 8}
+FREQUENCY_STEPS = {SLEWING_DRIVE: 8, BOOM_MASS: 8, OUTRIGGER: 8}
 
 # The closer look at a value found worse: CLOSER_ROUNDS rounds, each simulating the points these
 # fractions of the way from the worst point to each neighbour (four points: the integrator's

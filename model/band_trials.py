@@ -73,7 +73,8 @@ def worse_values(
     alone (its worst simulated value and, where lower, the least of the parabola there: a
     prediction, the case it gives is then simulated) and, where they lower the margin so, every
     value that lowered it at all together (each at its least sampled point), the simulations
-    run, and what each value that lowered it at all cost at its least sampled point (N).
+    run, and what each value cost at its least sampled point (N: the case's margin less that
+    point's; negative for a value that only raised it).
 
     The margins compared are whole runs' (ledger.checks full): a check stopped at a lift-off
     keeps only the least force before the stop, a few newtons below the reserve whatever the
@@ -128,7 +129,7 @@ def worse_values(
             changes.append({n: value})
     if checked and margin_of(checked[0]) < kept:
         changes.append(lowered)
-    least = {n: min(m for _, m in closer.get(n, points[n])) for n in lowered}
+    least = {n: min(m for _, m in closer.get(n, points[n])) for n in names}
     return changes, run + more, {n: base.margin_n - m for n, m in least.items()}
 
 

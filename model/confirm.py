@@ -53,12 +53,12 @@ def with_mass_ends_confirmed(
     covered: whether least's box was covered at its answer already; if not (the confirmation
     before the cover: CONFIRM_BEFORE_COVER_CASES), it is covered here with or without twins."""
     case = box[least.case]
-    changes, tried, lowered = _value_changes(q, case, least.answer.max_load_kg, ledger)
+    changes, tried, costs = _value_changes(q, case, least.answer.max_load_kg, ledger)
     if not changes and covered:
         return box, queries, replace(least, simulations=least.simulations + tried)
     if not changes:
         return covered_again(box, queries, least.screens, least, ledger, tried)
-    return _covered_with_twins(q, box, queries, least, ledger, case, changes, tried, lowered)
+    return _covered_with_twins(q, box, queries, least, ledger, case, changes, tried, costs)
 
 
 def _value_changes(
@@ -68,7 +68,7 @@ def _value_changes(
     each worse value alone and, where there are several, all of them together (each at its
     first value: its worst simulated one; a frequency moved by one value shifts where another's
     dip lies, so together is not always worse), the simulations run and what each value that
-    lowered the margin at all cost (N)."""
+    cost at its least sampled point (N; negative where it only raised the margin)."""
     bands = q.config.crane.bands
     # every banded value but k_tor's and the twist's (their ends and k_tor's nominal are cases of
     # their own, and the twist is a preload): the masses, the outriggers' stiffness (its ends are
@@ -79,14 +79,14 @@ def _value_changes(
     # in the hold by 196 N (seed 291, query 93); and with the slewing drive at 3.11e7 (kept,
     # 14 N) and the damping at 0.2 (kept, 99.6 N) together, by 34 N (query 62)
     names = [n for n in case.parameters if n in bands and (n not in GRID or n == OUTRIGGER)]
-    alone, tried, lowered = worse_values(q, case, load_kg, names, ledger)
+    alone, tried, costs = worse_values(q, case, load_kg, names, ledger)
     together: dict[str, float] = {}
     for change in alone:
         if len(change) == 1:
             for n, v in change.items():
                 together.setdefault(n, v)
     changes = alone + ([together] if len(together) > 1 and together not in alone else [])
-    return changes, tried, lowered
+    return changes, tried, costs
 
 
 MAX_NEW_CASE_ROUNDS = 4
@@ -125,12 +125,12 @@ def with_twins_confirmed(
         case = box[least.case]
         if least.answer.max_load_kg <= 0.0 or not case.label.endswith(MASS_TWIN):
             return box, queries, least
-        changes, tried, lowered = _value_changes(q, case, least.answer.max_load_kg, ledger)
+        changes, tried, costs = _value_changes(q, case, least.answer.max_load_kg, ledger)
         if not changes:
             return box, queries, replace(least, simulations=least.simulations + tried)
         known = len(box)
         box, queries, least = _covered_with_twins(
-            q, box, queries, least, ledger, case, changes, tried, lowered
+            q, box, queries, least, ledger, case, changes, tried, costs
         )
         if least.case < known:  # the new cases kept the answer
             return box, queries, least
@@ -177,11 +177,11 @@ def with_sibling_confirmed(
         return box, queries, least
     nearest = min(margins, key=lambda k: margins[k])
     case = box[nearest]
-    changes, tried, lowered = _value_changes(q, case, answer_kg, ledger)
+    changes, tried, costs = _value_changes(q, case, answer_kg, ledger)
     if not changes:
         return box, queries, replace(least, simulations=least.simulations + tried)
     box, queries, least = _covered_with_twins(
-        q, box, queries, least, ledger, case, changes, tried, lowered
+        q, box, queries, least, ledger, case, changes, tried, costs
     )
     return with_twins_confirmed(q, box, queries, least, ledger)
 
@@ -206,19 +206,22 @@ def _covered_with_twins(
     base: EnvelopeCase,
     changes: list[dict[str, float]],
     tried: int,
-    lowered: dict[str, float],
+    costs: dict[str, float],
 ) -> tuple[list[EnvelopeCase], list[LiftQuery], BoxMinimum]:
     """The box with the base case's twins (the governing case's, or its sibling's: one per
     change, labelled as the base without MASS_TWIN, with the changed values and MASS_TWIN)
     added, covered again from the answer (tried: the simulations the confirmation ran), the
-    twins that do not govern then tried in turn in the values that lowered the base case's
-    margin (lowered: _beside_twins_confirmed), and the changes taken by the box's other cases
-    that keep the answer with little margin (_near_cases_with_changes)."""
+    twins that do not govern then tried in turn in the values that lowered, or nearly lowered,
+    the base case's margin (costs, each value's there: _beside_twins_confirmed), and the changes
+    taken by the box's other cases that keep the answer with little margin
+    (_near_cases_with_changes)."""
     known = len(box)
     twins = _twins(base, base.label.removesuffix(MASS_TWIN), changes)
     box, queries, least = _with_cases(q, box, queries, least, ledger, twins, tried)
-    box, queries, least = _beside_twins_confirmed(q, box, queries, least, ledger, known, lowered)
-    return _near_cases_with_changes(q, box, queries, least, ledger, changes, lowered)
+    box, queries, least = _beside_twins_confirmed(
+        q, box, queries, least, ledger, base, known, costs
+    )
+    return _near_cases_with_changes(q, box, queries, least, ledger, changes, costs)
 
 
 def _near_cases_with_changes(
@@ -228,11 +231,11 @@ def _near_cases_with_changes(
     least: BoxMinimum,
     ledger: Ledger,
     changes: list[dict[str, float]],
-    lowered: dict[str, float],
+    costs: dict[str, float],
 ) -> tuple[list[EnvelopeCase], list[LiftQuery], BoxMinimum]:
     """Each change a confirmation found worse at a case (a twin's values) taken by every other
     case of the box that keeps the answer with less margin than it could cost there
-    (BESIDE_COST_FACTOR times its cost at that case, the sum of its values' lowered, less half
+    (BESIDE_COST_FACTOR times its cost at that case, the sum of its values' costs, less half
     the allowance: _far), as a twin of that case; the box is covered again from the answer, and
     a twin that then governs is confirmed in full (with_twins_confirmed).
 
@@ -254,7 +257,7 @@ def _near_cases_with_changes(
         for change in changes:
             if not all(n in case.parameters for n in change):
                 continue
-            cost = sum(lowered.get(n, 0.0) for n in change)
+            cost = sum(max(0.0, costs.get(n, 0.0)) for n in change)
             if _far(check, {"change": cost}):
                 continue
             twin = _twins(case, case.label.removesuffix(MASS_TWIN), [change])[0]
@@ -295,14 +298,17 @@ def _beside_twins_confirmed(
     queries: list[LiftQuery],
     least: BoxMinimum,
     ledger: Ledger,
+    base: EnvelopeCase,
     first_new: int,
-    lowered: dict[str, float],
+    costs: dict[str, float],
 ) -> tuple[list[EnvelopeCase], list[LiftQuery], BoxMinimum]:
     """Each twin added (box[first_new:]) that does not govern, tried at the answer in the
-    values that lowered the margin of the case it came from (worse_values: their other ends,
-    inside their bands, a closer look at the worst); a worse value adds that twin with it (a
-    twin of the twin), and the box is covered again from the answer. A governing twin is
-    confirmed in full instead (with_twins_confirmed).
+    values that lowered the margin of the case it came from (base; costs: each value's cost
+    there, worse_values) or came within BESIDE_COST_FACTOR times the twin's own loss of margin
+    against it of lowering it (worse_values: their other ends, inside their bands, a closer look
+    at the worst); a worse value adds that twin with it (a twin of the twin), and the box is
+    covered again from the answer. A governing twin is confirmed in full instead
+    (with_twins_confirmed).
 
     A twin keeps the answer with less margin than the case it came from (it is a twin because
     its value cost more than half the allowance there), and a value it changed moves where
@@ -310,16 +316,24 @@ def _beside_twins_confirmed(
     ground ranges (seed 301, query 236: 3024.5 kg) kept with 38.8 N, its twin with the boom's
     damping at 0.005 s with 23.8 N, and that twin with the slewing drive at 2.836e7 N m/rad
     (26.5 N the worst of the drive's band at the governing case, at 1.5e7) lifted S1 in the
-    hold by 13.5 N, with the drive damping at 0.1 as well by 38.6 N."""
+    hold by 13.5 N, with the drive damping at 0.1 as well by 38.6 N. And a dip can deepen at
+    the twin where it did not lower the margin at its origin: a band audit (seed 401, query 304:
+    2342.2 kg) found the outriggers' stiffness at 2.1e7 N/m 12.5 N above the governing case's
+    margin (42.6 N), while at a twin beside it, kept with 15.0 N, 34 N below it (S1, -19.1 N)."""
     answer_kg = least.answer.max_load_kg
     if answer_kg <= 0.0:
         return box, queries, least
+    origin = ledger.get(base, answer_kg)
     added: list[EnvelopeCase] = []
     tried = 0
     for k in range(first_new, len(box)):
         twin = box[k]
-        names = [n for n in lowered if n in twin.parameters]
-        if k == least.case or not names or _far(ledger.get(twin, answer_kg), lowered):
+        check = ledger.get(twin, answer_kg)
+        if k == least.case or _far(check, costs):
+            continue
+        slack = BESIDE_COST_FACTOR * _loss(origin, check)
+        names = [n for n, cost in costs.items() if n in twin.parameters and cost > -slack]
+        if not names:
             continue
         changes, run, _ = worse_values(q, twin, answer_kg, names, ledger)
         tried += run
@@ -346,13 +360,21 @@ def _twin_label(stem: str, change: dict[str, float]) -> str:
 BESIDE_COST_FACTOR = 2.0
 
 
+def _loss(origin: Probe | None, twin: Probe | None) -> float:
+    """How much less margin the twin keeps than the case it came from at the same load, N (0
+    where either was not checked there)."""
+    if origin is None or twin is None or origin.margin_n is None or twin.margin_n is None:
+        return 0.0
+    return max(0.0, origin.margin_n - twin.margin_n)
+
+
 def _far(check: Probe | None, costs: dict[str, float]) -> bool:
     """Whether a twin's check at the answer keeps so much margin that no value change of the
     costs seen where it came from (BESIDE_COST_FACTOR of the largest) brings it below minus
     half the allowance; never for a twin not checked there, or not kept."""
     if check is None or not check.permitted or check.margin_n is None or check.result is None:
         return False
-    reach = BESIDE_COST_FACTOR * max(costs.values(), default=0.0)
+    reach = BESIDE_COST_FACTOR * max([0.0, *costs.values()])
     return check.margin_n - reach > -0.5 * integration_allowance_n(check.result)
 
 

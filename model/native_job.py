@@ -31,8 +31,9 @@ LANES: int = LIB.crane_lane_count()  # simulations the compiled integrator runs 
 # rk4.c): the luffing drive's overdamped mode set the explicit step (docs/model.md, section 7).
 # None: classical RK4 (the tests' reference).
 DAMPER_COORDINATE: int | None = LUFF
-# Only where that mode relaxes faster than this, 1/s (slower, the exponential form's cost per
-# step outweighs the steps it saves: measured, docs/model.md section 7)
+# Only where that mode relaxes faster than this, 1/s: measured with the step cap below (docs/
+# model.md section 7, session 21; 450 before it, where the chassis modes' rejections ate the
+# steps saved); slower modes are underdamped pairs or leave the step to the chassis modes
 FAST_MODE_MIN_RATE_PER_S = 250.0
 # Accepted steps that two rejections of about the same size cap the step for, just under that
 # size (native/src/integrate.c; 0: never): the step at a stability bound, measured in docs/

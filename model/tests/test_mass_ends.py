@@ -23,10 +23,10 @@ from model.capacity_around import _neighbours_twins
 from model.capacity_types import MotionSample
 from model.configuration import Configuration
 from model.confirm import MASS_TWIN
-from model.envelope import DYNAMIC_ONLY, GRID, case_query
+from model.envelope import DYNAMIC_ONLY, GRID, OUTRIGGER, case_query
 from model.ledger import checks_in_batches
 from model.operations import Luffing, Slewing
-from model.probe import probe
+from model.probe import integration_allowance_n, probe
 from model.search import kept_at_every_case, max_load
 from model.types import EnvelopeCase, GroundRange, LiftQuery, Quad
 
@@ -744,3 +744,65 @@ def test_a_change_found_worse_at_one_case_is_taken_by_the_near_cases() -> None:
     items = [(case_query(q, t), a.max_load_kg) for t in trials]
     for trial, check in zip(trials, checks_in_batches(items, stop=False), strict=True):
         assert check.permitted, (trial.parameters[SLEWING_DRIVE], check.margin_n, check.reason)
+
+
+# Query 304 of the same band audit: a 32.8 deg slew at 0.275 rad/s with 1.79 s ramps at 7.12 m
+# on the 20.56 m boom, one ground value, mats. At 2342.2 kg the governing case kept 42.6 N, the
+# outriggers' stiffness at 2.1e7 N/m 12.5 N more (it lowered nothing there); at a twin beside it
+# (the slewing drive at 5.02e7 N m/rad, the boom's mass at 3251 kg), kept with 15.0 N, the same
+# stiffness lifted S1 in the hold by 19.1 N (half the allowance: 8.9 N).
+STEEP_SLEW_LONG_BOOM = LiftQuery(
+    config=Configuration(
+        compressibility_mn_per_m3=(88.91722479850367,) * 4,
+        mat_area_m2=(1.5134317209883996, 1.139810995904603, 0.8777540901407541, 1.3609190430391966),
+    ),
+    radius_m=7.116355679912241,
+    boom_length_m=20.55751156382722,
+    operations=(
+        Slewing(
+            angle_deg=32.84131782103928,
+            speed_rad_per_s=0.27472510730260197,
+            ramp_s=1.7945473373464313,
+        ),
+    ),
+    slew_start_deg=136.22819774345044,
+)
+AUDITED_TWIN = {
+    "carrier_mass_kg": 11400.0,
+    "carrier_cg_x_m": -1.75,
+    "superstructure_mass_kg": 3800.0,
+    "superstructure_cg_x_m": 0.7,
+    "counterweight_mass_kg": 2450.0,
+    "boom_mass_kg": 3251.0753276591363,
+    "boom_section_mass_fraction_base": 0.4,
+    "boom_section_mass_fraction_middle": 0.3,
+    "hook_block_mass_kg": 210.0,
+    DAMPING: 0.2,
+    "ground_damping_ratio": 0.02,
+    "chassis_damping_s": 0.003,
+    "boom_damping_s": 0.005,
+    SLEWING_DRIVE: 50185546.87500001,
+    "chassis_torsion_stiffness_n_m_per_rad": 2.4e7,
+    "levelling_twist_rad": 0.002,
+}
+
+
+@pytest.mark.slow
+def test_a_twin_beside_has_the_values_that_nearly_lowered_its_origin_tried() -> None:
+    """At the answer, the twin the audit found with the outriggers' stiffness where its dip lies
+    keeps every support down (model.confirm._beside_twins_confirmed: a value that came within
+    twice the twin's loss of margin of lowering its origin's is tried at the twin; the
+    outriggers' band in eighths, model.band_points.FREQUENCY_STEPS)."""
+    q = STEEP_SLEW_LONG_BOOM
+    a = max_load(q, with_nominal=False)
+    assert a.limit == "lift-off" and a.governing_case is not None
+    ground = a.governing_case.compressibility_mn_per_m3
+    trials = [
+        EnvelopeCase("audited twin", ground, {**AUDITED_TWIN, OUTRIGGER: v})
+        for v in (2.05e7, 2.1e7, 2.15e7, 2.2e7)
+    ]
+    items = [(case_query(q, t), a.max_load_kg) for t in trials]
+    for trial, check in zip(trials, checks_in_batches(items, stop=False), strict=True):
+        assert check.margin_n is not None and check.result is not None, check.reason
+        half = 0.5 * integration_allowance_n(check.result)
+        assert check.margin_n > -half, (trial.parameters[OUTRIGGER], check.margin_n, half)

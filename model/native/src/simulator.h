@@ -75,8 +75,8 @@ typedef struct {
     double q_max[CRANE_NQ];
     /* The coordinate whose servo damping each step integrates exactly (exponential RK4,
      * rk4.c; the luffing drive, whose overdamped mode set the step); -1: classical RK4. Only
-     * where that mode relaxes faster than fast_mode_min_rate (1/s): slower, the exponential
-     * form's cost per step outweighs the steps it saves (docs/model.md, section 7). */
+     * where that mode relaxes faster than fast_mode_min_rate (1/s): slower, it saves too few
+     * steps to pay for its cost per step (docs/model.md, section 7). */
     int damper_coordinate;
     double fast_mode_min_rate;
     /* Where steps of about the same size are rejected for their error twice in a row, the
