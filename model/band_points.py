@@ -24,7 +24,11 @@ from model.envelope import BOOM_MASS, OUTRIGGER, SLEWING_DRIVE
 # 2.344e7, 2.836e7, ...). The boom's mass (+-5 %) moves the boom's and the slewing inertia's
 # frequencies: a band audit (seed 233, query 46) found S2 lifting in the hold at 3300-3350 kg
 # (-52.9 N at 3330) while the end 3360 kg (+3.2 N), the middle 3200 kg (+653 N) and the other
-# end (+1471 N) showed nothing: eighths (40 kg) put a point at 3320.
+# end (+1471 N) showed nothing: eighths (40 kg) put a point at 3320. The outriggers' stiffness
+# (in series with the ground under each pad) moves the pads' and chassis' frequencies: a band
+# audit (seed 401, query 304) found a dip at 2.1e7 N/m 0.15e7 wide (-19.1 N at a twin, +20.9 N
+# at 2.05e7, +2.1 N at 2.2e7) that the middle 2.0e7 (+81.6 N) did not show: eighths put a point
+# at 2.107e7.
 FREQUENCY_STEPS = {SLEWING_DRIVE: 8, BOOM_MASS: 8, OUTRIGGER: 8}
 
 # The closer look at a value found worse: CLOSER_ROUNDS rounds, each simulating the points these
