@@ -67,8 +67,8 @@ def _value_changes(
     """The case's banded values tried at load_kg (worse_values): the changes to add as twins,
     each worse value alone and, where there are several, all of them together (each at its
     first value: its worst simulated one; a frequency moved by one value shifts where another's
-    dip lies, so together is not always worse), the simulations run and what each value that
-    cost at its least sampled point (N; negative where it only raised the margin)."""
+    dip lies, so together is not always worse), the simulations run and what each value cost
+    at its least sampled point (N; negative where it only raised the margin)."""
     bands = q.config.crane.bands
     # every banded value but k_tor's and the twist's (their ends and k_tor's nominal are cases of
     # their own, and the twist is a preload): the masses, the outriggers' stiffness (its ends are
