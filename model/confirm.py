@@ -80,6 +80,7 @@ def _value_changes(
     # 14 N) and the damping at 0.2 (kept, 99.6 N) together, by 34 N (query 62)
     names = [n for n in case.parameters if n in bands and (n not in GRID or n == OUTRIGGER)]
     alone, tried, costs = worse_values(q, case, load_kg, names, ledger)
+    ledger.note_costs(costs)
     together: dict[str, float] = {}
     for change in alone:
         if len(change) == 1:
@@ -257,8 +258,7 @@ def _near_cases_with_changes(
         for change in changes:
             if not all(n in case.parameters for n in change):
                 continue
-            cost = sum(max(0.0, costs.get(n, 0.0)) for n in change)
-            if _far(check, {"change": cost}):
+            if _far(check, sum(max(0.0, costs.get(n, 0.0)) for n in change)):
                 continue
             twin = _twins(case, case.label.removesuffix(MASS_TWIN), [change])[0]
             if case_key(twin) not in seen:
@@ -329,13 +329,14 @@ def _beside_twins_confirmed(
     for k in range(first_new, len(box)):
         twin = box[k]
         check = ledger.get(twin, answer_kg)
-        if k == least.case or _far(check, costs):
+        if k == least.case or _far(check, max([ledger.largest_cost_n, *costs.values()])):
             continue
         slack = BESIDE_COST_FACTOR * _loss(origin, check)
         names = [n for n, cost in costs.items() if n in twin.parameters and cost > -slack]
         if not names:
             continue
-        changes, run, _ = worse_values(q, twin, answer_kg, names, ledger)
+        changes, run, seen_costs = worse_values(q, twin, answer_kg, names, ledger)
+        ledger.note_costs(seen_costs)
         tried += run
         added += _twins(twin, twin.label.removesuffix(MASS_TWIN), changes)
     seen, fresh = {case_key(c) for c in box}, []  # a twin's twin can be in the box already
@@ -355,8 +356,11 @@ def _twin_label(stem: str, change: dict[str, float]) -> str:
 
 
 # A twin is tried in turn where its margin at the answer is below this many times the largest
-# cost of a value at the case it came from, plus half the allowance: measured, the costs at a
-# twin were up to 1.4 times those there (seed 301, query 236: 37.2 N against 26.5 N)
+# cost of a value at the case it came from or any case confirmed before in the query, plus half
+# the allowance: measured, the costs at a twin were up to 1.4 times those at its origin (seed
+# 301, query 236: 37.2 N against 26.5 N), and up to 6 times (seed 402, query 217: the slewing
+# drive's end 6e7 N m/rad cost a twin with the boom's mass at 3040 kg 117 N where its origin's
+# largest cost was 19 N), within 2 times the first case's largest, 61 N
 BESIDE_COST_FACTOR = 2.0
 
 
@@ -368,13 +372,13 @@ def _loss(origin: Probe | None, twin: Probe | None) -> float:
     return max(0.0, origin.margin_n - twin.margin_n)
 
 
-def _far(check: Probe | None, costs: dict[str, float]) -> bool:
-    """Whether a twin's check at the answer keeps so much margin that no value change of the
-    costs seen where it came from (BESIDE_COST_FACTOR of the largest) brings it below minus
-    half the allowance; never for a twin not checked there, or not kept."""
+def _far(check: Probe | None, cost_n: float) -> bool:
+    """Whether a case's check at the answer keeps so much margin that no value change costing
+    BESIDE_COST_FACTOR times cost_n (N) brings it below minus half the allowance; never for a
+    case not checked there, or not kept."""
     if check is None or not check.permitted or check.margin_n is None or check.result is None:
         return False
-    reach = BESIDE_COST_FACTOR * max([0.0, *costs.values()])
+    reach = BESIDE_COST_FACTOR * max(0.0, cost_n)
     return check.margin_n - reach > -0.5 * integration_allowance_n(check.result)
 
 

@@ -35,6 +35,13 @@ class Ledger:
     """Every check run so far in one query, by case and load (kg, on the search's 0.1 kg grid)."""
 
     by: dict[tuple[CaseKey, float], Probe] = field(default_factory=dict)
+    # the most margin one banded value has cost at any case the confirmations tried (N): how
+    # far a value can move a margin in this motion (model.confirm: which twins are tried)
+    largest_cost_n: float = 0.0
+
+    def note_costs(self, costs: dict[str, float]) -> None:
+        """Keep the largest of a confirmation's costs per value (N; negative: it raised)."""
+        self.largest_cost_n = max([self.largest_cost_n, *costs.values()])
 
     def add(self, case: EnvelopeCase, check: Probe | None) -> None:
         """Keep a check of this case run elsewhere (a search's lower end); None: nothing."""

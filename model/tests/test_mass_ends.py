@@ -806,3 +806,67 @@ def test_a_twin_beside_has_the_values_that_nearly_lowered_its_origin_tried() -> 
         assert check.margin_n is not None and check.result is not None, check.reason
         half = 0.5 * integration_allowance_n(check.result)
         assert check.margin_n > -half, (trial.parameters[OUTRIGGER], check.margin_n, half)
+
+
+# Query 217 of a band audit (seed 402): a 44.9 deg slew at 0.232 rad/s with 2.88 s ramps at
+# 8.06 m on the 19.81 m boom, mixed ground, mats. The governing twin (the slewing drive at
+# 3.41e7 N m/rad) kept 1580.9 kg with 74.3 N, its largest cost 19 N; its twin beside with the
+# boom's mass at 3040 kg and the drive at 3.55e7, kept with 61.6 N, was skipped as far, and there
+# the drive's end 6e7 lifted S1 in the hold by 55.7 N (the first case's largest cost: 61 N).
+SLOW_RAMP_SLEW_MIXED_GROUND = LiftQuery(
+    config=Configuration(
+        compressibility_mn_per_m3=(
+            94.45095621203694,
+            27.908574463514114,
+            33.12626746534188,
+            111.42004317857526,
+        ),
+        mat_area_m2=(1.5459409188244655, 0.940593152403508, 1.1343666065053124, 1.218936257657007),
+    ),
+    radius_m=8.055766567965716,
+    boom_length_m=19.81121625374026,
+    operations=(
+        Slewing(
+            angle_deg=-44.93694757812085,
+            speed_rad_per_s=0.23209864892540755,
+            ramp_s=2.88092582553446,
+        ),
+    ),
+    slew_start_deg=165.11404974370515,
+)
+
+
+@pytest.mark.slow
+def test_a_twin_beside_is_far_only_beyond_the_largest_cost_seen_in_the_query() -> None:
+    """At the answer, the twin the audit found (the boom's mass at its lower end, the slewing
+    drive inside its band) with the drive at its stiff end keeps every support down (model.
+    confirm._far: the reach is twice the largest cost any confirmation of the query saw)."""
+    q = SLOW_RAMP_SLEW_MIXED_GROUND
+    a = max_load(q, with_nominal=False)
+    assert a.limit == "lift-off" and a.governing_case is not None
+    ground = a.governing_case.compressibility_mn_per_m3
+    twin = {
+        "carrier_mass_kg": 11400.0,
+        "carrier_cg_x_m": -1.75,
+        "superstructure_mass_kg": 3800.0,
+        "superstructure_cg_x_m": 0.7,
+        "counterweight_mass_kg": 2450.0,
+        "boom_mass_kg": 3040.0,
+        "boom_section_mass_fraction_base": 0.4,
+        "boom_section_mass_fraction_middle": 0.3,
+        "hook_block_mass_kg": 210.0,
+        DAMPING: 0.1,
+        "ground_damping_ratio": 0.02,
+        "chassis_damping_s": 0.001,
+        "boom_damping_s": 0.005,
+        "chassis_torsion_stiffness_n_m_per_rad": 2.4e7,
+        "levelling_twist_rad": 0.002,
+        OUTRIGGER: 2.6e7,
+    }
+    trials = [
+        EnvelopeCase("audited twin", ground, {**twin, SLEWING_DRIVE: v})
+        for v in (4.875e7, 5.4375e7, 6e7)
+    ]
+    items = [(case_query(q, t), a.max_load_kg) for t in trials]
+    for trial, check in zip(trials, checks_in_batches(items, stop=False), strict=True):
+        assert check.permitted, (trial.parameters[SLEWING_DRIVE], check.margin_n, check.reason)
