@@ -307,8 +307,9 @@ def _beside_twins_confirmed(
     there, worse_values) or came within BESIDE_COST_FACTOR times the twin's own loss of margin
     against it of lowering it (worse_values: their other ends, inside their bands, a closer look
     at the worst); a worse value adds that twin with it (a twin of the twin), and the box is
-    covered again from the answer. A governing twin is confirmed in full instead
-    (with_twins_confirmed).
+    covered again from the answer, and each twin of a twin is tried in turn the same way
+    against the twin it came from (BESIDE_ROUNDS rounds). A governing twin is confirmed in full
+    instead (with_twins_confirmed).
 
     A twin keeps the answer with less margin than the case it came from (it is a twin because
     its value cost more than half the allowance there), and a value it changed moves where
@@ -319,34 +320,52 @@ def _beside_twins_confirmed(
     hold by 13.5 N, with the drive damping at 0.1 as well by 38.6 N. And a dip can deepen at
     the twin where it did not lower the margin at its origin: a band audit (seed 401, query 304:
     2342.2 kg) found the outriggers' stiffness at 2.1e7 N/m 12.5 N above the governing case's
-    margin (42.6 N), while at a twin beside it, kept with 15.0 N, 34 N below it (S1, -19.1 N)."""
-    answer_kg = least.answer.max_load_kg
-    if answer_kg <= 0.0:
-        return box, queries, least
-    origin = ledger.get(base, answer_kg)
-    added: list[EnvelopeCase] = []
+    margin (42.6 N), while at a twin beside it, kept with 15.0 N, 34 N below it (S1, -19.1 N);
+    and a twin of a twin (seed 402, query 289: 3321.0 kg, the boom's mass at 3299 kg, the
+    slewing drive at 3.96e7 N m/rad, from a twin's values together), never tried itself, lifted
+    S1 in the hold by 33.0 N with the boom's mass at its end 3360 kg."""
+    pending = [(k, base, costs) for k in range(first_new, len(box))]
     tried = 0
-    for k in range(first_new, len(box)):
-        twin = box[k]
-        check = ledger.get(twin, answer_kg)
-        if k == least.case or _far(check, max([ledger.largest_cost_n, *costs.values()])):
-            continue
-        slack = BESIDE_COST_FACTOR * _loss(origin, check)
-        names = [n for n, cost in costs.items() if n in twin.parameters and cost > -slack]
-        if not names:
-            continue
-        changes, run, seen_costs = worse_values(q, twin, answer_kg, names, ledger)
-        ledger.note_costs(seen_costs)
-        tried += run
-        added += _twins(twin, twin.label.removesuffix(MASS_TWIN), changes)
-    seen, fresh = {case_key(c) for c in box}, []  # a twin's twin can be in the box already
-    for case in added:
-        if case_key(case) not in seen:
-            seen.add(case_key(case))
-            fresh.append(case)
-    if not fresh:
-        return box, queries, replace(least, simulations=least.simulations + tried)
-    return _with_cases(q, box, queries, least, ledger, fresh, tried)
+    for _ in range(BESIDE_ROUNDS):
+        answer_kg = least.answer.max_load_kg
+        if answer_kg <= 0.0 or not pending:
+            break
+        added: list[tuple[EnvelopeCase, EnvelopeCase, dict[str, float]]] = []
+        for k, origin, origin_costs in pending:
+            twin = box[k]
+            check = ledger.get(twin, answer_kg)
+            reach = max([ledger.largest_cost_n, *origin_costs.values()])
+            if k == least.case or _far(check, reach):
+                continue
+            slack = BESIDE_COST_FACTOR * _loss(ledger.get(origin, answer_kg), check)
+            names = [n for n, c in origin_costs.items() if n in twin.parameters and c > -slack]
+            if not names:
+                continue
+            changes, run, seen_costs = worse_values(q, twin, answer_kg, names, ledger)
+            ledger.note_costs(seen_costs)
+            tried += run
+            stem = twin.label.removesuffix(MASS_TWIN)
+            added += [(c, twin, seen_costs) for c in _twins(twin, stem, changes)]
+        seen, fresh = {case_key(c) for c in box}, []  # a twin's twin can be in the box already
+        for case, origin, origin_costs in added:
+            if case_key(case) not in seen:
+                seen.add(case_key(case))
+                fresh.append((case, origin, origin_costs))
+        if not fresh:
+            break
+        known = len(box)
+        box, queries, least = _with_cases(
+            q, box, queries, least, ledger, [c for c, _, _ in fresh], tried
+        )
+        tried = 0
+        # a twin of a twin keeps the answer with less margin still: tried in turn the same way
+        pending = [(known + i, origin, c) for i, (_, origin, c) in enumerate(fresh)]
+    return box, queries, replace(least, simulations=least.simulations + tried)
+
+
+# Rounds of twins beside tried in turn (a twin of a twin, ...); what the last round adds is
+# covered at the answer but not tried in turn
+BESIDE_ROUNDS = 3
 
 
 def _twin_label(stem: str, change: dict[str, float]) -> str:

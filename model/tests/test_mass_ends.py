@@ -23,7 +23,7 @@ from model.capacity_around import _neighbours_twins
 from model.capacity_types import MotionSample
 from model.configuration import Configuration
 from model.confirm import MASS_TWIN
-from model.envelope import DYNAMIC_ONLY, GRID, OUTRIGGER, case_query
+from model.envelope import BOOM_MASS, DYNAMIC_ONLY, GRID, OUTRIGGER, case_query
 from model.ledger import checks_in_batches
 from model.operations import Luffing, Slewing
 from model.probe import integration_allowance_n, probe
@@ -870,3 +870,71 @@ def test_a_twin_beside_is_far_only_beyond_the_largest_cost_seen_in_the_query() -
     items = [(case_query(q, t), a.max_load_kg) for t in trials]
     for trial, check in zip(trials, checks_in_batches(items, stop=False), strict=True):
         assert check.permitted, (trial.parameters[SLEWING_DRIVE], check.margin_n, check.reason)
+
+
+# Query 289 of the same audit (seed 402): a 153.8 deg slew at 0.175 rad/s with 1.69 s ramps at
+# 5.72 m on the 15.92 m boom, ground given as ranges, mats. A twin of a twin (the boom's mass at
+# 3299 kg, the slewing drive at 3.96e7 N m/rad: a twin's worse values together), kept at 3321.0
+# kg and never tried itself, lifted S1 in the hold by 33.0 N with the boom's mass at 3360 kg.
+LONG_SLEW_ON_RANGES = LiftQuery(
+    config=Configuration(
+        compressibility_mn_per_m3=(
+            140.78063584555548,
+            71.9952532651753,
+            162.15527897643727,
+            165.9409540379815,
+        ),
+        mat_area_m2=(1.5812876922718977, 0.8733262481162221, 0.9936660515282947, 1.202633525853816),
+    ),
+    radius_m=5.724513758159162,
+    boom_length_m=15.924577077259553,
+    operations=(
+        Slewing(
+            angle_deg=153.80114872351425,
+            speed_rad_per_s=0.17461068947628475,
+            ramp_s=1.6858910032236798,
+        ),
+    ),
+    slew_start_deg=-39.79668870547761,
+    ground_ranges=(
+        GroundRange(140.78063584555548, 250.0),
+        GroundRange(71.9952532651753, 92.72643183128159),
+        GroundRange(162.15527897643727, 205.61026265538584),
+        GroundRange(165.9409540379815, 217.50425473658498),
+    ),
+)
+
+
+@pytest.mark.slow
+def test_a_twin_of_a_twin_is_tried_in_turn() -> None:
+    """At the answer, the twin of a twin the audit found with the boom's mass at its upper end
+    keeps every support down (model.confirm._beside_twins_confirmed, BESIDE_ROUNDS)."""
+    q = LONG_SLEW_ON_RANGES
+    a = max_load(q, with_nominal=False)
+    assert a.limit == "lift-off" and a.governing_case is not None
+    twin = {
+        "carrier_mass_kg": 11400.0,
+        "carrier_cg_x_m": -1.75,
+        "superstructure_mass_kg": 3800.0,
+        "superstructure_cg_x_m": 0.7,
+        "counterweight_mass_kg": 2450.0,
+        "boom_section_mass_fraction_base": 0.4,
+        "boom_section_mass_fraction_middle": 0.3,
+        "hook_block_mass_kg": 210.0,
+        DAMPING: 0.2,
+        "ground_damping_ratio": 0.02,
+        "chassis_damping_s": 0.003,
+        "boom_damping_s": 0.005,
+        SLEWING_DRIVE: 39609375.00000001,
+        "chassis_torsion_stiffness_n_m_per_rad": 2.4e7,
+        "levelling_twist_rad": 0.002,
+        OUTRIGGER: 2.6e7,
+    }
+    ground = (250.0, 71.9952532651753, 205.61026265538584, 165.9409540379815)
+    trials = [
+        EnvelopeCase("audited twin of a twin", ground, {**twin, BOOM_MASS: v})
+        for v in (3320.0, 3340.0, 3360.0)
+    ]
+    items = [(case_query(q, t), a.max_load_kg) for t in trials]
+    for trial, check in zip(trials, checks_in_batches(items, stop=False), strict=True):
+        assert check.permitted, (trial.parameters[BOOM_MASS], check.margin_n, check.reason)
