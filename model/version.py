@@ -5,10 +5,13 @@ from model.layout import INPUTS_SHA256
 # The same as pyproject.toml's version (tested). Raised whenever a change can move a number the
 # service gives (integrator, model, search, limits), so an advice record names the code that
 # computed it. 0.4.9: a change found worse at a case is taken by the box's other cases that keep the
-# answer with less margin than it could cost them (an audit found an answer 0.25 % too high), the
-# step is capped just under a stability bound after two rejections there, and the luffing drive's
-# fast mode is integrated exactly from 250 1/s (support forces within 1.1 N of an rtol 1e-10 run; 21
-# % fewer evaluations on the README example); 0.4.8: a twin beside the governing case is tried in
+# answer with less margin than it could cost them, a twin beside is tried in the values that came
+# near lowering its origin's margin, is far only beyond twice the largest cost seen in the query,
+# and its own twins are tried in turn, and the outriggers' stiffness is sampled in eighths (four
+# answers an audit found 0.25-0.68 % too high); the step is capped just under a stability bound
+# after two rejections there, and the luffing drive's fast mode is integrated exactly from 250 1/s
+# (support forces within 1.1 N of an rtol 1e-10 run; 21 % fewer evaluations on the README
+# example); 0.4.8: a twin beside the governing case is tried in
 # turn in the values that lowered the margin where it came from, and its sibling is confirmed like
 # the governing case (an audit found answers 0.25 % and 2.5 % too high), and the luffing drive's
 # fast overdamped mode is integrated exactly where it relaxes faster than 450 1/s (heavy loads on
