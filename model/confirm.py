@@ -358,9 +358,32 @@ def _beside_twins_confirmed(
             q, box, queries, least, ledger, [c for c, _, _ in fresh], tried
         )
         tried = 0
-        # a twin of a twin keeps the answer with less margin still: tried in turn the same way
-        pending = [(known + i, origin, c) for i, (_, origin, c) in enumerate(fresh)]
+        # a twin of a twin keeps the answer with less margin still: the one with the least is
+        # tried in turn the same way (all of them: 12,653 simulations on seed 401's query 304)
+        pending = _least_margin_first(box, ledger, least, known, fresh)
     return box, queries, replace(least, simulations=least.simulations + tried)
+
+
+def _least_margin_first(
+    box: list[EnvelopeCase],
+    ledger: Ledger,
+    least: BoxMinimum,
+    known: int,
+    fresh: list[tuple[EnvelopeCase, EnvelopeCase, dict[str, float]]],
+) -> list[tuple[int, EnvelopeCase, dict[str, float]]]:
+    """Of the twins just added (box[known:], with their origins and costs), the one that keeps
+    the answer with the least margin (none where none was checked there)."""
+    answer_kg = least.answer.max_load_kg
+    margins = {
+        i: check.margin_n
+        for i in range(len(fresh))
+        if (check := ledger.get(box[known + i], answer_kg)) is not None
+        and check.margin_n is not None
+    }
+    if not margins:
+        return []
+    i = min(margins, key=lambda j: margins[j])
+    return [(known + i, fresh[i][1], fresh[i][2])]
 
 
 # Rounds of twins beside tried in turn (a twin of a twin, ...); what the last round adds is
