@@ -334,8 +334,8 @@ def _beside_twins_confirmed(
         for k, origin, origin_costs in pending:
             twin = box[k]
             check = ledger.get(twin, answer_kg)
-            reach = max([ledger.largest_cost_n, *origin_costs.values()])
-            if k == least.case or _far(check, reach):
+            # the ledger has noted every cost seen so far, origin_costs among them
+            if k == least.case or _far(check, ledger.largest_cost_n):
                 continue
             slack = BESIDE_COST_FACTOR * _loss(ledger.get(origin, answer_kg), check)
             names = [n for n, c in origin_costs.items() if n in twin.parameters and c > -slack]
