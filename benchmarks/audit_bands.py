@@ -14,7 +14,8 @@ a regression test (model/tests/test_mass_ends.py holds those of sessions 8-20).
 Not a test: random queries in bounded time, and a run that finds nothing is evidence, not a
 proof. It prints what it tried (answers probed, trials run, the least margin over the half
 allowance) and every finding. docs/model.md 8.2 lists the runs and what they found.
-Run: python -m benchmarks.audit_bands --seed 401 --minutes 30 [--next/--no-next]
+Run: python -m benchmarks.audit_bands --seed 401 --minutes 30 [--others 1]
+(--others N: audit the N other cases with the least margin besides the governing one; 0: none)
 """
 
 from __future__ import annotations
@@ -152,13 +153,16 @@ def audit_case(q: LiftQuery, case: EnvelopeCase, load_kg: float) -> list[Trial]:
     return trials + [_trial(c, p) for c, p in zip(combined, checks, strict=True)]
 
 
-def next_case(q: LiftQuery, cases: list[EnvelopeCase], load_kg: float) -> EnvelopeCase | None:
-    """The case other than the governing one that keeps the answer with the least margin."""
-    if not cases:
-        return None
+def next_cases(
+    q: LiftQuery, cases: list[EnvelopeCase], load_kg: float, count: int
+) -> list[EnvelopeCase]:
+    """The count cases (other than the governing one) that keep the answer with the least
+    margin, least first."""
+    if not cases or count <= 0:
+        return []
     checks = checks_in_batches([(case_query(q, c), load_kg) for c in cases], stop=False)
-    kept = [(p.margin_n, k) for k, p in enumerate(checks) if p.margin_n is not None]
-    return cases[min(kept)[1]] if kept else None
+    kept = sorted((p.margin_n, k) for k, p in enumerate(checks) if p.margin_n is not None)
+    return [cases[k] for _, k in kept[:count]]
 
 
 def main() -> None:
@@ -166,7 +170,7 @@ def main() -> None:
     parser.add_argument("--seed", type=int, default=401)
     parser.add_argument("--minutes", type=float, default=30.0)
     parser.add_argument("--queries", type=int, default=10_000)
-    parser.add_argument("--next", action=argparse.BooleanOptionalAction, default=True)
+    parser.add_argument("--others", type=int, default=1, help="other least-margin cases")
     args = parser.parse_args()
     rng = random.Random(args.seed)
     deadline = time.monotonic() + 60.0 * args.minutes
@@ -185,12 +189,11 @@ def main() -> None:
         if a.max_load_kg <= 0.0 or governing is None:
             print(f"q{index}: answer {a.max_load_kg} kg ({a.limit}), not audited", flush=True)
             continue
-        targets = [("governing", governing)]
-        if args.next:
-            others = [row.case for row in a.cases if row.case != governing]
-            other = next_case(q, others, a.max_load_kg)
-            if other is not None:
-                targets.append(("next", other))
+        others = [row.case for row in a.cases if row.case != governing]
+        targets = [("governing", governing)] + [
+            (f"next {k + 1}", c)
+            for k, c in enumerate(next_cases(q, others, a.max_load_kg, args.others))
+        ]
         probed += 1
         for role, case in targets:
             trials = audit_case(q, case, a.max_load_kg)

@@ -108,7 +108,7 @@ def case_screen_kg(q: LiftQuery) -> float:
         return 0.0
     # where the bearing applies, the load at which a static pad pressure reaches the allowable
     # is a static limit too: the cases whose pads give first rank first
-    return min(kg, _static_bearing_kg(q, sw)) if bearing_applies(q) else kg
+    return min(kg, static_bearing_kg(q, sw)) if bearing_applies(q) else kg
 
 
 def static_cap_or_empty_kg(q: LiftQuery) -> float:
@@ -117,7 +117,7 @@ def static_cap_or_empty_kg(q: LiftQuery) -> float:
     return static_cap_kg(q) if stands_empty_hook(q, empty_hook_forces_n(q)) else 0.0
 
 
-def _static_bearing_kg(q: LiftQuery, sw: StaticSweep) -> float:
+def static_bearing_kg(q: LiftQuery, sw: StaticSweep) -> float:
     """Load (kg) at which a static pad pressure reaches the allowable along the operation (0 when
     the crane's own weight already exceeds it): where the search starts, not an answer."""
     room = bearing_capacity_n(q) - sw.forces_unloaded_n
@@ -232,7 +232,7 @@ def _search(
         return answer_from(q, limits, sw, None, unloaded, [], limit, started), None
     guess = min(cap, limits.lift_off_kg) if math.isfinite(limits.lift_off_kg) else cap
     if bearing_applies(q):
-        guess = min(guess, _static_bearing_kg(q, sw))
+        guess = min(guess, static_bearing_kg(q, sw))
     # The margin falls with the load about as fast as the governing static support force does:
     # that slope turns a safe margin into an estimate of the limit (fewer rounds).
     slope = _static_slope(sw, limits)

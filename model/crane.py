@@ -52,7 +52,7 @@ class CraneParameters:
         """Pickled without what is kept for it (Configuration.parameter_vector, model.envelope)."""
         state = dict(self.__dict__)
         state.pop("_vectors", None)
-        state.pop("_parameter_sets", None)  # model.envelope's per-point ends
+        state.pop("_parameter_sets", None)  # model.envelope's statics (_kept)
         return state
 
     def with_values(self, **changes: float) -> CraneParameters:

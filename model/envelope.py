@@ -22,8 +22,9 @@ ranges). The answer is the minimum over the box; docs/model.md, section 8.2, giv
 from __future__ import annotations
 
 import itertools
-import math
+from collections.abc import Callable
 from dataclasses import replace
+from typing import TypeVar
 
 import numpy as np
 
@@ -33,8 +34,15 @@ from model.operations import Luffing, Slewing
 from model.parallel import map_in_threads
 from model.probe import bearing_applies, bearing_capacity_n
 from model.reach import reach_bands_of
-from model.static_limits import static_limits_of
-from model.statics import reach_kg, solve_for_radius, solve_static
+from model.static_ends import (
+    PointStatics,
+    grid_shift_n,
+    point_statics,
+    sweep_at,
+    with_values,
+    worst_set,
+)
+from model.static_limits import StaticSweep, static_limits_of
 from model.types import EnvelopeCase, LiftQuery, Quad
 
 TORSION = "chassis_torsion_stiffness_n_m_per_rad"
@@ -76,83 +84,104 @@ def ground_points(q: LiftQuery) -> list[tuple[str, Quad]]:
     return [(label, point) for point, label in seen.items()]
 
 
-def _static_worst_ends(q: LiftQuery, cp: Quad, bearing: bool = False) -> dict[str, float]:
-    """For each banded mass, centre of gravity or stiffness: the end that moves the governing
-    support's static force the unsafe way at the nominal worst pose, at the nominal static
-    lift-off load or the capacity, whichever is lower (no answer exceeds the capacity, and far
-    above it, e.g. 60 t at 2.5 m, the radius cannot be held and no equilibrium is solved).
+def _static_worst_ends(
+    q: LiftQuery, cp: Quad, bearing: bool = False, grid: dict[str, float] | None = None
+) -> dict[str, float]:
+    """For each banded mass, centre of gravity or stiffness: its end in the set that gives the
+    case's static limit lowest (model/static_ends.py). The candidate sets are the ends worst for
+    each support that can govern at this ground point (found at the nominal grid); the grid
+    cell's own values (k_tor, the levelling twist, c_h; None: nominal) decide which of them.
 
-    bearing False: the support that lifts off first, its force lowered. bearing True: the pad
-    with the least room under its allowable (at no load or at that load, whichever is less),
-    its force raised: a heavier crane presses its pads harder but lifts off later, so ground
-    bearing needs ends of its own."""
-    crane = q.config.crane
-    cfg = q.config.with_(compressibility_mn_per_m3=cp)
-    case_q = replace(q, config=cfg)
-    limits, sw = static_limits_of(case_q, refine=False)
-    load = min(limits.lift_off_kg, limits.capacity_kg)
-    slew_deg, i = limits.lift_off_slew_deg, limits.lift_off_support
-    if bearing:
-        bears_n = bearing_capacity_n(case_q)
-        room = np.stack([bears_n - sw.forces_n(0.0), bears_n - sw.forces_n(load)])
-        at_load, k, pad = np.unravel_index(int(np.argmin(room)), room.shape)
-        load, slew_deg, i = (load if at_load else 0.0), float(sw.angles_deg[k]), int(pad)
-    slew = math.radians(slew_deg)
-    # near the smallest radius the boom does not reach it with that load: at its reach, then
-    load = min(load, reach_kg(cfg, q.radius_m, q.boom_length_m, load, slew, q.rope_length_m))
-    ref = solve_for_radius(
-        cfg.with_(load_kg=load), q.radius_m, q.boom_length_m, slew, q.rope_length_m
+    bearing False: the static lift-off load. bearing True: the lower of it and the load at
+    which a pad reaches its allowable: a heavier crane presses its pads harder but lifts off
+    later, so ground bearing needs ends of its own."""
+    grid = grid or {}
+    statics = _point_statics(q, cp)
+    cell_q = with_values(_point_query(q, cp), grid) if grid else _point_query(q, cp)
+    return worst_set(statics, cell_q, _cell_sweep(q, cp, grid), bearing)
+
+
+def _point_query(q: LiftQuery, cp: Quad) -> LiftQuery:
+    return replace(q, config=q.config.with_(compressibility_mn_per_m3=cp))
+
+
+def _point_statics(q: LiftQuery, cp: Quad) -> PointStatics:
+    """The targets and candidate sets of a ground point (model.static_ends.point_statics)."""
+    skip = (*GRID, *DYNAMIC_ONLY)
+    return _kept(
+        q,
+        ("point statics", cp),
+        lambda: point_statics(q, _point_query(q, cp), bearing_applies(q), skip),
     )
-    ends: dict[str, float] = {}
-    for name, (lo, hi, _) in crane.bands.items():
-        if name in GRID or name in DYNAMIC_ONLY:
-            continue
-        forces = []
-        for value in (lo, hi):
-            c = cfg.with_(crane=crane.with_values(**{name: value}), load_kg=load)
-            st = solve_static(c, q.boom_length_m, ref.elevation_rad, float(ref.q[13]), slew)
-            forces.append(float(st.support_forces_n[i]))
-        lower_is_worse = not bearing
-        ends[name] = lo if (forces[0] <= forces[1]) == lower_is_worse else hi
-    return ends
 
 
-_KEPT_SETS = 512  # (query, ground point) pairs whose parameter sets are kept, per crane set
+def _cell_sweep(q: LiftQuery, cp: Quad, grid: dict[str, float]) -> StaticSweep:
+    """A grid cell's static sweep at the point's targets' angles, nominal masses."""
+    angles = _point_statics(q, cp).angles_deg
+    point_q = _point_query(q, cp)
+    cell_q = with_values(point_q, grid) if grid else point_q
+    return _kept(q, ("cell sweep", cp, *sorted(grid.items())), lambda: sweep_at(cell_q, angles))
 
 
-def _parameter_sets(q: LiftQuery, cp: Quad) -> list[tuple[str, dict[str, float]]]:
-    """(label, banded values) the grid of k_tor, twist and c_h is taken with at this ground
-    point: the ends worst for lift-off and, where a pad may reach its bearing here
-    (_pads_may_fail), those worst for the pads. Found at each point: which support lifts first
-    and which pad has the least room change across a ground box, and with them the ends.
+_KEPT_SETS = 8192  # statics kept per crane parameter set (_kept)
+T = TypeVar("T")
 
-    Statics only (about 30 ms a point), and the same each time one query's box is built again
-    (with other values of no static effect, for the mat advice, per estimate of capacity
-    around): kept per crane parameter set, like its parameter vectors, keyed by everything
-    else in the query (the parameter set's object stands for its values: a changed set is a
-    new object, CraneParameters.with_values)."""
-    key = (replace(q, config=replace(q.config, crane=None)), cp)  # type: ignore[arg-type]
-    kept: dict[object, list[tuple[str, dict[str, float]]]] = q.config.crane.__dict__.setdefault(
-        "_parameter_sets", {}
-    )
-    found = kept.get(key)
-    if found is None:
+
+def _kept(q: LiftQuery, key: tuple[object, ...], compute: Callable[[], T]) -> T:
+    """What compute() gives for this query and key, computed once: the envelope's statics are
+    the same each time one query's box is built again (with other values of no static effect,
+    for the mat advice, per estimate of capacity around). Kept per crane parameter set, like its
+    parameter vectors, keyed by everything else in the query (the parameter set's object
+    stands for its values: a changed set is a new object, CraneParameters.with_values)."""
+    full = (replace(q, config=replace(q.config, crane=None)), *key)  # type: ignore[arg-type]
+    kept: dict[object, T] = q.config.crane.__dict__.setdefault("_parameter_sets", {})
+    if full not in kept:
         if len(kept) >= _KEPT_SETS:
             kept.clear()
-        found = kept[key] = _parameter_sets_now(q, cp)
+        kept[full] = compute()
+    return kept[full]
+
+
+def _parameter_sets(
+    q: LiftQuery, cp: Quad, grid: dict[str, float]
+) -> list[tuple[str, dict[str, float]]]:
+    """(label, banded values) one grid cell of k_tor, twist and c_h is taken with at this
+    ground point: the ends worst for lift-off and, where a pad may reach its bearing here
+    (_pads_may_fail_here), those worst for the pads (statics only, a few ms a cell)."""
+    key = ("parameter sets", cp, *sorted(grid.items()))
+    found = _kept(q, key, lambda: _parameter_sets_now(q, cp, grid))
     return [(label, dict(values)) for label, values in found]
 
 
-def _parameter_sets_now(q: LiftQuery, cp: Quad) -> list[tuple[str, dict[str, float]]]:
-    sets = [("", _static_worst_ends(q, cp))]
-    if bearing_applies(q):
-        for_pads = _static_worst_ends(q, cp, bearing=True)
-        if for_pads != sets[0][1] and _pads_may_fail(q, cp, for_pads):
+def _parameter_sets_now(
+    q: LiftQuery, cp: Quad, grid: dict[str, float]
+) -> list[tuple[str, dict[str, float]]]:
+    sets = [("", _static_worst_ends(q, cp, grid=grid))]
+    if bearing_applies(q) and _pads_may_fail_here(q, cp):
+        for_pads = _static_worst_ends(q, cp, bearing=True, grid=grid)
+        if for_pads != sets[0][1]:
             sets.append((FOR_PADS, for_pads))
     return sets
 
 
-def _pads_may_fail(q: LiftQuery, cp: Quad, values: dict[str, float]) -> bool:
+def _pads_may_fail_here(q: LiftQuery, cp: Quad) -> bool:
+    """Whether a pad may reach its bearing at this ground point with any candidate set worst
+    for the pads, in any grid cell: at the nominal grid, with the most any cell moves a
+    support's static force added to the allowance (_pads_may_fail)."""
+
+    def now() -> bool:
+        statics = _point_statics(q, cp)
+        assert statics.pads is not None  # asked only where the bearing applies
+        cells = [_cell_sweep(q, cp, grid) for grid in grid_cells(q)]
+        shift_n = grid_shift_n(statics, cells)
+        return any(_pads_may_fail(q, cp, ends, shift_n) for ends in statics.pads.sets)
+
+    return _kept(q, ("pads may fail", cp), now)
+
+
+def _pads_may_fail(
+    q: LiftQuery, cp: Quad, values: dict[str, float], grid_shift_n: float = 0.0
+) -> bool:
     """Whether a pad may reach its allowable with these banded values on this ground: its static
     force anywhere along the operation, with no load or at the highest load an answer can have
     (the lowest static limit L), plus a dynamic allowance of 2 L g + 0.1 x the largest static
@@ -167,7 +196,7 @@ def _pads_may_fail(q: LiftQuery, cp: Quad, values: dict[str, float]) -> bool:
     limits, sw = static_limits_of(case_q, refine=False)
     top_kg = limits.lowest_kg
     statics = np.stack([sw.forces_n(0.0), sw.forces_n(top_kg)])
-    allowance = 2.0 * top_kg * GRAVITY_M_PER_S2 + 0.1 * float(statics.max())
+    allowance = 2.0 * top_kg * GRAVITY_M_PER_S2 + 0.1 * float(statics.max()) + grid_shift_n
     bears_n = bearing_capacity_n(case_q)
     return bool(np.any(statics + allowance > bears_n))
 
@@ -225,29 +254,42 @@ def cases(q: LiftQuery, dynamic: dict[str, float] | None = None) -> list[Envelop
     """Every case the answer is the minimum over (the nominal set alone without the envelope).
 
     dynamic: the values with no static effect in every case (default: dynamic_ends)."""
-    crane = q.config.crane
     points = ground_points(q)
     if not q.envelope:
         return [EnvelopeCase(f"{label}, nominal parameters", cp) for label, cp in points]
     dynamic = dynamic_ends(q) if dynamic is None else dynamic
     ending = dynamic_label(q, dynamic)
     out: list[EnvelopeCase] = []
-    # the signs of the mass and centre-of-gravity effects, at each ground point (statics only)
-    sets_at = map_in_threads(lambda point: _parameter_sets(q, point[1]), points)
+    cells = grid_cells(q)
+    # the signs of the mass and centre-of-gravity effects, at each ground point and grid cell
+    # (statics only)
+    pairs = [(point, grid) for point in points for grid in cells]
+    sets_at = map_in_threads(lambda pair: _parameter_sets(q, pair[0][1], pair[1]), pairs)
+    for k, (label, cp) in enumerate(points):
+        at_point = list(zip(cells, sets_at[k * len(cells) : (k + 1) * len(cells)], strict=True))
+        for suffix in ("", FOR_PADS):  # every cell's lift-off set first, then the pads' sets
+            for grid, sets in at_point:
+                for _, base in (one for one in sets if one[0] == suffix):
+                    params = base | dynamic | grid
+                    name = ", ".join([label, *(label_words(n, v) for n, v in grid.items())])
+                    out.append(EnvelopeCase(f"{name}{suffix}{ending}", cp, params))
+    return out
+
+
+def grid_cells(q: LiftQuery) -> list[dict[str, float]]:
+    """The grid's cells: k_tor at both ends of its band and nominal, each with the levelling
+    twist at both ends (none on a torsion-free frame: no spring to preload), each with c_h at
+    both ends."""
+    crane = q.config.crane
     k_lo, k_hi, _ = crane.bands.get(TORSION, (crane[TORSION], crane[TORSION], ""))
     t_lo, t_hi, _ = crane.bands.get(TWIST, (0.0, 0.0, ""))
     c_lo, c_hi, _ = crane.bands.get(OUTRIGGER, (crane[OUTRIGGER], crane[OUTRIGGER], ""))
-    for (label, cp), sets in zip(points, sets_at, strict=True):
-        for suffix, base in sets:
-            for k_tor in sorted({k_lo, crane[TORSION], k_hi}):
-                for twist in sorted({0.0} if k_tor == 0.0 else {t_lo, t_hi}):
-                    for c_h in sorted({c_lo, c_hi}):
-                        grid = {TORSION: k_tor, TWIST: twist, OUTRIGGER: c_h}
-                        params = base | dynamic | grid
-                        name = ", ".join([label, *(label_words(n, v) for n, v in grid.items())])
-                        name += f"{suffix}{ending}"
-                        out.append(EnvelopeCase(name, cp, params))
-    return out
+    return [
+        {TORSION: k_tor, TWIST: twist, OUTRIGGER: c_h}
+        for k_tor in sorted({k_lo, crane[TORSION], k_hi})
+        for twist in sorted({0.0} if k_tor == 0.0 else {t_lo, t_hi})
+        for c_h in sorted({c_lo, c_hi})
+    ]
 
 
 def nominal_case(q: LiftQuery, cp: Quad) -> EnvelopeCase:

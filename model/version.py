@@ -4,10 +4,14 @@ from model.layout import INPUTS_SHA256
 
 # The same as pyproject.toml's version (tested). Raised whenever a change can move a number the
 # service gives (integrator, model, search, limits), so an advice record names the code that
-# computed it. 0.4.9: a change found worse at a case is taken by the box's other cases that keep the
-# answer with less margin than it could cost them, a twin beside is tried in the values that came
-# near lowering its origin's margin, is far only beyond twice the largest cost seen in the query,
-# and its own twins are tried in turn, and the outriggers' stiffness is sampled in eighths (four
+# computed it. 0.4.10: the masses', centres of gravity's and stiffnesses' static worst ends are
+# those of each grid cell's own worst set (every support that can govern is a candidate), not of
+# the nominal grid's governing support, and whether a pad may reach its bearing allows for the
+# grid's shift of the forces (an audit found a bearing-governed answer 8.8 % too high); 0.4.9: a
+# change found worse at a case is taken by the box's other cases that keep the answer with less
+# margin than it could cost them, a twin beside is tried in the values that came near lowering
+# its origin's margin, is far only beyond twice the largest cost seen in the query, and its own
+# twins are tried in turn, and the outriggers' stiffness is sampled in eighths (four
 # answers an audit found 0.25-0.68 % too high); the step is capped just under a stability bound
 # after two rejections there, and the luffing drive's fast mode is integrated exactly from 250 1/s
 # (support forces within 1.1 N of an rtol 1e-10 run; 21 % fewer evaluations on the README
@@ -45,7 +49,7 @@ from model.layout import INPUTS_SHA256
 # 2) and the answer is the minimum over it (was: the class's one estimate); 0.2.1: an engine drive
 # law with no travel is answered (a standing drive), no longer refused; 0.2.0: the RK4 integrator
 # (docs/model.md 7); 0.1.0: everything before.
-CODE_VERSION = "0.4.9"
+CODE_VERSION = "0.4.10"
 
 
 def versions(crane_id: str, parameter_set_version: str, variant: str) -> dict[str, str]:

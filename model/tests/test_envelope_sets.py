@@ -143,9 +143,11 @@ def test_a_box_built_again_takes_its_parameter_sets_from_the_first_build(
     calls: list[object] = []
     solve = envelope._static_worst_ends
 
-    def counted(q: LiftQuery, cp: object, bearing: bool = False) -> dict[str, float]:
+    def counted(
+        q: LiftQuery, cp: object, bearing: bool = False, grid: dict[str, float] | None = None
+    ) -> dict[str, float]:
         calls.append(cp)
-        return solve(q, cp, bearing)  # type: ignore[arg-type]
+        return solve(q, cp, bearing, grid)  # type: ignore[arg-type]
 
     monkeypatch.setattr(envelope, "_static_worst_ends", counted)
     q = replace(README, radius_m=8.7)

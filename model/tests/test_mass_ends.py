@@ -353,8 +353,10 @@ def wrong_pad_signs(monkeypatch: pytest.MonkeyPatch) -> None:
     """Every end the statics choose for the pads replaced by its other end."""
     solve = envelope._static_worst_ends
 
-    def reversed_for_pads(q: LiftQuery, cp: Quad, bearing: bool = False) -> dict[str, float]:
-        ends = solve(q, cp, bearing)
+    def reversed_for_pads(
+        q: LiftQuery, cp: Quad, bearing: bool = False, grid: dict[str, float] | None = None
+    ) -> dict[str, float]:
+        ends = solve(q, cp, bearing, grid)
         if not bearing:
             return ends
         bands = q.config.crane.bands
@@ -365,8 +367,10 @@ def wrong_pad_signs(monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setitem(LUFF_ON_MATS.config.crane.__dict__, "_parameter_sets", {})
 
 
-def _true_pad_ends(q: LiftQuery, cp: Quad) -> dict[str, float]:
-    return envelope._static_worst_ends(q, cp, bearing=True)
+def _true_pad_ends(q: LiftQuery, case: EnvelopeCase) -> dict[str, float]:
+    """The ends the statics find worst for the pads at the case's ground and grid cell."""
+    grid = {n: v for n, v in case.parameters.items() if n in GRID}
+    return envelope._static_worst_ends(q, case.compressibility_mn_per_m3, True, grid)
 
 
 @pytest.mark.slow
@@ -387,7 +391,7 @@ def test_a_wrong_static_sign_for_the_pads_is_found_by_simulation(wrong_pad_signs
     assert a.limit == "ground-bearing" and case is not None
     assert case.label.endswith(MASS_TWIN)
     # the answer holds at the governing ground and grid with the ends that are really worse
-    true_ends = _true_pad_ends(LUFF_ON_MATS, case.compressibility_mn_per_m3)
+    true_ends = _true_pad_ends(LUFF_ON_MATS, case)
     grid_and_dynamic = {n: v for n, v in case.parameters.items() if n in (*GRID, *DYNAMIC_ONLY)}
     honest = replace(case, parameters={**case.parameters, **true_ends, **grid_and_dynamic})
     check = probe(case_query(LUFF_ON_MATS, honest), a.max_load_kg)

@@ -1,0 +1,130 @@
+"""Each case's masses are the static worst ends for the support that governs in its own grid cell.
+
+Seed 404's query 29 of the band audit (benchmarks/audit_bands.py): luffing up 7.3 deg at 7.7 m
+on the 15 m boom, bare pads on firm ground (108-146 MN/m^3), ground bearing governs. Session
+21's envelope chose the masses worst for the pads once per ground point, at the nominal k_tor
+and no twist, where S2 gives first. At a levelling twist of -2e-3 rad the twist loads the other
+diagonal and S3 gives first; there the carrier's centre of gravity at its other end put S3
+2.97 kN over its allowable at the answer, 5034.3 kg. The lift-off set had the same flaw: at
+k_tor 2.4e7 with a twist of +2e-3, S1 lifts first, not S0. docs/model.md 8.2.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+
+import pytest
+
+from model.bracket import static_bearing_kg
+from model.configuration import Configuration
+from model.envelope import DYNAMIC_ONLY, FOR_PADS, GRID, case_query, cases
+from model.operations import Luffing
+from model.probe import probe
+from model.search import max_load
+from model.static_limits import static_limits_of
+from model.types import EnvelopeCase, LiftQuery
+
+# the query as the audit drew it
+LUFF_ON_FIRM_PADS = LiftQuery(
+    config=Configuration(
+        compressibility_mn_per_m3=(
+            133.45972981527672,
+            145.7922248363011,
+            136.46771604159892,
+            107.83351278941171,
+        )
+    ),
+    radius_m=7.669888256172402,
+    boom_length_m=14.951331997397663,
+    operations=(
+        Luffing(
+            angle_deg=7.30329538489454,
+            speed_rad_per_s=0.04719561612953956,
+            ramp_s=2.550269803869479,
+        ),
+    ),
+    slew_start_deg=73.60199419908002,
+)
+OLD_ANSWER_KG = 5034.3  # session 21's answer
+# the case the audit flagged, with the carrier's centre of gravity where it overloaded S3
+FLAGGED = EnvelopeCase(
+    label="given ground, k_tor 2.4e+07 N m/rad, twist -2.0e-03 rad, outrigger 2.6e+07 N/m"
+    + FOR_PADS,
+    compressibility_mn_per_m3=LUFF_ON_FIRM_PADS.config.compressibility_mn_per_m3,
+    parameters={
+        "carrier_mass_kg": 12600.0,
+        "carrier_cg_x_m": -1.75,
+        "superstructure_mass_kg": 4200.0,
+        "superstructure_cg_x_m": 0.7,
+        "counterweight_mass_kg": 2550.0,
+        "boom_mass_kg": 3360.0,
+        "boom_section_mass_fraction_base": 0.4,
+        "boom_section_mass_fraction_middle": 0.3,
+        "hook_block_mass_kg": 210.0,
+        "drive_damping_ratio": 0.1,
+        "ground_damping_ratio": 0.02,
+        "chassis_damping_s": 0.001,
+        "boom_damping_s": 0.005,
+        "slewing_drive_stiffness_n_m_per_rad": 1.5e7,
+        "chassis_torsion_stiffness_n_m_per_rad": 2.4e7,
+        "levelling_twist_rad": -0.002,
+        "outrigger_stiffness_n_per_m": 2.6e7,
+    },
+)
+
+
+def _static_limit_kg(q: LiftQuery, case: EnvelopeCase) -> float:
+    """The static limit a case's set is the worst ends for: the load at which a pad reaches its
+    allowable (the pads' set), or the static lift-off load (the lift-off set), kg."""
+    cq = case_query(q, case)
+    limits, sw = static_limits_of(cq, refine=False)
+    if case.label.endswith(FOR_PADS):
+        return min(limits.lift_off_kg, static_bearing_kg(cq, sw))
+    return limits.lift_off_kg
+
+
+def test_no_other_end_of_a_static_value_lowers_its_case_static_limit() -> None:
+    """Statics only: at every case of the box, each banded mass, centre of gravity or stiffness
+    moved to its other end leaves the case's own static limit where it was or raises it (to
+    0.1 kg: values with no effect on the governing support may move another one by a trace)."""
+    q = LUFF_ON_FIRM_PADS
+    bands = q.config.crane.bands
+    box = cases(q)
+    assert any(c.label.endswith(FOR_PADS) for c in box)
+    lowered: list[tuple[str, str, float]] = []
+    for case in box:
+        at_case = _static_limit_kg(q, case)
+        for name, (lo, hi, _) in bands.items():
+            if name in GRID or name in DYNAMIC_ONLY:
+                continue
+            other = hi if case.parameters[name] == lo else lo
+            moved = replace(case, parameters={**case.parameters, name: other})
+            drop = at_case - _static_limit_kg(q, moved)
+            if drop > 0.1:
+                lowered.append((case.label, name, drop))
+    assert not lowered, lowered
+
+
+def test_the_cells_find_their_own_governing_pad() -> None:
+    """The premise: the two twists' pads set differ in the carrier's centre of gravity."""
+    pads = [c for c in cases(LUFF_ON_FIRM_PADS) if c.label.endswith(FOR_PADS)]
+    by_twist = {
+        c.parameters["levelling_twist_rad"]: c.parameters["carrier_cg_x_m"]
+        for c in pads
+        if c.parameters["chassis_torsion_stiffness_n_m_per_rad"] == 2.4e7
+    }
+    assert by_twist[-0.002] == -1.75 and by_twist[0.002] == -1.45, by_twist
+
+
+@pytest.mark.slow
+def test_the_answer_keeps_the_pad_the_audit_overloaded() -> None:
+    q = LUFF_ON_FIRM_PADS
+    old = probe(case_query(q, FLAGGED), OLD_ANSWER_KG)
+    assert not old.permitted and old.limit == "ground-bearing" and "S3" in old.reason
+    a = max_load(q, with_nominal=False)
+    assert a.limit == "ground-bearing"
+    assert 0.0 < a.max_load_kg < OLD_ANSWER_KG
+    check = probe(case_query(q, FLAGGED), a.max_load_kg)
+    assert check.permitted, check.reason
+    assert math.isfinite(check.margin_n or math.nan)
