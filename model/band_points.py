@@ -30,6 +30,12 @@ from model.envelope import BOOM_MASS, OUTRIGGER, SLEWING_DRIVE
 # at 2.05e7, +2.1 N at 2.2e7) that the middle 2.0e7 (+81.6 N) did not show: eighths put a point
 # at 2.107e7.
 FREQUENCY_STEPS = {SLEWING_DRIVE: 8, BOOM_MASS: 8, OUTRIGGER: 8}
+# The slewing drive's dips narrow as the slew's ramps lengthen: about 1 / (3 T) Hz wide, while
+# its band spans the slewing mode from f_lo to 2 f_lo (f_lo up to about 1.5 Hz), so one point per
+# dip needs 3 T f_lo, about 4.5 T steps (a band audit, seed 403 query 243: ramps of 2.96 s, a dip
+# from 2.40e7 to 2.80e7 N m/rad, -97 N at 2.625e7, between the eighths 2.344e7 (+121 N) and
+# 2.836e7 (+22 N): 0.6 of an eighth wide).
+SLEWING_STEPS_PER_RAMP_S = 4.5
 
 # The closer look at a value found worse: CLOSER_ROUNDS rounds, each simulating the points these
 # fractions of the way from the worst point to each neighbour (four points: the integrator's
@@ -44,22 +50,34 @@ def other_ends(value: float, low: float, high: float) -> list[float]:
     return [end for end in (low, high) if end != value]
 
 
-def inside_values(name: str, low: float, high: float) -> list[float]:
-    """The values inside a band the confirmation samples: FREQUENCY_STEPS' equal steps of the
-    square root, else the middle."""
+def frequency_steps(name: str, slew_ramp_s: float) -> int | None:
+    """The equal steps of the square root a band is sampled in (None: at its middle alone):
+    FREQUENCY_STEPS', more for the slewing drive where the slew's ramps (slew_ramp_s, the
+    longest, s) are long (SLEWING_STEPS_PER_RAMP_S)."""
     steps = FREQUENCY_STEPS.get(name)
+    if steps is not None and name == SLEWING_DRIVE:
+        steps = max(steps, math.ceil(SLEWING_STEPS_PER_RAMP_S * slew_ramp_s))
+    return steps
+
+
+def inside_values(name: str, low: float, high: float, slew_ramp_s: float = 0.0) -> list[float]:
+    """The values inside a band the confirmation samples: frequency_steps' equal steps of the
+    square root, else the middle."""
+    steps = frequency_steps(name, slew_ramp_s)
     if steps is None:
         return [0.5 * (low + high)]
     root_low, root_high = math.sqrt(low), math.sqrt(high)
     return [(root_low + k / steps * (root_high - root_low)) ** 2 for k in range(1, steps)]
 
 
-def nearby_values(name: str, value: float, low: float, high: float) -> list[float]:
-    """The values CLOSER_FRACTIONS of a sampled step (FREQUENCY_STEPS', else half the band)
+def nearby_values(
+    name: str, value: float, low: float, high: float, slew_ramp_s: float = 0.0
+) -> list[float]:
+    """The values CLOSER_FRACTIONS of a sampled step (frequency_steps', else half the band)
     either side of value (in the square root), those inside the band: where a dip found at one
     load lies at another."""
     root_low, root_high = math.sqrt(low), math.sqrt(high)
-    step = (root_high - root_low) / FREQUENCY_STEPS.get(name, 2)
+    step = (root_high - root_low) / (frequency_steps(name, slew_ramp_s) or 2)
     roots = [math.sqrt(value) + s * f * step for s in (-1.0, 1.0) for f in CLOSER_FRACTIONS]
     return [r * r for r in roots if root_low <= r <= root_high]
 
@@ -74,6 +92,24 @@ def closer_values(points: list[tuple[float, float]]) -> list[float]:
         if 0 <= j < len(points)
         for f in CLOSER_FRACTIONS
     ]
+
+
+def dip_edge(points: list[tuple[float, float]], kept_n: float) -> list[tuple[float, float]]:
+    """The three points around an inside point that is lower than both its neighbours (a dip's
+    edge: the dip lies about it, its bottom unsampled) where a dip as deep again as that point
+    lies below its neighbours would come below kept_n (2 m - the lower neighbour's margin); the
+    deepest such, or [] where there is none. The band audit's seed 403 query 243: eighths of
+    the slewing drive's band gave +121, +22 and +157 N about 2.836e7 N m/rad, the case itself
+    +8.6 N at 1.5e7; the dip's bottom, -97 N at 2.625e7, lay between the first two."""
+    best: tuple[float, int] | None = None
+    for k in range(1, len(points) - 1):
+        m = points[k][1]
+        lower = min(points[k - 1][1], points[k + 1][1])
+        if math.isfinite(m) and m < lower:
+            bottom = 2.0 * m - lower
+            if bottom < kept_n and (best is None or bottom < best[0]):
+                best = (bottom, k)
+    return [] if best is None else points[best[1] - 1 : best[1] + 2]
 
 
 def least_of(points: list[tuple[float, float]]) -> tuple[float, float]:

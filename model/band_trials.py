@@ -13,6 +13,7 @@ from dataclasses import replace
 from model.band_points import (
     CLOSER_ROUNDS,
     closer_values,
+    dip_edge,
     inside_values,
     least_of,
     nearby_values,
@@ -21,6 +22,7 @@ from model.band_points import (
 from model.bracket import Probe
 from model.envelope import case_query
 from model.ledger import Ledger
+from model.operations import Slewing
 from model.probe import integration_allowance_n
 from model.types import EnvelopeCase, LiftQuery
 
@@ -89,12 +91,13 @@ def worse_values(
     bands = q.config.crane.bands
     now = {n: case.parameters[n] for n in names}
     other = [(n, v) for n, value in now.items() for v in other_ends(value, *bands[n][:2])]
-    inside = [(n, v) for n in names for v in inside_values(n, *bands[n][:2])]
+    ramp_s = slew_ramp_s(q)
+    inside = [(n, v) for n in names for v in inside_values(n, *bands[n][:2], ramp_s)]
     nearby = [
         (n, v)
         for n, value in now.items()
         if bands[n][0] < value < bands[n][1]
-        for v in nearby_values(n, value, *bands[n][:2])
+        for v in nearby_values(n, value, *bands[n][:2], ramp_s)
     ]
     asked = [*other, *inside, *nearby]
     trial_cases = [case] + [replace(case, parameters={**case.parameters, n: v}) for n, v in asked]
@@ -117,10 +120,14 @@ def worse_values(
     }
     together = replace(case, parameters={**case.parameters, **lowered})
     beside = [together] if len(lowered) > 1 else []
-    worst = {n: points[n] for n in worse}
+    # a dip's edge: looked at closer about it, though no sampled point lowered the margin
+    edges = {
+        n: edge for n in names if n not in worse for edge in [dip_edge(points[n], kept)] if edge
+    }
+    worst = {n: points[n] for n in worse} | edges
     closer, checked, more = closer_look(q, case, load_kg, worst, ledger, beside)
     changes: list[dict[str, float]] = []
-    for n in worse:
+    for n in worst:
         sampled = min(closer[n], key=lambda p: p[1])
         value, margin = least_of(closer[n])
         if sampled[1] < kept and sampled[0] != now[n]:
@@ -129,7 +136,7 @@ def worse_values(
             changes.append({n: value})
     if checked and margin_of(checked[0]) < kept:
         changes.append(lowered)
-    least = {n: min(m for _, m in closer.get(n, points[n])) for n in names}
+    least = {n: min(m for _, m in [*points[n], *closer.get(n, [])]) for n in names}
     return changes, run + more, {n: base.margin_n - m for n, m in least.items()}
 
 
@@ -167,6 +174,20 @@ def closer_look(
         beside_checks += checks[len(asked) :]
         out = {n: sorted(pts) for n, pts in out.items()}
     return out, beside_checks, run
+
+
+def slew_ramp_s(q: LiftQuery) -> float:
+    """The longest ramp of the query's slews, s (0 without one): long ramps narrow the slewing
+    drive's dips, and its band is sampled finer (band_points.frequency_steps)."""
+    default_s = q.config.crane["slewing_ramp_default_s"]
+    return max(
+        (
+            op.ramp_s if op.ramp_s is not None else default_s
+            for op in q.operations
+            if isinstance(op, Slewing)
+        ),
+        default=0.0,
+    )
 
 
 def margin_of(p: Probe) -> float:
