@@ -30,6 +30,7 @@ import numpy as np
 
 from model.configuration import GRAVITY_M_PER_S2
 from model.emergency import EmergencyStop
+from model.layout import SUPPORT_NAMES
 from model.operations import Luffing, Slewing
 from model.parallel import map_in_threads
 from model.probe import bearing_applies, bearing_capacity_n
@@ -40,7 +41,7 @@ from model.static_ends import (
     point_statics,
     sweep_at,
     with_values,
-    worst_set,
+    worst_sets,
 )
 from model.static_limits import StaticSweep, static_limits_of
 from model.types import EnvelopeCase, LiftQuery, Quad
@@ -95,10 +96,17 @@ def _static_worst_ends(
     bearing False: the static lift-off load. bearing True: the lower of it and the load at
     which a pad reaches its allowable: a heavier crane presses its pads harder but lifts off
     later, so ground bearing needs ends of its own."""
+    return _static_sets(q, cp, bearing, grid)[0][1]
+
+
+def _static_sets(
+    q: LiftQuery, cp: Quad, bearing: bool, grid: dict[str, float] | None
+) -> list[tuple[int, dict[str, float]]]:
+    """(support, values): the cell's worst set, then the others near it (worst_sets)."""
     grid = grid or {}
     statics = _point_statics(q, cp)
     cell_q = with_values(_point_query(q, cp), grid) if grid else _point_query(q, cp)
-    return worst_set(statics, cell_q, _cell_sweep(q, cp, grid), bearing)
+    return worst_sets(statics, cell_q, _cell_sweep(q, cp, grid), bearing)
 
 
 def _point_query(q: LiftQuery, cp: Quad) -> LiftQuery:
@@ -156,12 +164,27 @@ def _parameter_sets(
 def _parameter_sets_now(
     q: LiftQuery, cp: Quad, grid: dict[str, float]
 ) -> list[tuple[str, dict[str, float]]]:
+    lift = _static_sets(q, cp, False, grid)
     sets = [("", _static_worst_ends(q, cp, grid=grid))]
+    sets += [(near_label(j, False), values) for j, values in lift[1:]]
     if bearing_applies(q) and _pads_may_fail_here(q, cp):
+        pads = _static_sets(q, cp, True, grid)
         for_pads = _static_worst_ends(q, cp, bearing=True, grid=grid)
         if for_pads != sets[0][1]:
             sets.append((FOR_PADS, for_pads))
+        sets += [
+            (near_label(j, True), values)
+            for j, values in pads[1:]
+            if values not in [v for _, v in sets]
+        ]
     return sets
+
+
+def near_label(support: int, bearing: bool) -> str:
+    """A case label's ending for a set near the cell's worst (static_ends.NEAR_FRACTION): the
+    support it is worst for."""
+    name = f"S{support} ({SUPPORT_NAMES[support]})"
+    return f", pad {name}{FOR_PADS}" if bearing else f", masses worst for {name} lifting"
 
 
 def _pads_may_fail_here(q: LiftQuery, cp: Quad) -> bool:
@@ -267,7 +290,9 @@ def cases(q: LiftQuery, dynamic: dict[str, float] | None = None) -> list[Envelop
     sets_at = map_in_threads(lambda pair: _parameter_sets(q, pair[0][1], pair[1]), pairs)
     for k, (label, cp) in enumerate(points):
         at_point = list(zip(cells, sets_at[k * len(cells) : (k + 1) * len(cells)], strict=True))
-        for suffix in ("", FOR_PADS):  # every cell's lift-off set first, then the pads' sets
+        suffixes = ["", FOR_PADS]  # every cell's lift-off set first, then the pads', then near
+        suffixes += sorted({one[0] for _, sets in at_point for one in sets} - set(suffixes))
+        for suffix in suffixes:
             for grid, sets in at_point:
                 for _, base in (one for one in sets if one[0] == suffix):
                     params = base | dynamic | grid

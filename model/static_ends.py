@@ -30,6 +30,12 @@ from model.statics import reach_kg, solve_for_radius, solve_static
 from model.types import LiftQuery
 
 TIE_FRACTION = 0.02  # predicted limits this close: each set solved with its own values
+# Another support's set whose static limit in a cell comes within this fraction of the worst
+# set's is a case of its own too: which support governs is then the motion's to decide (a band
+# audit, seed 405 query 39: a fast slew whose cell at twist +2e-3 had the carrier's centre of
+# gravity worst for S2, 3.1 % below S3's set statically, while S3 lifted in the hold by 671 N
+# with S3's).
+NEAR_FRACTION = 0.10
 
 
 @dataclass(frozen=True)
@@ -50,6 +56,7 @@ class Candidates:
 
     sets: list[dict[str, float]]
     shifts: list[tuple[np.ndarray, np.ndarray]]
+    supports: list[int]  # the support each set is worst for (the first target it came from)
 
 
 @dataclass(frozen=True)
@@ -77,10 +84,12 @@ def point_statics(
 
     def candidates(at: list[Target], bearing: bool) -> Candidates:
         sets: list[dict[str, float]] = []
+        supports: list[int] = []
         for target in at:
             ends = ends_for(q, point_q, target, bearing, skip)
             if ends not in sets:
                 sets.append(ends)
+                supports.append(target.support)
         shifts = []
         for ends in sets:
             sw = sweep_at(with_values(point_q, ends), angles)
@@ -90,7 +99,7 @@ def point_statics(
                     sw.slope_n_per_kg - nominal.slope_n_per_kg,
                 )
             )
-        return Candidates(sets, shifts)
+        return Candidates(sets, shifts, supports)
 
     return PointStatics(
         angles_deg=angles,
@@ -177,15 +186,19 @@ def ends_for(
     return ends
 
 
-def worst_set(
+def worst_sets(
     statics: PointStatics, cell_q: LiftQuery, cell: StaticSweep, bearing: bool
-) -> dict[str, float]:
-    """The candidate set that gives the cell's static limit lowest (cell: the cell's sweep at
-    the point's angles with the nominal masses)."""
+) -> list[tuple[int, dict[str, float]]]:
+    """(support, values) of the candidate set that gives the cell's static limit lowest, then
+    of every other whose limit comes within NEAR_FRACTION of it (cell: the cell's sweep at the
+    point's angles with the nominal masses). Limits are predicted by superposition of each
+    set's shift on the cell's sweep; those that may come within NEAR_FRACTION + TIE_FRACTION of
+    the least are solved with their own values."""
     found = statics.pads if bearing else statics.lift_off
     assert found is not None  # a pads' set is asked only where the bearing applies
-    if len(found.sets) == 1:
-        return dict(found.sets[0])
+    pairs = list(zip(found.supports, found.sets, strict=True))
+    if len(pairs) == 1:
+        return [(pairs[0][0], dict(pairs[0][1]))]
     predicted = [
         _limit_kg(
             cell_q,
@@ -198,17 +211,22 @@ def worst_set(
         )
         for d0, d1 in found.shifts
     ]
-    least = min(predicted)
-    tied = [k for k, kg in enumerate(predicted) if kg <= least * (1.0 + TIE_FRACTION) + 1.0]
-    if len(tied) > 1:
-        exact = {
-            k: _limit_kg(
-                cell_q, sweep_at(with_values(cell_q, found.sets[k]), statics.angles_deg), bearing
-            )
-            for k in tied
-        }
-        return dict(found.sets[min(exact, key=lambda k: exact[k])])
-    return dict(found.sets[tied[0]])
+    reach = 1.0 + NEAR_FRACTION + TIE_FRACTION
+    close = [k for k, kg in enumerate(predicted) if kg <= min(predicted) * reach + 1.0]
+    if len(close) == 1:
+        return [(pairs[close[0]][0], dict(pairs[close[0]][1]))]
+    angles = statics.angles_deg
+    exact = {
+        k: _limit_kg(cell_q, sweep_at(with_values(cell_q, found.sets[k]), angles), bearing)
+        for k in close
+    }
+    order = sorted(exact, key=lambda k: exact[k])
+    least = exact[order[0]]
+    return [
+        (pairs[k][0], dict(pairs[k][1]))
+        for k in order
+        if k == order[0] or exact[k] <= least * (1.0 + NEAR_FRACTION) + 1.0
+    ]
 
 
 def _limit_kg(case_q: LiftQuery, sw: StaticSweep, bearing: bool) -> float:

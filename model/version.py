@@ -7,7 +7,10 @@ from model.layout import INPUTS_SHA256
 # computed it. 0.4.10: the masses', centres of gravity's and stiffnesses' static worst ends are
 # those of each grid cell's own worst set (every support that can govern is a candidate), not of
 # the nominal grid's governing support, and whether a pad may reach its bearing allows for the
-# grid's shift of the forces (an audit found a bearing-governed answer 8.8 % too high); 0.4.9: a
+# grid's shift of the forces (an audit found a bearing-governed answer 8.8 % too high), and the
+# slewing drive's band is sampled finer for long slew ramps and a dip's edge is looked at closer
+# (0.86 % too high), and another support's set within 10 % of a cell's worst statically is a case
+# of its own (a fast slew 2.9 % too high); 0.4.9: a
 # change found worse at a case is taken by the box's other cases that keep the answer with less
 # margin than it could cost them, a twin beside is tried in the values that came near lowering
 # its origin's margin, is far only beyond twice the largest cost seen in the query, and its own

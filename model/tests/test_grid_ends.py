@@ -18,8 +18,8 @@ import pytest
 
 from model.bracket import static_bearing_kg
 from model.configuration import Configuration
-from model.envelope import DYNAMIC_ONLY, FOR_PADS, GRID, case_query, cases
-from model.operations import Luffing
+from model.envelope import DYNAMIC_ONLY, FOR_PADS, GRID, case_query, cases, near_label
+from model.operations import Luffing, Slewing
 from model.probe import probe
 from model.search import max_load
 from model.static_limits import static_limits_of
@@ -87,13 +87,16 @@ def _static_limit_kg(q: LiftQuery, case: EnvelopeCase) -> float:
 def test_no_other_end_of_a_static_value_lowers_its_case_static_limit() -> None:
     """Statics only: at every case of the box, each banded mass, centre of gravity or stiffness
     moved to its other end leaves the case's own static limit where it was or raises it (to
-    0.1 kg: values with no effect on the governing support may move another one by a trace)."""
+    0.1 kg: values with no effect on the governing support may move another one by a trace).
+    The sets near a cell's worst (another support's, static_ends.NEAR_FRACTION) are not the
+    worst by construction and are left out."""
     q = LUFF_ON_FIRM_PADS
     bands = q.config.crane.bands
     box = cases(q)
     assert any(c.label.endswith(FOR_PADS) for c in box)
     lowered: list[tuple[str, str, float]] = []
-    for case in box:
+    near = [near_label(j, b) for j in range(4) for b in (False, True)]
+    for case in (c for c in box if not any(c.label.endswith(e) for e in near)):
         at_case = _static_limit_kg(q, case)
         for name, (lo, hi, _) in bands.items():
             if name in GRID or name in DYNAMIC_ONLY:
@@ -108,7 +111,12 @@ def test_no_other_end_of_a_static_value_lowers_its_case_static_limit() -> None:
 
 def test_the_cells_find_their_own_governing_pad() -> None:
     """The premise: the two twists' pads set differ in the carrier's centre of gravity."""
-    pads = [c for c in cases(LUFF_ON_FIRM_PADS) if c.label.endswith(FOR_PADS)]
+    near = tuple(near_label(j, True) for j in range(4))
+    pads = [
+        c
+        for c in cases(LUFF_ON_FIRM_PADS)
+        if c.label.endswith(FOR_PADS) and not c.label.endswith(near)
+    ]
     by_twist = {
         c.parameters["levelling_twist_rad"]: c.parameters["carrier_cg_x_m"]
         for c in pads
@@ -128,3 +136,53 @@ def test_the_answer_keeps_the_pad_the_audit_overloaded() -> None:
     check = probe(case_query(q, FLAGGED), a.max_load_kg)
     assert check.permitted, check.reason
     assert math.isfinite(check.margin_n or math.nan)
+
+
+# Seed 405's query 39: an 88 deg slew at 0.173 rad/s with 0.88 s ramps, at 6.56 m on the 18.76 m
+# boom, one ground value on mats. In the cell at k_tor 2.4e7, twist +2e-3, c_h 2.6e7 the statics
+# find the carrier's centre of gravity worst at -1.75 m (for S2), S3's set (-1.45 m) 3.1 % above
+# it; in the hold after the fast slew S3 lifted by 671 N with S3's set at the answer 4594.9 kg.
+FAST_SLEW = LiftQuery(
+    config=Configuration(
+        compressibility_mn_per_m3=(127.53112541201818,) * 4,
+        mat_area_m2=(
+            1.5516881937025366,
+            0.5280398098229038,
+            0.5980406217111147,
+            0.7046392374275823,
+        ),
+    ),
+    radius_m=6.561619262717087,
+    boom_length_m=18.759659336229475,
+    operations=(
+        Slewing(
+            angle_deg=88.28038642766167,
+            speed_rad_per_s=0.17347672440461864,
+            ramp_s=0.8772362926609769,
+        ),
+    ),
+    slew_start_deg=-135.09780549302016,
+)
+FAST_SLEW_OLD_KG = 4594.9
+TWIST_PLUS = "given ground, k_tor 2.4e+07 N m/rad, twist +2.0e-03 rad, outrigger 2.6e+07 N/m"
+
+
+def test_a_set_near_the_worst_is_a_case_of_its_own() -> None:
+    box = {c.label: c for c in cases(FAST_SLEW)}
+    worst = box[TWIST_PLUS]
+    near = box[TWIST_PLUS + near_label(3, False)]
+    assert worst.parameters["carrier_cg_x_m"] == -1.75
+    assert near.parameters["carrier_cg_x_m"] == -1.45
+    assert {n: v for n, v in near.parameters.items() if worst.parameters[n] != v}
+
+
+@pytest.mark.slow
+def test_the_fast_slew_keeps_s3_down_with_its_own_set() -> None:
+    q = FAST_SLEW
+    near = next(c for c in cases(q) if c.label == TWIST_PLUS + near_label(3, False))
+    old = probe(case_query(q, near), FAST_SLEW_OLD_KG)
+    assert not old.permitted and "S3" in old.reason
+    a = max_load(q, with_nominal=False)
+    assert 0.0 < a.max_load_kg < FAST_SLEW_OLD_KG
+    check = probe(case_query(q, near), a.max_load_kg)
+    assert check.permitted, check.reason
