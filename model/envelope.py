@@ -103,10 +103,15 @@ def _static_sets(
     q: LiftQuery, cp: Quad, bearing: bool, grid: dict[str, float] | None
 ) -> list[tuple[int, dict[str, float]]]:
     """(support, values): the cell's worst set, then the others near it (worst_sets)."""
-    grid = grid or {}
-    statics = _point_statics(q, cp)
-    cell_q = with_values(_point_query(q, cp), grid) if grid else _point_query(q, cp)
-    return worst_sets(statics, cell_q, _cell_sweep(q, cp, grid), bearing)
+    cell = grid or {}
+
+    def now() -> list[tuple[int, dict[str, float]]]:
+        statics = _point_statics(q, cp)
+        cell_q = with_values(_point_query(q, cp), cell) if cell else _point_query(q, cp)
+        return worst_sets(statics, cell_q, _cell_sweep(q, cp, cell), bearing)
+
+    found = _kept(q, ("static sets", cp, bearing, *sorted(cell.items())), now)
+    return [(j, dict(values)) for j, values in found]
 
 
 def _point_query(q: LiftQuery, cp: Quad) -> LiftQuery:
