@@ -127,6 +127,9 @@ def targets(case_q: LiftQuery, bearing: bool) -> list[Target]:
     else:
         reserve_n = case_q.reserve.force_n
         found = _first_reach(sw.forces_unloaded_n - reserve_n, -sw.slope_n_per_kg, sw, top_kg)
+        if not found:  # no support unloads as the load rises (near the smallest radius):
+            # the one the static lift-off names, at the capacity
+            found = [Target(limits.lift_off_support, limits.lift_off_slew_deg, top_kg)]
     unique: list[Target] = []
     for t in found:
         if t not in unique:
@@ -211,6 +214,7 @@ def worst_sets(
         )
         for d0, d1 in found.shifts
     ]
+    predicted = [-math.inf if math.isnan(kg) else kg for kg in predicted]  # unknown: worst
     reach = 1.0 + NEAR_FRACTION + TIE_FRACTION
     close = [k for k, kg in enumerate(predicted) if kg <= min(predicted) * reach + 1.0]
     if len(close) == 1:
@@ -220,7 +224,7 @@ def worst_sets(
         k: _limit_kg(cell_q, sweep_at(with_values(cell_q, found.sets[k]), angles), bearing)
         for k in close
     }
-    order = sorted(exact, key=lambda k: exact[k])
+    order = sorted(exact, key=lambda k: -math.inf if math.isnan(exact[k]) else exact[k])
     least = exact[order[0]]
     return [
         (pairs[k][0], dict(pairs[k][1]))
