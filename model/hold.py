@@ -19,7 +19,6 @@ lowers E). docs/model.md, section 8.1, gives the argument and the allowance for 
 
 from __future__ import annotations
 
-import itertools
 import math
 from dataclasses import dataclass
 
@@ -158,28 +157,28 @@ def _reach(phi: np.ndarray, amplitude2: np.ndarray, omega: np.ndarray) -> np.nda
     modes, sqrt(sum_C phi_jk^2) sqrt(sum_C a_k^2) (the cluster's pooled energy in its worst
     direction), summed over the clusters; where neighbours are pooled in part (pooling_weights),
     the mean over which of those pairs are pooled, each with its weight (pooling only raises
-    the reach, by Cauchy-Schwarz, so the mean lies between the sharp edges' reaches)."""
+    the reach, by Cauchy-Schwarz, so the mean lies between the sharp edges' reaches).
+
+    The mean is taken segment by segment: each run of neighbouring modes i..j is a cluster with
+    the chance that every pair inside it is pooled and the pairs at its two edges are not, so
+    the sum over the runs (at most n (n + 1) / 2) equals the mean over every choice of the
+    partly pooled pairs (2^pairs of them) without listing the choices."""
     weights = pooling_weights(omega)
-    partial = [k for k, w in enumerate(weights) if 0.0 < w < 1.0]
-    if len(partial) > MAX_PARTIAL_PAIRS:  # the safe side: every one of them pooled
+    if sum(1 for w in weights if 0.0 < w < 1.0) > MAX_PARTIAL_PAIRS:  # the safe side: all pooled
         weights = [1.0 if w > 0.0 else 0.0 for w in weights]
-        partial = []
+    n = phi.shape[1]
     reach = np.zeros(phi.shape[0])
-    for pooled in itertools.product((False, True), repeat=len(partial)):
-        chance = 1.0
-        joined = [w >= 1.0 for w in weights]
-        for k, on in zip(partial, pooled, strict=True):
-            chance *= weights[k] if on else 1.0 - weights[k]
-            joined[k] = on
-        reach += chance * _reach_of(phi, amplitude2, _groups(joined))
-    return reach
-
-
-def _reach_of(phi: np.ndarray, amplitude2: np.ndarray, groups: list[list[int]]) -> np.ndarray:
-    reach = np.zeros(phi.shape[0])
-    for cluster in groups:
-        a = math.sqrt(float(np.sum(amplitude2[cluster])))
-        reach += np.sqrt(np.sum(phi[:, cluster] ** 2, axis=1)) * a
+    for i in range(n):
+        chance = 1.0 if i == 0 else 1.0 - weights[i - 1]  # the pair before the run is apart
+        for j in range(i, n):
+            if chance <= 0.0:
+                break
+            apart = 1.0 if j == n - 1 else 1.0 - weights[j]  # and the pair after it
+            if apart > 0.0:
+                a = math.sqrt(float(np.sum(amplitude2[i : j + 1])))
+                reach += chance * apart * np.sqrt(np.sum(phi[:, i : j + 1] ** 2, axis=1)) * a
+            if j < n - 1:
+                chance *= weights[j]  # the run goes on only where the pair is pooled
     return reach
 
 
@@ -189,17 +188,6 @@ def pooling_weights(omega: np.ndarray) -> list[float]:
     ratios = omega[1:] / np.maximum(omega[:-1], 1e-300)
     span = CLUSTER_RATIO_FREE - CLUSTER_RATIO
     return [float(np.clip((CLUSTER_RATIO_FREE - r) / span, 0.0, 1.0)) for r in ratios]
-
-
-def _groups(joined: list[bool]) -> list[list[int]]:
-    """Modes grouped where each pair of neighbours k, k + 1 with joined[k] is pooled."""
-    groups: list[list[int]] = [[0]]
-    for k, on in enumerate(joined):
-        if on:
-            groups[-1].append(k + 1)
-        else:
-            groups.append([k + 1])
-    return groups
 
 
 def _leaves_range(

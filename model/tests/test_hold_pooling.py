@@ -9,6 +9,8 @@ S1 by 15 N with the drive at 2.6e7 inside its band. Both tests fail with the sha
 
 from __future__ import annotations
 
+import itertools
+import math
 from dataclasses import replace
 
 import numpy as np
@@ -16,7 +18,7 @@ import pytest
 
 from model.configuration import Configuration
 from model.envelope import case_query
-from model.hold import CLUSTER_RATIO, CLUSTER_RATIO_FREE, _reach
+from model.hold import CLUSTER_RATIO, CLUSTER_RATIO_FREE, MAX_PARTIAL_PAIRS, _reach, pooling_weights
 from model.operations import Slewing
 from model.probe import probe
 from model.search import max_load
@@ -46,6 +48,55 @@ def test_the_reach_falls_continuously_from_pooled_to_apart() -> None:
     reaches = np.array([_reach_at(r) for r in ratios])
     assert np.all(np.diff(reaches, axis=0) <= 1e-12)  # never more pooled as the modes part
     np.testing.assert_allclose(_reach_at(1.125), 0.5 * (pooled + apart))
+
+
+def _reach_by_every_choice(phi: np.ndarray, a2: np.ndarray, omega: np.ndarray) -> np.ndarray:
+    """The mean reach over every choice of the partly pooled pairs, listed one by one (2^pairs),
+    each choice's clusters summed: the definition _reach computes run by run."""
+    weights = pooling_weights(omega)
+    partial = [k for k, w in enumerate(weights) if 0.0 < w < 1.0]
+    if len(partial) > MAX_PARTIAL_PAIRS:
+        weights = [1.0 if w > 0.0 else 0.0 for w in weights]
+        partial = []
+    reach = np.zeros(phi.shape[0])
+    for pooled in itertools.product((False, True), repeat=len(partial)):
+        chance, joined = 1.0, [w >= 1.0 for w in weights]
+        for k, on in zip(partial, pooled, strict=True):
+            chance *= weights[k] if on else 1.0 - weights[k]
+            joined[k] = on
+        groups: list[list[int]] = [[0]]
+        for k, on in enumerate(joined):
+            if on:
+                groups[-1].append(k + 1)
+            else:
+                groups.append([k + 1])
+        for cluster in groups:
+            a = math.sqrt(float(np.sum(a2[cluster])))
+            reach += chance * np.sqrt(np.sum(phi[:, cluster] ** 2, axis=1)) * a
+    return reach
+
+
+def test_the_runs_give_the_mean_over_every_choice_of_pooling() -> None:
+    """Random mode shapes and frequencies with 0 to 13 partly pooled pairs (beyond
+    MAX_PARTIAL_PAIRS every one of them is pooled in full): the run-by-run sum equals the
+    listed mean."""
+    rng = np.random.default_rng(7)
+    seen = set()
+    for draw in range(60):
+        n = int(rng.integers(2, 15))
+        steps = rng.choice(
+            [1.02, 1.12, 1.13, 1.14, 1.3],
+            size=n - 1,
+            p=[0.45, 0.0, 0.1, 0.0, 0.45] if draw % 2 else [0.1, 0.3, 0.2, 0.3, 0.1],
+        )
+        omega = np.cumprod(np.concatenate([[1.0], steps]))
+        phi = rng.normal(size=(n + 3, n))
+        a2 = rng.exponential(size=n)
+        seen.add(sum(1 for w in pooling_weights(omega) if 0.0 < w < 1.0))
+        np.testing.assert_allclose(
+            _reach(phi, a2, omega), _reach_by_every_choice(phi, a2, omega), rtol=1e-12
+        )
+    assert max(seen) > MAX_PARTIAL_PAIRS and 0 in seen
 
 
 FAST_SHORT_SLEW = LiftQuery(
