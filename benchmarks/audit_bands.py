@@ -29,7 +29,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 from model.configuration import Configuration
-from model.envelope import case_query
+from model.envelope import candidate_sets, case_query
 from model.errors import CraneModelError
 from model.ledger import checks_in_batches
 from model.operations import Hoisting, Luffing, Operation, Slewing
@@ -123,14 +123,22 @@ def _trial(change: dict[str, float], check: Probe) -> Trial:
 
 
 def audit_case(q: LiftQuery, case: EnvelopeCase, load_kg: float) -> list[Trial]:
-    """Every banded value of the case alone at band_points, then the worst points of the PAIRED
-    values that lowered the margin most, two at a time, and of every value that lowered it, all
-    together (one batch each); the case itself first."""
+    """Every banded value of the case alone at band_points and every candidate set of the
+    masses at the case's ground (model.envelope.candidate_sets: each support's worst) in place
+    of its own, then the worst points of the PAIRED values that lowered the margin most, two at
+    a time, and of every value that lowered it, all together (one batch each); the case itself
+    first."""
     bands = q.config.crane.bands
     nominal = q.config.crane.values
     asked: list[dict[str, float]] = [{}] + [
         {name: v} for name, (lo, hi, _) in bands.items() for v in band_points(lo, hi)
     ]
+    # every other support's worst set in place of the case's (the motion decides which support
+    # governs: a set the statics put more than NEAR_FRACTION above the cell's worst is no case)
+    for _, values in candidate_sets(q, case.compressibility_mn_per_m3):
+        change = {n: v for n, v in values.items() if case.parameters.get(n) != v}
+        if change and change not in asked:
+            asked.append(change)
     cases = [replace(case, parameters={**case.parameters, **c}) for c in asked]
     checks = checks_in_batches([(case_query(q, c), load_kg) for c in cases], stop=False)
     trials = [_trial(c, p) for c, p in zip(asked, checks, strict=True)]
@@ -139,6 +147,8 @@ def audit_case(q: LiftQuery, case: EnvelopeCase, load_kg: float) -> list[Trial]:
         return trials
     worst: dict[str, tuple[float, float]] = {}
     for t in trials[1:]:
+        if len(t.change) != 1:  # a candidate set: no one value's worst point
+            continue
         for name, v in t.change.items():
             m = -math.inf if t.margin_n is None else t.margin_n
             now = case.parameters.get(name, nominal[name])

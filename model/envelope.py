@@ -136,6 +136,21 @@ def _cell_sweep(q: LiftQuery, cp: Quad, grid: dict[str, float]) -> StaticSweep:
     return _kept(q, ("cell sweep", cp, *sorted(grid.items())), lambda: sweep_at(cell_q, angles))
 
 
+def candidate_sets(q: LiftQuery, cp: Quad) -> list[tuple[str, dict[str, float]]]:
+    """(words, values): every set of banded masses, centres of gravity and stiffnesses the grid
+    cells choose from at this ground point (model.static_ends.point_statics), each named by the
+    support it is worst for (lift-off, or a pad's bearing). An audit tries each at a case."""
+    statics = _point_statics(q, cp)
+    found = [(statics.lift_off, False)]
+    if statics.pads is not None:
+        found.append((statics.pads, True))
+    return [
+        (near_label(j, bearing).removeprefix(", "), dict(values))
+        for sets, bearing in found
+        for j, values in zip(sets.supports, sets.sets, strict=True)
+    ]
+
+
 _KEPT_SETS = 8192  # statics kept per crane parameter set (_kept)
 T = TypeVar("T")
 

@@ -18,7 +18,15 @@ import pytest
 
 from model.bracket import static_bearing_kg
 from model.configuration import Configuration
-from model.envelope import DYNAMIC_ONLY, FOR_PADS, GRID, case_query, cases, near_label
+from model.envelope import (
+    DYNAMIC_ONLY,
+    FOR_PADS,
+    GRID,
+    candidate_sets,
+    case_query,
+    cases,
+    near_label,
+)
 from model.operations import Luffing, Slewing
 from model.probe import probe
 from model.search import max_load
@@ -46,6 +54,7 @@ LUFF_ON_FIRM_PADS = LiftQuery(
     ),
     slew_start_deg=73.60199419908002,
 )
+LUFF_CP = LUFF_ON_FIRM_PADS.config.compressibility_mn_per_m3
 OLD_ANSWER_KG = 5034.3  # session 21's answer
 # the case the audit flagged, with the carrier's centre of gravity where it overloaded S3
 FLAGGED = EnvelopeCase(
@@ -174,6 +183,24 @@ def test_a_set_near_the_worst_is_a_case_of_its_own() -> None:
     assert worst.parameters["carrier_cg_x_m"] == -1.75
     assert near.parameters["carrier_cg_x_m"] == -1.45
     assert {n: v for n, v in near.parameters.items() if worst.parameters[n] != v}
+
+
+def test_every_case_takes_one_of_its_points_candidate_sets() -> None:
+    """The sets the audit tries in place of a case's own (benchmarks/audit_bands.py) are the
+    ones the cells choose from: every case's static values are one of them, and they are
+    worst for different supports (the pads' too, where the bearing applies)."""
+    for q in (FAST_SLEW, LUFF_ON_FIRM_PADS):
+        sets = {}
+        for c in cases(q):
+            cp = c.compressibility_mn_per_m3
+            sets.setdefault(cp, candidate_sets(q, cp))
+            static = {n: v for n, v in c.parameters.items() if n not in (*GRID, *DYNAMIC_ONLY)}
+            assert static in [values for _, values in sets[cp]], c.label
+        for found in sets.values():
+            words = [w for w, _ in found]
+            assert len(set(words)) == len(words) > 1
+    pads = [w for w, _ in candidate_sets(LUFF_ON_FIRM_PADS, LUFF_CP)]
+    assert any(w.startswith("pad S") for w in pads)
 
 
 @pytest.mark.slow
