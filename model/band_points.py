@@ -9,7 +9,7 @@ import math
 
 import numpy as np
 
-from model.envelope import BOOM_MASS, OUTRIGGER, SLEWING_DRIVE
+from model.case_labels import BOOM_MASS, OUTRIGGER, SLEWING_DRIVE
 
 # Values that set a mode's frequency, sampled inside their band in this many equal steps of the
 # square root of the value (a frequency goes as the root of a stiffness, and as one over the root

@@ -18,26 +18,21 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from dataclasses import replace
 
 import numpy as np
 
+from model.empty_hook import (
+    empty_hook_failure,
+    empty_hook_poses,
+)
 from model.errors import IntegrationError
 from model.evidence import answer_from
-from model.layout import SUPPORT_NAMES
-from model.operations import load_on_ground
-from model.probe import Probe, bearing_applies, bearing_capacity_n, probe, probe_many
-from model.reach import query_reach_kg
+from model.probe import Probe, bearing_applies, probe, probe_many
+from model.static_caps import static_bearing_kg, static_cap
 from model.static_limits import (
     StaticSweep,
-    capacity_kg,
-    empty_hook_forces_n,
-    empty_hook_poses,
-    hoisting_factor_en13001,
-    static_limits_of,
-    static_screen,
-    structural_kg,
 )
 from model.statics import solve_for_radius
 from model.types import LiftQuery, MaxLoadAnswer, StaticLimits
@@ -53,123 +48,10 @@ def _static_slope(sw: StaticSweep, limits: StaticLimits) -> float:
     return float(sw.slope_n_per_kg[k, limits.lift_off_support])
 
 
-def stands_empty_hook(q: LiftQuery, forces_n: np.ndarray) -> bool:
-    """Whether the crane stands with an empty hook, from its static support forces (rows, 4)
-    along the operation (model.static_limits.empty_hook_poses): empty_hook_failure finds none."""
-    return empty_hook_failure(q, forces_n) is None
-
-
-def empty_hook_failure(
-    q: LiftQuery, forces_n: np.ndarray, where: list[str] | None = None
-) -> Probe | None:
-    """Where the crane does not stand with an empty hook, the static evidence as a failed probe
-    at no load (no simulation: result None), else None. Standing means every support at or
-    above the reserve and, where the bearing applies, every pad within it, at every pose of
-    forces_n (rows; where: their descriptions). Every lift starts and ends with an empty hook;
-    static forces are affine in the load, so with this and the load itself kept, every load
-    between is kept statically. A case that fails here may still keep a heavier load (the load
-    relieves the counterweight's pads), which is why a check at the answer alone cannot clear
-    it, and why its answer is 0 kg whatever a simulation at a load would show."""
-    reserve = q.reserve.force_n
-    shortfall = reserve - forces_n  # > 0: below the reserve (reported first: the crane tips)
-    if np.max(shortfall) > 0.0:
-        row, i = (int(k) for k in np.unravel_index(int(np.argmax(shortfall)), shortfall.shape))
-        reason = (
-            f"with an empty hook{_pose(where, row)}, support S{i} ({SUPPORT_NAMES[i]}) carries "
-            f"{forces_n[row, i] / 1e3:.1f} kN, below the reserve {reserve / 1e3:.1f} kN (static)"
-        )
-        return Probe(0.0, False, -float(shortfall[row, i]), reason, None, "lift-off")
-    if not bearing_applies(q):
-        return None
-    capacity = bearing_capacity_n(q)
-    excess = forces_n - capacity  # >= 0: the pad's ground does not bear it
-    if np.max(excess) < 0.0:
-        return None
-    row, i = (int(k) for k in np.unravel_index(int(np.argmax(excess / capacity)), excess.shape))
-    reason = (
-        f"with an empty hook{_pose(where, row)}, the pad under S{i} ({SUPPORT_NAMES[i]}) carries "
-        f"{forces_n[row, i] / 1e3:.1f} kN, more than its ground bears ({capacity[i] / 1e3:.1f} "
-        "kN, static)"
-    )
-    return Probe(0.0, False, -float(excess[row, i]), reason, None, "ground-bearing")
-
-
-def _pose(where: list[str] | None, row: int) -> str:
-    return f" {where[row]}" if where is not None else ""
-
-
-def case_screen_kg(q: LiftQuery) -> float:
-    """The value the envelope ranks a case by (model/search.py), kg: its lowest static limit
-    (model.static_limits.static_screen, and the static bearing where it applies), or 0 where
-    the crane does not stand with an empty hook, so that such a case ranks first (its search
-    answers 0 kg) and is never only checked at the answer."""
-    kg, sw = static_screen(q)
-    if not stands_empty_hook(q, empty_hook_forces_n(q, sw)):
-        return 0.0
-    # where the bearing applies, the load at which a static pad pressure reaches the allowable
-    # is a static limit too: the cases whose pads give first rank first
-    return min(kg, static_bearing_kg(q, sw)) if bearing_applies(q) else kg
-
-
-def static_cap_or_empty_kg(q: LiftQuery) -> float:
-    """static_cap_kg, or 0 where the crane does not stand with an empty hook (a check of a load
-    at every case, model.search.kept_at_every_case, then never clears the case)."""
-    return static_cap_kg(q) if stands_empty_hook(q, empty_hook_forces_n(q)) else 0.0
-
-
-def static_bearing_kg(q: LiftQuery, sw: StaticSweep) -> float:
-    """Load (kg) at which a static pad pressure reaches the allowable along the operation (0 when
-    the crane's own weight already exceeds it): where the search starts, not an answer."""
-    room = bearing_capacity_n(q) - sw.forces_unloaded_n
-    if np.any(room <= 0.0):
-        return 0.0
-    with np.errstate(divide="ignore", invalid="ignore"):
-        loads = np.where(sw.slope_n_per_kg > 0, room / sw.slope_n_per_kg, np.inf)
-    return float(np.min(loads))
-
-
 def _tolerance(q: LiftQuery, load: float) -> float:
     if q.tolerance_kg is not None:
         return q.tolerance_kg
     return max(TOLERANCE_KG, TOLERANCE_FRACTION * load)
-
-
-def static_cap(q: LiftQuery) -> tuple[float, str, StaticLimits, StaticSweep]:
-    """The highest load the search may answer before any simulation (kg, on the 0.1 kg grid,
-    rounded down), what sets it ('capacity', 'structure', 'reach' or 'hoisting-factor'), and
-    the static limits and sweep it came from."""
-    limits, sw = static_limits_of(q)
-    cap, cap_limit = _cap(q, limits.capacity_kg, limits.structural_kg, lambda: limits.lift_off_kg)
-    return cap, cap_limit, limits, sw
-
-
-def static_cap_kg(q: LiftQuery) -> float:
-    """static_cap's load alone, the same number, without the static limits it does not use:
-    the static lift-off (its continuous worst angle and exact solves, most of their cost) only
-    for a lift off the ground, where the EN 13001 floor takes it in."""
-    return _cap(
-        q, capacity_kg(q.config), structural_kg(q), lambda: static_limits_of(q)[0].lift_off_kg
-    )[0]
-
-
-def _cap(
-    q: LiftQuery, capacity: float, structural: float, lift_off_kg: Callable[[], float]
-) -> tuple[float, str]:
-    cap, cap_limit = capacity, "capacity"
-    if structural < cap:
-        cap, cap_limit = structural, "structure"
-    # the boom deflects with the load: above its reach it cannot hold the radius at all (a
-    # load lifted off the ground too: once it hangs, the statics of the answer are solved)
-    reach = query_reach_kg(q, cap)
-    if reach < cap:
-        cap, cap_limit = reach, "reach"
-    phi_2 = hoisting_factor_en13001(q.config, q.operations, q.hoisting_class)
-    # EN 13001-2 is the floor for a lift off the ground: at most static lift-off / phi_2
-    if load_on_ground(q.operations) is not None and phi_2 is not None:
-        floor_kg = lift_off_kg() / phi_2
-        if floor_kg < cap:
-            cap, cap_limit = floor_kg, "hoisting-factor"
-    return math.floor(cap * 10.0) / 10.0, cap_limit
 
 
 def search_case(q: LiftQuery, start_kg: float | None = None) -> MaxLoadAnswer:
@@ -343,13 +225,7 @@ def _bracket(probes: list[Probe]) -> tuple[Probe | None, Probe | None]:
 
 __all__ = [
     "Probe",
-    "case_screen_kg",
-    "empty_hook_failure",
     "probe",
     "search_case",
     "search_case_checked",
-    "stands_empty_hook",
-    "static_cap",
-    "static_cap_kg",
-    "static_cap_or_empty_kg",
 ]

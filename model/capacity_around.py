@@ -33,8 +33,8 @@ from dataclasses import replace
 import numpy as np
 
 from model.capacity_types import AngleLoad, CapacityAround, MotionSample
+from model.case_labels import DYNAMIC_ONLY
 from model.confirm import MASS_TWIN
-from model.envelope import DYNAMIC_ONLY
 from model.errors import InputRangeError
 from model.motion_band import ESTIMATE, REPLACED, checked_band, estimated_band
 from model.native_job import LANES, run_jobs_now

@@ -22,7 +22,7 @@ from model.types import CaseAnswer, EnvelopeCase, LiftQuery, MaxLoadAnswer
 
 @dataclass(frozen=True)
 class BoxMinimum:
-    """The least answer over a box and how it was found (model.search._least_over_box)."""
+    """The least answer over a box and how it was found (model.box_minimum.least_over_box)."""
 
     answer: MaxLoadAnswer
     case: int  # the governing case's index in the box

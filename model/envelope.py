@@ -26,40 +26,34 @@ from collections.abc import Callable
 from dataclasses import replace
 from typing import TypeVar
 
-import numpy as np
-
-from model.configuration import GRAVITY_M_PER_S2
+from model.case_labels import (
+    DYNAMIC_ONLY,
+    FOR_PADS,
+    GRID,
+    OUTRIGGER,
+    TORSION,
+    TWIST,
+    dynamic_ends,
+    dynamic_label,
+    label_words,
+    near_label,
+)
 from model.emergency import EmergencyStop
-from model.layout import SUPPORT_NAMES
 from model.operations import Luffing, Slewing
 from model.parallel import map_in_threads
-from model.probe import bearing_applies, bearing_capacity_n
+from model.probe import bearing_applies
 from model.reach import reach_bands_of
 from model.static_ends import (
     PointStatics,
     grid_shift_n,
+    pads_may_fail,
     point_statics,
     sweep_at,
     with_values,
     worst_sets,
 )
-from model.static_limits import StaticSweep, static_limits_of
+from model.static_limits import StaticSweep
 from model.types import EnvelopeCase, LiftQuery, Quad
-
-TORSION = "chassis_torsion_stiffness_n_m_per_rad"
-TWIST = "levelling_twist_rad"
-OUTRIGGER = "outrigger_stiffness_n_per_m"
-GRID = (TORSION, TWIST, OUTRIGGER)  # both ends (and the nominal k_tor) are cases of their own
-FOR_PADS = ", masses worst for the pads"  # the label's ending of the second parameter set
-DAMPING = ("drive_damping_ratio", "ground_damping_ratio", "chassis_damping_s", "boom_damping_s")
-SLEWING_DRIVE = "slewing_drive_stiffness_n_m_per_rad"
-# sets the boom's and the slewing inertia's frequencies (model/band_points.py)
-BOOM_MASS = "boom_mass_kg"
-# No static effect: first taken at the lower end (damping: no credit for it; the slewing drive:
-# the end the sensitivity table, docs/sensitivity.md, shows lowers the reference answer); which
-# end is worse depends on the motion (a stiffer or better damped drive passes more of a fast
-# stop to the crane), so model/search.py confirms each at the governing case by simulation.
-DYNAMIC_ONLY = (*DAMPING, SLEWING_DRIVE)
 
 
 def ground_points(q: LiftQuery) -> list[tuple[str, Quad]]:
@@ -200,97 +194,19 @@ def _parameter_sets_now(
     return sets
 
 
-def near_label(support: int, bearing: bool) -> str:
-    """A case label's ending for a set near the cell's worst (static_ends.NEAR_FRACTION): the
-    support it is worst for."""
-    name = f"S{support} ({SUPPORT_NAMES[support]})"
-    return f", pad {name}{FOR_PADS}" if bearing else f", masses worst for {name} lifting"
-
-
 def _pads_may_fail_here(q: LiftQuery, cp: Quad) -> bool:
     """Whether a pad may reach its bearing at this ground point with any candidate set worst
     for the pads, in any grid cell: at the nominal grid, with the most any cell moves a
-    support's static force added to the allowance (_pads_may_fail)."""
+    support's static force added to the allowance (static_ends.pads_may_fail)."""
 
     def now() -> bool:
         statics = _point_statics(q, cp)
         assert statics.pads is not None  # asked only where the bearing applies
         cells = [_cell_sweep(q, cp, grid) for grid in grid_cells(q)]
         shift_n = grid_shift_n(statics, cells)
-        return any(_pads_may_fail(q, cp, ends, shift_n) for ends in statics.pads.sets)
+        return any(pads_may_fail(q, cp, ends, shift_n) for ends in statics.pads.sets)
 
     return _kept(q, ("pads may fail", cp), now)
-
-
-def _pads_may_fail(
-    q: LiftQuery, cp: Quad, values: dict[str, float], grid_shift_n: float = 0.0
-) -> bool:
-    """Whether a pad may reach its allowable with these banded values on this ground: its static
-    force anywhere along the operation, with no load or at the highest load an answer can have
-    (the lowest static limit L), plus a dynamic allowance of 2 L g + 0.1 x the largest static
-    support force, exceeds what its ground bears. The allowance covers the load's sway (at most
-    25 deg: a horizontal force of 0.47 L g at the boom tip, about 1.1 L g at a pad over the
-    track), a snatch when hoisting (EN 13001 phi_2 - 1 <= 0.4) and the crane's own vibration;
-    the largest dynamic increment over the static force at the start in 30 random searches was
-    1.32 x the largest static support force, most of it the static change along the slew
-    (docs/model.md 8.2). Below it, the lift-off set's cases stand for these values too."""
-    crane = q.config.crane.with_values(**values)
-    case_q = replace(q, config=q.config.with_(crane=crane, compressibility_mn_per_m3=cp))
-    limits, sw = static_limits_of(case_q, refine=False)
-    top_kg = limits.lowest_kg
-    statics = np.stack([sw.forces_n(0.0), sw.forces_n(top_kg)])
-    allowance = 2.0 * top_kg * GRAVITY_M_PER_S2 + 0.1 * float(statics.max()) + grid_shift_n
-    bears_n = bearing_capacity_n(case_q)
-    return bool(np.any(statics + allowance > bears_n))
-
-
-def dynamic_ends(q: LiftQuery) -> dict[str, float]:
-    """The first ends of the values with no static effect (DYNAMIC_ONLY): their lower ends."""
-    bands = q.config.crane.bands
-    return {name: bands[name][0] for name in DYNAMIC_ONLY if name in bands}
-
-
-# How a case's label names a value with no static effect away from its first end.
-DYNAMIC_WORDS = {
-    "drive_damping_ratio": "drive damping {:.3g}",
-    "ground_damping_ratio": "ground damping {:.3g}",
-    "chassis_damping_s": "chassis damping {:.3g} s",
-    "boom_damping_s": "boom damping {:.3g} s",
-    SLEWING_DRIVE: "slewing drive {:.3g} N m/rad",
-}
-# How a case's label names each value it names (the grid's, the dynamic ones'; any other by
-# its parameter name)
-LABEL_WORDS = {
-    TORSION: "k_tor {:.3g} N m/rad",
-    TWIST: "twist {:+.1e} rad",
-    OUTRIGGER: "outrigger {:.3g} N/m",
-    **DYNAMIC_WORDS,
-}
-
-
-def _label_template(name: str) -> str:
-    """The words a case's label names this parameter's value with (LABEL_WORDS, else 'name
-    value'), its value as a format field."""
-    return LABEL_WORDS.get(name, name + " {:.4g}")
-
-
-def label_words(name: str, value: float) -> str:
-    """How a case's label names a parameter's value."""
-    return _label_template(name).format(value)
-
-
-def names_value(part: str, name: str) -> bool:
-    """Whether a part of a case's label (between commas) names this parameter's value."""
-    return part.startswith(_label_template(name).split("{")[0])
-
-
-def dynamic_label(q: LiftQuery, dynamic: dict[str, float]) -> str:
-    """A case label's ending naming the values with no static effect not at their first ends."""
-    first = dynamic_ends(q)
-    moved = [
-        label_words(name, value) for name, value in dynamic.items() if first.get(name) != value
-    ]
-    return (", " + ", ".join(moved)) if moved else ""
 
 
 def cases(q: LiftQuery, dynamic: dict[str, float] | None = None) -> list[EnvelopeCase]:

@@ -8,10 +8,11 @@ import time
 import numpy as np
 
 from model.configuration import GRAVITY_M_PER_S2
+from model.en13001 import hoisting_factor_en13001
 from model.layout import BOOM_VERTICAL, LENGTH, SUPPORT_NAMES
 from model.operations import Hoisting
 from model.probe import Probe, allowable_kpa, bearing_applies, peak_support_force_n, reserve_n
-from model.static_limits import StaticSweep, hoisting_factor_en13001
+from model.static_limits import StaticSweep
 from model.statics import solve_for_radius
 from model.types import LiftQuery, MaxLoadAnswer, StaticLimits
 from model.version import versions

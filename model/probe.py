@@ -40,6 +40,9 @@ class Probe:
     # what stopped it: "lift-off", "ground-bearing", "integration", "reach"
     limit: str | None = None
     failed_at_s: float | None = None  # simulated time at which an integration failed, s
+    # where the margin was least, of a simulation judged in full: (the limit, "lift-off" or
+    # "ground-bearing"; the support, 0..3; for lift-off "motion" or "hold", else "peak")
+    least_at: tuple[str, int, str] | None = None
 
 
 def scenario_at(q: LiftQuery, load_kg: float) -> Scenario:
@@ -203,12 +206,15 @@ def _judged(q: LiftQuery, load_kg: float, res: SimulationResult, kept: tuple[flo
         margins.append(("ground-bearing", bearing_capacity_n(q) - peak_support_force_n(res)))
     name, worst = min(margins, key=lambda m: float(np.min(m[1])))
     margin = float(np.min(worst))
-    if margin >= 0:
-        return Probe(load_kg, True, margin, "all supports kept down within the bearing", res)
     i = int(np.argmin(worst))
+    phase = "peak" if name == "ground-bearing" else "motion" if during[i] <= after[i] else "hold"
+    least_at = (name, i, phase)
+    if margin >= 0:
+        reason = "all supports kept down within the bearing"
+        return Probe(load_kg, True, margin, reason, res, least_at=least_at)
     if name == "ground-bearing":
         reason = f"the pad pressure under S{i} ({SUPPORT_NAMES[i]}) exceeds the allowable"
     else:
-        when = "during the motion" if during[i] <= after[i] else "while the load is held after it"
+        when = "during the motion" if phase == "motion" else "while the load is held after it"
         reason = f"support S{i} ({SUPPORT_NAMES[i]}) lifts off {when}"
-    return Probe(load_kg, False, margin, reason, res, name)
+    return Probe(load_kg, False, margin, reason, res, name, least_at=least_at)

@@ -23,11 +23,12 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from model.bracket import static_bearing_kg
+from model.configuration import GRAVITY_M_PER_S2
 from model.probe import bearing_capacity_n
+from model.static_caps import static_bearing_kg
 from model.static_limits import StaticSweep, affine_lift_off_kg, static_limits_of, sweep
 from model.statics import reach_kg, solve_for_radius, solve_static
-from model.types import LiftQuery
+from model.types import LiftQuery, Quad
 
 TIE_FRACTION = 0.02  # predicted limits this close: each set solved with its own values
 # Another support's set whose static limit in a cell comes within this fraction of the worst
@@ -264,3 +265,25 @@ def with_values(case_q: LiftQuery, values: dict[str, float]) -> LiftQuery:
     """The point query with these crane values."""
     crane = case_q.config.crane.with_values(**values)
     return replace(case_q, config=case_q.config.with_(crane=crane))
+
+
+def pads_may_fail(
+    q: LiftQuery, cp: Quad, values: dict[str, float], grid_shift_n: float = 0.0
+) -> bool:
+    """Whether a pad may reach its allowable with these banded values on this ground: its static
+    force anywhere along the operation, with no load or at the highest load an answer can have
+    (the lowest static limit L), plus a dynamic allowance of 2 L g + 0.1 x the largest static
+    support force, exceeds what its ground bears. The allowance covers the load's sway (at most
+    25 deg: a horizontal force of 0.47 L g at the boom tip, about 1.1 L g at a pad over the
+    track), a snatch when hoisting (EN 13001 phi_2 - 1 <= 0.4) and the crane's own vibration;
+    the largest dynamic increment over the static force at the start in 30 random searches was
+    1.32 x the largest static support force, most of it the static change along the slew
+    (docs/model.md 8.2). Below it, the lift-off set's cases stand for these values too."""
+    crane = q.config.crane.with_values(**values)
+    case_q = replace(q, config=q.config.with_(crane=crane, compressibility_mn_per_m3=cp))
+    limits, sw = static_limits_of(case_q, refine=False)
+    top_kg = limits.lowest_kg
+    statics = np.stack([sw.forces_n(0.0), sw.forces_n(top_kg)])
+    allowance = 2.0 * top_kg * GRAVITY_M_PER_S2 + 0.1 * float(statics.max()) + grid_shift_n
+    bears_n = bearing_capacity_n(case_q)
+    return bool(np.any(statics + allowance > bears_n))

@@ -17,15 +17,16 @@ import numpy as np
 import scipy.optimize
 
 from model.configuration import GRAVITY_M_PER_S2, Configuration
+from model.en13001 import phi_2_en13001
 from model.errors import InputRangeError
 from model.layout import ROPE
-from model.operations import Hoisting, Luffing, Operation, Slewing, Telescoping
+from model.operations import Operation, Slewing
 from model.statics import StaticState, reach_kg, solve_for_radius, support_forces_along_n
 from model.structure import structural_capacity_along_kg
+from model.tipping import static_tipping
 from model.types import LiftQuery, StaticLimits, lowest_static_kg
 
 ASME_FRACTION = {"outriggers": 0.85, "tyres": 0.75}
-EN13001_HC = {"HC1": (1.05, 0.17), "HC2": (1.10, 0.34), "HC3": (1.15, 0.51), "HC4": (1.20, 0.68)}
 SLEW_SAMPLE_DEG = 10.0
 ANGLE_TOLERANCE_DEG = 0.05  # the continuous worst slew angle, to this
 # Above this multiple of the rated capacity (or of the largest phi_2, if higher) a static
@@ -97,14 +98,14 @@ def sweep(
     rows = []
     refs = []
     for load in (0.0, m_b):
-        forces, ref = _forces_along(cfg, load, radius_m, boom_length_m, slew_deg, rope_length_m)
+        forces, ref = forces_along(cfg, load, radius_m, boom_length_m, slew_deg, rope_length_m)
         refs.append(ref)
         rows.append(forces)
     f0, fb = rows
     return StaticSweep(np.asarray(slew_deg), f0, (fb - f0) / m_b, tuple(refs))
 
 
-def _forces_along(
+def forces_along(
     cfg: Configuration,
     load_kg: float,
     radius_m: float,
@@ -123,43 +124,6 @@ def _forces_along(
         [math.radians(a) for a in slew_deg],
     )
     return forces, (load_kg, ref.elevation_rad, float(ref.q[ROPE]))
-
-
-def empty_hook_forces_n(q: LiftQuery, sw: StaticSweep | None = None) -> np.ndarray:
-    """empty_hook_poses' forces alone (rows, 4), N."""
-    return empty_hook_poses(q, sw)[0]
-
-
-def empty_hook_poses(q: LiftQuery, sw: StaticSweep | None = None) -> tuple[np.ndarray, list[str]]:
-    """Static support forces (rows, 4), N, with an empty hook (the hook block alone), and where
-    each row stands: along the operation's slew angles at its start (the sweep's unloaded rows:
-    sw's, when given) and, after a luffing or telescoping motion, at its end elevation and boom
-    length along the same angles: the load is set down there, and the crane may slew back empty.
-    Luffing or telescoping back empty passes the poses between: at each angle the static forces
-    are monotone in the elevation (and in the boom length), so the two ends bound one such
-    motion (docs/model.md 11)."""
-    angles = slew_angles_deg(q.operations, q.slew_start_deg)
-    if sw is not None and sw.references:
-        forces, (_, elevation, rope) = sw.forces_unloaded_n, sw.references[0]
-    else:
-        forces, (_, elevation, rope) = _forces_along(
-            q.config, 0.0, q.radius_m, q.boom_length_m, angles, q.rope_length_m
-        )
-    where = [f"at slew angle {a:.0f} deg" for a in angles]
-    luff_deg = sum(op.angle_deg for op in q.operations if isinstance(op, Luffing))
-    extend_m = sum(op.distance_m for op in q.operations if isinstance(op, Telescoping))
-    if luff_deg == 0.0 and extend_m == 0.0:
-        return np.asarray(forces), where
-    end_angles = np.unique(angles)
-    end = support_forces_along_n(
-        q.config.with_(load_kg=0.0),
-        q.boom_length_m + extend_m,
-        elevation + math.radians(luff_deg),
-        rope,
-        [math.radians(a) for a in end_angles],
-    )
-    where += [f"at the end of the motion, slew angle {a:.0f} deg" for a in end_angles]
-    return np.vstack([forces, end]), where
 
 
 def affine_lift_off_kg(sw: StaticSweep, reserve_n: float) -> np.ndarray:
@@ -306,7 +270,7 @@ def static_limits_of(q: LiftQuery, refine: bool = True) -> tuple[StaticLimits, S
     """Static lift-off, tipping and rated loads of a query, and the sweep they came from."""
     cfg = q.config
     sw, (lift, lift_angle, support), strength = _lift_off_and_strength(q, refine)
-    tip, tip_angle = static_tipping(cfg, q.radius_m, sw)
+    tip, tip_angle = static_tipping(cfg, q.radius_m, sw.angles_deg, sw.forces_unloaded_n)
     fraction = ASME_FRACTION[cfg.support]
     cap = capacity_kg(cfg)
     return StaticLimits(
@@ -320,64 +284,3 @@ def static_limits_of(q: LiftQuery, refine: bool = True) -> tuple[StaticLimits, S
         capacity_kg=cap,
         structural_kg=strength,
     ), sw
-
-
-def support_polygon(cfg: Configuration) -> np.ndarray:
-    """Support points (x, y) in frame 2 at rest, S0..S3, m."""
-    g = cfg.support_geometry()
-    return np.array(
-        [
-            [-g["L4"], -g["L1"] / 2],
-            [g["L5"], -g["L2"] / 2],
-            [g["L5"], g["L2"] / 2],
-            [-g["L4"], g["L1"] / 2],
-        ]
-    )
-
-
-def static_tipping(cfg: Configuration, radius_m: float, sw: StaticSweep) -> tuple[float, float]:
-    """(tipping load kg, slew deg): rigid-body statics about each edge of the support rectangle.
-
-    The crane's weight and centre of gravity (hook block included) come from the static support
-    forces without load; the load hangs at the radius in the slewing direction.
-    """
-    corners = support_polygon(cfg)
-    centre = corners.mean(axis=0)
-    best = (math.inf, float(sw.angles_deg[0]))
-    for angle, forces in zip(sw.angles_deg, sw.forces_unloaded_n, strict=True):
-        weight = float(forces.sum())
-        cg = (forces[:, None] * corners).sum(axis=0) / weight
-        a = math.radians(float(angle))
-        hook = np.array([radius_m * math.cos(a), radius_m * math.sin(a)])
-        for k in range(4):
-            p0, p1 = corners[k], corners[(k + 1) % 4]
-            edge = p1 - p0
-            outward = np.array([edge[1], -edge[0]]) / np.linalg.norm(edge)
-            if outward @ (centre - p0) > 0:
-                outward = -outward
-            arm_load = outward @ (hook - p0)
-            arm_crane = -(outward @ (cg - p0))
-            if arm_load > 0 and arm_crane > 0:
-                m = weight * arm_crane / arm_load / GRAVITY_M_PER_S2
-                if m < best[0]:
-                    best = (m, float(angle))
-    return best
-
-
-def hoisting_factor_en13001(
-    cfg: Configuration, operations: tuple[Operation, ...], hc: str = "HC2"
-) -> float | None:
-    """phi_2 of EN 13001-2 for the hoisting speed of the operation (None without hoisting)."""
-    hoists = [op for op in operations if isinstance(op, Hoisting)]
-    if not hoists:
-        return None
-    speed = hoists[0].speed_m_per_s
-    if speed is None:
-        speed = cfg.crane["hoisting_speed_default_m_per_s"]
-    return phi_2_en13001(hc, speed)
-
-
-def phi_2_en13001(hc: str, hoisting_speed_m_per_s: float) -> float:
-    """EN 13001-2 phi_2 = phi_2,min + beta_2 v_h of hoisting class hc."""
-    phi_min, beta = EN13001_HC[hc]
-    return phi_min + beta * hoisting_speed_m_per_s

@@ -17,7 +17,7 @@ from model.band_points import (
     other_ends,
     parabola_minimum,
 )
-from model.envelope import BOOM_MASS, SLEWING_DRIVE
+from model.case_labels import BOOM_MASS, SLEWING_DRIVE
 
 
 def test_the_least_of_a_parabola_through_three_margins() -> None:

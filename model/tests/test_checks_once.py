@@ -16,6 +16,7 @@ from typing import Any
 
 import pytest
 
+import model.box_minimum as box_minimum
 import model.bracket as bracket
 import model.ledger as ledger
 import model.search as search
@@ -74,7 +75,7 @@ def test_confirming_the_masses_before_the_cover_saves_the_cover_at_the_higher_an
     simulations, none twice, every one counted."""
     after = search.max_load(README, with_nominal=False)
     simulated.clear()
-    monkeypatch.setattr(search, "CONFIRM_BEFORE_COVER_CASES", 1)
+    monkeypatch.setattr(box_minimum, "CONFIRM_BEFORE_COVER_CASES", 1)
     first = search.max_load(README, with_nominal=False)
     assert first.max_load_kg == after.max_load_kg
     assert first.governing_case == after.governing_case

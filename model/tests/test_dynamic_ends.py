@@ -5,7 +5,7 @@ a fast slew at 13.2 m on the 20 m boom was answered 524.4 kg with the slewing dr
 end of its band (1.5e7 N m/rad, the end the sensitivity table shows worse for the paper's slow
 slew); with the drive at 6e7 the same case lifts S1 in the hold at that load (margin -2.2 kN).
 A stiffer drive passes more of the stop to the crane. Each end is now confirmed by simulation
-(model/search.py, _least_over_box); the first test shows the premise, the others fail on the
+(model/box_minimum.py, least_over_box); the first test shows the premise, the others fail on the
 envelope before.
 """
 
@@ -18,8 +18,9 @@ import pytest
 from model.band_trials import worse_ends
 from model.capacity_around import _neighbours_ends
 from model.capacity_types import MotionSample
+from model.case_labels import DYNAMIC_ONLY, SLEWING_DRIVE, dynamic_ends
 from model.configuration import Configuration
-from model.envelope import DYNAMIC_ONLY, SLEWING_DRIVE, case_query, cases, dynamic_ends
+from model.envelope import case_query, cases
 from model.ledger import Ledger
 from model.operations import Luffing, Slewing
 from model.probe import probe

@@ -15,18 +15,13 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from model.bracket import stands_empty_hook
 from model.configuration import Configuration
+from model.empty_hook import empty_hook_forces_n, empty_hook_poses, stands_empty_hook
 from model.envelope import case_query, nominal_case
 from model.operations import Luffing, Slewing
 from model.probe import allowable_kpa, bearing_capacity_n, peak_support_force_n, probe_many
 from model.search import box_of, kept_at_every_case, max_load
-from model.static_limits import (
-    empty_hook_forces_n,
-    empty_hook_poses,
-    slew_angles_deg,
-    static_limits_of,
-)
+from model.static_limits import slew_angles_deg, static_limits_of
 from model.types import LiftQuery, Reserve
 
 # Soft ground under S2 and S3 (10 MN/m^3, about 85 kPa allowable), the boom over the left side

@@ -9,23 +9,18 @@ import pytest
 
 from benchmarks.bench_search import README
 from model.boom import cg_fraction
-from model.bracket import case_screen_kg, probe
+from model.bracket import probe
+from model.case_labels import OUTRIGGER, SLEWING_DRIVE, TORSION, label_words, names_value
 from model.configuration import Configuration
-from model.confirm import MASS_TWIN, _twin_label
+from model.confirm import MASS_TWIN
 from model.crane import get_crane
-from model.envelope import (
-    OUTRIGGER,
-    SLEWING_DRIVE,
-    TORSION,
-    case_query,
-    cases,
-    label_words,
-    names_value,
-)
+from model.envelope import case_query, cases
 from model.operations import Slewing
 from model.probe import bearing_capacity_n
 from model.search import max_load
+from model.static_caps import case_screen_kg
 from model.static_limits import static_limits_of, static_screen, sweep
+from model.twins import _twin_label
 from model.types import GroundRange, LiftQuery, MaxLoadAnswer
 
 SLEW = (Slewing(angle_deg=120.0, speed_rad_per_s=0.0675),)

@@ -11,8 +11,9 @@ from dataclasses import replace
 import pytest
 
 from benchmarks.bench_search import README
+from model.case_labels import FOR_PADS, OUTRIGGER
 from model.configuration import Configuration
-from model.envelope import FOR_PADS, OUTRIGGER, case_query, cases
+from model.envelope import case_query, cases
 from model.operations import Hoisting, Luffing
 from model.probe import probe
 from model.search import max_load

@@ -16,20 +16,13 @@ from dataclasses import replace
 
 import pytest
 
-from model.bracket import static_bearing_kg
+from model.case_labels import DYNAMIC_ONLY, FOR_PADS, GRID, near_label
 from model.configuration import Configuration
-from model.envelope import (
-    DYNAMIC_ONLY,
-    FOR_PADS,
-    GRID,
-    candidate_sets,
-    case_query,
-    cases,
-    near_label,
-)
+from model.envelope import candidate_sets, case_query, cases
 from model.operations import Luffing, Slewing
 from model.probe import probe
 from model.search import max_load
+from model.static_caps import static_bearing_kg
 from model.static_limits import static_limits_of
 from model.types import EnvelopeCase, LiftQuery
 
@@ -190,7 +183,7 @@ def test_every_case_takes_one_of_its_points_candidate_sets() -> None:
     ones the cells choose from: every case's static values are one of them, and they are
     worst for different supports (the pads' too, where the bearing applies)."""
     for q in (FAST_SLEW, LUFF_ON_FIRM_PADS):
-        sets = {}
+        sets: dict[tuple[float, float, float, float], list[tuple[str, dict[str, float]]]] = {}
         for c in cases(q):
             cp = c.compressibility_mn_per_m3
             sets.setdefault(cp, candidate_sets(q, cp))

@@ -10,17 +10,11 @@ import pytest
 
 from model.bracket import probe
 from model.configuration import Configuration
+from model.en13001 import EN13001_HC, hoisting_factor_en13001
 from model.operations import Hoisting, Luffing, Slewing
 from model.probe import peak_support_force_n
 from model.search import max_load
-from model.static_limits import (
-    EN13001_HC,
-    LIFT_OFF_CEILING,
-    capacity_kg,
-    hoisting_factor_en13001,
-    lift_off_ceiling_kg,
-    static_limits_of,
-)
+from model.static_limits import LIFT_OFF_CEILING, capacity_kg, lift_off_ceiling_kg, static_limits_of
 from model.types import LiftQuery
 
 SLEW = (Slewing(angle_deg=120.0, speed_rad_per_s=0.0675),)

@@ -15,8 +15,9 @@ from dataclasses import replace
 import pytest
 
 from model.band_points import SLEWING_STEPS_PER_RAMP_S, dip_edge, frequency_steps, inside_values
+from model.case_labels import SLEWING_DRIVE
 from model.configuration import Configuration
-from model.envelope import SLEWING_DRIVE, case_query
+from model.envelope import case_query
 from model.operations import Luffing, Slewing
 from model.probe import probe
 from model.search import max_load

@@ -21,9 +21,10 @@ import pytest
 from model import envelope
 from model.capacity_around import _neighbours_twins
 from model.capacity_types import MotionSample
+from model.case_labels import BOOM_MASS, DYNAMIC_ONLY, GRID, OUTRIGGER
 from model.configuration import Configuration
 from model.confirm import MASS_TWIN
-from model.envelope import BOOM_MASS, DYNAMIC_ONLY, GRID, OUTRIGGER, case_query
+from model.envelope import case_query
 from model.ledger import checks_in_batches
 from model.operations import Luffing, Slewing
 from model.probe import integration_allowance_n, probe
@@ -731,7 +732,7 @@ AUDITED_CORNER = {
 @pytest.mark.slow
 def test_a_change_found_worse_at_one_case_is_taken_by_the_near_cases() -> None:
     """At the answer, the other ground corner with the slewing drive inside its band, where the
-    audit found the dip, keeps every support down (model.confirm._near_cases_with_changes)."""
+    audit found the dip, keeps every support down (model.twins._near_cases_with_changes)."""
     q = SHORT_FAST_SLEW_ON_RANGES
     a = max_load(q, with_nominal=False)
     assert a.limit == "lift-off" and a.governing_case is not None
@@ -794,7 +795,7 @@ AUDITED_TWIN = {
 @pytest.mark.slow
 def test_a_twin_beside_has_the_values_that_nearly_lowered_its_origin_tried() -> None:
     """At the answer, the twin the audit found with the outriggers' stiffness where its dip lies
-    keeps every support down (model.confirm._beside_twins_confirmed: a value that came within
+    keeps every support down (model.twins._beside_twins_confirmed: a value that came within
     twice the twin's loss of margin of lowering its origin's is tried at the twin; the
     outriggers' band in eighths, model.band_points.FREQUENCY_STEPS)."""
     q = STEEP_SLEW_LONG_BOOM
@@ -844,7 +845,7 @@ SLOW_RAMP_SLEW_MIXED_GROUND = LiftQuery(
 def test_a_twin_beside_is_far_only_beyond_the_largest_cost_seen_in_the_query() -> None:
     """At the answer, the twin the audit found (the boom's mass at its lower end, the slewing
     drive inside its band) with the drive at its stiff end keeps every support down (model.
-    confirm._far: the reach is twice the largest cost any confirmation of the query saw)."""
+    twins._far: the reach is twice the largest cost any confirmation of the query saw)."""
     q = SLOW_RAMP_SLEW_MIXED_GROUND
     a = max_load(q, with_nominal=False)
     assert a.limit == "lift-off" and a.governing_case is not None
@@ -912,7 +913,7 @@ LONG_SLEW_ON_RANGES = LiftQuery(
 @pytest.mark.slow
 def test_a_twin_of_a_twin_is_tried_in_turn() -> None:
     """At the answer, the twin of a twin the audit found with the boom's mass at its upper end
-    keeps every support down (model.confirm._beside_twins_confirmed, BESIDE_ROUNDS)."""
+    keeps every support down (model.twins._beside_twins_confirmed, BESIDE_ROUNDS)."""
     q = LONG_SLEW_ON_RANGES
     a = max_load(q, with_nominal=False)
     assert a.limit == "lift-off" and a.governing_case is not None

@@ -1,14 +1,14 @@
-"""The check's static cap (model/bracket.static_cap_kg, without the static lift-off where it does
-not enter) is the search's static cap (static_cap) to the bit, whichever limit sets it."""
+"""The check's static cap (model.static_caps.static_cap_kg, without the static lift-off where
+it does not enter) is the search's static cap (static_cap) to the bit, whichever limit sets it."""
 
 from __future__ import annotations
 
 from dataclasses import replace
 
-from model.bracket import static_cap, static_cap_kg
 from model.envelope import case_query
 from model.operations import Hoisting, Luffing, Slewing
 from model.search import box_of
+from model.static_caps import static_cap, static_cap_kg
 from model.tests.test_limits import _query
 from model.types import GroundRange, LiftQuery
 
