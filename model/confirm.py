@@ -211,10 +211,11 @@ def with_other_supports_confirmed(
     confirmed: set[Place] = set()
     for _ in range(MAX_OTHER_PLACES):
         answer_kg = least.answer.max_load_kg
-        own = ledger.get(box[least.case], answer_kg)
-        if answer_kg <= 0.0 or own is None or own.least_at is None:
+        if answer_kg <= 0.0:
             break
-        confirmed.add(own.least_at)
+        own = ledger.get(box[least.case], answer_kg)  # its place was confirmed with it
+        if own is not None and own.least_at is not None:
+            confirmed.add(own.least_at)
         found = least_at_another_place(box, ledger, answer_kg, confirmed)
         if found is None:
             break
