@@ -21,8 +21,8 @@ from model.band_trials import worse_values
 from model.case_labels import DYNAMIC_ONLY, GRID, OUTRIGGER
 from model.cover import BoxMinimum, covered_again
 from model.errors import IntegrationError
-from model.ledger import Ledger, case_key
-from model.twins import MASS_TWIN, covered_with_twins
+from model.ledger import CaseKey, Ledger, case_key
+from model.twins import MASS_TWIN, covered_with_twins, twins_of
 from model.types import EnvelopeCase, LiftQuery
 
 Place = tuple[str, int, str]  # where a margin is least (model.probe.Probe.least_at)
@@ -193,35 +193,40 @@ def with_other_supports_confirmed(
     least: BoxMinimum,
     ledger: Ledger,
 ) -> tuple[list[EnvelopeCase], list[LiftQuery], BoxMinimum]:
-    """For each place the margin is least at some case of the box other than the governing
-    case's (Probe.least_at: the limit, the support and whether in the motion or the hold),
-    the case that keeps the answer with the least margin there confirmed as the governing case
-    is (_value_changes); a worse value adds that case with it, and the box is covered again
-    from the answer; where such a case then governs it is confirmed in turn
-    (with_twins_confirmed). Each place is confirmed once, the least margin first, at the answer
-    as it stands when its turn comes.
+    """For each place where the margin is least at some case of the box at the answer
+    (Probe.least_at: the limit, the support and whether in the motion, the hold or at a pad's
+    peak), the case that keeps the answer with the least margin there, confirmed as the
+    governing case is (_value_changes) unless it is the governing case or was confirmed here
+    already; a worse value adds that case with it, and the box is covered again from the
+    answer; where such a case then governs it is confirmed in turn (with_twins_confirmed). The
+    least margin first, at the answer as it stands when its turn comes, at most
+    MAX_OTHER_CONFIRMATIONS cases.
 
-    How a value with no static effect moves a margin depends on which support it is and on
-    what lowers it there: a band audit (seed 410, query 70: a 138 deg slew at 0.218 rad/s with
-    1.5 s ramps at 11.3 m on the 16.2 m boom, soft ground with mats) found the governing case
-    (S2 least, during the motion, at a twist of -2e-3 rad) answering 790.5 kg with the slewing
-    drive's stiff end worst and its margin falling steadily towards it, while at the twist of
-    +2e-3 (S1 least, in the hold, kept with 378 N) a dip from 3.9e7 to 5e7 N m/rad lifted S1
-    in the hold by up to 93 N."""
-    confirmed: set[Place] = set()
-    for _ in range(MAX_OTHER_PLACES):
+    How a value with no static effect moves a margin depends on which support it is, on what
+    lowers it there and on the case: band audits found the governing case (seed 410, query 70:
+    a 138 deg slew at 0.218 rad/s with 1.5 s ramps at 11.3 m on the 16.2 m boom, soft ground
+    with mats; S2 least, during the motion, at a twist of -2e-3 rad) answering 790.5 kg with the
+    slewing drive's stiff end worst and its margin falling steadily towards it, while at the
+    twist of +2e-3 (S1 least, in the hold, kept with 378 N) a dip from 3.9e7 to 5e7 N m/rad
+    lifted S1 in the hold by up to 93 N; and (seed 412, query 81: ground ranges, 2986.6 kg)
+    the governing ground corner kept with 37.2 N, S2 least in the hold, nothing of the slewing
+    drive's band worse there, while at another corner's twin, kept with 11.6 N at the same
+    place, the drive anywhere from 2.1e7 N m/rad up lifted S2 in the hold by up to 163 N."""
+    done: set[CaseKey] = set()
+    for _ in range(MAX_OTHER_CONFIRMATIONS):
         answer_kg = least.answer.max_load_kg
         if answer_kg <= 0.0:
             break
-        own = ledger.get(box[least.case], answer_kg)  # its place was confirmed with it
-        if own is not None and own.least_at is not None:
-            confirmed.add(own.least_at)
-        found = least_at_another_place(box, ledger, answer_kg, confirmed)
-        if found is None:
+        done.add(case_key(box[least.case]))  # confirmed with the answer's own search
+        k = least_unconfirmed_at_a_place(box, ledger, answer_kg, done)
+        if k is None:
             break
-        confirmed.add(found[0])
-        case = box[found[1]]
+        case = box[k]
+        done.add(case_key(case))
         changes, tried, costs = _value_changes(q, case, answer_kg, ledger)
+        known = {case_key(c) for c in box}  # a change it shares with a case confirmed before
+        stem = case.label.removesuffix(MASS_TWIN)
+        changes = [c for c in changes if case_key(twins_of(case, stem, [c])[0]) not in known]
         if not changes:
             least = replace(least, simulations=least.simulations + tried)
             continue
@@ -232,30 +237,29 @@ def with_other_supports_confirmed(
     return box, queries, least
 
 
-def least_at_another_place(
-    box: list[EnvelopeCase], ledger: Ledger, answer_kg: float, confirmed: set[Place]
-) -> tuple[Place, int] | None:
-    """Of the cases kept at the answer whose margin is least at a place not confirmed yet, the
-    one with the least margin: (its place, its index in the box); None: no such case."""
+def least_unconfirmed_at_a_place(
+    box: list[EnvelopeCase], ledger: Ledger, answer_kg: float, done: set[CaseKey]
+) -> int | None:
+    """Per place, the case kept at the answer with the least margin there; of those not done
+    (by case_key), the index of the one with the least margin; None: every place's is done."""
     places: dict[Place, tuple[float, int]] = {}
     for k, case in enumerate(box):
         check = ledger.get(case, answer_kg)
         if check is None or not check.permitted or check.margin_n is None:
             continue
         at = check.least_at
-        if at is None or at in confirmed:
+        if at is None:
             continue
         if at not in places or check.margin_n < places[at][0]:
             places[at] = (check.margin_n, k)
-    if not places:
-        return None
-    at, (_, k) = min(places.items(), key=lambda item: item[1][0])
-    return at, k
+    open_ = [(m, k) for m, k in places.values() if case_key(box[k]) not in done]
+    return min(open_)[1] if open_ else None
 
 
-# Every place there is (model.probe.Probe.least_at: four supports, each lifting in the motion
-# or in the hold, or its pad at its peak); each is confirmed once, so the loop ends
-MAX_OTHER_PLACES = 12
+# At most this many cases are confirmed so (one per place: four supports, each lifting in the
+# motion or in the hold, or its pad at its peak; and again where a place's least case changes
+# as twins join the box)
+MAX_OTHER_CONFIRMATIONS = 12
 
 
 def _sibling(case: EnvelopeCase, other: EnvelopeCase) -> bool:
